@@ -31,6 +31,21 @@ TEST_CASE("boundary derivative: unit DC derivative gain and no kick at reset") {
   }
 }
 
+TEST_CASE("boundary derivative: kick_on_reset starts from rest, as Simulink sees the step") {
+  BoundaryDerivative<2>::Params p;
+  p.kick_on_reset = true;
+  auto f = BoundaryDerivative<2>::create(p, 1e-3);
+  REQUIRE(f.ok());
+  const V2 e0(0.3, -0.2);
+  f->reset(e0);
+  // Previous error 0 and previous output 0: the first output is b0 e(0), the kick.
+  const V2 y0 = f->update(e0);
+  const double b0 = f->section(0).b0;
+  CHECK(b0 > 0);
+  CHECK(y0[0] == doctest::Approx(b0 * 0.3).epsilon(1e-15));
+  CHECK(y0[1] == doctest::Approx(b0 * -0.2).epsilon(1e-15));
+}
+
 TEST_CASE("boundary derivative: Tustin coefficients match the bilinear map") {
   const double Kf = 20000, A = 20000, Ts = 1e-3;
   const auto sec = boundary_derivative_section<double>(Kf, A, Ts, Discretization::Tustin);

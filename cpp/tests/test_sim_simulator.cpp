@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fuzzyarm/control/computed_torque.hpp>
+#include <fuzzyarm/control/fuzzy_pd_gravity.hpp>
 #include <fuzzyarm/control/pd_gravity.hpp>
 #include <fuzzyarm/model/models.hpp>
 #include <fuzzyarm/sim/simulator.hpp>
@@ -48,6 +49,29 @@ TEST_CASE("simulate: summary-only run equals the recorded run") {
   // The disturbance is really there and has the requested spread.
   const double sd = std::sqrt((a->disturbance.col(0).array() - a->disturbance.col(0).mean()).square().mean());
   CHECK(sd == doctest::Approx(o.disturbance_sigma[0]).epsilon(0.1));
+}
+
+TEST_CASE("simulate records the fuzzy torque and the plant's true B + C (eq. 29)") {
+  auto arm = pelican<double>();
+  auto fz = FuzzyPDGravity<2>::create(*arm, FuzzyPDGravity<2>::defaults_for(*arm));
+  auto pd = PDGravity<2>::create(*arm, {});
+  REQUIRE(fz.ok());
+  REQUIRE(pd.ok());
+  SimulationOptions<2> o;
+  o.duration = 0.5;
+  auto a = simulate(*arm, *fz, step_to(V2(M_PI / 2, M_PI / 4)), o);
+  auto b = simulate(*arm, *pd, step_to(V2(M_PI / 2, M_PI / 4)), o);
+  REQUIRE(a.ok());
+  REQUIRE(b.ok());
+  CHECK(a->fuzzy_torque.rows() == 500);
+  CHECK(a->fuzzy_torque.cwiseAbs().maxCoeff() > 0);  // the fuzzy term acts during the step
+  CHECK(b->fuzzy_torque.cwiseAbs().maxCoeff() == 0);  // PD + gravity has none
+  for (int k : {0, 100, 499}) {
+    const V2 q = a->q.row(k).transpose(), qd = a->qd.row(k).transpose();
+    const V2 bc = arm->coriolis_centrifugal(q, qd);
+    CHECK((a->coriolis_centrifugal.row(k).transpose() - bc).norm() == 0.0);
+  }
+  CHECK(a->coriolis_centrifugal.cwiseAbs().maxCoeff() > 0);
 }
 
 TEST_CASE("simulate_batch on 2 threads equals serial runs bit for bit") {

@@ -31,6 +31,9 @@ void add_derivative(FieldTable<Params>& t) {
        {"backward_euler", Discretization::BackwardEuler},
        {"zoh", Discretization::ZeroOrderHold}},
       "discretization of eq. 24");
+  t.template scalar<bool>("derivative_kick", [](Params& p) -> auto& { return p.derivative.kick_on_reset; },
+                          "false: no derivative kick at reset; true: the filter starts from rest and "
+                          "sees the step as Simulink does");
 }
 
 template <int N, class Params>

@@ -122,6 +122,8 @@ void bind_dof(py::module_& m) {
       .def_readonly("qdd_ref", &Res::qdd_ref)
       .def_readonly("torque", &Res::torque)
       .def_readonly("disturbance", &Res::disturbance)
+      .def_readonly("fuzzy_torque", &Res::fuzzy_torque)
+      .def_readonly("coriolis_centrifugal", &Res::coriolis_centrifugal)
       .def_readonly("saturated_mask", &Res::saturated_mask)
       .def_readonly("fault", &Res::fault)
       .def_readonly("fuzzy_no_rule", &Res::fuzzy_no_rule)

@@ -55,6 +55,11 @@ class BoundaryDerivative {
     Vector A = Vector::Constant(S(20000));   // eq. 24's A; pole at A/100 rad/s
     Vector Kf = Vector::Constant(S(20000));  // eq. 24's K; Kf = A makes it a unit-gain derivative
     Discretization method = Discretization::Tustin;
+    // false (default): reset() primes the filter with the current error, so the step in q_d
+    // at t = 0 does not kick. true: the filter starts from rest (previous error 0), as a
+    // Simulink transfer-function block with zero initial state sees the step: a kick of
+    // b0 e(0) on the first sample.
+    bool kick_on_reset = false;
   };
 
   BoundaryDerivative() = default;  // zero coefficients until configured by create()
@@ -78,9 +83,10 @@ class BoundaryDerivative {
     return f;
   }
 
-  // The previous error is taken equal to the current one, so a step in q_d does not kick.
+  // The previous error is taken equal to the current one, so a step in q_d does not kick
+  // (unless params.kick_on_reset: then it is zero, as for a filter starting from rest).
   void reset(const Vector& e) noexcept {
-    e_prev_ = e;
+    e_prev_ = params_.kick_on_reset ? Vector::Zero() : e;
     y_prev_.setZero();
   }
 

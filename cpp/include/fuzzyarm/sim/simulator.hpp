@@ -5,11 +5,13 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <thread>
 #include <type_traits>
+#include <utility>
 #include <optional>
 #include <variant>
 #include <vector>
@@ -93,6 +95,9 @@ struct SimulationResult {
   // disturbance then, and the controller's status.
   Eigen::VectorXd t;
   Table q, qd, q_ref, qd_ref, qdd_ref, torque, disturbance;
+  // What the fuzzy term did (eq. 29): the controller's tau_fuzzy (zero for controllers
+  // without one) and the plant's true Coriolis/centrifugal torque B + C at the true state.
+  Table fuzzy_torque, coriolis_centrifugal;
   Eigen::Matrix<std::uint32_t, Eigen::Dynamic, 1> saturated_mask;
   Eigen::Matrix<std::uint8_t, Eigen::Dynamic, 1> fault;
   Eigen::VectorXi fuzzy_no_rule;
@@ -119,6 +124,20 @@ Eigen::Matrix<double, N, 1> disturbance_scale(const Arm<N, S>& plant, const Eige
 
 namespace detail {
 
+template <class Controller, class = void>
+struct HasFuzzyTorque : std::false_type {};
+template <class Controller>
+struct HasFuzzyTorque<Controller, std::void_t<decltype(std::declval<const Controller&>().fuzzy_torque())>>
+    : std::true_type {};
+
+// Every per-sample table of a result, so sizing and trimming name each once.
+template <int N>
+auto recorded_tables(SimulationResult<N>& r) noexcept {
+  return std::array<typename SimulationResult<N>::Table*, 9>{
+      &r.q, &r.qd, &r.q_ref, &r.qd_ref, &r.qdd_ref, &r.torque, &r.disturbance, &r.fuzzy_torque,
+      &r.coriolis_centrifugal};
+}
+
 template <int N, class S, class Controller, class Reference>
 void run_loop(const Arm<N, S>& plant, Controller& controller, const Reference& reference,
               const SimulationOptions<N>& o, const Eigen::Matrix<double, N, 1>& q0,
@@ -128,8 +147,7 @@ void run_loop(const Arm<N, S>& plant, Controller& controller, const Reference& r
   const long steps = static_cast<long>(std::llround(o.duration / o.Ts));
   if (o.record) {
     out.t.resize(steps);
-    for (auto* table : {&out.q, &out.qd, &out.q_ref, &out.qd_ref, &out.qdd_ref, &out.torque, &out.disturbance})
-      table->resize(steps, N);
+    for (auto* table : recorded_tables(out)) table->setZero(steps, N);
     out.saturated_mask.resize(steps);
     out.fault.resize(steps);
     out.fuzzy_no_rule.resize(steps);
@@ -178,6 +196,9 @@ void run_loop(const Arm<N, S>& plant, Controller& controller, const Reference& r
       out.qdd_ref.row(k) = nominal.qdd.transpose();
       out.torque.row(k) = tau.template cast<double>().transpose();
       out.disturbance.row(k) = d.transpose();
+      if constexpr (HasFuzzyTorque<Controller>::value)
+        out.fuzzy_torque.row(k) = controller.fuzzy_torque().template cast<double>().transpose();
+      out.coriolis_centrifugal.row(k) = plant.coriolis_centrifugal(q, qd).template cast<double>().transpose();
       out.saturated_mask[k] = status.saturated_mask;
       out.fault[k] = status.fault;
       out.fuzzy_no_rule[k] = status.fuzzy_no_rule;
@@ -203,8 +224,7 @@ void run_loop(const Arm<N, S>& plant, Controller& controller, const Reference& r
   if (o.record && out.samples < steps) {  // keep only what ran
     const int n = out.samples;
     out.t.conservativeResize(n);
-    for (auto* table : {&out.q, &out.qd, &out.q_ref, &out.qd_ref, &out.qdd_ref, &out.torque, &out.disturbance})
-      table->conservativeResize(n, N);
+    for (auto* table : recorded_tables(out)) table->conservativeResize(n, N);
     out.saturated_mask.conservativeResize(n);
     out.fault.conservativeResize(n);
     out.fuzzy_no_rule.conservativeResize(n);
