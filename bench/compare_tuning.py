@@ -38,6 +38,16 @@ def _pyswarms_best(f, lo, hi, swarm, generations, seed):
     return float(cost)
 
 
+# The box of this comparison, fixed so that its figures compare optimizers, not boxes: the
+# proposed controller's free set with the narrower bounds of fuzzyarm 0.1 (the tuner's defaults
+# are now wider, see tuning.default_free_params).
+OPTIMIZER_BENCH_FREE = [
+    tuning.Param("Kp", 10.0, 400.0, log=True), tuning.Param("Kv", 2.0, 60.0, log=True), tuning.Param("K", 0.0, 20.0),
+    tuning.Param("gamma", 0.0, 1.0), tuning.Param("theta", 0.0, 30.0, joint=0), tuning.Param("theta", 0.0, 3.0, joint=1),
+    tuning.Param("lambda", 1.0, 40.0, log=True), tuning.Param("S_scale", 0.5, 20.0, log=True),
+    tuning.Param("A", 2000.0, 40000.0, log=True)]
+
+
 def _timed(fn):
     t = time.perf_counter()
     out = fn()
@@ -50,7 +60,7 @@ def run(swarm: int = 10, generations: int = 8, seeds: int = 5, repeats: int = 1,
     seeds x repeats) for both optimizers, on the Pelican tuning cost (both steps, certain +
     uncertain + disturbed with one seed) and on 10-D Rastrigin (optimizer overhead only)."""
     logging.getLogger("pyswarms").setLevel(logging.WARNING)
-    problem = tuning.pelican_problem(seeds=(1,), duration=duration)
+    problem = tuning.pelican_problem(seeds=(1,), duration=duration, free=OPTIMIZER_BENCH_FREE)
     lo, hi = problem.bounds
     ours_cost, ps_cost, ours_t, ps_t = [], [], [], []
     for seed in range(seeds):

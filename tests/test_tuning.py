@@ -236,7 +236,8 @@ def test_problem_round_trip_and_decode():
         assert params[key] == (val if isinstance(val, str) else pytest.approx(val, rel=1e-12)), key
     lo, hi = p.bounds
     params = p.decode(hi)
-    assert params["Kp"] == pytest.approx([400.0, 400.0]) and params["theta"] == pytest.approx([30.0, 3.0])
+    # the default bounds' upper corner (wide bounds: theta up to each joint's torque limit)
+    assert params["Kp"] == pytest.approx([1e5, 1e5]) and params["theta"] == pytest.approx([150.0, 15.0])
     control.make("fuzzy-pd-gravity", sim.scenario("certain")[0], **params)  # a valid controller
     # 2 targets x (certain + uncertain + disturbed x 1 seed)
     assert p.simulations_per_candidate == 6

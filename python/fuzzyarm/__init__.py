@@ -12,7 +12,7 @@ import importlib
 from . import _core
 
 __version__ = _core.__version__
-_SUBMODULES = ("models", "fuzzy", "control", "sim", "metrics", "tuning", "plotting", "mujoco", "cli")
+_SUBMODULES = ("models", "fuzzy", "control", "sim", "metrics", "tuning", "gains", "stats", "plotting", "mujoco", "cli")
 
 
 def __getattr__(name: str):

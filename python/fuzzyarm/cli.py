@@ -7,7 +7,7 @@ import sys
 
 # Modules that add a subcommand: each has register(commands) -> None, where commands is the
 # argparse sub-parsers object; the parser it adds sets `handler` (args -> exit code).
-COMMAND_MODULES = ("fuzzyarm.reproduce", "fuzzyarm.tuning_cli")
+COMMAND_MODULES = ("fuzzyarm.reproduce", "fuzzyarm.tuning_cli", "fuzzyarm.gains")
 
 
 def build_parser() -> argparse.ArgumentParser:

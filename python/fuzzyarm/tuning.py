@@ -84,11 +84,11 @@ import numpy as np
 
 __all__ = [
     "constriction", "paper_constriction", "OptimizeResult", "pso", "gradient_descent",
-    "Param", "Case", "TuningProblem", "BatchCost", "default_free_params", "pelican_problem",
-    "tune", "load_gains", "save_gains", "GAINS_FILE", "evaluate_spec",
+    "Param", "Case", "TuningProblem", "BatchCost", "default_free_params", "bounds_hit", "pelican_problem",
+    "tune", "load_gains", "parse_gains", "save_gains", "GAINS_FILE", "evaluate_spec",
 ]
 
-GAINS_FILE = "pelican_fuzzy_pd_gravity.json"
+GAINS_FILE = "gains/fuzzy-pd-gravity-7_w0.json"  # see fuzzyarm.gains
 
 
 # --------------------------------------------------------------------------- optimizers
@@ -420,29 +420,58 @@ class Case:
         return Case(plant, tuple(q_target), inj or "none", fraction, tuple(seeds))
 
 
-def default_free_params(controller: str, rule_base: str = "7") -> list:
-    """The default free set and bounds for each controller (the proposed one: Kp, Kv, K,
-    gamma, theta per joint, the fuzzy input scales (lambda, S_scale for the 7-rule base; E, dE
-    for the 49-rule base) and the filter A). Bounds contain the defaults; theta[i] up to 20 %
-    of the Pelican's torque limits."""
+def default_free_params(controller: str, rule_base: str = "7", fixed: Optional[dict] = None) -> list:
+    """The default free set and bounds of each controller, wide enough not to bind.
+
+    Every gain is searched on a log scale over four to five decades around its textbook
+    value, the same spans for every controller (so no controller is held back by its box):
+    Kp in [1, 1e5] and Kv in [0.1, 1e4] for gains in acceleration units (computed torque and
+    the proposed controller, which act through M^), per joint in N m units otherwise (joint 2
+    a tenth of joint 1, as the Pelican's torque limits); PID's Ki in [1e-2, 1e4] (joint 2 a
+    tenth); the filter pole A of eq. 24 in [200, 2e5]. The proposed controller also frees K in
+    [0, 100] and gamma in [0, 5] (eq. 30; 0 turns the term off), theta per joint up to the
+    joint's torque limit (F is in [-1, 1], so a larger theta only saturates), and the fuzzy
+    input scales (lambda, S_scale or E, dE) over four decades. Parameters named in ``fixed`` are
+    not free; with theta fixed to zero the fuzzy input scales have no effect and are not free
+    either. :func:`bounds_hit` says which bound an optimum reached."""
+    fixed = dict(fixed or {})
     if controller == "fuzzy-pd-gravity":
-        scales = ([Param("lambda", 1.0, 40.0, log=True), Param("S_scale", 0.5, 20.0, log=True)] if str(rule_base) == "7"
-                  else [Param("E", 0.05, 2.0, log=True), Param("dE", 0.5, 20.0, log=True)])
-        return [Param("Kp", 10.0, 400.0, log=True), Param("Kv", 2.0, 60.0, log=True), Param("K", 0.0, 20.0),
-                Param("gamma", 0.0, 1.0), Param("theta", 0.0, 30.0, joint=0), Param("theta", 0.0, 3.0, joint=1),
-                *scales, Param("A", 2000.0, 40000.0, log=True)]
-    if controller == "computed-torque":
-        return [Param("Kp", 10.0, 1000.0, log=True), Param("Kv", 2.0, 100.0, log=True)]
-    if controller in ("pd-gravity", "modified-pd-gravity", "pid"):
+        scales = ([Param("lambda", 0.1, 1000.0, log=True), Param("S_scale", 0.01, 100.0, log=True)]
+                  if str(rule_base) == "7" else
+                  [Param("E", 0.005, 5.0, log=True), Param("dE", 0.05, 500.0, log=True)])
+        theta = fixed.get("theta")
+        no_fuzzy = theta is not None and not np.any(np.asarray(theta, dtype=float))
+        out = [Param("Kp", 1.0, 1e5, log=True), Param("Kv", 0.1, 1e4, log=True), Param("K", 0.0, 100.0),
+               Param("gamma", 0.0, 5.0), Param("theta", 0.0, 150.0, joint=0), Param("theta", 0.0, 15.0, joint=1),
+               *([] if no_fuzzy else scales), Param("A", 200.0, 2e5, log=True)]
+    elif controller == "computed-torque":
+        out = [Param("Kp", 1.0, 1e5, log=True), Param("Kv", 0.1, 1e4, log=True)]
+    elif controller in ("pd-gravity", "modified-pd-gravity", "pid"):
         out = []
-        for j, (kp, kv) in enumerate(((300.0, 60.0), (30.0, 6.0))):
-            out += [Param("Kp", kp / 100, kp, log=True, joint=j), Param("Kv", kv / 100, kv, log=True, joint=j)]
+        for j, scale in enumerate((1.0, 0.1)):
+            out += [Param("Kp", 1.0 * scale, 1e4 * scale, log=True, joint=j),
+                    Param("Kv", 0.1 * scale, 1e3 * scale, log=True, joint=j)]
         if controller == "pid":
-            out += [Param("Ki", 0.0, 200.0, joint=0), Param("Ki", 0.0, 20.0, joint=1)]
+            out += [Param("Ki", 1e-2, 1e4, log=True, joint=0), Param("Ki", 1e-3, 1e3, log=True, joint=1)]
         if controller == "modified-pd-gravity":
-            out.append(Param("A", 2000.0, 40000.0, log=True))
-        return out
-    raise ValueError(f"no default free parameters for controller {controller!r}")
+            out.append(Param("A", 200.0, 2e5, log=True))
+    else:
+        raise ValueError(f"no default free parameters for controller {controller!r}")
+    return [p for p in out if p.name not in fixed]
+
+
+def bounds_hit(free: Sequence[Param], x: Sequence[float], tolerance: float = 0.005) -> list:
+    """Labels (with "lower"/"upper") of the parameters whose search coordinate lies within
+    ``tolerance`` of its search span from a bound: an optimum the box may have cut short."""
+    out = []
+    for p, xi in zip(free, x):
+        lo, hi = p.search_bounds
+        u = (float(xi) - lo) / (hi - lo)
+        if u <= tolerance:
+            out.append(f"{p.label} lower ({p.lower:g})")
+        elif u >= 1.0 - tolerance:
+            out.append(f"{p.label} upper ({p.upper:g})")
+    return out
 
 
 @dataclasses.dataclass
@@ -692,7 +721,7 @@ def pelican_problem(targets: Sequence[Sequence[float]] = ((math.pi / 10, math.pi
     certain plant with the paper's 40 % torque disturbance), ``seeds`` for the noisy ones."""
     fixed = dict(fixed or {})
     if free is None:
-        free = default_free_params(controller, fixed.get("rule_base", "7"))
+        free = default_free_params(controller, fixed.get("rule_base", "7"), fixed)
     cases = [Case.parse(s, t, seeds) for t in targets for s in scenarios]
     return TuningProblem(controller, free, cases, fixed, **options)
 
@@ -748,6 +777,7 @@ def save_gains(path, problem: TuningProblem, result: OptimizeResult, command: st
         "controller": problem.controller,
         "params": result.params,
         "tuned": {lab: float(p.from_search(x)) for lab, p, x in zip(problem.labels, problem.free, result.x)},
+        "bounds_hit": bounds_hit(problem.free, result.x),
         "cost": float(result.cost),
         "budget": dict(budget, evaluations=int(result.evaluations), simulations=int(result.simulations),
                        wall_time_s=round(float(result.wall_time), 3)),
@@ -763,15 +793,28 @@ def save_gains(path, problem: TuningProblem, result: OptimizeResult, command: st
 
 def load_gains(path=None) -> dict:
     """The tuned gains as a spec dict (``controller``, ``params``, plus ``cost``, ``budget``,
-    ``command``, ...); ``path=None`` loads the Pelican gains shipped in the package."""
+    ``command``, ...); ``path=None`` loads the proposed controller's gains shipped in the
+    package (:mod:`fuzzyarm.gains` has every controller's)."""
     if path is None:
         text = resources.files("fuzzyarm").joinpath("data", GAINS_FILE).read_text()
         where = f"fuzzyarm/data/{GAINS_FILE}"
     else:
         text = Path(path).read_text()
         where = str(path)
-    doc = json.loads(text)
+    return parse_gains(text, where)
+
+
+def parse_gains(text: str, where: str) -> dict:
+    """A gains document from its JSON text; ``where`` names it in errors."""
+    try:
+        doc = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise ValueError(f"{where} is not JSON: {exc}") from None
+    if not isinstance(doc, dict):
+        raise ValueError(f"{where} holds a {type(doc).__name__}, not a gains object; not a gains file")
     for key in ("controller", "params"):
         if key not in doc:
             raise ValueError(f"{where} has no {key!r} entry; not a gains file")
+    if not isinstance(doc["params"], dict) or not doc["params"]:
+        raise ValueError(f"{where} has no gains in 'params'; not a gains file")
     return doc

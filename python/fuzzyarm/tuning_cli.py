@@ -53,6 +53,8 @@ def canonical_command(args: argparse.Namespace) -> str:
               "--duration", repr(args.duration)]
     if args.rule_base is not None:
         parts += ["--rule-base", args.rule_base]
+    for name, value in args.fix or []:
+        parts += ["--fix", f"{name}={value}"]
     parts += ["--effort-weight", repr(args.effort_weight), "--saturation-weight", repr(args.saturation_weight),
               "--method", args.method, "--seed", str(args.seed), "--swarm", str(args.swarm),
               "--iterations", str(args.iterations), "--polish", str(args.polish)]
@@ -62,6 +64,21 @@ def canonical_command(args: argparse.Namespace) -> str:
         parts += ["--dask", args.dask]
     parts += ["--out", args.out]
     return " ".join(shlex.quote(p) for p in parts)
+
+
+def _fixed_param(text: str) -> tuple:
+    """``NAME=VALUE``: a controller parameter held fixed (a number, or a choice such as ``off``)."""
+    name, sep, value = text.partition("=")
+    if not sep or not name.strip() or not value.strip():
+        raise argparse.ArgumentTypeError(f"expected NAME=VALUE (e.g. theta=0), got {text!r}")
+    return name.strip(), value.strip()
+
+
+def _fixed_value(value: str):
+    try:
+        return eval_number(value)
+    except ValueError:
+        return {"true": True, "false": False}.get(value.lower(), value)
 
 
 def _ints(text: str) -> tuple:
@@ -85,6 +102,8 @@ def register(commands) -> None:
     p.add_argument("--fraction", type=float, default=0.40, help="disturbance sigma / input signal (default 0.40)")
     p.add_argument("--duration", type=float, default=2.0, help="simulated seconds per run (default 2)")
     p.add_argument("--rule-base", choices=("7", "49"), default=None, help="fuzzy-pd-gravity rule base (default 7)")
+    p.add_argument("--fix", action="append", type=_fixed_param, default=None, metavar="NAME=VALUE",
+                   help="hold a controller parameter fixed (not tuned), e.g. theta=0; repeatable")
     p.add_argument("--effort-weight", type=float, default=0.0, help="weight of sum rms_torque/tau_max (default 0)")
     p.add_argument("--saturation-weight", type=float, default=10.0,
                    help="penalty per unit fraction of saturated samples (default 10)")
@@ -112,6 +131,7 @@ def run(args: argparse.Namespace) -> int:
     typed = sys.argv[1:]
     command = "fuzzyarm " + " ".join(shlex.quote(a) for a in typed) if typed[:1] == ["tune"] else canonical
     fixed = {} if args.rule_base is None else {"rule_base": args.rule_base}
+    fixed.update({name: _fixed_value(value) for name, value in args.fix or []})
     targets = args.target or [(math.pi / 10, math.pi / 30), (math.pi / 2, math.pi / 4)]
     scenarios = args.scenario or ["certain", "uncertain", "disturbed"]
     try:

@@ -1,0 +1,155 @@
+"""The tuned gains of every controller, tuned alike (``fuzzyarm tune-all``).
+
+Each controller of the comparison is tuned by the same tuner (the constricted particle swarm
+of :mod:`fuzzyarm.tuning`), with the same cost, the same cases, the same budget and bounds of
+the same width (:func:`fuzzyarm.tuning.default_free_params`):
+
+* cases: steps from home to (pi/10, pi/30) and (pi/2, pi/4), each on the certain plant, the
+  uncertain plant and the certain plant with the 40 % torque disturbance (seeds 1 and 2), 2 s;
+* cost: mean ITAE per unit step + 10 x saturated fraction + ``w`` x sum_j rms(tau_j)/tau_max_j;
+* budget: :data:`BUDGET` (PSO, one particle starting at the controller's defaults).
+
+Each controller is tuned once per effort weight ``w`` of :data:`EFFORT_WEIGHTS` (``w = 0``:
+accuracy only, the paper's setting; larger ``w``: the same accuracy-against-torque trade-off
+for everyone, the points of the Pareto plot). The retuned ablation "proposed with theta = 0"
+is tuned at ``w = 0`` only. Every file is a ``fuzzyarm tune`` output and holds the exact
+command that wrote it (``command``), which reproduces it bit for bit on the same build.
+"""
+from __future__ import annotations
+
+import math
+import sys
+from importlib import resources
+from pathlib import Path
+from typing import Callable, Iterable, Optional
+
+from . import tuning
+
+__all__ = ["TUNED", "ABLATION_RETUNED", "EFFORT_WEIGHTS", "BUDGET", "file_name", "tune_command", "load",
+           "load_all", "tune_all", "DATA_DIR"]
+
+# label -> (controller name, fixed parameters)
+TUNED = {
+    "PID": ("pid", {}),
+    "PD+G": ("pd-gravity", {}),
+    "CTC": ("computed-torque", {}),
+    "MPD+G": ("modified-pd-gravity", {}),
+    "Fuzzy MPD+G (7)": ("fuzzy-pd-gravity", {"rule_base": "7"}),
+    "Fuzzy MPD+G (49)": ("fuzzy-pd-gravity", {"rule_base": "49"}),
+}
+# The proposed controller without its fuzzy term, tuned on its own (at w = 0).
+ABLATION_RETUNED = {"Fuzzy MPD+G (7), theta = 0, retuned": ("fuzzy-pd-gravity", {"rule_base": "7", "theta": 0})}
+EFFORT_WEIGHTS = (0.0, 0.03, 0.1, 0.3, 1.0)
+BUDGET = {"method": "pso", "seed": 0, "swarm": 20, "iterations": 30}
+DATA_DIR = "gains"  # inside the package's data folder
+
+_KEYS = {"PID": "pid", "PD+G": "pd-gravity", "CTC": "computed-torque", "MPD+G": "modified-pd-gravity",
+         "Fuzzy MPD+G (7)": "fuzzy-pd-gravity-7", "Fuzzy MPD+G (49)": "fuzzy-pd-gravity-49",
+         "Fuzzy MPD+G (7), theta = 0, retuned": "fuzzy-pd-gravity-7-theta0"}
+
+
+def _entry(label: str) -> tuple:
+    if label in TUNED:
+        return TUNED[label]
+    if label in ABLATION_RETUNED:
+        return ABLATION_RETUNED[label]
+    raise ValueError(f"unknown controller label {label!r}; known: {', '.join([*TUNED, *ABLATION_RETUNED])}")
+
+
+def file_name(label: str, effort_weight: float = 0.0) -> str:
+    """``<controller>_w<weight>.json``, e.g. ``pd-gravity_w0.1.json``."""
+    _entry(label)
+    return f"{_KEYS[label]}_w{effort_weight:g}.json"
+
+
+def tune_command(label: str, effort_weight: float, out: str | Path) -> list:
+    """The ``fuzzyarm tune`` arguments (without ``fuzzyarm``) that make one shipped file."""
+    controller, fixed = _entry(label)
+    argv = ["tune", "--controller", controller]
+    if "rule_base" in fixed:
+        argv += ["--rule-base", fixed["rule_base"]]
+    for name, value in fixed.items():
+        if name != "rule_base":
+            argv += ["--fix", f"{name}={value}"]
+    for scenario in ("certain", "uncertain", "disturbed"):
+        argv += ["--scenario", scenario]
+    for target in ((math.pi / 10, math.pi / 30), (math.pi / 2, math.pi / 4)):
+        argv += ["--target", ",".join(repr(v) for v in target)]
+    argv += ["--seeds", "1,2", "--duration", "2", "--effort-weight", f"{effort_weight:g}",
+             "--method", BUDGET["method"], "--seed", str(BUDGET["seed"]), "--swarm", str(BUDGET["swarm"]),
+             "--iterations", str(BUDGET["iterations"]), "--out", str(out)]
+    return argv
+
+
+def _path(label: str, effort_weight: float, folder: Optional[Path]):
+    name = file_name(label, effort_weight)
+    if folder is None:
+        return resources.files("fuzzyarm").joinpath("data", DATA_DIR, name), f"fuzzyarm/data/{DATA_DIR}/{name}"
+    path = Path(folder) / name
+    return path, str(path)
+
+
+def load(label: str, effort_weight: float = 0.0, folder: Optional[str | Path] = None) -> dict:
+    """The gains spec of one controller (``{"controller", "params", "cost", ...}``): shipped in
+    the package, or from ``folder`` (a ``fuzzyarm tune-all --out`` folder)."""
+    path, where = _path(label, effort_weight, None if folder is None else Path(folder))
+    try:
+        text = path.read_text()
+    except FileNotFoundError:
+        raise FileNotFoundError(f"no gains file {where}; make it with `fuzzyarm tune-all`") from None
+    return tuning.parse_gains(text, where)
+
+
+def entries(weights: Iterable[float] = EFFORT_WEIGHTS) -> list:
+    """(label, effort weight) of every shipped file."""
+    out = [(label, w) for w in weights for label in TUNED]
+    return out + [(label, 0.0) for label in ABLATION_RETUNED]
+
+
+def load_all(folder: Optional[str | Path] = None) -> dict:
+    """{(label, effort_weight): spec} for every entry."""
+    return {(label, w): load(label, w, folder) for label, w in entries()}
+
+
+def tune_all(out_dir: str | Path, only: Optional[Iterable[str]] = None, weights: Iterable[float] = EFFORT_WEIGHTS,
+             progress: Callable[[str], None] = lambda msg: None) -> list:
+    """Runs ``fuzzyarm tune`` for every entry (or the labels in ``only``); returns the files."""
+    from . import cli
+
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    files = []
+    for label, w in entries(tuple(weights)):
+        if only is not None and label not in only:
+            continue
+        if label in ABLATION_RETUNED and w != 0.0:
+            continue
+        path = out_dir / file_name(label, w)
+        argv = tune_command(label, w, path) + ["--quiet"]
+        progress(f"{label}, effort weight {w:g} -> {path}")
+        if cli.main(argv) != 0:
+            raise RuntimeError(f"fuzzyarm {' '.join(argv)} failed")
+        files.append(path)
+    return files
+
+
+def _handler(args) -> int:
+    unknown = [label for label in args.only or [] if label not in TUNED and label not in ABLATION_RETUNED]
+    if unknown:
+        print(f"fuzzyarm tune-all: unknown --only {unknown[0]!r}; choose from {', '.join([*TUNED, *ABLATION_RETUNED])}",
+              file=sys.stderr)
+        return 2
+    files = tune_all(args.out, only=args.only or None,
+                     progress=lambda msg: print(f"[tune-all] {msg}", file=sys.stderr, flush=True))
+    print(f"wrote {len(files)} gains files to {args.out}")
+    return 0
+
+
+def register(commands) -> None:
+    p = commands.add_parser("tune-all", help="tune every controller alike (the shipped gains of `reproduce`)",
+                            description=__doc__)
+    p.add_argument("--out", default="gains", help="output folder (default ./gains/); the shipped files are "
+                                                  "python/fuzzyarm/data/gains/")
+    p.add_argument("--only", action="append", default=None, metavar="LABEL",
+                   help="tune only this controller label (repeatable), e.g. 'PD+G'")
+    p.set_defaults(handler=_handler)
