@@ -1,43 +1,166 @@
-"""End to end: `fuzzyarm reproduce` into a temporary folder."""
+"""End to end: `fuzzyarm reproduce`, the fair experiment, its claims and the README's quote of them."""
 from __future__ import annotations
 
 import csv
+import json
+import re
+import shutil
 import subprocess
 import sys
+from pathlib import Path
 
-from fuzzyarm import reproduce
+import pytest
+
+from fuzzyarm import control, gains, reproduce, sim, tuning
+
+ROOT = Path(__file__).resolve().parents[1]
+FILES = ("runs.csv", "results.csv", "results.md", "claims.md", "fig2_tracking.png", "fig3_disturbance.png",
+         "torques.png", "uncertain.png", "pareto.png", "fuzzy_term.png")
 
 
-def test_reproduce_command_writes_table_and_figures(tmp_path):
-    out = tmp_path / "results"
+@pytest.fixture(scope="module")
+def fresh_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("reproduce") / "results"
     proc = subprocess.run([sys.executable, "-m", "fuzzyarm", "reproduce", "--out", str(out)],
-                          capture_output=True, text=True, timeout=300)
+                          capture_output=True, text=True, timeout=600)
     assert proc.returncode == 0, proc.stderr
+    return out, proc
+
+
+def test_reproduce_writes_tables_claims_and_figures(fresh_run):
+    out, proc = fresh_run
     assert "[reproduce]" in proc.stderr  # progress
-    for name in ("results.csv", "results.md", "fig2_tracking.png", "fig3_disturbance.png", "torques.png",
-                 "uncertain.png"):
+    assert re.search(r"\d+ runs in [\d.]+ s", proc.stdout)
+    for name in FILES:
         assert (out / name).stat().st_size > 0, name
-    with (out / "results.csv").open() as f:
+    assert not list(out.glob(".*.tmp"))  # every file renamed into place
+    with (out / "runs.csv").open() as f:
         rows = list(csv.DictReader(f))
-    assert tuple(rows[0].keys()) == reproduce.TABLE_COLUMNS
-    cases = {(r["step"], r["scenario"], r["disturbance"], r["controller"]) for r in rows}
-    assert len(cases) == len(reproduce.STEPS) * 2 * 3 * len(reproduce.CONTROLLER_LABELS)
-    assert {r["joint"] for r in rows} == {"1", "2", "all"}
-    # The printed table is the small step's.
-    assert "PD+G" in proc.stdout and "Fuzzy MPD+G (7)" in proc.stdout
+    assert tuple(rows[0].keys()) == reproduce.RUN_COLUMNS
+    assert len(rows) == len(reproduce.build_cases())
+    labels = {r["controller"] for r in rows}
+    assert labels == set(reproduce.CONTROLLERS)
+    # the ablations the issue names are rows of the run
+    for label in ("Fuzzy MPD+G (7), theta = 0", "Fuzzy MPD+G (7), alpha literal eq. 30",
+                  "Fuzzy MPD+G (7), alpha off", "Fuzzy MPD+G (7), derivative kick", reproduce.RETUNED):
+        assert label in labels
+    # every disturbed condition of the paper's cases has 20 paired draws, the same seeds for everyone
+    seeds = {}
+    for r in rows:
+        if r["group"] == "paper" and r["disturbance"] != "none":
+            seeds.setdefault((r["step"], r["plant"], r["disturbance"], r["controller"]), set()).add(r["seed"])
+    assert {len(s) for s in seeds.values()} == {reproduce.SEEDS}
+    assert len({frozenset(s) for s in seeds.values()}) == 1
 
 
-def test_two_runs_give_identical_tables(tmp_path):
-    a = reproduce.run(tmp_path / "a", plots=False)
-    b = reproduce.run(tmp_path / "b", plots=False)
-    assert (tmp_path / "a" / "results.csv").read_bytes() == (tmp_path / "b" / "results.csv").read_bytes()
-    assert len(a["rows"]) == len(b["rows"]) > 0
+def test_tables_have_no_bare_inf_or_nan(fresh_run):
+    out, _ = fresh_run
+    for name in ("results.md", "claims.md"):
+        text = (out / name).read_text()
+        assert not re.search(r"\b(inf|nan|NaN)\b", text), name
+    assert "never" in (out / "results.md").read_text()  # the legend's word is used where a run never settles
 
 
-def test_bad_gains_file_fails_cleanly(tmp_path):
+def test_two_runs_give_identical_tables(fresh_run, tmp_path):
+    out, _ = fresh_run
+    again = reproduce.run(tmp_path / "b", plots=False)
+    for name in ("runs.csv", "results.csv", "results.md", "claims.md"):
+        assert (out / name).read_bytes() == (tmp_path / "b" / name).read_bytes(), name
+    assert again["seconds"] > 0
+
+
+def test_readme_quotes_the_claims_of_a_fresh_run(fresh_run):
+    out, _ = fresh_run
+    readme = (ROOT / "README.md").read_text()
+    m = re.search(r"<!-- claims:begin -->\n(.*?)<!-- claims:end -->", readme, re.S)
+    assert m, "README has no claims block"
+    assert m.group(1) == (out / "claims.md").read_text(), "README's claims differ from a fresh run: copy claims.md"
+    assert (ROOT / "docs" / "results" / "claims.md").read_text() == (out / "claims.md").read_text()
+
+
+def test_claims_have_verdicts_computed_from_intervals(fresh_run):
+    out, _ = fresh_run
+    text = (out / "claims.md").read_text()
+    verdicts = re.findall(r"Verdict: \*\*(\w+|-)\*\*", text)
+    assert len(verdicts) >= 9
+    assert set(verdicts) <= {"holds", "fails", "mixed", "inconclusive", "-"}
+    assert re.search(r"\d\.\d+ \[\d\.\d+, \d\.\d+\] over \d+ paired runs", text)
+
+
+def test_every_shipped_gains_file_reproduces_its_cost():
+    for (label, w), spec in gains.load_all().items():
+        problem = tuning.TuningProblem.from_dict(spec["problem"])
+        assert problem.effort_weight == w, label
+        controller, fixed = gains.TUNED.get(label) or gains.ABLATION_RETUNED[label]
+        assert problem.controller == controller and all(spec["params"][k] == v or [v] * 2 == spec["params"][k]
+                                                         for k, v in fixed.items()), label
+        # same build: bit for bit; a rebuilt core may change the last bits
+        assert problem.evaluate_params([spec["params"]])[0] == pytest.approx(spec["cost"], rel=1e-9), (label, w)
+        assert spec["command"].startswith("fuzzyarm tune"), label
+        assert spec["bounds_hit"] == tuning.bounds_hit(problem.free, [p.to_search(spec["tuned"][p.label])
+                                                                      for p in problem.free]), label
+        # the same tuner, cost, cases and budget for everyone
+        assert {k: spec["budget"][k] for k in gains.BUDGET} == gains.BUDGET, label
+        assert spec["problem"]["cases"] == gains.load("PD+G", 0.0)["problem"]["cases"], label
+
+
+def test_tuning_pd_gravity_from_scratch_reaches_the_shipped_cost(tmp_path):
+    """The documented command (in the file) run again: the same cost (bit for bit on one build;
+    within 1 % if the core was built with another compiler)."""
+    shipped = gains.load("PD+G", 0.0)
+    argv = gains.tune_command("PD+G", 0.0, tmp_path / "pd.json")
+    from fuzzyarm import cli
+
+    assert cli.main(argv + ["--quiet"]) == 0
+    again = tuning.load_gains(tmp_path / "pd.json")
+    assert again["cost"] == pytest.approx(shipped["cost"], rel=1e-2)
+    assert shipped["command"].split(" --out ")[0] == again["command"].split(" --out ")[0]
+
+
+def test_gains_for_any_controller(tmp_path):
+    spec = dict(gains.load("PD+G", 0.0))
+    spec["params"] = dict(spec["params"], Kp=[11.0, 3.0])
+    path = tmp_path / "pd.json"
+    path.write_text(json.dumps(spec))
+    table = reproduce.load_gains([path])
+    assert table[("PD+G", 0.0)]["params"]["Kp"] == [11.0, 3.0]
+    assert table[(reproduce.PROPOSED, 0.0)] == gains.load(reproduce.PROPOSED, 0.0)
+    both = tmp_path / "all.json"
+    both.write_text(json.dumps({"controllers": {"CTC": dict(gains.load("CTC", 0.0), params={"Kp": 50.0, "Kv": 9.0})}}))
+    assert reproduce.load_gains([both])[("CTC", 0.0)]["params"] == {"Kp": 50.0, "Kv": 9.0}
+    folder = tmp_path / "folder"
+    folder.mkdir()
+    shutil.copy(path, folder / gains.file_name("PD+G", 0.0))
+    assert reproduce.load_gains([folder])[("PD+G", 0.0)]["params"]["Kp"] == [11.0, 3.0]
+    name, params = reproduce.controller_params("PD+G", table)
+    assert control.make(name, sim.scenario("certain")[0], **params).params["Kp"] == [11.0, 3.0]
+
+
+@pytest.mark.parametrize("content,message", [("{}", "no 'controller' entry"), ("[1, 2]", "not a gains object"),
+                                             ('{"controller": "pid", "params": {}}', "no gains in 'params'"),
+                                             ("not json", "cannot read --gains")])
+def test_gains_files_without_gains_are_refused(tmp_path, content, message):
     bad = tmp_path / "gains.json"
-    bad.write_text('{"controller": "pid", "params": {}}')
+    bad.write_text(content)
     proc = subprocess.run([sys.executable, "-m", "fuzzyarm", "reproduce", "--out", str(tmp_path / "o"),
                            "--gains", str(bad), "--no-plots"], capture_output=True, text=True, timeout=300)
-    assert proc.returncode != 0
-    assert "not fuzzy-pd-gravity" in proc.stderr
+    assert proc.returncode == 2
+    assert message in proc.stderr and proc.stderr.count("\n") == 1
+    assert not (tmp_path / "o").exists()  # refused before any work
+
+
+def test_power_reading_of_the_disturbance():
+    model, plant = sim.scenario("certain")
+    q = (0.3, 0.1)
+    U = sim.paper_disturbance(plant, q, "torque", 1.0)
+    amp = reproduce.disturbance_sigma(plant, q, "torque", "amplitude", 1e-3)
+    power = reproduce.disturbance_sigma(plant, q, "torque", "power", 1e-2)
+    assert amp == pytest.approx(0.4 * U)
+    assert power ** 2 * 1e-2 == pytest.approx(0.4 * U ** 2)  # variance = Simulink power / Tn
+
+
+def test_formatting_for_people():
+    assert reproduce.fmt(float("inf")) == "never"
+    assert reproduce.fmt(float("nan")) == "-"
+    assert reproduce.fmt(1e-17) == "0" and reproduce.fmt(3e-12) == "0" and reproduce.fmt(2e-9) == "2e-09"
+    assert reproduce.fmt(0.012345) == "0.0123"
