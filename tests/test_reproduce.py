@@ -61,12 +61,50 @@ def test_tables_have_no_bare_inf_or_nan(fresh_run):
     assert "never" in (out / "results.md").read_text()  # the legend's word is used where a run never settles
 
 
-def test_two_runs_give_identical_tables(fresh_run, tmp_path):
+@pytest.fixture(scope="module")
+def second_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("again")
+    return out, reproduce.run(out, plots=False)
+
+
+def test_two_runs_give_identical_tables(fresh_run, second_run):
     out, _ = fresh_run
-    again = reproduce.run(tmp_path / "b", plots=False)
+    again, result = second_run
     for name in ("runs.csv", "results.csv", "results.md", "claims.md"):
-        assert (out / name).read_bytes() == (tmp_path / "b" / name).read_bytes(), name
-    assert again["seconds"] > 0
+        assert (out / name).read_bytes() == (again / name).read_bytes(), name
+    assert result["seconds"] > 0
+
+
+def test_claims_without_the_pareto_sweep_or_eq29_records(second_run):
+    """What a MuJoCo run gives (no Pareto group, no tau_fuzzy records): those claims say so."""
+    _, result = second_run
+    rows = [r for r in result["rows"] if r["group"] in ("paper", "held-out")]
+    items = {c["claim"]: c for c in reproduce.claims(rows, [], reproduce.load_gains())}
+    eq29 = items["The fuzzy term estimates the Coriolis/centrifugal torques B + C (eq. 29)."]
+    assert eq29["verdict"] == "-" and "Not measured" in eq29["evidence"]
+    equal = [c for k, c in items.items() if "same effort weight" in k][0]
+    assert equal["verdict"] == "-" and "not run on this plant" in equal["evidence"]
+
+
+def test_mujoco_plant_gives_the_same_rows(second_run):
+    """The MuJoCo path of reproduce on a few cases: the same metrics as our integrator."""
+    pytest.importorskip("mujoco")
+    _, result = second_run
+    cases = [c for c in result["cases"] if c.group == "paper" and c.step == "small" and c.plant == "certain"
+             and c.controller in ("PD+G", reproduce.PROPOSED) and c.seed in (None, reproduce.SEED_BASE)]
+    assert len(cases) == 6
+    table = reproduce.load_gains()
+    ours, _, _ = reproduce.simulate_cases(cases, table)
+    theirs, diags, _ = reproduce.simulate_cases(cases, table, plant="mujoco")
+    assert diags == []  # MuJoCo does not record tau_fuzzy and B + C
+    for a, b in zip(ours, theirs):
+        assert (a["controller"], a["disturbance"]) == (b["controller"], b["disturbance"])
+        # PD + gravity is smooth: the two integrators agree to round-off. The tuned proposed
+        # controller's fuzzy term is nearly a sign function of s, so round-off differences
+        # between the integrators switch it on different samples: agreement to 1 %.
+        rel = 1e-6 if a["controller"] == "PD+G" else 1e-2
+        assert b["itae"] == pytest.approx(a["itae"], rel=rel), a
+        assert b["rms_torque"] == pytest.approx(a["rms_torque"], rel=rel), a
 
 
 def test_readme_quotes_the_claims_of_a_fresh_run(fresh_run):

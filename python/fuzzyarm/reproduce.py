@@ -637,15 +637,18 @@ def claims(rows: Sequence[dict], diags: Sequence[dict], table: dict) -> list:
         f"undisturbed ITAE by {_ratio_text(mf)}.")
     # eq. 29
     mine = [d for d in diags if d["controller"] == PROPOSED]
-    rel = [d[f"relative_error_{j}"] for d in mine for j in (1, 2)]
-    corr = [d[f"correlation_{j}"] for d in mine for j in (1, 2)]
-    share = [d[f"bc_share_{j}"] for d in mine for j in (1, 2)]
-    good = bool(rel) and max(rel) < 0.5
-    add("The fuzzy term estimates the Coriolis/centrifugal torques B + C (eq. 29).", "holds" if good else "fails",
-        f"Along the paper's undisturbed steps, RMS(tau_fuzzy - (B + C)) / RMS(B + C) is {fmt(min(rel))} to "
-        f"{fmt(max(rel))} per joint (the claim needs below 0.5 on every joint), correlation {fmt(min(corr))} to "
-        f"{fmt(max(corr))}; B + C is {fmt(min(share))} to {fmt(max(share))} of the RMS torque."
-        + ("" if good else " The term acts as extra error feedback, not as an estimate of B + C."))
+    claim = "The fuzzy term estimates the Coriolis/centrifugal torques B + C (eq. 29)."
+    if not mine:
+        add(claim, "-", "Not measured: this plant does not record tau_fuzzy and B + C.")
+    else:
+        rel, corr, share = ([d[f"{k}_{j}"] for d in mine for j in (1, 2)]
+                            for k in ("relative_error", "correlation", "bc_share"))
+        good = max(rel) < 0.5
+        add(claim, "holds" if good else "fails",
+            f"Along the paper's undisturbed steps, RMS(tau_fuzzy - (B + C)) / RMS(B + C) is {fmt(min(rel))} to "
+            f"{fmt(max(rel))} per joint (the claim needs below 0.5 on every joint), correlation {fmt(min(corr))} to "
+            f"{fmt(max(corr))}; B + C is {fmt(min(share))} to {fmt(max(share))} of the RMS torque."
+            + ("" if good else " The term acts as extra error feedback, not as an estimate of B + C."))
     # effort: the price at w = 0, and accuracy at equal effort weights
     effort = _paired(rows, PROPOSED, BASELINE, "effort", group="held-out", disturbance="none")
     add("(Not claimed by the paper: the price.) Tuned for accuracy alone, as in the paper, the proposed controller "
@@ -653,15 +656,16 @@ def claims(rows: Sequence[dict], diags: Sequence[dict], table: dict) -> list:
         f"Effort (sum over joints of RMS torque / torque limit) ratio proposed / PD + gravity, both tuned with "
         f"w = 0, on the undisturbed held-out cases: {_ratio_text(effort)}.")
     parts, verdicts = [], []
-    for w in gains.EFFORT_WEIGHTS[1:]:
+    for w in gains.EFFORT_WEIGHTS[1:] if _select(rows, group="pareto") else ():
         ci = _paired(rows, PROPOSED, BASELINE, "itae", group="pareto", effort_weight=w)
         ce = _paired(rows, PROPOSED, BASELINE, "effort", group="pareto", effort_weight=w)
         verdicts.append(stats.verdict(ci))
         parts.append(f"w = {w:g}: ITAE {fmt_interval(ci)} ({verdicts[-1]}), effort {fmt_interval(ce)}")
     add("(Not claimed by the paper.) Tuned under the same effort weight, the proposed controller is still more "
-        "accurate than PD + gravity.", verdicts[0] if len(set(verdicts)) == 1 else "mixed",
+        "accurate than PD + gravity.", "-" if not verdicts else verdicts[0] if len(set(verdicts)) == 1 else "mixed",
         "Ratios proposed / PD + gravity over the paired held-out runs of the Pareto sweep (no disturbance and "
-        f"{min(SEEDS, PARETO_SEEDS)} torque-disturbance draws per step): " + "; ".join(parts) + ".")
+        f"{min(SEEDS, PARETO_SEEDS)} torque-disturbance draws per step): " + ("; ".join(parts) or "not run on this plant")
+        + ".")
     # which part earns what
     parts = []
     for label in (*ABLATIONS, RETUNED, UNTUNED, "Fuzzy MPD+G (49)"):
