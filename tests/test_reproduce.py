@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from fuzzyarm import control, gains, reproduce, sim, tuning
+from fuzzyarm import claims, control, experiment, gains, report, reproduce, sim, tuning
 
 ROOT = Path(__file__).resolve().parents[1]
 FILES = ("runs.csv", "results.csv", "results.md", "claims.md", "fig2_tracking.png", "fig3_disturbance.png",
@@ -36,20 +36,20 @@ def test_reproduce_writes_tables_claims_and_figures(fresh_run):
     assert not list(out.glob(".*.tmp"))  # every file renamed into place
     with (out / "runs.csv").open() as f:
         rows = list(csv.DictReader(f))
-    assert tuple(rows[0].keys()) == reproduce.RUN_COLUMNS
-    assert len(rows) == len(reproduce.build_cases())
+    assert tuple(rows[0].keys()) == report.RUN_COLUMNS
+    assert len(rows) == len(experiment.build_cases())
     labels = {r["controller"] for r in rows}
-    assert labels == set(reproduce.CONTROLLERS)
+    assert labels == set(experiment.CONTROLLERS)
     # the ablations the issue names are rows of the run
     for label in ("Fuzzy MPD+G (7), theta = 0", "Fuzzy MPD+G (7), alpha literal eq. 30",
-                  "Fuzzy MPD+G (7), alpha off", "Fuzzy MPD+G (7), derivative kick", reproduce.RETUNED):
+                  "Fuzzy MPD+G (7), alpha off", "Fuzzy MPD+G (7), derivative kick", experiment.RETUNED):
         assert label in labels
     # every disturbed condition of the paper's cases has 20 paired draws, the same seeds for everyone
     seeds = {}
     for r in rows:
         if r["group"] == "paper" and r["disturbance"] != "none":
             seeds.setdefault((r["step"], r["plant"], r["disturbance"], r["controller"]), set()).add(r["seed"])
-    assert {len(s) for s in seeds.values()} == {reproduce.SEEDS}
+    assert {len(s) for s in seeds.values()} == {experiment.SEEDS}
     assert len({frozenset(s) for s in seeds.values()}) == 1
 
 
@@ -79,7 +79,7 @@ def test_claims_without_the_pareto_sweep_or_eq29_records(second_run):
     """What a MuJoCo run gives (no Pareto group, no tau_fuzzy records): those claims say so."""
     _, result = second_run
     rows = [r for r in result["rows"] if r["group"] in ("paper", "held-out")]
-    items = {c["claim"]: c for c in reproduce.claims(rows, [], reproduce.load_gains())}
+    items = {c["claim"]: c for c in claims.claims(rows, [], experiment.load_gains())}
     eq29 = items["The fuzzy term estimates the Coriolis/centrifugal torques B + C (eq. 29)."]
     assert eq29["verdict"] == "-" and "Not measured" in eq29["evidence"]
     equal = [c for k, c in items.items() if "same effort weight" in k][0]
@@ -91,11 +91,11 @@ def test_mujoco_plant_gives_the_same_rows(second_run):
     pytest.importorskip("mujoco")
     _, result = second_run
     cases = [c for c in result["cases"] if c.group == "paper" and c.step == "small" and c.plant == "certain"
-             and c.controller in ("PD+G", reproduce.PROPOSED) and c.seed in (None, reproduce.SEED_BASE)]
+             and c.controller in ("PD+G", experiment.PROPOSED) and c.seed in (None, experiment.SEED_BASE)]
     assert len(cases) == 6
-    table = reproduce.load_gains()
-    ours, _, _ = reproduce.simulate_cases(cases, table)
-    theirs, diags, _ = reproduce.simulate_cases(cases, table, plant="mujoco")
+    table = experiment.load_gains()
+    ours, _, _ = experiment.simulate_cases(cases, table)
+    theirs, diags, _ = experiment.simulate_cases(cases, table, plant="mujoco")
     assert diags == []  # MuJoCo does not record tau_fuzzy and B + C
     for a, b in zip(ours, theirs):
         assert (a["controller"], a["disturbance"]) == (b["controller"], b["disturbance"])
@@ -160,17 +160,17 @@ def test_gains_for_any_controller(tmp_path):
     spec["params"] = dict(spec["params"], Kp=[11.0, 3.0])
     path = tmp_path / "pd.json"
     path.write_text(json.dumps(spec))
-    table = reproduce.load_gains([path])
+    table = experiment.load_gains([path])
     assert table[("PD+G", 0.0)]["params"]["Kp"] == [11.0, 3.0]
-    assert table[(reproduce.PROPOSED, 0.0)] == gains.load(reproduce.PROPOSED, 0.0)
+    assert table[(experiment.PROPOSED, 0.0)] == gains.load(experiment.PROPOSED, 0.0)
     both = tmp_path / "all.json"
     both.write_text(json.dumps({"controllers": {"CTC": dict(gains.load("CTC", 0.0), params={"Kp": 50.0, "Kv": 9.0})}}))
-    assert reproduce.load_gains([both])[("CTC", 0.0)]["params"] == {"Kp": 50.0, "Kv": 9.0}
+    assert experiment.load_gains([both])[("CTC", 0.0)]["params"] == {"Kp": 50.0, "Kv": 9.0}
     folder = tmp_path / "folder"
     folder.mkdir()
     shutil.copy(path, folder / gains.file_name("PD+G", 0.0))
-    assert reproduce.load_gains([folder])[("PD+G", 0.0)]["params"]["Kp"] == [11.0, 3.0]
-    name, params = reproduce.controller_params("PD+G", table)
+    assert experiment.load_gains([folder])[("PD+G", 0.0)]["params"]["Kp"] == [11.0, 3.0]
+    name, params = experiment.controller_params("PD+G", table)
     assert control.make(name, sim.scenario("certain")[0], **params).params["Kp"] == [11.0, 3.0]
 
 
@@ -191,14 +191,14 @@ def test_power_reading_of_the_disturbance():
     model, plant = sim.scenario("certain")
     q = (0.3, 0.1)
     U = sim.paper_disturbance(plant, q, "torque", 1.0)
-    amp = reproduce.disturbance_sigma(plant, q, "torque", "amplitude", 1e-3)
-    power = reproduce.disturbance_sigma(plant, q, "torque", "power", 1e-2)
+    amp = experiment.disturbance_sigma(plant, q, "torque", "amplitude", 1e-3)
+    power = experiment.disturbance_sigma(plant, q, "torque", "power", 1e-2)
     assert amp == pytest.approx(0.4 * U)
     assert power ** 2 * 1e-2 == pytest.approx(0.4 * U ** 2)  # variance = Simulink power / Tn
 
 
 def test_formatting_for_people():
-    assert reproduce.fmt(float("inf")) == "never"
-    assert reproduce.fmt(float("nan")) == "-"
-    assert reproduce.fmt(1e-17) == "0" and reproduce.fmt(3e-12) == "0" and reproduce.fmt(2e-9) == "2e-09"
-    assert reproduce.fmt(0.012345) == "0.0123"
+    assert report.fmt(float("inf")) == "never"
+    assert report.fmt(float("nan")) == "-"
+    assert report.fmt(1e-17) == "0" and report.fmt(3e-12) == "0" and report.fmt(2e-9) == "2e-09"
+    assert report.fmt(0.012345) == "0.0123"

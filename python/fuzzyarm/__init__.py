@@ -12,7 +12,8 @@ import importlib
 from . import _core
 
 __version__ = _core.__version__
-_SUBMODULES = ("models", "fuzzy", "control", "sim", "metrics", "tuning", "gains", "stats", "plotting", "mujoco", "cli")
+_SUBMODULES = ("models", "fuzzy", "control", "sim", "metrics", "tuning", "gains", "stats", "experiment", "claims", "report",
+               "reproduce", "plotting", "mujoco", "cli")
 
 
 def __getattr__(name: str):

@@ -1,0 +1,387 @@
+"""The experiment of ``fuzzyarm reproduce``: what is compared, the cases, the runs.
+
+* what is compared: every controller of the paper tuned alike (:mod:`fuzzyarm.gains`) and the
+  ablations of the proposed controller (its tuned gains with one part changed);
+* the cases: four groups (``paper``, ``held-out``, ``readings``, ``pareto``, see
+  :mod:`fuzzyarm.reproduce`), each disturbed case over paired noise draws;
+* the runs: one C++ batch per chunk of cases, reduced to one row of metrics per run;
+* summaries over seeds and the paired ratios the claims are made of (:mod:`fuzzyarm.stats`).
+"""
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+import os
+from pathlib import Path
+from typing import Callable, Iterable, Optional, Sequence
+
+import numpy as np
+
+from . import control, gains, metrics, sim, stats
+
+
+# --------------------------------------------------------------------------- what is compared
+
+TUNED = tuple(gains.TUNED)
+PROPOSED = "Fuzzy MPD+G (7)"
+BASELINE = "PD+G"
+RETUNED = next(iter(gains.ABLATION_RETUNED))
+UNTUNED = "Fuzzy MPD+G (7), untuned defaults"
+# Ablations: the proposed controller's tuned gains with one part changed.
+ABLATIONS = {
+    "Fuzzy MPD+G (7), theta = 0": {"theta": 0.0},
+    "Fuzzy MPD+G (7), alpha off": {"tuning_mode": "off"},
+    "Fuzzy MPD+G (7), alpha literal eq. 30": {"tuning_mode": "literal"},
+    "Fuzzy MPD+G (7), derivative kick": {"derivative_kick": True},
+    "Fuzzy MPD+G (7), M^ = I": {"inertia": "identity"},
+}
+CONTROLLERS = TUNED + (RETUNED,) + tuple(ABLATIONS) + (UNTUNED,)
+
+# --------------------------------------------------------------------------- the cases
+
+STEPS = {"small": (math.pi / 10, math.pi / 30), "large": (math.pi / 2, math.pi / 4)}
+HELD_OUT_STEPS = {"h1": (math.pi / 4, math.pi / 6), "h2": (-math.pi / 6, math.pi / 3),
+                  "h3": (math.pi / 3, -math.pi / 4)}
+PAPER_PLANTS = ("certain", "uncertain")
+HELD_OUT_PLANTS = ("certain", "payload 1 kg", "payload 3 kg")
+DURATION = 3.0
+SEEDS = 20
+SEED_BASE = 1000  # the tuner used seeds 1 and 2
+DISTURBANCE_FRACTION = 0.40
+DEFAULT_TN = 1e-3
+READING_TNS = (1e-3, 1e-2, 1e-1)
+PARETO_SEEDS = 5
+TAIL_WINDOW = 1.0  # [s]: the fluctuation index is the error's standard deviation over the last second
+
+
+@dataclasses.dataclass(frozen=True)
+class Case:
+    """One closed-loop run: which group, step, plant, disturbance (injection, reading, Tn),
+    noise seed (None without disturbance), controller and effort weight of its gains."""
+
+    group: str
+    step: str
+    plant: str
+    disturbance: str  # none | torque | reference
+    reading: str      # amplitude | power ("-" without disturbance)
+    Tn: float
+    seed: Optional[int]
+    controller: str
+    effort_weight: float = 0.0
+
+    @property
+    def condition(self) -> tuple:
+        """Everything but the seed: the runs a mean over seeds is taken over."""
+        return (self.group, self.step, self.plant, self.disturbance, self.reading, self.Tn, self.controller,
+                self.effort_weight)
+
+
+def q_target(step: str) -> tuple:
+    return STEPS.get(step) or HELD_OUT_STEPS[step]
+
+
+def _seeds(n: int) -> list:
+    return [SEED_BASE + k for k in range(n)]
+
+
+def _disturbed(group, step, plant, controller, seeds, injection, reading="amplitude", Tn=DEFAULT_TN, w=0.0):
+    return [Case(group, step, plant, injection, reading, Tn, s, controller, w) for s in seeds]
+
+
+def build_cases(seeds: int = SEEDS, groups: Sequence[str] = ("paper", "held-out", "readings", "pareto"),
+                controllers: Sequence[str] = CONTROLLERS) -> list:
+    cases = []
+    ss = _seeds(seeds)
+    for c in controllers:
+        if "paper" in groups:
+            for step in STEPS:
+                for plant in PAPER_PLANTS:
+                    cases.append(Case("paper", step, plant, "none", "-", DEFAULT_TN, None, c))
+                    for inj in ("torque", "reference"):
+                        cases += _disturbed("paper", step, plant, c, ss, inj)
+        if "held-out" in groups:
+            for step in HELD_OUT_STEPS:
+                for plant in HELD_OUT_PLANTS:
+                    cases.append(Case("held-out", step, plant, "none", "-", DEFAULT_TN, None, c))
+                    if c not in ABLATIONS and c != UNTUNED:  # ablations: undisturbed held-out cases only
+                        cases += _disturbed("held-out", step, plant, c, ss, "torque")
+        if "readings" in groups and c in TUNED:
+            for inj in ("torque", "reference"):
+                for reading in ("amplitude", "power"):
+                    for Tn in READING_TNS:
+                        cases += _disturbed("readings", "small", "certain", c, ss, inj, reading, Tn)
+        if "pareto" in groups and c in TUNED:
+            for w in gains.EFFORT_WEIGHTS:
+                for step in HELD_OUT_STEPS:
+                    for plant in HELD_OUT_PLANTS:
+                        cases.append(Case("pareto", step, plant, "none", "-", DEFAULT_TN, None, c, w))
+                    cases += _disturbed("pareto", step, "certain", c, _seeds(min(seeds, PARETO_SEEDS)), "torque",
+                                        w=w)
+    return cases
+
+
+def plants() -> dict:
+    """Plant label -> (controller model, plant). The controller model is always the nominal
+    Pelican with the scenario friction; ``uncertain`` adds 2 kg and 20 % friction (tuned on),
+    ``payload 1 kg`` / ``payload 3 kg`` only the mass (held out)."""
+    model, certain = sim.scenario("certain")
+    _, uncertain = sim.scenario("uncertain")
+    return {"certain": (model, certain), "uncertain": (model, uncertain),
+            "payload 1 kg": (model, model.with_tip_payload(1.0)), "payload 3 kg": (model, model.with_tip_payload(3.0))}
+
+
+def disturbance_sigma(plant, q_target, injection: str, reading: str, Tn: float,
+                      fraction: float = DISTURBANCE_FRACTION) -> np.ndarray:
+    """sigma of the band-limited white noise for one reading of the paper's "40 %":
+    ``amplitude``: sigma = fraction U; ``power``: Simulink noise power P = fraction U^2, whose
+    samples have variance P / Tn, so sigma = U sqrt(fraction / Tn). U as in
+    :func:`fuzzyarm.sim.paper_disturbance` (|G(q_d)| at the torque, the step at the reference)."""
+    U = sim.paper_disturbance(plant, q_target, injection, 1.0)
+    if reading == "amplitude":
+        return fraction * U
+    if reading == "power":
+        return U * math.sqrt(fraction / Tn)
+    raise ValueError(f"unknown reading {reading!r}; choose amplitude or power")
+
+
+# --------------------------------------------------------------------------- gains
+
+def load_gains(sources: Sequence[str | os.PathLike] = ()) -> dict:
+    """{(label, effort weight): spec}: the shipped gains, replaced by those in ``sources``
+    (each a ``fuzzyarm tune`` file, a ``fuzzyarm tune-all`` folder, or a JSON object
+    ``{"controllers": {label: spec}}``). A file whose controller matches no label is an error."""
+    table = {}
+    for label, w in gains.entries():
+        try:
+            table[(label, w)] = gains.load(label, w)
+        except FileNotFoundError:
+            pass  # may come from a source; checked below
+    for src in sources:
+        path = Path(src)
+        if path.is_dir():
+            found = 0
+            for label, w in gains.entries():
+                if (path / gains.file_name(label, w)).exists():
+                    table[(label, w)] = gains.load(label, w, path)
+                    found += 1
+            if not found:
+                raise ValueError(f"--gains {path}: no gains files of `fuzzyarm tune-all` in this folder")
+            continue
+        try:
+            doc = json.loads(path.read_text())
+        except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+            raise ValueError(f"cannot read --gains {path}: {exc}") from None
+        if isinstance(doc, dict) and isinstance(doc.get("controllers"), dict):
+            for label, spec in doc["controllers"].items():
+                if label not in CONTROLLERS or label in ABLATIONS or label == UNTUNED:
+                    raise ValueError(f"--gains {path}: unknown controller label {label!r}; "
+                                     f"known: {', '.join([*TUNED, RETUNED])}")
+                checked = gains.tuning.parse_gains(json.dumps(spec), f"{path}: {label}")
+                table[(label, float(spec.get("problem", {}).get("effort_weight", 0.0)))] = checked
+            continue
+        spec = gains.tuning.parse_gains(json.dumps(doc), str(path))
+        table[(_label_of(spec, path), float(spec.get("problem", {}).get("effort_weight", 0.0)))] = spec
+    missing = [gains.file_name(label, w) for label, w in gains.entries() if (label, w) not in table]
+    if missing:
+        raise FileNotFoundError(f"no gains for {len(missing)} controllers ({', '.join(missing[:3])}, ...); "
+                                "make them with `fuzzyarm tune-all` and pass the folder with --gains")
+    return table
+
+
+def _label_of(spec: dict, path) -> str:
+    name = spec["controller"]
+    if name == "fuzzy-pd-gravity":
+        rb = str(spec["params"].get("rule_base", "7"))
+        theta = spec["params"].get("theta", 1.0)
+        if rb == "7" and not np.any(np.asarray(theta, dtype=float)):
+            return RETUNED
+        return f"Fuzzy MPD+G ({rb})"
+    for label, (controller, _) in gains.TUNED.items():
+        if controller == name:
+            return label
+    raise ValueError(f"--gains {path}: unknown controller {name!r}")
+
+
+def controller_params(label: str, table: dict, effort_weight: float = 0.0, defaults: bool = False) -> tuple:
+    """(controller name, parameters) of a label of :data:`CONTROLLERS`."""
+    if label == UNTUNED:
+        return "fuzzy-pd-gravity", {"rule_base": "7"}
+    if label in ABLATIONS:
+        name, params = controller_params(PROPOSED, table, effort_weight, defaults)
+        return name, {**params, **ABLATIONS[label]}
+    name, fixed = gains.TUNED.get(label) or gains.ABLATION_RETUNED[label]
+    if defaults:
+        return name, dict(fixed)
+    return name, dict(table[(label, effort_weight)]["params"])
+
+
+# --------------------------------------------------------------------------- running
+
+def _jobs(cases: Sequence[Case], table: dict, defaults: bool) -> list:
+    arms = plants()
+    built: dict = {}
+    jobs = []
+    for case in cases:
+        model, plant = arms[case.plant]
+        key = (case.controller, case.effort_weight)
+        if key not in built:
+            name, params = controller_params(case.controller, table, case.effort_weight, defaults)
+            built[key] = control.make(name, model, **params)
+        q_d = q_target(case.step)
+        sigma = 0.0 if case.disturbance == "none" else disturbance_sigma(plant, q_d, case.disturbance, case.reading,
+                                                                          case.Tn)
+        jobs.append(sim.Job(plant, built[key], sim.step(q_d), DURATION, injection=case.disturbance,
+                            disturbance_sigma=sigma, disturbance_Tn=case.Tn,
+                            seed=0 if case.seed is None else case.seed))
+    return jobs
+
+
+def _effort(result, tau_max: np.ndarray) -> float:
+    return float(np.sum(np.asarray(result.rms_torque, dtype=float) / tau_max))
+
+
+def run_row(case: Case, result, tau_max: np.ndarray) -> dict:
+    """The overall metrics of one run (see :mod:`fuzzyarm.metrics`), plus the fluctuation
+    index (the standard deviation of the error over the last :data:`TAIL_WINDOW` s, root-sum-
+    square over joints: what oscillates, without the steady offset), the effort
+    (sum_j rms tau_j / tau_max_j), the ITAE per unit step, the saturated share and divergence."""
+    t, q, q_ref, tau = (np.asarray(getattr(result, k)) for k in ("t", "q", "q_ref", "torque"))
+    m = metrics.step_metrics(t, q, q_ref, tau)["overall"]
+    tail = t >= t[-1] - TAIL_WINDOW + 1e-12
+    e = (q_ref - q)[tail]
+    amp = np.abs(np.asarray(q_target(case.step)))
+    itae_j = np.asarray(result.itae, dtype=float)
+    row = dataclasses.asdict(case)
+    row.update({k: float(m[k]) for k in ("rise_time", "overshoot_pct", "settling_time", "steady_state_error", "itae",
+                                          "peak_torque", "rms_torque", "torque_total_variation")})
+    row["fluctuation"] = float(np.sqrt(np.sum(np.var(e, axis=0))))
+    row["itae_per_unit"] = float(np.sum(itae_j / amp))
+    row["effort"] = _effort(result, tau_max)
+    row["saturated_pct"] = 100.0 * result.saturated_samples / max(1, result.samples)
+    row["diverged"] = bool(result.diverged)
+    return row
+
+
+def fuzzy_diagnostics(case: Case, result) -> Optional[dict]:
+    """eq. 29 along one run: per joint, RMS of tau_fuzzy and of the plant's true B + C, the
+    RMS of their difference, the relative error (difference / RMS(B + C)), their correlation,
+    and the share of B + C in the applied torque (RMS(B + C) / RMS(tau))."""
+    tf = getattr(result, "fuzzy_torque", None)
+    bc = getattr(result, "coriolis_centrifugal", None)
+    if tf is None or bc is None:
+        return None
+    tf, bc, tau = np.asarray(tf), np.asarray(bc), np.asarray(result.torque)
+    out = dataclasses.asdict(case)
+    rms = lambda x: float(np.sqrt(np.mean(x * x)))  # noqa: E731
+    for j in range(tf.shape[1]):
+        a, b = tf[:, j], bc[:, j]
+        corr = float(np.corrcoef(a, b)[0, 1]) if a.std() > 0 and b.std() > 0 else float("nan")
+        out.update({f"rms_fuzzy_{j + 1}": rms(a), f"rms_bc_{j + 1}": rms(b), f"rms_diff_{j + 1}": rms(a - b),
+                    f"relative_error_{j + 1}": rms(a - b) / rms(b) if rms(b) > 0 else float("inf"),
+                    f"correlation_{j + 1}": corr, f"bc_share_{j + 1}": rms(b) / rms(tau[:, j]) if rms(tau[:, j]) else 0.0})
+    return out
+
+
+def _simulate(jobs: Sequence, plant: str) -> list:
+    if plant == "ours":
+        return sim.simulate_batch(jobs)
+    from . import mujoco as fmj
+
+    return [fmj.simulate_mujoco(j.plant, j.controller, j.reference, j.duration, Ts=j.Ts, substeps=j.substeps,
+                                injection=j.injection, disturbance_sigma=j.disturbance_sigma,
+                                disturbance_Tn=j.disturbance_Tn, seed=j.seed) for j in jobs]
+
+
+FIGURE_CONTROLLERS = TUNED + (UNTUNED,)
+
+
+def _keep_for_figures(case: Case) -> bool:
+    return (case.group == "paper" and case.controller in FIGURE_CONTROLLERS and case.seed in (None, SEED_BASE)
+            and case.reading in ("-", "amplitude"))
+
+
+def simulate_cases(cases: Sequence[Case], table: dict, defaults: bool = False, plant: str = "ours",
+                   chunk: int = 512, progress: Callable[[str], None] = lambda m: None) -> tuple:
+    """Runs ``cases`` in chunks (so memory stays bounded); returns (rows, diagnostics, kept
+    results for the figures)."""
+    tau_max = np.asarray(plants()["certain"][0].torque_limits, dtype=float)
+    rows, diags, kept = [], [], {}
+    for start in range(0, len(cases), chunk):
+        part = cases[start:start + chunk]
+        results = _simulate(_jobs(part, table, defaults), plant)
+        for case, result in zip(part, results):
+            rows.append(run_row(case, result, tau_max))
+            if case.group == "paper" and case.disturbance == "none" and case.controller.startswith("Fuzzy"):
+                d = fuzzy_diagnostics(case, result)
+                if d is not None:
+                    diags.append(d)
+            if _keep_for_figures(case):
+                kept[case] = result
+        progress(f"{min(start + chunk, len(cases))}/{len(cases)} runs")
+    return rows, diags, kept
+
+
+# --------------------------------------------------------------------------- summaries
+
+SUMMARY_METRICS = ("itae", "itae_per_unit", "fluctuation", "rise_time", "settling_time", "overshoot_pct",
+                   "steady_state_error", "peak_torque", "rms_torque", "torque_total_variation", "effort",
+                   "saturated_pct")
+
+
+def mean_of_runs(values: Sequence[float]) -> float:
+    """Mean over runs; inf (never rose / settled) if any run is inf, NaN if all are NaN."""
+    vals = [v for v in values if not math.isnan(v)]
+    if not vals:
+        return float("nan")
+    return float("inf") if any(math.isinf(v) for v in vals) else math.fsum(vals) / len(vals)
+
+
+def summarize(rows: Sequence[dict]) -> list:
+    """One row per condition (every case field but the seed): means over seeds, with the 95 %
+    interval of the ITAE, and the count of diverged runs."""
+    groups: dict = {}
+    for r in rows:
+        groups.setdefault(tuple(r[k] for k in CONDITION_KEYS), []).append(r)
+    out = []
+    for key, rs in groups.items():
+        s = dict(zip(CONDITION_KEYS, key))
+        s["runs"] = len(rs)
+        for m in SUMMARY_METRICS:
+            s[m] = mean_of_runs([r[m] for r in rs])
+        ci = stats.mean_interval([r["itae"] for r in rs])
+        s["itae_low"], s["itae_high"] = ci.low, ci.high
+        s["diverged_runs"] = sum(bool(r["diverged"]) for r in rs)
+        out.append(s)
+    return out
+
+
+CONDITION_KEYS = ("group", "step", "plant", "disturbance", "reading", "Tn", "controller", "effort_weight")
+
+
+def select_rows(rows: Iterable[dict], **match) -> list:
+    return [r for r in rows if all(r[k] == v for k, v in match.items())]
+
+
+def paired_ratio(rows: Sequence[dict], a: str, b: str, metric: str, **match) -> stats.Interval:
+    """Geometric-mean ratio a/b of ``metric`` over the runs both share (same case and seed)."""
+    key = lambda r: (r["group"], r["step"], r["plant"], r["disturbance"], r["reading"], r["Tn"], r["seed"],  # noqa: E731
+                     r["effort_weight"])
+    ra = {key(r): r[metric] for r in select_rows(rows, controller=a, **match)}
+    rb = {key(r): r[metric] for r in select_rows(rows, controller=b, **match)}
+    common = sorted(set(ra) & set(rb), key=str)
+    if not common:
+        raise ValueError(f"no shared runs of {a!r} and {b!r} for {match}")
+    return stats.ratio_interval([ra[k] for k in common], [rb[k] for k in common])
+
+
+def pareto_points(rows: Sequence[dict]) -> dict:
+    """{controller: [(effort weight, mean effort, mean ITAE per unit step), ...]}."""
+    out: dict = {}
+    for c in TUNED:
+        for w in gains.EFFORT_WEIGHTS:
+            rs = select_rows(rows, group="pareto", controller=c, effort_weight=w)
+            if rs:
+                out.setdefault(c, []).append((w, mean_of_runs([r["effort"] for r in rs]),
+                                              mean_of_runs([r["itae_per_unit"] for r in rs])))
+    return out
