@@ -36,3 +36,20 @@ def cpp_build() -> Path:
          "-DFUZZYARM_BUILD_TESTS=ON", "-DFUZZYARM_WERROR=ON", *cmake_configure_args()])
     run(["cmake", "--build", str(build), "--parallel", str(os.cpu_count() or 2)])
     return build
+
+
+# Modules that build C++ trees (ctest, sanitizers, the fuzzylite oracle, the firmware under QEMU,
+# the benchmarks), step MuJoCo closed loops or run the whole experiment. `pytest -m "not slow"`
+# leaves them out for a quick loop (docs/DESIGN.md); CI runs everything.
+SLOW_MODULES = {"test_cpp", "test_embedded", "test_hardening", "test_bench", "test_fuzzy_fuzzylite", "test_mujoco",
+                "test_reproduce"}
+
+
+def pytest_configure(config) -> None:
+    config.addinivalue_line("markers", "slow: builds C++, runs sanitizers/QEMU/MuJoCo or whole tunings (CI runs it)")
+
+
+def pytest_collection_modifyitems(config, items) -> None:
+    for item in items:
+        if item.module.__name__.rsplit(".", 1)[-1] in SLOW_MODULES:
+            item.add_marker(pytest.mark.slow)
