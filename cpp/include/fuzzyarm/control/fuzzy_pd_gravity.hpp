@@ -151,7 +151,9 @@ class FuzzyPDGravity : public ControllerBase<FuzzyPDGravity<N, S, FuzzySystem>, 
       }
     }
     int no_rule = 0;
-    for (int i = 0; i < N; ++i) {  // eqs. 27-29, one evaluation per joint
+    // eq. 27: tau_fuzzy = theta F; eq. 28: F is the normalized (defuzzified) output of the rule
+    // base; eq. 29 says the result is B + C (reproduce measures it). One evaluation per joint.
+    for (int i = 0; i < N; ++i) {
       S f = S(0);
       const auto report = system_.evaluate(inputs[i], &f);
       no_rule += report.outputs_without_rule > 0 ? 1 : 0;

@@ -296,7 +296,8 @@ class Arm {
 
   // ---- kinematics (eqs. 5-10) --------------------------------------------------------------
 
-  // T_N^0 of eq. 10: the last DH frame in the base frame.
+  // T_N^0 of eq. 10: the last DH frame in the base frame. It is the solution X(q) of the
+  // kinematic relation Psi(X, q) = 0 of eq. 4 for a serial chain.
   Pose end_effector_pose(const Vector& q) const noexcept {
     Frames f;
     frames(q, f);
@@ -362,7 +363,7 @@ class Arm {
     return t;
   }
 
-  // Eqs. 8-9 accumulated link by link.
+  // R_n^0 of eq. 8 (the product of the U V) and d_n^0 of eq. 9, accumulated link by link.
   void frames(const Vector& q, Frames& f) const noexcept {
     Matrix3 r = Matrix3::Identity();
     Vector3 o = Vector3::Zero();

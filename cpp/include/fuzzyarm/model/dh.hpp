@@ -33,7 +33,8 @@ inline void dh_joint_values(const DHParameters<S>& p, S q, S& theta, S& d) noexc
   }
 }
 
-// R_i^{i-1} = U(theta) V(alpha), eqs. 5-7: a rotation theta about z followed by alpha about x.
+// R_i^{i-1} = U(theta) V(alpha) (eq. 5): U, a rotation theta about z (eq. 6), then V, a rotation
+// alpha about x (eq. 7).
 template <class S>
 inline Eigen::Matrix<S, 3, 3> dh_rotation(S theta, S alpha) noexcept {
   using std::cos;
