@@ -66,8 +66,8 @@ S adversarial(Rng& g) noexcept {
 }
 
 template <int N, class S>
-void fill(Eigen::Matrix<S, N, 1>& v, Rng& g, bool ordinary) noexcept {
-  for (int i = 0; i < N; ++i) v[i] = ordinary ? static_cast<S>((g.uniform() - 0.5) * 6.0) : adversarial<S>(g);
+void fill(Eigen::Matrix<S, N, 1>& v, Rng& g, bool ordinary, double ordinary_span = 6.0) noexcept {
+  for (int i = 0; i < N; ++i) v[i] = ordinary ? static_cast<S>((g.uniform() - 0.5) * ordinary_span) : adversarial<S>(g);
 }
 
 template <int N, class S>
@@ -98,7 +98,9 @@ long hammer(C& c, long n, std::uint64_t seed, int max_hold) {
     const double mode = g.uniform();
     const bool all_ordinary = mode < 0.55;
     const bool all_adversarial = mode > 0.9;
-    fill<N, S>(x.q, g, all_ordinary || (!all_adversarial && g.chance(0.7)));
+    // Ordinary positions within +-0.45 rad, so consecutive ordinary samples pass the default
+    // plausibility step bound (1 rad at 1 kHz); larger jumps are the adversarial part.
+    fill<N, S>(x.q, g, all_ordinary || (!all_adversarial && g.chance(0.7)), 0.9);
     fill<N, S>(x.qd, g, all_ordinary || (!all_adversarial && g.chance(0.7)));
     fill<N, S>(r.q, g, all_ordinary || (!all_adversarial && g.chance(0.7)));
     fill<N, S>(r.qd, g, all_ordinary || (!all_adversarial && g.chance(0.8)));

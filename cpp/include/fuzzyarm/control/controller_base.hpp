@@ -18,6 +18,7 @@ template <int N, class S = double>
 struct ControllerSettings {
   double Ts = 1e-3;          // sample time [s]
   int max_hold_cycles = 10;  // bad samples in a row before zero torque and a latched fault
+  PlausibilityBounds<N, S> plausibility{};  // a finite measurement beyond these is a bad sample
 };
 
 // Kelly, Santibanez and Loria's derivative gains for the Pelican, Kv = diag(7, 3) N m s/rad,
@@ -40,11 +41,13 @@ class ControllerBase {
   // One control step. noexcept, allocation-free, never returns a non-finite torque.
   Vector update(const State& x, const Reference& r) noexcept {
     status_ = ControlStatus{};
-    if (safety_.latched() || !all_finite<N, S>(x, r)) return safety_.reject(status_);
+    if (safety_.latched() || !all_finite<N, S>(x, r) || !safety_.plausible(x, status_))
+      return safety_.reject(status_);
     typename Derived::Pending pending;
     const Vector raw = self().compute(x, r, pending);
     if (!all_finite<N, S>(raw)) return safety_.reject(status_);
     self().commit(pending);
+    safety_.remember(x);
     primed_ = true;
     return safety_.accept(raw, status_);
   }
@@ -63,12 +66,13 @@ class ControllerBase {
   const ControlStatus& status() const noexcept { return status_; }
   double sample_time() const noexcept { return Ts_; }
   const Vector& torque_limits() const noexcept { return safety_.limits(); }
+  const PlausibilityBounds<N, S>& plausibility_bounds() const noexcept { return safety_.plausibility_bounds(); }
 
  protected:
   Status configure_base(const Vector& torque_limits, const ControllerSettings<N, S>& settings) noexcept {
     if (!(settings.Ts > 0) || !std::isfinite(settings.Ts))
       return Error::make("sample time Ts must be positive and finite, got ", settings.Ts);
-    auto safety = SafetyStage<N, S>::create(torque_limits, settings.max_hold_cycles);
+    auto safety = SafetyStage<N, S>::create(torque_limits, settings.max_hold_cycles, settings.plausibility, settings.Ts);
     if (!safety) return safety.error();
     safety_ = *safety;
     Ts_ = settings.Ts;

@@ -1,5 +1,7 @@
 // The output stage every controller shares: input checks, torque saturation and the
-// bad-measurement policy (hold the last valid torque, then zero and latch).
+// bad-measurement policy (hold the last valid torque, then zero and latch). A measurement is
+// bad when it is not finite or, the plausibility stage, when it is finite but beyond its
+// per-joint bounds (an encoder glitch): either way it never reaches filter or tuner state.
 #pragma once
 
 #include <Eigen/Core>
@@ -35,6 +37,20 @@ Status check_gain(const Eigen::Matrix<S, N, 1>& v, const char* name, bool allow_
   return Status::success();
 }
 
+// Per-joint bounds a measurement must meet to be used. The Arm model holds no joint travel
+// or speed limits, so the defaults are bounds no arm reaches in service: |q| <= 100 rad
+// (16 turns), |qd| <= 1000 rad/s (the simulator's divergence limit), a position change between
+// samples of at most max_velocity * Ts (what the velocity bound allows), and any velocity
+// change (velocity_step = 2 * velocity). +inf switches a check off.
+template <int N, class S = double>
+struct PlausibilityBounds {
+  using Vector = Eigen::Matrix<S, N, 1>;
+  Vector position = Vector::Constant(S(100));       // [rad]
+  Vector velocity = Vector::Constant(S(1000));      // [rad/s]
+  Vector position_step = Vector::Constant(S(-1));   // [rad] per sample; < 0: velocity * Ts
+  Vector velocity_step = Vector::Constant(S(2000)); // [rad/s] per sample
+};
+
 template <int N, class S = double>
 class SafetyStage {
  public:
@@ -42,7 +58,8 @@ class SafetyStage {
 
   SafetyStage() = default;
 
-  static Result<SafetyStage> create(const Vector& torque_limits, int max_hold_cycles) noexcept {
+  static Result<SafetyStage> create(const Vector& torque_limits, int max_hold_cycles,
+                                    const PlausibilityBounds<N, S>& bounds = {}, double Ts = 1e-3) noexcept {
     for (int i = 0; i < N; ++i)
       if (!(torque_limits[i] > 0) || !std::isfinite(static_cast<double>(torque_limits[i])))
         return Error::make("torque limit [", i, "] must be positive and finite, got ",
@@ -51,6 +68,16 @@ class SafetyStage {
     SafetyStage s;
     s.limits_ = torque_limits;
     s.max_hold_cycles_ = max_hold_cycles;
+    s.bounds_ = bounds;
+    for (int i = 0; i < N; ++i) {
+      if (s.bounds_.position_step[i] < S(0)) s.bounds_.position_step[i] = static_cast<S>(bounds.velocity[i] * Ts);
+      const S* fields[4] = {&s.bounds_.position[i], &s.bounds_.velocity[i], &s.bounds_.position_step[i],
+                            &s.bounds_.velocity_step[i]};
+      const char* names[4] = {"max_position", "max_velocity", "max_position_step", "max_velocity_step"};
+      for (int f = 0; f < 4; ++f)
+        if (!(*fields[f] > S(0)))  // NaN fails too; +inf is allowed (check off)
+          return Error::make(names[f], "[", i, "] must be > 0 (inf: no check), got ", static_cast<double>(*fields[f]));
+    }
     return s;
   }
 
@@ -58,6 +85,37 @@ class SafetyStage {
     last_.setZero();
     bad_ = 0;
     latched_ = false;
+    has_measurement_ = false;
+  }
+
+  const PlausibilityBounds<N, S>& plausibility_bounds() const noexcept { return bounds_; }
+
+  // The plausibility stage, on a finite measurement: false (and the check and joint in
+  // `status`) when a joint is beyond its bounds or moved too far since the last accepted
+  // sample. A rejected sample is not remembered, so a burst is measured against the last
+  // good sample and a slow drift is caught by the absolute bounds.
+  bool plausible(const ArmState<N, S>& x, ControlStatus& status) const noexcept {
+    std::uint8_t fired = 0;
+    for (int i = 0; i < N; ++i) {
+      std::uint8_t joint = 0;
+      if (std::abs(x.q[i]) > bounds_.position[i]) joint |= kPositionBound;
+      if (std::abs(x.qd[i]) > bounds_.velocity[i]) joint |= kVelocityBound;
+      if (has_measurement_) {
+        if (std::abs(x.q[i] - last_q_[i]) > bounds_.position_step[i]) joint |= kPositionStep;
+        if (std::abs(x.qd[i] - last_qd_[i]) > bounds_.velocity_step[i]) joint |= kVelocityStep;
+      }
+      if (joint && status.implausible_joint < 0) status.implausible_joint = i;
+      fired |= joint;
+    }
+    status.implausible = fired;
+    return fired == 0;
+  }
+
+  // An accepted measurement: the reference of the next step checks.
+  void remember(const ArmState<N, S>& x) noexcept {
+    last_q_ = x.q;
+    last_qd_ = x.qd;
+    has_measurement_ = true;
   }
 
   bool latched() const noexcept { return latched_; }
@@ -98,6 +156,9 @@ class SafetyStage {
   int max_hold_cycles_ = 10;
   int bad_ = 0;
   bool latched_ = false;
+  PlausibilityBounds<N, S> bounds_{};
+  Vector last_q_ = Vector::Zero(), last_qd_ = Vector::Zero();
+  bool has_measurement_ = false;
 };
 
 }  // namespace fuzzyarm

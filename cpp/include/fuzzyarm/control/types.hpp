@@ -21,6 +21,14 @@ struct JointReference {
   Eigen::Matrix<S, N, 1> qdd = Eigen::Matrix<S, N, 1>::Zero();
 };
 
+// Which plausibility check rejected a measurement (bits of ControlStatus::implausible).
+enum PlausibilityCheck : std::uint8_t {
+  kPositionBound = 1,   // |q_i| above its bound
+  kVelocityBound = 2,   // |qd_i| above its bound
+  kPositionStep = 4,    // |q_i - q_i of the last accepted sample| above its bound
+  kVelocityStep = 8,    // the same for qd_i
+};
+
 // What one update did, besides its torque.
 struct ControlStatus {
   std::uint32_t saturated_mask = 0;  // bit i: joint i hit its torque limit
@@ -28,6 +36,8 @@ struct ControlStatus {
   bool fault = false;                // this sample was rejected (non-finite input or result)
   bool fault_latched = false;        // too many bad samples in a row: zero torque until reset()
   int consecutive_bad_samples = 0;
+  std::uint8_t implausible = 0;  // PlausibilityCheck bits that fired on this sample (0: none)
+  int implausible_joint = -1;    // first joint that failed a plausibility check
 
   int saturated_count() const noexcept {
     int n = 0;
