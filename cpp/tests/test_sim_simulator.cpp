@@ -102,3 +102,55 @@ TEST_CASE("simulate validates options") {
   REQUIRE_FALSE(r.ok());
   CHECK(std::string(r.error().message()).find("substeps") != std::string::npos);
 }
+
+TEST_CASE("simulate: contracts and bounds (issue 15), each with an error that says why") {
+  auto arm = pelican<double>();
+  auto c = PDGravity<2>::create(*arm, {});
+  auto message = [&](const SimulationOptions<2>& o) {
+    auto r = simulate(*arm, *c, step_to(V2(0.1, 0.1)), o);
+    REQUIRE_FALSE(r.ok());
+    return std::string(r.error().message());
+  };
+  SimulationOptions<2> o;
+  o.substeps = kMaxSubsteps + 1;  // 2^31 - 1 used to run for ever
+  CHECK(message(o).find("substeps must be in [1, 10000]") != std::string::npos);
+  o = {};
+  o.duration = 4e-4;  // shorter than one sample: zero samples and NaN metrics before
+  CHECK(message(o).find("shorter than one control sample") != std::string::npos);
+  o = {};
+  o.duration = 2e6;  // 2e9 samples
+  CHECK(message(o).find("more than the limit") != std::string::npos);
+  // A controller built for 10 ms in a 1 ms simulation.
+  PDGravity<2>::Params slow;
+  slow.settings.Ts = 1e-2;
+  auto c10 = PDGravity<2>::create(*arm, slow);
+  REQUIRE(c10.ok());
+  auto r = simulate(*arm, *c10, step_to(V2(0.1, 0.1)), SimulationOptions<2>{});
+  REQUIRE_FALSE(r.ok());
+  CHECK(std::string(r.error().message()).find("controller's Ts = 0.01") != std::string::npos);
+  // Memory a recorded run needs, known before it starts.
+  SimulationOptions<2> big;
+  big.duration = 1e5;
+  CHECK(recorded_bytes(big) == doctest::Approx(1e8 * (8 * 15 + 4 + 1 + 4)));
+  big.record = false;
+  CHECK(recorded_bytes(big) == 0);
+}
+
+TEST_CASE("simulate: a cancel request stops the run at the next poll") {
+  auto arm = pelican<double>();
+  auto c = PDGravity<2>::create(*arm, {});
+  std::atomic<bool> cancel{true};
+  SimulationOptions<2> o;
+  o.duration = 1000.0;  // 10^6 samples; cancelled after the first kCancelPollSamples
+  o.record = false;
+  o.cancel = &cancel;
+  auto r = simulate(*arm, *c, step_to(V2(0.1, 0.1)), o);
+  REQUIRE(r.ok());
+  CHECK(r->cancelled);
+  CHECK(r->samples == kCancelPollSamples);
+  cancel = false;
+  o.duration = 10.0;
+  auto full = simulate(*arm, *c, step_to(V2(0.1, 0.1)), o);
+  CHECK_FALSE(full->cancelled);
+  CHECK(full->samples == 10000);
+}

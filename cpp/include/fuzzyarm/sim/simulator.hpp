@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <new>
 #include <thread>
 #include <type_traits>
 #include <optional>
@@ -56,15 +57,42 @@ struct SimulationOptions {
   // A state beyond this (|q| or |qd|) or a non-finite state ends the run early: diverged.
   double divergence_limit = 1e3;
   bool record = true;  // false: summary only (for tuning); nothing per sample is stored
+  // Set by another thread to stop the run early (Ctrl-C from Python); polled every
+  // kCancelPollSamples samples, so the per-sample loop stays branch-light.
+  const std::atomic<bool>* cancel = nullptr;
 };
+
+// Bounds that keep a run finite in time and memory; each error says which bound and why.
+inline constexpr int kMaxSubsteps = 10000;         // RK4 steps per control period
+inline constexpr double kMaxSamples = 1e9;         // control samples of one run (record=false)
+inline constexpr long kCancelPollSamples = 4096;   // samples between two reads of `cancel`
+
+// Control samples a validated run takes: round(duration / Ts).
+template <int N>
+long sample_count(const SimulationOptions<N>& o) noexcept {
+  return static_cast<long>(std::llround(o.duration / o.Ts));
+}
+
+// Bytes a recorded run allocates for its per-sample tables (0 with record = false).
+template <int N>
+double recorded_bytes(const SimulationOptions<N>& o) noexcept {
+  if (!o.record) return 0.0;
+  constexpr double per_sample = sizeof(double) * (1 + 7.0 * N) + sizeof(std::uint32_t) + sizeof(std::uint8_t) + sizeof(int);
+  return per_sample * (o.duration / o.Ts);
+}
 
 template <int N>
 Status validate(const SimulationOptions<N>& o) noexcept {
   if (!(o.duration > 0) || !std::isfinite(o.duration))
     return Error::make("duration must be positive and finite, got ", o.duration);
   if (!(o.Ts > 0) || !std::isfinite(o.Ts)) return Error::make("Ts must be positive and finite, got ", o.Ts);
-  if (o.substeps < 1) return Error::make("substeps must be >= 1, got ", o.substeps);
-  if (o.duration / o.Ts > 1e9) return Error::make("duration / Ts is too many steps: ", o.duration / o.Ts);
+  if (o.substeps < 1 || o.substeps > kMaxSubsteps)
+    return Error::make("substeps must be in [1, ", kMaxSubsteps, "] (more gives no accuracy at any sane Ts), got ",
+                       o.substeps);
+  if (o.duration / o.Ts > kMaxSamples)
+    return Error::make("duration / Ts = ", o.duration / o.Ts, " samples is more than the limit of ", kMaxSamples);
+  if (sample_count(o) < 1)
+    return Error::make("duration ", o.duration, " s is shorter than one control sample (Ts = ", o.Ts, " s)");
   if (!(o.disturbance_Tn > 0) || !std::isfinite(o.disturbance_Tn))
     return Error::make("disturbance_Tn must be positive and finite, got ", o.disturbance_Tn);
   for (int i = 0; i < N; ++i) {
@@ -102,6 +130,7 @@ struct SimulationResult {
   int saturated_samples = 0;  // samples with any joint saturated
   int fault_samples = 0;
   bool diverged = false;
+  bool cancelled = false;  // stopped by options.cancel before the end
   Vector final_q = Vector::Zero(), final_qd = Vector::Zero();
   Vector final_error = Vector::Zero();
 };
@@ -125,15 +154,7 @@ void run_loop(const Arm<N, S>& plant, Controller& controller, const Reference& r
               const Eigen::Matrix<double, N, 1>& qd0, SimulationResult<N>& out) noexcept {
   using Vector = Eigen::Matrix<double, N, 1>;
   using SVector = Eigen::Matrix<S, N, 1>;
-  const long steps = static_cast<long>(std::llround(o.duration / o.Ts));
-  if (o.record) {
-    out.t.resize(steps);
-    for (auto* table : {&out.q, &out.qd, &out.q_ref, &out.qd_ref, &out.qdd_ref, &out.torque, &out.disturbance})
-      table->resize(steps, N);
-    out.saturated_mask.resize(steps);
-    out.fault.resize(steps);
-    out.fuzzy_no_rule.resize(steps);
-  }
+  const long steps = sample_count(o);
   // Independent streams: 0 disturbance, 1 position noise, 2 velocity noise.
   auto disturbance = BandLimitedWhiteNoise<N, double>::from_sigma(o.disturbance_Tn, o.disturbance_sigma, o.seed, 0);
   auto noise_q = BandLimitedWhiteNoise<N, double>::from_sigma(o.Ts, o.measurement_sigma_q, o.seed, 1);
@@ -199,6 +220,10 @@ void run_loop(const Arm<N, S>& plant, Controller& controller, const Reference& r
       out.diverged = true;
       break;
     }
+    if (o.cancel && (k + 1) % kCancelPollSamples == 0 && o.cancel->load(std::memory_order_relaxed)) {
+      out.cancelled = true;
+      break;
+    }
   }
   if (o.record && out.samples < steps) {  // keep only what ran
     const int n = out.samples;
@@ -216,7 +241,23 @@ void run_loop(const Arm<N, S>& plant, Controller& controller, const Reference& r
 
 }  // namespace detail
 
+// Sizes the per-sample tables before the noexcept loop, so a failed allocation surfaces to
+// the caller (std::bad_alloc where exceptions exist) instead of terminating inside it.
+template <int N>
+void allocate_record(const SimulationOptions<N>& o, SimulationResult<N>& out) {
+  if (!o.record) return;
+  const long steps = sample_count(o);
+  out.t.resize(steps);
+  for (auto* table : {&out.q, &out.qd, &out.q_ref, &out.qd_ref, &out.qdd_ref, &out.torque, &out.disturbance})
+    table->resize(steps, N);
+  out.saturated_mask.resize(steps);
+  out.fault.resize(steps);
+  out.fuzzy_no_rule.resize(steps);
+}
+
 // One closed-loop run from (q0, qd0). The controller is copied, so the caller's stays as is.
+// The controller's sample time must be the simulation's control period: a controller
+// designed for another Ts (its filters, integrators, tuning law) would run silently wrong.
 template <int N, class S, class Controller>
 Result<SimulationResult<N>> simulate(const Arm<N, S>& plant, const Controller& controller,
                                      const AnyReference<N>& reference, const SimulationOptions<N>& options,
@@ -226,7 +267,11 @@ Result<SimulationResult<N>> simulate(const Arm<N, S>& plant, const Controller& c
   for (int i = 0; i < N; ++i)
     if (!std::isfinite(q0[i]) || !std::isfinite(qd0[i]))
       return Error::make("initial state of joint ", i, " is not finite");
+  if (std::abs(controller.sample_time() - options.Ts) > 1e-9 * options.Ts)
+    return Error::make("the controller's Ts = ", controller.sample_time(), " s differs from the simulation's Ts = ",
+                       options.Ts, " s; build the controller with the simulation's control period");
   SimulationResult<N> out;
+  allocate_record(options, out);
   Controller local = controller;
   std::visit([&](const auto& ref) { detail::run_loop(plant, local, ref, options, q0, qd0, out); }, reference);
   return out;
@@ -253,9 +298,17 @@ std::vector<Result<SimulationResult<N>>> simulate_batch(const std::vector<Simula
   auto worker = [&]() {
     for (std::size_t i = next.fetch_add(1); i < jobs.size(); i = next.fetch_add(1)) {
       const auto& job = jobs[i];
-      slots[i].emplace(std::visit(
-          [&](const auto& c) { return simulate(job.plant, c, job.reference, job.options, job.q0, job.qd0); },
-          job.controller));
+#if defined(__cpp_exceptions)
+      try {  // a thread may not let std::bad_alloc escape: it would terminate the process
+#endif
+        slots[i].emplace(std::visit(
+            [&](const auto& c) { return simulate(job.plant, c, job.reference, job.options, job.q0, job.qd0); },
+            job.controller));
+#if defined(__cpp_exceptions)
+      } catch (const std::bad_alloc&) {
+        slots[i].emplace(Error::make("out of memory recording ", recorded_bytes(job.options), " bytes"));
+      }
+#endif
     }
   };
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
