@@ -41,6 +41,10 @@ namespace fuzzyarm::fuzzy {
 constexpr int kMaxInputs = FUZZYARM_FUZZY_MAX_INPUTS;
 constexpr int kMaxOutputs = FUZZYARM_FUZZY_MAX_OUTPUTS;
 constexpr int kMaxTerms = FUZZYARM_FUZZY_MAX_TERMS;
+// Largest |range bound| or |term parameter|: products of two such values times the
+// resolution (centroid sums, linear consequents) stay far below the double overflow, so a
+// finite configuration never evaluates to NaN or inf.
+constexpr double kMaxMagnitude = 1e100;
 constexpr int kMaxInputTerms = FUZZYARM_FUZZY_MAX_INPUT_TERMS;
 constexpr int kMaxRules = FUZZYARM_FUZZY_MAX_RULES;
 constexpr int kMaxBreakpoints = FUZZYARM_FUZZY_MAX_BREAKPOINTS;
@@ -342,8 +346,9 @@ inline Status validate_term(const SystemSpec& s, bool is_output, const VariableS
     return Error::make(what, " '", var.name.c_str(), "' term '", term.name.c_str(), "' (", mf_name(term.kind), ") has ",
                        static_cast<int>(term.params.size()), " parameters, needs ", np);
   for (int k = 0; k < np; ++k)
-    if (!std::isfinite(term.params[k]))
-      return Error::make(what, " '", var.name.c_str(), "' term '", term.name.c_str(), "' parameter ", k + 1, " is ", term.params[k]);
+    if (!std::isfinite(term.params[k]) || std::fabs(term.params[k]) > kMaxMagnitude)
+      return Error::make(what, " '", var.name.c_str(), "' term '", term.name.c_str(), "' parameter ", k + 1, " is ", term.params[k],
+                         ": must be finite with magnitude <= ", kMaxMagnitude);
   const double* p = term.params.data();
   const char* bad = nullptr;
   switch (term.kind) {
@@ -397,6 +402,9 @@ inline Status validate(const SystemSpec& s) {
         if (vars[u].name == var.name) return Error::make(what, " name '", var.name.c_str(), "' is used twice");
       if (!std::isfinite(var.min) || !std::isfinite(var.max) || !(var.min < var.max))
         return Error::make(what, " '", var.name.c_str(), "' has range [", var.min, ", ", var.max, "]: need finite min < max");
+      if (std::fabs(var.min) > kMaxMagnitude || std::fabs(var.max) > kMaxMagnitude)
+        return Error::make(what, " '", var.name.c_str(), "' has range [", var.min, ", ", var.max,
+                           "]: its arithmetic would overflow; bounds must have magnitude <= ", kMaxMagnitude);
       const int nt = static_cast<int>(var.terms.size());
       if (nt < 1 || nt > kMaxTerms) return Error::make(what, " '", var.name.c_str(), "' has ", nt, " terms, must be in [1, ", kMaxTerms, "]");
       if (io == 0) total_in_terms += nt;

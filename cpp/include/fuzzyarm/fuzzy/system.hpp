@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -119,6 +120,20 @@ inline Status check_fixed(const SystemSpec& s) {
   }
   return Status::success();
 }
+
+// Floating types narrower than double (float): ranges and parameters whose products would
+// overflow the type are refused, so evaluation never returns inf or NaN.
+inline Status check_magnitude(const SystemSpec& s, double limit) {
+  for (int io = 0; io < 2; ++io)
+    for (const VariableSpec& v : io == 0 ? s.inputs : s.outputs) {
+      if (std::fabs(v.min) > limit || std::fabs(v.max) > limit)
+        return Error::make("variable '", v.name.c_str(), "' range [", v.min, ", ", v.max, "] overflows this scalar type (limit ", limit, ")");
+      for (const TermSpec& t : v.terms)
+        for (double p : t.params)
+          if (std::fabs(p) > limit) return Error::make("term '", t.name.c_str(), "' parameter ", p, " overflows this scalar type (limit ", limit, ")");
+    }
+  return Status::success();
+}
 }  // namespace detail
 
 template <class S>
@@ -127,6 +142,9 @@ Result<System<S>> compile(const SystemSpec& spec) {
   if (Status st = validate(spec); !st) return st.error();
   if constexpr (!A::kFloating) {
     if (Status st = detail::check_fixed(spec); !st) return st.error();
+  } else {
+    if (Status st = detail::check_magnitude(spec, std::sqrt(static_cast<double>(std::numeric_limits<S>::max())) * 1e-4); !st)
+      return st.error();
   }
   const int n_in = static_cast<int>(spec.inputs.size()), n_out = static_cast<int>(spec.outputs.size());
   const int n_rules = static_cast<int>(spec.rules.size());

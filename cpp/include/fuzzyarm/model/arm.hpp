@@ -257,6 +257,19 @@ class Arm {
     return ldlt.solve(rhs);
   }
 
+  // Whether M(q) is safely invertible: every LDLT pivot above 1e-10 of M's largest diagonal
+  // entry (a singular or ill-conditioned M makes forward dynamics a meaningless huge number,
+  // e.g. -1e33, rather than a NaN). For callers that want a verdict, not for the inner loop.
+  bool mass_matrix_invertible(const Vector& q, S* pivot_ratio = nullptr) const noexcept {
+    const Matrix m = mass_matrix(q);
+    const Eigen::LDLT<Matrix> ldlt(m);
+    const S scale = m.diagonal().cwiseAbs().maxCoeff();
+    S smallest = ldlt.info() == Eigen::Success ? ldlt.vectorD().minCoeff() : S(0);
+    const S ratio = scale > S(0) ? smallest / scale : S(0);
+    if (pivot_ratio) *pivot_ratio = ratio;
+    return ratio > S(1e-10) && detail::finite(ratio);
+  }
+
   // B(q) of eq. 2 (N x N(N-1)/2): column (j,k), j < k in row-major pair order
   // (1,2), (1,3), ..., (N-1,N), multiplies qd_j qd_k.
   CoriolisMatrix coriolis_matrix(const Vector& q) const noexcept {
