@@ -11,6 +11,8 @@
 #include <fuzzyarm/model/integrator.hpp>
 #include <fuzzyarm/model/models.hpp>
 #include <fuzzyarm/sim/simulator.hpp>
+#include <atomic>
+#include <memory>
 #include <thread>
 #include <variant>
 #include <vector>
@@ -104,4 +106,44 @@ TEST_CASE("hardening: controllers on their own threads sharing one Arm and one s
     CHECK(parallel[i] == serial[i]);
   }
   CHECK(serial[0] != serial[1]);
+}
+
+// The copy-on-write rule of the Python fuzzy.System holder (python/src/bind_fuzzy.cpp): readers
+// evaluate through their own shared_ptr to immutable compiled tables while a writer compiles a
+// changed spec and swaps the holder's pointer. No reader ever sees freed or half-built tables,
+// and each output equals the one of the system its snapshot holds.
+TEST_CASE("hardening: evaluating a shared fuzzy system while its holder swaps in new ones") {
+  using System = fuzzy::System<double>;
+  fuzzy::BuiltinOptions coa, mom;
+  mom.defuzz = fuzzy::Defuzz::mom;
+  const auto spec_a = fuzzy::pd_rule_base_spec(coa), spec_b = fuzzy::pd_rule_base_spec(mom);
+  std::shared_ptr<const System> holder = std::make_shared<const System>(*fuzzy::compile<double>(spec_a));
+  const double in[2] = {0.37, -0.21};
+  double expect_a[1], expect_b[1];
+  fuzzy::compile<double>(spec_a)->evaluate(in, expect_a);
+  fuzzy::compile<double>(spec_b)->evaluate(in, expect_b);
+  REQUIRE(expect_a[0] != expect_b[0]);
+  std::atomic<bool> stop{false};
+  std::atomic<long> evaluations{0}, wrong{0};
+  auto reader = [&] {
+    while (!stop.load()) {
+      const std::shared_ptr<const System> snapshot = std::atomic_load(&holder);
+      double out[1];
+      snapshot->evaluate(in, out);
+      const bool is_b = snapshot->spec().defuzz == fuzzy::Defuzz::mom;
+      if (out[0] != (is_b ? expect_b[0] : expect_a[0])) wrong.fetch_add(1);
+      evaluations.fetch_add(1);
+    }
+  };
+  std::vector<std::thread> readers;
+  for (int i = 0; i < 3; ++i) readers.emplace_back(reader);
+  for (int k = 0; k < 200; ++k) {
+    auto next = std::make_shared<const System>(*fuzzy::compile<double>(k % 2 ? spec_a : spec_b));
+    std::atomic_store(&holder, std::shared_ptr<const System>(std::move(next)));
+  }
+  stop = true;
+  for (auto& t : readers) t.join();
+  MESSAGE("copy-on-write: " << evaluations.load() << " evaluations during 200 swaps");
+  CHECK(wrong.load() == 0);
+  CHECK(evaluations.load() > 0);
 }
