@@ -9,7 +9,10 @@ JSON-serializable dict. Error sign: ``e = q_d - q`` (the paper's eq. 11 writes
 ``(dof,)``; it never returns a non-finite torque: a NaN/inf measurement or reference makes
 it hold the last valid torque (zero before any) and set ``status["fault"]``; after
 ``max_hold_cycles`` (default 10) bad samples in a row it outputs zero and latches the
-fault until ``reset()``. Torques are saturated at the arm's torque limits (documented
+fault until ``reset()``. A finite but implausible measurement (beyond ``max_position``,
+``max_velocity`` or the per-sample changes ``max_position_step``, ``max_velocity_step``;
+defaults 100 rad, 1000 rad/s, ``max_velocity * Ts``, 2000 rad/s) is a bad sample too, and
+``status["implausible"]`` names the checks that fired. Torques are saturated at the arm's torque limits (documented
 clamping; ``status["saturated_mask"]`` says which joints).
 """
 from __future__ import annotations
@@ -113,8 +116,19 @@ def to_spec(controller) -> dict:
 
 
 def from_spec(spec: dict, arm):
-    """Inverse of :func:`to_spec` for the given arm model."""
-    return make(spec["controller"], arm, **spec.get("params", {}))
+    """Inverse of :func:`to_spec` for the given arm model. A spec that is not a dict, lacks
+    ``controller`` or has ``params`` that are not a dict of named values is a ValueError /
+    TypeError naming what is wrong (never a KeyError)."""
+    if not isinstance(spec, dict):
+        raise TypeError(f"a controller spec is a dict {{'controller': name, 'params': {{...}}}}, got {type(spec).__name__}")
+    if "controller" not in spec:
+        raise ValueError(f"controller spec has no 'controller' key (the controller's name); keys: {sorted(spec)}")
+    params = spec.get("params", {})
+    if not isinstance(params, dict) or not all(isinstance(k, str) for k in params):
+        raise TypeError(f"controller spec 'params' must be a dict of named values, got {type(params).__name__}")
+    if not isinstance(spec["controller"], str):
+        raise TypeError(f"controller spec 'controller' must be a name, got {spec['controller']!r}")
+    return make(spec["controller"], arm, **params)
 
 
 def boundary_derivative_coefficients(Kf: float, A: float, Ts: float, method: str = "tustin"):

@@ -51,6 +51,15 @@ def _vec(x, n: int, name: str) -> np.ndarray:
     return v
 
 
+def _integer(x, name: str, minimum: int) -> int:
+    """An integer argument (int or numpy integer, not bool or float), at least ``minimum``."""
+    if isinstance(x, (bool, np.bool_)) or not isinstance(x, (int, np.integer)):
+        raise TypeError(f"{name} must be an integer, got {x!r}")
+    if x < minimum:
+        raise ValueError(f"{name} must be >= {minimum}, got {x}")
+    return int(x)
+
+
 def step(q_target: Sequence[float], q0: Sequence[float] | None = None):
     """Step from ``q0`` (default home, zeros) to ``q_target`` at t = 0 (the paper's test)."""
     qf = np.asarray(q_target, dtype=float)
@@ -111,12 +120,12 @@ def paper_disturbance(plant, q_target, injection: str = "torque", fraction: floa
 def _options(duration, Ts, substeps, injection, disturbance_sigma, disturbance_Tn,
              measurement_sigma_q, measurement_sigma_qd, seed, divergence_limit, record, n) -> dict:
     return {
-        "duration": float(duration), "Ts": float(Ts), "substeps": int(substeps),
+        "duration": float(duration), "Ts": float(Ts), "substeps": _integer(substeps, "substeps", 1),
         "injection": injection, "disturbance_sigma": _vec(disturbance_sigma, n, "disturbance_sigma").tolist(),
         "disturbance_Tn": float(disturbance_Tn),
         "measurement_sigma_q": _vec(measurement_sigma_q, n, "measurement_sigma_q").tolist(),
         "measurement_sigma_qd": _vec(measurement_sigma_qd, n, "measurement_sigma_qd").tolist(),
-        "seed": int(seed), "divergence_limit": float(divergence_limit), "record": bool(record),
+        "seed": _integer(seed, "seed", 0), "divergence_limit": float(divergence_limit), "record": bool(record),
     }
 
 
@@ -178,7 +187,7 @@ def simulate_batch(jobs: Iterable[Job], threads: int = 0, executor=None, chunk: 
     if any(_dof(j.plant) != n for j in jobs):
         raise ValueError("all jobs of a batch must have the same number of joints")
     native = [j._native() for j in jobs]
-    return list(getattr(_cs, f"simulate_batch{n}")(native, int(threads)))
+    return list(getattr(_cs, f"simulate_batch{n}")(native, _integer(threads, "threads", 0)))
 
 
 def write_csv(result, path: str | os.PathLike) -> Path:

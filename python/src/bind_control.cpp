@@ -12,11 +12,22 @@ namespace {
 
 using namespace fuzzyarm;
 
-template <class Params>
+template <int N, class Params>
 void add_settings(FieldTable<Params>& t) {
   t.template scalar<double>("Ts", [](Params& p) -> auto& { return p.settings.Ts; }, "sample time [s]");
   t.template scalar<int>("max_hold_cycles", [](Params& p) -> auto& { return p.settings.max_hold_cycles; },
                          "bad samples in a row before zero torque and a latched fault");
+  // The plausibility stage (control/safety.hpp): a finite sample beyond these is a bad sample.
+  t.template vector<N, double>("max_position", [](Params& p) -> auto& { return p.settings.plausibility.position; },
+                               "plausible |q| [rad] (inf: no check)");
+  t.template vector<N, double>("max_velocity", [](Params& p) -> auto& { return p.settings.plausibility.velocity; },
+                               "plausible |qd| [rad/s] (inf: no check)");
+  t.template vector<N, double>("max_position_step",
+                               [](Params& p) -> auto& { return p.settings.plausibility.position_step; },
+                               "plausible |q change| per sample [rad] (< 0: max_velocity * Ts)");
+  t.template vector<N, double>("max_velocity_step",
+                               [](Params& p) -> auto& { return p.settings.plausibility.velocity_step; },
+                               "plausible |qd change| per sample [rad/s]");
 }
 
 template <int N, class Params>
@@ -46,7 +57,7 @@ FieldTable<typename PID<N>::Params> pid_fields() {
   add_pd<N>(t, "proportional gain [N m/rad]", "derivative gain [N m s/rad]");
   t.template vector<N, double>("Ki", [](P& p) -> auto& { return p.Ki; }, "integral gain [N m/(rad s)]");
   add_derivative<N>(t);
-  add_settings(t);
+  add_settings<N>(t);
   return t;
 }
 
@@ -54,7 +65,7 @@ template <class C, int N>
 FieldTable<typename C::Params> pd_fields(const char* up, const char* uv) {
   FieldTable<typename C::Params> t;
   add_pd<N>(t, up, uv);
-  add_settings(t);
+  add_settings<N>(t);
   return t;
 }
 
@@ -63,7 +74,7 @@ FieldTable<typename ModifiedPDGravity<N>::Params> modified_fields() {
   FieldTable<typename ModifiedPDGravity<N>::Params> t;
   add_pd<N>(t, "proportional gain [N m/rad]", "gain on the boundary derivative [N m s/rad]");
   add_derivative<N>(t);
-  add_settings(t);
+  add_settings<N>(t);
   return t;
 }
 
@@ -99,7 +110,7 @@ FieldTable<typename FuzzyPDGravity<N>::Params> fuzzy_fields() {
                             "bounded mode: largest alpha");
   t.template vector<N, double>("integral_limit", [](P& p) -> auto& { return p.tuning.integral_limit; },
                                "bound on the error integral of eq. 30 [rad s]");
-  add_settings(t);
+  add_settings<N>(t);
   return t;
 }
 
@@ -111,6 +122,13 @@ py::dict status_dict(const ControlStatus& s) {
   d["fault"] = s.fault;
   d["fault_latched"] = s.fault_latched;
   d["consecutive_bad_samples"] = s.consecutive_bad_samples;
+  py::list checks;  // the plausibility checks that rejected this sample
+  if (s.implausible & kPositionBound) checks.append("position");
+  if (s.implausible & kVelocityBound) checks.append("velocity");
+  if (s.implausible & kPositionStep) checks.append("position_step");
+  if (s.implausible & kVelocityStep) checks.append("velocity_step");
+  d["implausible"] = checks;
+  d["implausible_joint"] = s.implausible_joint;
   return d;
 }
 

@@ -31,15 +31,21 @@ fz::Mf parse_mf(const std::string& s) {
   return k;
 }
 
-// A mutable spec with lazily compiled systems for each scalar type.
+// A mutable spec with lazily compiled systems for each scalar type. Thread safety: the
+// compiled systems are immutable and shared (copy-on-write). A builder call (under the GIL)
+// drops this holder's pointers; a running evaluate_batch (GIL released) keeps its own
+// shared_ptr, so the tables it reads live until it ends.
 class PySystem {
  public:
   fz::SystemSpec spec;
 
   void touch() { d_.reset(); f_.reset(); x_.reset(); }
-  const fz::System<double>& sys_d() { if (!d_) d_ = std::make_unique<fz::System<double>>(unwrap(fz::compile<double>(spec))); return *d_; }
-  const fz::System<float>& sys_f() { if (!f_) f_ = std::make_unique<fz::System<float>>(unwrap(fz::compile<float>(spec))); return *f_; }
-  const fz::System<fz::Fixed>& sys_x() { if (!x_) x_ = std::make_unique<fz::System<fz::Fixed>>(unwrap(fz::compile<fz::Fixed>(spec))); return *x_; }
+  std::shared_ptr<const fz::System<double>> shared_d() { return compiled(d_); }
+  std::shared_ptr<const fz::System<float>> shared_f() { return compiled(f_); }
+  std::shared_ptr<const fz::System<fz::Fixed>> shared_x() { return compiled(x_); }
+  const fz::System<double>& sys_d() { return *shared_d(); }
+  const fz::System<float>& sys_f() { return *shared_f(); }
+  const fz::System<fz::Fixed>& sys_x() { return *shared_x(); }
 
   fz::VariableSpec& var(const std::string& name) {
     const int i = spec.find_input(name);
@@ -50,9 +56,14 @@ class PySystem {
   }
 
  private:
-  std::unique_ptr<fz::System<double>> d_;
-  std::unique_ptr<fz::System<float>> f_;
-  std::unique_ptr<fz::System<fz::Fixed>> x_;
+  template <class S>
+  std::shared_ptr<const fz::System<S>> compiled(std::shared_ptr<const fz::System<S>>& slot) {
+    if (!slot) slot = std::make_shared<const fz::System<S>>(unwrap(fz::compile<S>(spec)));
+    return slot;
+  }
+  std::shared_ptr<const fz::System<double>> d_;
+  std::shared_ptr<const fz::System<float>> f_;
+  std::shared_ptr<const fz::System<fz::Fixed>> x_;
 };
 
 void configure(PySystem& s, const std::optional<std::string>& type, const std::optional<std::string>& preset,
@@ -84,8 +95,9 @@ void add_terms(PySystem& s, fz::VariableSpec& v, const py::object& terms) {
 }
 
 template <class S>
-py::array_t<double> batch(const fz::System<S>& sys, py::array_t<double, py::array::c_style | py::array::forcecast> X,
+py::array_t<double> batch(std::shared_ptr<const fz::System<S>> shared, py::array_t<double, py::array::c_style | py::array::forcecast> X,
                           py::array_t<int>* counts) {
+  const fz::System<S>& sys = *shared;  // `shared` keeps the tables alive if a builder call swaps them
   if (X.ndim() != 2 || X.shape(1) != sys.num_inputs())
     throw py::value_error("X must have shape (n, " + std::to_string(sys.num_inputs()) + ")");
   const py::ssize_t n = X.shape(0);
@@ -95,14 +107,22 @@ py::array_t<double> batch(const fz::System<S>& sys, py::array_t<double, py::arra
   const double* x = X.data();
   double* y = Y.mutable_data();
   int* c = C.mutable_data();
-  {
-    py::gil_scoped_release release;
+  std::atomic<bool> cancel{false};
+  auto rows = [&]() -> bool {
     S in[fz::kMaxInputs], out[fz::kMaxOutputs];
     for (py::ssize_t r = 0; r < n; ++r) {
+      if (r % 4096 == 0 && cancel.load(std::memory_order_relaxed)) return false;
       for (int i = 0; i < ni; ++i) in[i] = fz::Arith<S>::from_double(x[r * ni + i]);
       c[r] = sys.evaluate(in, out).outputs_without_rule;
       for (int o = 0; o < no; ++o) y[r * no + o] = fz::Arith<S>::to_double(out[o]);
     }
+    return true;
+  };
+  if (static_cast<double>(n) * sys.num_rules() < kCancellableWork) {
+    py::gil_scoped_release release;
+    rows();
+  } else {
+    run_cancellable(cancel, rows);
   }
   if (counts) *counts = C;
   return Y;
@@ -216,9 +236,9 @@ both ends) | midpoint (N cells) | exact. Inputs outside their range are clamped.
       .def("evaluate_batch", [](PySystem& s, py::array_t<double, py::array::c_style | py::array::forcecast> X, const std::string& scalar, bool return_counts) -> py::object {
              py::array_t<int> counts;
              py::array_t<double> Y;
-             if (scalar == "double") Y = batch(s.sys_d(), X, &counts);
-             else if (scalar == "float") Y = batch(s.sys_f(), X, &counts);
-             else if (scalar == "fixed") Y = batch(s.sys_x(), X, &counts);
+             if (scalar == "double") Y = batch(s.shared_d(), X, &counts);
+             else if (scalar == "float") Y = batch(s.shared_f(), X, &counts);
+             else if (scalar == "fixed") Y = batch(s.shared_x(), X, &counts);
              else throw py::value_error("scalar must be 'double', 'float' or 'fixed', got '" + scalar + "'");
              if (return_counts) return py::make_tuple(Y, counts);
              return Y;

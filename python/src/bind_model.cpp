@@ -57,6 +57,19 @@ double finite_scalar(double v, const char* name) {
   return v;
 }
 
+// ValueError where M(q) is singular or ill-conditioned: forward dynamics there is undefined
+// (it used to come back as a huge finite number with no flag).
+template <int N>
+void check_invertible(const Arm<N, double>& a, const Eigen::Matrix<double, N, 1>& q, const char* what) {
+  double ratio = 0;
+  if (a.mass_matrix_invertible(q, &ratio)) return;
+  std::string at;
+  for (int i = 0; i < N; ++i) at += (i ? ", " : "") + std::to_string(q[i]);
+  throw py::value_error(std::string(what) + ": the mass matrix M(q) is singular or ill-conditioned at q = [" + at +
+                        "] (smallest LDLT pivot / largest diagonal entry = " + py::str(py::float_(ratio)).cast<std::string>() +
+                        ", below 1e-10); the acceleration is undefined there");
+}
+
 template <int N>
 std::array<DHParameters<double>, N> dh_rows(const std::vector<DHParameters<double>>& rows) {
   if (rows.size() != static_cast<std::size_t>(N))
@@ -133,9 +146,16 @@ void bind_arm(py::module_& m, const char* name) {
            py::arg("q"), py::arg("qd"), py::arg("qdd"), "tau = M(q) qdd + N(q, qd) (eq. 1), shape (N,).")
       .def("forward_dynamics",
            [](const A& a, const py::object& q, const py::object& qd, const py::object& tau) {
-             return a.forward_dynamics(vec<N>(q, "q"), vec<N>(qd, "qd"), vec<N>(tau, "tau"));
+             const V qv = vec<N>(q, "q");
+             check_invertible(a, qv, "forward_dynamics");
+             const V qdd = a.forward_dynamics(qv, vec<N>(qd, "qd"), vec<N>(tau, "tau"));
+             if (!qdd.allFinite())
+               throw py::value_error("forward_dynamics: the acceleration is not finite (inputs too large for double)");
+             return qdd;
            },
-           py::arg("q"), py::arg("qd"), py::arg("tau"), "qdd = M^-1 (tau - N) (eq. 3, LDLT solve), shape (N,).")
+           py::arg("q"), py::arg("qd"), py::arg("tau"),
+           "qdd = M^-1 (tau - N) (eq. 3, LDLT solve), shape (N,). ValueError where M(q) is singular or "
+           "ill-conditioned (smallest LDLT pivot below 1e-10 of M's largest diagonal entry) or qdd is not finite.")
       .def("kinetic_energy",
            [](const A& a, const py::object& q, const py::object& qd) {
              return a.kinetic_energy(vec<N>(q, "q"), vec<N>(qd, "qd"));
@@ -164,11 +184,16 @@ void bind_arm(py::module_& m, const char* name) {
           [](const A& a, const py::object& q, const py::object& qd, const py::object& tau, double dt) {
             V qv = vec<N>(q, "q"), qdv = vec<N>(qd, "qd");
             if (!std::isfinite(dt) || !(dt > 0)) throw py::value_error("dt is " + std::to_string(dt) + "; must be > 0");
+            check_invertible(a, qv, "rk4_step");
             rk4_step(a, qv, qdv, vec<N>(tau, "tau"), dt);
+            if (!qv.allFinite() || !qdv.allFinite())
+              throw py::value_error("rk4_step: the state after the step is not finite (inputs too large for double; "
+                                    "|tau| up to " + std::to_string(vec<N>(tau, "tau").cwiseAbs().maxCoeff()) + ")");
             return py::make_tuple(qv, qdv);
           },
           py::arg("q"), py::arg("qd"), py::arg("tau"), py::arg("dt"),
-          "One fixed-step RK4 step of eq. 3 under constant tau; returns (q, qd).")
+          "One fixed-step RK4 step of eq. 3 under constant tau; returns (q, qd). ValueError where M(q) is "
+          "singular or the result is not finite (never a silent NaN).")
       .def("with_tip_payload", [](const A& a, double mass) { return unwrap(a.with_tip_payload(mass)); },
            py::arg("mass"), "Copy with a point mass (kg) at the origin of the last DH frame.")
       .def("with_scaled_inertia", [](const A& a, double s) { return unwrap(a.with_scaled_inertia(s)); },

@@ -40,11 +40,15 @@ SimulationOptions<N> options_from(const py::dict& d) {
     const std::string key = py::str(item.first).cast<std::string>();
     if (key == "duration") o.duration = item.second.cast<double>();
     else if (key == "Ts") o.Ts = item.second.cast<double>();
-    else if (key == "substeps") o.substeps = item.second.cast<int>();
+    else if (key == "substeps") o.substeps = static_cast<int>(std::min<long long>(integer_arg(item.second, "substeps", 1), kMaxSubsteps + 1));
     else if (key == "disturbance_Tn") o.disturbance_Tn = item.second.cast<double>();
-    else if (key == "seed") o.seed = item.second.cast<std::uint64_t>();
+    else if (key == "seed") o.seed = static_cast<std::uint64_t>(integer_arg(item.second, "seed", 0));
     else if (key == "divergence_limit") o.divergence_limit = item.second.cast<double>();
-    else if (key == "record") o.record = item.second.cast<bool>();
+    else if (key == "record") {
+      if (!py::isinstance<py::bool_>(item.second) && !py::isinstance<py::int_>(item.second))
+        throw py::type_error("record must be True or False, got " + py::repr(item.second).cast<std::string>());
+      o.record = item.second.cast<bool>();
+    }
     else if (key == "disturbance_sigma") vec("disturbance_sigma", o.disturbance_sigma);
     else if (key == "measurement_sigma_q") vec("measurement_sigma_q", o.measurement_sigma_q);
     else if (key == "measurement_sigma_qd") vec("measurement_sigma_qd", o.measurement_sigma_qd);
@@ -129,6 +133,7 @@ void bind_dof(py::module_& m) {
       .def_readonly("saturated_samples", &Res::saturated_samples)
       .def_readonly("fault_samples", &Res::fault_samples)
       .def_readonly("diverged", &Res::diverged)
+      .def_readonly("cancelled", &Res::cancelled)
       .def_readonly("final_q", &Res::final_q)
       .def_readonly("final_qd", &Res::final_qd)
       .def_readonly("final_error", &Res::final_error)
@@ -147,20 +152,36 @@ void bind_dof(py::module_& m) {
         const AnyController<N> c = controller_from<N>(controller);
         const SimulationOptions<N> o = options_from<N>(options);
         const V x0 = q0 ? *q0 : V::Zero(), v0 = qd0 ? *qd0 : V::Zero();
-        Result<Res> r = [&] {
-          py::gil_scoped_release release;
-          return std::visit([&](const auto& ctl) { return simulate(plant, ctl, reference.reference, o, x0, v0); }, c);
-        }();
-        return unwrap(std::move(r));
+        unwrap(validate(o));
+        const std::string what = "simulate: recording " + std::to_string(sample_count(o)) + " samples";
+        check_memory(recorded_bytes(o), what);
+        auto run = [&](const SimulationOptions<N>& opts) {
+          return std::visit([&](const auto& ctl) { return simulate(plant, ctl, reference.reference, opts, x0, v0); }, c);
+        };
+        try {
+          if (static_cast<double>(sample_count(o)) * o.substeps < kCancellableWork) {
+            py::gil_scoped_release release;
+            return unwrap(run(o));
+          }
+          std::atomic<bool> cancel{false};
+          SimulationOptions<N> cancellable = o;
+          cancellable.cancel = &cancel;
+          return unwrap(run_cancellable(cancel, [&] { return run(cancellable); }));
+        } catch (const std::bad_alloc&) {  // the check passed but the allocation failed anyway
+          raise_memory_error(recorded_bytes(o), available_memory_bytes(), what);
+        }
       },
       py::arg("plant"), py::arg("controller"), py::arg("reference"), py::arg("options") = py::dict(),
       py::arg("q0") = py::none(), py::arg("qd0") = py::none());
 
   m.def(
       ("simulate_batch" + suffix).c_str(),
-      [](const py::list& jobs, unsigned threads) {
+      [](const py::list& jobs, py::handle threads_arg) {
+        const auto threads = static_cast<unsigned>(std::min<long long>(integer_arg(threads_arg, "threads", 0), 4096));
         std::vector<SimulationJob<N, AnyController<N>>> batch;
         batch.reserve(jobs.size());
+        std::atomic<bool> cancel{false};
+        double bytes = 0;
         for (py::handle item : jobs) {
           const auto t = item.cast<py::tuple>();
           if (t.size() != 6)
@@ -169,17 +190,22 @@ void bind_dof(py::module_& m) {
           const V v0 = t[5].is_none() ? V::Zero() : t[5].cast<V>();
           batch.push_back({controller_from<N>(t[1]), t[0].cast<const Arm<N, double>&>(),
                            t[2].cast<const Ref&>().reference, options_from<N>(t[3].cast<py::dict>()), x0, v0});
+          batch.back().options.cancel = &cancel;
+          if (validate(batch.back().options)) bytes += recorded_bytes(batch.back().options);
         }
-        std::vector<Result<Res>> results;
-        {
-          py::gil_scoped_release release;
-          results = simulate_batch<N, AnyController<N>>(batch, threads);
-        }
+        check_memory(bytes, "simulate_batch: recording " + std::to_string(batch.size()) + " runs");
+        std::vector<Result<Res>> results = run_cancellable(cancel, [&] { return simulate_batch<N, AnyController<N>>(batch, threads); });
         std::vector<Res> out;
         out.reserve(results.size());
         for (std::size_t i = 0; i < results.size(); ++i) {
-          if (!results[i].ok())
-            throw py::value_error("job " + std::to_string(i) + ": " + results[i].error().message());
+          if (!results[i].ok()) {
+            const std::string message = "job " + std::to_string(i) + ": " + results[i].error().message();
+            if (message.find(": out of memory") != std::string::npos) {  // see simulate_batch
+              PyErr_SetString(PyExc_MemoryError, message.c_str());
+              throw py::error_already_set();
+            }
+            throw py::value_error(message);
+          }
           out.push_back(std::move(results[i].value()));
         }
         return out;

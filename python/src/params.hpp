@@ -36,7 +36,9 @@ struct FieldTable {
                       },
                       [access, name](Params& p, py::handle value) {
                         auto& v = access(p);
-                        if (py::isinstance<py::float_>(value) || py::isinstance<py::int_>(value)) {
+                        // Any scalar number, numpy's too (np.float32 is no Python float).
+                        if (PyNumber_Check(value.ptr()) && !PySequence_Check(value.ptr()) &&
+                            !py::isinstance<py::bool_>(value)) {
                           v.setConstant(static_cast<S>(value.cast<double>()));
                           return;
                         }
