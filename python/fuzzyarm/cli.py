@@ -10,8 +10,15 @@ import sys
 COMMAND_MODULES = ("fuzzyarm.reproduce", "fuzzyarm.tuning_cli")
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse with user errors on one line (``fuzzyarm tune: error: ...``) and exit code 2."""
+
+    def error(self, message: str):
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="fuzzyarm", description=__doc__)
+    parser = _Parser(prog="fuzzyarm", description=__doc__)
     parser.add_argument("--version", action="store_true", help="print the version and exit")
     commands = parser.add_subparsers(dest="command")
     demo = commands.add_parser("demo", help="print the Pelican's M, N, G at a fixed state",
@@ -61,7 +68,11 @@ def main(argv: list[str] | None = None) -> int:
         print(__version__)
         return 0
     if getattr(args, "handler", None) is not None:
-        return args.handler(args)
+        try:
+            return args.handler(args)
+        except KeyboardInterrupt:  # Ctrl-C: the C++ loops stop within a second; outputs stay atomic
+            print(f"fuzzyarm {args.command}: interrupted", file=sys.stderr)
+            return 130
     parser.print_help()
     return 0
 

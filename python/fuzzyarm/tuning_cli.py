@@ -71,6 +71,40 @@ def _ints(text: str) -> tuple:
         raise argparse.ArgumentTypeError(f"expected comma-separated integers, got {text!r}")
 
 
+def _seeds(text: str) -> tuple:
+    seeds = _ints(text)
+    if any(s < 0 for s in seeds):
+        raise argparse.ArgumentTypeError(f"seeds must be >= 0, got {text!r}")
+    return seeds
+
+
+def _count(minimum: int):
+    """An argparse type: an integer >= minimum."""
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}")
+        if value < minimum:
+            raise argparse.ArgumentTypeError(f"must be >= {minimum}, got {value}")
+        return value
+    parse.__name__ = f"integer >= {minimum}"
+    return parse
+
+
+def _positive(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}")
+    if not (math.isfinite(value) and value > 0):
+        raise argparse.ArgumentTypeError(f"must be positive and finite, got {text!r}")
+    return value
+
+# The Pelican has two joints: each --target is one value per joint.
+PELICAN_JOINTS = 2
+
+
 def register(commands) -> None:
     p = commands.add_parser("tune", help="tune controller gains by particle swarm / gradient descent",
                             description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -81,31 +115,42 @@ def register(commands) -> None:
     p.add_argument("--target", action="append", type=_floats, default=None,
                    help="step target q_d, comma-separated rad (pi/10 allowed); repeatable "
                         "(default: pi/10,pi/30 and pi/2,pi/4)")
-    p.add_argument("--seeds", type=_ints, default=(1, 2), help="noise seeds of the disturbed scenarios (default 1,2)")
+    p.add_argument("--seeds", type=_seeds, default=(1, 2), help="noise seeds of the disturbed scenarios (default 1,2)")
     p.add_argument("--fraction", type=float, default=0.40, help="disturbance sigma / input signal (default 0.40)")
-    p.add_argument("--duration", type=float, default=2.0, help="simulated seconds per run (default 2)")
+    p.add_argument("--duration", type=_positive, default=2.0, help="simulated seconds per run (default 2)")
     p.add_argument("--rule-base", choices=("7", "49"), default=None, help="fuzzy-pd-gravity rule base (default 7)")
     p.add_argument("--effort-weight", type=float, default=0.0, help="weight of sum rms_torque/tau_max (default 0)")
     p.add_argument("--saturation-weight", type=float, default=10.0,
                    help="penalty per unit fraction of saturated samples (default 10)")
     p.add_argument("--method", choices=METHODS, default="pso",
                    help="pso (alias gdo, the paper's name for it) or gradient (projected, Armijo)")
-    p.add_argument("--seed", type=int, default=0, help="optimizer seed (default 0)")
-    p.add_argument("--swarm", type=int, default=16, help="particles (default 16)")
-    p.add_argument("--iterations", type=int, default=20, help="generations / gradient iterations (default 20)")
-    p.add_argument("--polish", type=int, default=0, help="gradient iterations after PSO (default 0)")
+    p.add_argument("--seed", type=_count(0), default=0, help="optimizer seed (default 0)")
+    p.add_argument("--swarm", type=_count(1), default=16, help="particles (default 16)")
+    p.add_argument("--iterations", type=_count(0), default=20, help="generations / gradient iterations (default 20)")
+    p.add_argument("--polish", type=_count(0), default=0, help="gradient iterations after PSO (default 0)")
     p.add_argument("--no-defaults", action="store_true", help="do not start a particle at the default gains")
-    p.add_argument("--threads", type=int, default=0, help="C++ threads per batch (0: all cores)")
+    p.add_argument("--threads", type=_count(0), default=0, help="C++ threads per batch (0: all cores)")
     p.add_argument("--dask", metavar="ADDRESS", default=None,
                    help="distribute the batches over a Dask cluster (e.g. tcp://scheduler:8786)")
-    p.add_argument("--chunks", type=int, default=None, help="tasks per generation with --dask (default: 2 per worker)")
+    p.add_argument("--chunks", type=_count(1), default=None, help="tasks per generation with --dask (default: 2 per worker)")
     p.add_argument("--out", default="gains.json", help="output JSON (default gains.json)")
     p.add_argument("--quiet", action="store_true", help="no progress line")
     p.set_defaults(handler=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    from . import tuning
+    from . import outputs, tuning
+
+    for t in args.target or []:
+        if len(t) != PELICAN_JOINTS:
+            print(f"fuzzyarm tune: --target needs {PELICAN_JOINTS} values (one per Pelican joint), got "
+                  f"{len(t)}: {','.join(repr(v) for v in t)}", file=sys.stderr)
+            return 2
+    try:  # before the work: a bad --out must not cost a whole tuning run
+        outputs.check_writable(args.out)
+    except outputs.OutputError as exc:
+        print(f"fuzzyarm tune: {exc}", file=sys.stderr)
+        return 2
 
     canonical = canonical_command(args)
     # the command as typed when run as `fuzzyarm tune ...`, else (called through cli.main(argv)) the canonical one
@@ -156,6 +201,7 @@ def run(args: argparse.Namespace) -> int:
         print(file=sys.stderr)
     budget = {"method": args.method, "seed": args.seed, "swarm": args.swarm, "iterations": args.iterations,
               "polish": args.polish, "simulations_per_candidate": per, "dask": args.dask}
-    tuning.save_gains(args.out, problem, res, command, dict(budget, command_canonical=canonical))
+    with outputs.atomic_path(args.out) as tmp:  # an interrupted save never leaves a truncated gains file
+        tuning.save_gains(tmp, problem, res, command, dict(budget, command_canonical=canonical))
     print(f"best cost {res.cost:.6g} after {res.simulations} simulations in {res.wall_time:.1f} s -> {args.out}")
     return 0

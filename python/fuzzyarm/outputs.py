@@ -1,0 +1,172 @@
+"""Atomic, checked outputs for the commands that write files (``fuzzyarm tune``, ``reproduce``).
+
+- :func:`check_writable` before the work starts: the folder exists (or can be made) and a file
+  can be created in it, so a long run never ends in "No such file or directory".
+- :func:`atomic_path` / :func:`write_atomic`: a file is written under a temporary name in the
+  same folder, flushed to disk (fsync) and renamed over its final name with :func:`os.replace`
+  only once complete. An interrupted run leaves its final names untouched (old content or
+  nothing), never a truncated file under a final name.
+- :func:`write_manifest`, written LAST by a run: the commit (when known), the arguments and the
+  list of files with their sizes and SHA-256. A folder without a manifest, or whose files do not
+  match it, is an incomplete run.
+"""
+from __future__ import annotations
+
+import contextlib
+import datetime
+import hashlib
+import json
+import os
+import subprocess
+import tempfile
+from pathlib import Path
+from typing import Iterable, Iterator, Mapping
+
+__all__ = ["OutputError", "check_writable", "atomic_path", "write_atomic", "write_manifest", "verify_manifest",
+           "current_commit", "MANIFEST_VERSION"]
+
+MANIFEST_VERSION = 1
+
+
+class OutputError(ValueError):
+    """An output path that cannot be written (a user error: exit code 2 on the command line)."""
+
+
+def check_writable(path: str | os.PathLike, make_parents: bool = False) -> Path:
+    """Raises :class:`OutputError` unless a file can be written at ``path``.
+
+    ``path`` is a file to be (re)written. Its folder must exist (``make_parents``: it is created)
+    and accept a new file, which is tested by creating and removing a temporary one. The
+    returned path is absolute.
+    """
+    target = Path(path).expanduser().absolute()
+    if target.is_dir():
+        raise OutputError(f"output {str(path)!r} is a directory, expected a file name")
+    folder = target.parent
+    if not folder.exists():
+        if not make_parents:
+            raise OutputError(f"output folder {str(folder)!r} of {str(path)!r} does not exist")
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise OutputError(f"cannot create output folder {str(folder)!r}: {exc.strerror}") from None
+    if not folder.is_dir():
+        raise OutputError(f"output folder {str(folder)!r} of {str(path)!r} is not a folder")
+    try:
+        fd, probe = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".probe", dir=folder)
+    except OSError as exc:
+        raise OutputError(f"cannot write in output folder {str(folder)!r}: {exc.strerror}") from None
+    os.close(fd)
+    os.unlink(probe)
+    return target
+
+
+@contextlib.contextmanager
+def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
+    """Yields a temporary path beside ``path``; on normal exit it is fsynced and renamed to
+    ``path`` (atomically, replacing an old file), on an exception (KeyboardInterrupt too) it is
+    removed and ``path`` keeps its old content."""
+    target = Path(path)
+    fd, tmp_name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent if str(target.parent) else ".")
+    os.close(fd)
+    tmp = Path(tmp_name)
+    try:
+        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; a final file gets the usual mode
+        yield tmp
+        with open(tmp, "rb+") as f:
+            os.fsync(f.fileno())
+        os.replace(tmp, target)
+        _fsync_folder(target.parent)
+    except BaseException:
+        with contextlib.suppress(FileNotFoundError):
+            tmp.unlink()
+        raise
+
+
+def write_atomic(path: str | os.PathLike, data: bytes | str) -> Path:
+    """Writes ``data`` (text is UTF-8) to ``path`` atomically (see :func:`atomic_path`)."""
+    payload = data.encode("utf-8") if isinstance(data, str) else bytes(data)
+    with atomic_path(path) as tmp:
+        tmp.write_bytes(payload)
+    return Path(path)
+
+
+def current_commit(folder: str | os.PathLike | None = None) -> str | None:
+    """The git commit of ``folder`` (default: this package's source tree), or None if unknown."""
+    where = Path(folder) if folder is not None else Path(__file__).resolve().parent
+    try:
+        out = subprocess.run(["git", "rev-parse", "HEAD"], cwd=where, capture_output=True, text=True, timeout=10)
+    except (OSError, subprocess.SubprocessError):
+        return None
+    commit = out.stdout.strip()
+    return commit if out.returncode == 0 and len(commit) == 40 else None
+
+
+def _sha256(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def write_manifest(folder: str | os.PathLike, files: Iterable[str | os.PathLike], arguments: Mapping | list,
+                   name: str = "manifest.json", commit: str | None = None, command: str | None = None) -> Path:
+    """Writes ``folder/name`` (atomically), the last file of a run: format version, time, commit
+    (``commit`` or :func:`current_commit`), command, arguments and each file's size and SHA-256.
+    Every file must exist: a manifest is only written for a complete set."""
+    root = Path(folder)
+    entries = []
+    for f in files:
+        p = Path(f)
+        full = p if p.is_absolute() else root / p
+        if not full.is_file():
+            raise OutputError(f"manifest: output file {str(full)!r} does not exist")
+        rel = os.path.relpath(full, root)
+        entries.append({"path": rel, "bytes": full.stat().st_size, "sha256": _sha256(full)})
+    manifest = {
+        "manifest_version": MANIFEST_VERSION,
+        "written": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+        "commit": commit if commit is not None else current_commit(),
+        "command": command,
+        "arguments": arguments if isinstance(arguments, list) else dict(arguments),
+        "files": entries,
+    }
+    return write_atomic(root / name, json.dumps(manifest, indent=2, sort_keys=True) + "\n")
+
+
+def verify_manifest(folder: str | os.PathLike, name: str = "manifest.json") -> list[str]:
+    """Problems of a run's folder: a missing manifest, or files missing or changed since it was
+    written. An empty list means the set is complete."""
+    root = Path(folder)
+    path = root / name
+    if not path.is_file():
+        return [f"no {name}: the run did not finish"]
+    try:
+        manifest = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+        return [f"{name} is unreadable: {exc}"]
+    problems = []
+    for entry in manifest.get("files", []):
+        f = root / entry["path"]
+        if not f.is_file():
+            problems.append(f"{entry['path']}: missing")
+        elif f.stat().st_size != entry["bytes"] or _sha256(f) != entry["sha256"]:
+            problems.append(f"{entry['path']}: changed since the manifest was written")
+    return problems
+
+
+def _umask() -> int:
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+def _fsync_folder(folder: Path) -> None:
+    # The rename itself is durable only once the folder entry is on disk (POSIX); best effort.
+    with contextlib.suppress(OSError):
+        fd = os.open(folder if str(folder) else ".", os.O_RDONLY)
+        try:
+            os.fsync(fd)
+        finally:
+            os.close(fd)
