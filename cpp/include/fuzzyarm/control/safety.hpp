@@ -95,6 +95,13 @@ class SafetyStage {
   // sample. A rejected sample is not remembered, so a burst is measured against the last
   // good sample and a slow drift is caught by the absolute bounds.
   bool plausible(const ArmState<N, S>& x, ControlStatus& status) const noexcept {
+    // Fast path, branch-free over the joints (the inputs are finite here): all within bounds.
+    bool within = (x.q.cwiseAbs().array() <= bounds_.position.array()).all() &
+                  (x.qd.cwiseAbs().array() <= bounds_.velocity.array()).all();
+    if (has_measurement_)
+      within = within & ((x.q - last_q_).cwiseAbs().array() <= bounds_.position_step.array()).all() &
+               ((x.qd - last_qd_).cwiseAbs().array() <= bounds_.velocity_step.array()).all();
+    if (within) return true;
     std::uint8_t fired = 0;
     for (int i = 0; i < N; ++i) {
       std::uint8_t joint = 0;
