@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <limits>
 #include <vector>
 
 #include "fuzzyarm/control/computed_torque.hpp"
@@ -120,11 +121,18 @@ void register_controllers(const Arm<N, double>& arm, const char* arm_name) {
     const std::string name = std::string("controller/") + ctl + "/" + arm_name;
     benchmark::RegisterBenchmark(name.c_str(), [c](benchmark::State& st) { controller_case<decltype(c), N>(st, c); });
   };
-  reg("PID", PID<N>::create(arm, typename PID<N>::Params{}).value());
-  reg("PDGravity", PDGravity<N>::create(arm, typename PDGravity<N>::Params{}).value());
-  reg("ComputedTorque", ComputedTorque<N>::create(arm, typename ComputedTorque<N>::Params{}).value());
-  reg("ModifiedPDGravity", ModifiedPDGravity<N>::create(arm, typename ModifiedPDGravity<N>::Params{}).value());
-  auto p = FuzzyPDGravity<N>::defaults_for(arm);
+  // The cycled inputs jump at the wrap (up to 1.2 rad on the Puma's joint 4), beyond the default
+  // plausibility step bound: switch that check's bound off (+inf) so every update takes the
+  // accepted path; the comparisons still run, so their cost is measured.
+  auto wide = [](auto params) {
+    params.settings.plausibility.position_step.setConstant(std::numeric_limits<double>::infinity());
+    return params;
+  };
+  reg("PID", PID<N>::create(arm, wide(typename PID<N>::Params{})).value());
+  reg("PDGravity", PDGravity<N>::create(arm, wide(typename PDGravity<N>::Params{})).value());
+  reg("ComputedTorque", ComputedTorque<N>::create(arm, wide(typename ComputedTorque<N>::Params{})).value());
+  reg("ModifiedPDGravity", ModifiedPDGravity<N>::create(arm, wide(typename ModifiedPDGravity<N>::Params{})).value());
+  auto p = wide(FuzzyPDGravity<N>::defaults_for(arm));
   reg("FuzzyPDGravity7", FuzzyPDGravity<N>::create(arm, p).value());
   p.rule_base = FuzzyRuleBase::FortyNineRules;
   reg("FuzzyPDGravity49", FuzzyPDGravity<N>::create(arm, p).value());
