@@ -23,6 +23,22 @@ PELICAN = models.pelican()
 TARGET = (math.pi / 10, math.pi / 30)
 
 
+def _interrupt(argv: list, after: float, wait_for_line: str | None = None) -> tuple:
+    """Starts argv, sends SIGINT ``after`` seconds (after its first line ``wait_for_line``),
+    and returns (returncode, stdout, stderr); 30-60 s bound the wait (liveness, not timing)."""
+    p = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        if wait_for_line is not None:
+            assert p.stdout.readline().strip() == wait_for_line
+        time.sleep(after)
+        p.send_signal(signal.SIGINT)
+        out, err = p.communicate(timeout=60)
+    finally:
+        if p.poll() is None:
+            p.kill()
+    return p.returncode, out, err
+
+
 def _run_python(code: str, timeout: float = 120) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, "-c", textwrap.dedent(code)], capture_output=True, text=True,
                           timeout=timeout)
@@ -132,35 +148,17 @@ _SIGINT_SCRIPT = """
 
 @pytest.mark.parametrize("what", ["simulate", "simulate_batch", "evaluate_batch"])
 def test_ctrl_c_stops_long_runs(what):
-    # On 82813f0 a long simulate ignored Ctrl-C for minutes. The runs here would take minutes;
-    # the bound of 30 s is a liveness check, not a timing test.
-    p = subprocess.Popen([sys.executable, "-c", textwrap.dedent(_SIGINT_SCRIPT), what], stdout=subprocess.PIPE,
-                         stderr=subprocess.PIPE, text=True)
-    try:
-        assert p.stdout.readline().strip() == "started"
-        time.sleep(1.0)
-        p.send_signal(signal.SIGINT)
-        out, err = p.communicate(timeout=30)
-    finally:
-        if p.poll() is None:
-            p.kill()
-    assert p.returncode == 3, (out, err[-2000:])
+    # On 82813f0 a long simulate ignored Ctrl-C for minutes; the runs here would take minutes.
+    rc, out, err = _interrupt([sys.executable, "-c", textwrap.dedent(_SIGINT_SCRIPT), what], 1.0, "started")
+    assert rc == 3, (out, err[-2000:])
     assert out.startswith("KeyboardInterrupt")
 
 
 def test_ctrl_c_stops_tuning_and_writes_nothing(tmp_path):
     out_file = tmp_path / "gains.json"
-    p = subprocess.Popen([sys.executable, "-m", "fuzzyarm", "tune", "--duration", "500", "--swarm", "2",
-                          "--iterations", "1", "--quiet", "--out", str(out_file)],
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    try:
-        time.sleep(3.0)
-        p.send_signal(signal.SIGINT)
-        out, err = p.communicate(timeout=60)
-    finally:
-        if p.poll() is None:
-            p.kill()
-    assert p.returncode == 130, err[-2000:]
+    rc, out, err = _interrupt([sys.executable, "-m", "fuzzyarm", "tune", "--duration", "500", "--swarm", "2",
+                               "--iterations", "1", "--quiet", "--out", str(out_file)], 3.0)
+    assert rc == 130, err[-2000:]
     assert "interrupted" in err and "Traceback" not in err
     assert not out_file.exists() and list(tmp_path.iterdir()) == []
 

@@ -148,6 +148,21 @@ Eigen::Matrix<double, N, 1> disturbance_scale(const Arm<N, S>& plant, const Eige
 
 namespace detail {
 
+// Every per-sample table to `rows` rows; `keep`: keep the first rows (shrinking after an early end).
+template <int N>
+void resize_record(SimulationResult<N>& out, long rows, bool keep) {
+  auto fit = [&](auto& table, auto... cols) {
+    if (keep) table.conservativeResize(rows, cols...);
+    else table.resize(rows, cols...);
+  };
+  fit(out.t);
+  for (auto* table : {&out.q, &out.qd, &out.q_ref, &out.qd_ref, &out.qdd_ref, &out.torque, &out.disturbance})
+    fit(*table, N);
+  fit(out.saturated_mask);
+  fit(out.fault);
+  fit(out.fuzzy_no_rule);
+}
+
 template <int N, class S, class Controller, class Reference>
 void run_loop(const Arm<N, S>& plant, Controller& controller, const Reference& reference,
               const SimulationOptions<N>& o, const Eigen::Matrix<double, N, 1>& q0,
@@ -225,15 +240,7 @@ void run_loop(const Arm<N, S>& plant, Controller& controller, const Reference& r
       break;
     }
   }
-  if (o.record && out.samples < steps) {  // keep only what ran
-    const int n = out.samples;
-    out.t.conservativeResize(n);
-    for (auto* table : {&out.q, &out.qd, &out.q_ref, &out.qd_ref, &out.qdd_ref, &out.torque, &out.disturbance})
-      table->conservativeResize(n, N);
-    out.saturated_mask.conservativeResize(n);
-    out.fault.conservativeResize(n);
-    out.fuzzy_no_rule.conservativeResize(n);
-  }
+  if (o.record && out.samples < steps) resize_record(out, out.samples, true);  // keep only what ran
   out.final_q = q.template cast<double>();
   out.final_qd = qd.template cast<double>();
   out.final_error = reference.at(out.samples * o.Ts).q - out.final_q;
@@ -245,14 +252,7 @@ void run_loop(const Arm<N, S>& plant, Controller& controller, const Reference& r
 // the caller (std::bad_alloc where exceptions exist) instead of terminating inside it.
 template <int N>
 void allocate_record(const SimulationOptions<N>& o, SimulationResult<N>& out) {
-  if (!o.record) return;
-  const long steps = sample_count(o);
-  out.t.resize(steps);
-  for (auto* table : {&out.q, &out.qd, &out.q_ref, &out.qd_ref, &out.qdd_ref, &out.torque, &out.disturbance})
-    table->resize(steps, N);
-  out.saturated_mask.resize(steps);
-  out.fault.resize(steps);
-  out.fuzzy_no_rule.resize(steps);
+  if (o.record) detail::resize_record(out, sample_count(o), false);
 }
 
 // One closed-loop run from (q0, qd0). The controller is copied, so the caller's stays as is.
