@@ -354,3 +354,11 @@ def test_tune_writes_its_gains_atomically(tmp_path):
     assert [p.name for p in tmp_path.iterdir()] == ["g.json"]  # no temporary left beside it
     spec = json.loads((tmp_path / "g.json").read_text())
     assert control.from_spec(spec, PELICAN).params["Kp"] == spec["params"]["Kp"]
+
+
+def test_load_fis_of_a_binary_file_is_a_value_error(tmp_path):
+    # On 82813f0: UnicodeDecodeError reached the user.
+    path = tmp_path / "x.fis"
+    path.write_bytes(b"[System]\nName='x'\n\xff\xfe\x00garbage")
+    with pytest.raises(ValueError, match=r"x.fis: not a text .fis file \(byte 0xff at offset 18"):
+        fuzzy.load_fis(path)

@@ -29,7 +29,11 @@ INTEGRATIONS = ("matlab", "midpoint", "exact")
 
 def load_fis(path: str | os.PathLike) -> System:
     """Read a MATLAB .fis file. Errors raise ValueError naming the file and line."""
-    text = Path(path).read_text()
+    try:
+        text = Path(path).read_bytes().decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ValueError(f"{path}: not a text .fis file (byte {exc.object[exc.start]:#04x} at offset {exc.start} "
+                         "is not UTF-8)") from None
     try:
         return System.from_fis(text)
     except ValueError as exc:
