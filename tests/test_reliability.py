@@ -129,7 +129,7 @@ _SIGINT_SCRIPT = """
         elif what == "simulate_batch":
             sim.simulate_batch([sim.Job(arm, c, ref, duration=1e5, record=False)] * 4, threads=2)
         elif what == "evaluate_batch":
-            s = fuzzy.pd_rule_base(resolution=2001)
+            s = fuzzy.pd_rule_base(resolution=20001)  # minutes without Ctrl-C
             s.evaluate_batch(np.zeros((5_000_000, 2)))
     except KeyboardInterrupt:
         print("KeyboardInterrupt after", round(time.perf_counter() - t0, 2), flush=True)
