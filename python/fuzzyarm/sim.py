@@ -170,6 +170,11 @@ def simulate(plant, controller, reference, duration: float = 3.0, **options):
     "reference"), disturbance_sigma, disturbance_Tn, measurement_sigma_q,
     measurement_sigma_qd, seed, divergence_limit, record, q0, qd0``. The controller is
     copied: the caller's instance is not stepped.
+
+    Contracts (ValueError/TypeError naming the argument): the controller's ``Ts`` equals the
+    simulation's; ``duration`` covers at least one sample and at most 10^9; ``substeps`` is an
+    integer in [1, 10000] and ``seed`` an integer >= 0. A recorded run that cannot fit in memory
+    raises MemoryError before it starts. Ctrl-C raises KeyboardInterrupt within a second.
     """
     job = Job(plant, controller, reference, duration, **options)
     p, c, r, opts, q0, qd0 = job._native()
