@@ -202,3 +202,45 @@ def test_formatting_for_people():
     assert report.fmt(float("nan")) == "-"
     assert report.fmt(1e-17) == "0" and report.fmt(3e-12) == "0" and report.fmt(2e-9) == "2e-09"
     assert report.fmt(0.012345) == "0.0123"
+
+
+def test_manifest_is_written_last_and_matches(fresh_run):
+    from fuzzyarm import outputs
+
+    out, _ = fresh_run
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert {f["path"] for f in manifest["files"]} == set(FILES)
+    assert manifest["arguments"]["seeds"] == experiment.SEEDS
+    assert outputs.verify_manifest(out) == []
+
+
+def test_an_interrupted_run_leaves_no_half_file_and_no_manifest(tmp_path, monkeypatch):
+    """Ctrl-C while the figures are written: the files already written are complete, the one
+    being written never appears under its final name, and the folder has no manifest."""
+    from fuzzyarm import outputs, plotting
+
+    out = tmp_path / "r"
+    reproduce.run(out, seeds=2, plots=False)  # a complete earlier run: its manifest must go
+    assert outputs.verify_manifest(out) == []
+
+    def interrupted(fig, path):
+        with outputs.atomic_path(path) as tmp:
+            tmp.write_bytes(b"\x89PNG half")
+            raise KeyboardInterrupt
+
+    monkeypatch.setattr(plotting, "save", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        reproduce.run(out, seeds=2, plots=True)
+    assert not (out / "fig2_tracking.png").exists()
+    assert not list(out.glob(".*"))  # no temporary left behind
+    assert (out / "claims.md").read_text().count("Verdict") >= 9  # complete
+    assert outputs.verify_manifest(out) == ["no manifest.json: the run did not finish"]
+
+
+def test_an_unwritable_out_fails_before_any_work(tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("not a folder")
+    proc = subprocess.run([sys.executable, "-m", "fuzzyarm", "reproduce", "--out", str(blocker / "sub")],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2
+    assert "simulating" not in proc.stderr and proc.stderr.count("\n") == 1, proc.stderr

@@ -6,7 +6,6 @@ Each PNG is written to a temporary name and renamed when complete.
 """
 from __future__ import annotations
 
-import os
 from pathlib import Path
 from typing import Any, Mapping
 
@@ -38,10 +37,12 @@ def _style(label: str) -> dict:
 
 
 def save(fig, path: Path) -> Path:
-    """Writes the figure to ``path`` through a temporary name in the same folder."""
-    tmp = path.with_name(f".{path.name}.tmp")
-    fig.savefig(tmp, dpi=110, format="png")
-    os.replace(tmp, path)
+    """Writes the figure to ``path`` through a temporary name in the same folder
+    (:func:`fuzzyarm.outputs.atomic_path`)."""
+    from . import outputs
+
+    with outputs.atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=110, format="png")
     return path
 
 

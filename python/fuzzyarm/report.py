@@ -1,12 +1,10 @@
-"""The files of ``fuzzyarm reproduce``: tables a person reads (no bare inf or nan), CSV, and
-writes that never leave half a file under its final name."""
+"""The text of ``fuzzyarm reproduce``'s files: tables a person reads (no bare inf or nan) and
+CSV. They are written by :mod:`fuzzyarm.outputs` (atomic, manifest last)."""
 from __future__ import annotations
 
 import csv
 import io
 import math
-import os
-from pathlib import Path
 from typing import Any, Sequence
 
 import numpy as np
@@ -173,14 +171,6 @@ def csv_text(rows: Sequence[dict], columns: Sequence[str]) -> str:
     for r in rows:
         w.writerow({k: (f"{r[k]:.10g}" if isinstance(r[k], float) else r[k]) for k in columns})
     return buf.getvalue()
-
-
-def write_atomic(path: Path, text: str) -> Path:
-    """Write to a temporary name in the same folder, then rename: a reader never sees half a file."""
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text(text)
-    os.replace(tmp, path)
-    return path
 
 
 def results_markdown(summary, rows, diags, table, header: str) -> str:

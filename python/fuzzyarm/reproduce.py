@@ -28,9 +28,12 @@ import time
 from pathlib import Path
 from typing import Callable, Optional, Sequence
 
-from . import experiment, report
+from . import experiment, outputs, report
 from .claims import claims
 from .experiment import DURATION, PROPOSED, SEED_BASE, SEEDS, STEPS, build_cases, load_gains, simulate_cases, summarize
+
+
+MANIFEST = "manifest.json"  # written last: a folder without it is an interrupted run
 
 
 def run(out_dir: str | os.PathLike = "fuzzyarm-results", gains_sources: Sequence = (), plant: str = "ours",
@@ -43,6 +46,11 @@ def run(out_dir: str | os.PathLike = "fuzzyarm-results", gains_sources: Sequence
     if int(seeds) != seeds or seeds < 2:
         raise ValueError(f"seeds must be an integer >= 2 (intervals need two draws), got {seeds}")
     t0 = time.perf_counter()
+    out = Path(out_dir)
+    # The folder is checked before any work; an old manifest goes first, so a run interrupted
+    # from here on leaves a folder without one (fuzzyarm.outputs.verify_manifest says so).
+    outputs.check_writable(out / MANIFEST, make_parents=True)
+    (out / MANIFEST).unlink(missing_ok=True)
     table = load_gains(gains_sources)
     groups = ("paper", "held-out", "readings", "pareto") if plant == "ours" else ("paper", "held-out")
     cases = build_cases(int(seeds), groups)
@@ -50,24 +58,25 @@ def run(out_dir: str | os.PathLike = "fuzzyarm-results", gains_sources: Sequence
     rows, diags, kept = simulate_cases(cases, table, defaults, plant, progress=progress)
     summary = summarize(rows)
     items = claims(rows, diags, table)
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
     header = ("# fuzzyarm reproduce: results\n\n"
               f"Pelican arm, steps from home, {DURATION:g} s at 1 kHz (RK4, 10 substeps), plant: {plant}; "
               f"{seeds} noise draws (seeds {SEED_BASE}-{SEED_BASE + seeds - 1}) per disturbed case, the same for every "
               f"controller. Gains: {'documented defaults (untuned)' if defaults else 'tuned alike (fuzzyarm.gains)'}"
               + (f", replaced from {', '.join(map(str, gains_sources))}" if gains_sources else "") + ".")
-    files = [report.write_atomic(out / "runs.csv", report.csv_text(rows, report.RUN_COLUMNS)),
-             report.write_atomic(out / "results.csv", report.csv_text(summary, report.SUMMARY_COLUMNS)),
-             report.write_atomic(out / "results.md", report.results_markdown(summary, rows, diags, table, header))]
+    files = [outputs.write_atomic(out / "runs.csv", report.csv_text(rows, report.RUN_COLUMNS)),
+             outputs.write_atomic(out / "results.csv", report.csv_text(summary, report.SUMMARY_COLUMNS)),
+             outputs.write_atomic(out / "results.md", report.results_markdown(summary, rows, diags, table, header))]
     if items:
         headline = report.condition_table(summary, "small", "certain", experiment.CONTROLLERS)
-        files.append(report.write_atomic(out / "claims.md", report.claims_markdown(items, headline)))
+        files.append(outputs.write_atomic(out / "claims.md", report.claims_markdown(items, headline)))
     if plots:
         from . import plotting
 
         progress("plotting")
         files += plotting.reproduce_figures(out, kept, STEPS, PROPOSED, experiment.pareto_points(rows) if plant == "ours" else {})
+    arguments = {"gains": [str(g) for g in gains_sources], "plant": plant, "plots": plots, "seeds": seeds,
+                 "default_gains": defaults}
+    files.append(outputs.write_manifest(out, files, arguments, name=MANIFEST, command="fuzzyarm reproduce"))
     elapsed = time.perf_counter() - t0
     progress(f"done in {elapsed:.1f} s")
     return {"rows": rows, "summary": summary, "diagnostics": diags, "claims": items, "files": files,
@@ -81,7 +90,7 @@ def _handler(args: argparse.Namespace) -> int:
     try:
         result = run(args.out, gains_sources=args.gains or (), plant=args.plant, plots=not args.no_plots,
                      seeds=args.seeds, defaults=args.default_gains, progress=progress)
-    except (ValueError, FileNotFoundError) as exc:
+    except (ValueError, FileNotFoundError) as exc:  # outputs.OutputError is a ValueError
         print(f"fuzzyarm reproduce: {exc}", file=sys.stderr)
         return 2
     for it in result["claims"]:
