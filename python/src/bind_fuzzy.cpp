@@ -59,7 +59,7 @@ void configure(PySystem& s, const std::optional<std::string>& type, const std::o
                const std::optional<std::string>& and_method, const std::optional<std::string>& or_method,
                const std::optional<std::string>& implication, const std::optional<std::string>& aggregation,
                const std::optional<std::string>& defuzz, const std::optional<std::string>& integration,
-               const std::optional<int>& resolution) {
+               const std::optional<int>& resolution, const std::optional<std::string>& input_policy) {
   if (type) s.spec.type = parse_enum<fz::FisType>(*type, "type");
   if (preset) s.spec.apply(parse_enum<fz::Preset>(*preset, "preset"));
   if (and_method) s.spec.and_op = parse_enum<fz::AndOp>(*and_method, "and_method");
@@ -70,6 +70,7 @@ void configure(PySystem& s, const std::optional<std::string>& type, const std::o
   else if (type && s.spec.type == fz::FisType::sugeno && s.spec.defuzz != fz::Defuzz::wtsum) s.spec.defuzz = fz::Defuzz::wtaver;
   if (integration) s.spec.integration = parse_enum<fz::Integration>(*integration, "integration");
   if (resolution) s.spec.resolution = *resolution;
+  if (input_policy) s.spec.input_policy = parse_enum<fz::InputPolicy>(*input_policy, "input_policy (clamp, evaluate)");
   s.touch();
 }
 
@@ -112,6 +113,7 @@ py::dict report_dict(const fz::EvalReport& r) {
   py::dict d;
   d["outputs_without_rule"] = r.outputs_without_rule;
   d["inputs_clamped"] = r.inputs_clamped;
+  d["inputs_out_of_range"] = r.inputs_out_of_range;
   d["inputs_invalid"] = r.inputs_invalid;
   d["rules_fired"] = r.rules_fired;
   return d;
@@ -125,19 +127,24 @@ void bind_fuzzy(py::module_& m) {
   py::class_<PySystem>(f, "System", R"doc(A fuzzy inference system (Mamdani or Sugeno).
 
 Build it with add_input/add_output/add_rule, then evaluate(x) or evaluate_batch(X).
-Operators: and_method min|prod, or_method max|probor, implication min|prod|bounded_prod|
-drastic_prod|kleene_dienes, aggregation max|sum|bounded_sum|probor|drastic_sum|min, or a paper
-preset (max-min, sum-min, max-bounded-product, max-drastic-product, max-bounded-sum,
-max-algebraic-sum, min-max). defuzz cog (eq. 17, center of sums) | coa (eq. 18, centroid of the
+Operators: and_method and implication take the t-norms min|prod|bounded_prod|drastic_prod|
+einstein_prod|hamacher_prod|nilpotent_min (implication also kleene_dienes); or_method and
+aggregation the s-norms max|probor|bounded_sum|drastic_sum|einstein_sum|hamacher_sum|
+nilpotent_max (aggregation also sum and min); MATLAB/Octave/fuzzylite spellings are accepted
+(bounded_difference, einstein_product, nilpotent_maximum, ...). Or a paper preset (max-min,
+sum-min, max-bounded-product, max-drastic-product, max-bounded-sum, max-algebraic-sum, min-max). defuzz cog (eq. 17, center of sums) | coa (eq. 18, centroid of the
 aggregated set) | bisector | mom | som | lom | wtaver | wtsum; integration matlab (N points with
-both ends) | midpoint (N cells) | exact. Inputs outside their range are clamped.)doc")
+both ends) | midpoint (N cells) | exact. input_policy: clamp (default for systems built here)
+inputs outside their range to it, or evaluate them as given (MATLAB; default of from_fis/
+load_fis); evaluate_report counts them in inputs_out_of_range. Sugeno outputs are not clamped
+to their range (MATLAB: it is informational).)doc")
       .def(py::init([](const std::string& name, const std::string& type, const std::optional<std::string>& preset,
                        const std::optional<std::string>& and_method, const std::optional<std::string>& or_method,
                        const std::optional<std::string>& implication, const std::optional<std::string>& aggregation,
                        const std::optional<std::string>& defuzz, const std::string& integration, int resolution) {
              auto s = std::make_unique<PySystem>();
              s->spec.name = name;
-             configure(*s, type, preset, and_method, or_method, implication, aggregation, defuzz, integration, resolution);
+             configure(*s, type, preset, and_method, or_method, implication, aggregation, defuzz, integration, resolution, std::nullopt);
              return s;
            }),
            py::arg("name") = "fuzzy", py::arg("type") = "mamdani", py::arg("preset") = py::none(),
@@ -147,7 +154,8 @@ both ends) | midpoint (N cells) | exact. Inputs outside their range are clamped.
       .def("configure", &configure, py::arg("type") = py::none(), py::arg("preset") = py::none(),
            py::arg("and_method") = py::none(), py::arg("or_method") = py::none(), py::arg("implication") = py::none(),
            py::arg("aggregation") = py::none(), py::arg("defuzz") = py::none(), py::arg("integration") = py::none(),
-           py::arg("resolution") = py::none(), "Change operators / defuzzifier / integration in place.")
+           py::arg("resolution") = py::none(), py::arg("input_policy") = py::none(),
+           "Change operators / defuzzifier / integration / input policy in place.")
       .def("add_input", [](PySystem& s, const std::string& name, std::pair<double, double> range, const py::object& terms) {
              fz::VariableSpec v; v.name = name; v.min = range.first; v.max = range.second;
              s.spec.inputs.push_back(v);
@@ -186,6 +194,11 @@ both ends) | midpoint (N cells) | exact. Inputs outside their range are clamped.
       .def_property_readonly("defuzz", [](const PySystem& s) { return fz::name_of(s.spec.defuzz); })
       .def_property_readonly("integration", [](const PySystem& s) { return fz::name_of(s.spec.integration); })
       .def_property_readonly("resolution", [](const PySystem& s) { return s.spec.resolution; })
+      .def_property("input_policy", [](const PySystem& s) { return fz::name_of(s.spec.input_policy); },
+           [](PySystem& s, const std::string& p) {
+             s.spec.input_policy = parse_enum<fz::InputPolicy>(p, "input_policy (clamp, evaluate)");
+             s.touch();
+           }, "Inputs outside their range: 'clamp' to it or 'evaluate' as given (MATLAB).")
       .def_property_readonly("num_inputs", [](const PySystem& s) { return static_cast<int>(s.spec.inputs.size()); })
       .def_property_readonly("num_outputs", [](const PySystem& s) { return static_cast<int>(s.spec.outputs.size()); })
       .def_property_readonly("num_rules", [](const PySystem& s) { return static_cast<int>(s.spec.rules.size()); })
@@ -212,7 +225,7 @@ both ends) | midpoint (N cells) | exact. Inputs outside their range are clamped.
              py::array_t<double> y(sys.num_outputs());
              const fz::EvalReport r = sys.evaluate(x.data(), y.mutable_data());
              return py::make_tuple(y, report_dict(r));
-           }, py::arg("x"), "(outputs, report dict: outputs_without_rule, inputs_clamped, inputs_invalid, rules_fired).")
+           }, py::arg("x"), "(outputs, report dict: outputs_without_rule, inputs_clamped, inputs_out_of_range, inputs_invalid, rules_fired).")
       .def("evaluate_batch", [](PySystem& s, py::array_t<double, py::array::c_style | py::array::forcecast> X, const std::string& scalar, bool return_counts) -> py::object {
              py::array_t<int> counts;
              py::array_t<double> Y;

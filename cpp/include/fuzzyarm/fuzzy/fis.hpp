@@ -1,10 +1,18 @@
 // MATLAB .fis text files: parse_fis(text) -> SystemSpec, to_fis(spec) -> text (round trip exact:
-// numbers are written with 17 significant digits). Errors carry the line number.
+// numbers are written in the shortest form that reads back exactly). Errors carry the line number.
 // Operator names: MATLAB's (min, prod, max, probor, sum, centroid, bisector, mom, som, lom,
-// wtaver, wtsum) and, for the others, fuzzylite's spelling (bounded_difference, drastic_product,
-// bounded_sum, drastic_sum); COG (eq. 17, center of sums) is 'centerofsums'. Settings MATLAB has no
-// key for (integration mode, resolution, output default) are stored in "%fuzzyarm" comment lines,
-// which other readers ignore.
+// wtaver, wtsum) and, for the others, the Octave toolkit's and fuzzylite's spelling
+// (bounded_difference, drastic_product, einstein_product, hamacher_product, nilpotent_minimum,
+// bounded_sum, drastic_sum, einstein_sum, hamacher_sum, nilpotent_maximum); COG (eq. 17, center of
+// sums) is 'centerofsums'. Settings MATLAB has no key for (integration mode, resolution, output
+// default, input policy) are stored in "%fuzzyarm" comment lines, which other readers ignore.
+//
+// The reader takes what MATLAB's and Octave's readfis take: keys in any order inside a section
+// (MF lines too, placed by their number), spaces around '=', ':' and ',', single or double quotes,
+// '%' and '#' comments (whole lines or after a value), CRLF line ends, and old-format parameter
+// vectors padded with zeros to a common length (the leading parameters are used; nonzero extras
+// are an error naming the line and the MF). A system read from a file evaluates out-of-range
+// inputs as given (InputPolicy::evaluate, MATLAB's semantics) unless its file says otherwise.
 #pragma once
 
 #include <cmath>
@@ -37,9 +45,49 @@ inline std::string trim(const std::string& s) {
   while (b > a && (s[b - 1] == ' ' || s[b - 1] == '\t' || s[b - 1] == '\r')) --b;
   return s.substr(a, b - a);
 }
+inline bool is_quote(char c) { return c == '\'' || c == '"'; }
 inline bool unquote(const std::string& v, std::string* out) {
-  if (v.size() >= 2 && v.front() == '\'' && v.back() == '\'') { *out = v.substr(1, v.size() - 2); return true; }
+  if (v.size() >= 2 && is_quote(v.front()) && v.back() == v.front()) { *out = v.substr(1, v.size() - 2); return true; }
   return false;
+}
+// Cuts a '%' or '#' comment that starts outside quotes.
+inline std::string strip_comment(const std::string& line) {
+  char q = 0;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (q) { if (c == q) q = 0; }
+    else if (is_quote(c)) q = c;
+    else if (c == '%' || c == '#') return trim(line.substr(0, i));
+  }
+  return line;
+}
+inline void skip_space(const std::string& v, std::size_t* i) {
+  while (*i < v.size() && (v[*i] == ' ' || v[*i] == '\t')) ++*i;
+}
+// Reads a quoted string at *i (after spaces), either quote style.
+inline bool read_quoted(const std::string& v, std::size_t* i, std::string* out) {
+  skip_space(v, i);
+  if (*i >= v.size() || !is_quote(v[*i])) return false;
+  const std::size_t end = v.find(v[*i], *i + 1);
+  if (end == std::string::npos) return false;
+  *out = v.substr(*i + 1, end - *i - 1);
+  *i = end + 1;
+  return true;
+}
+inline bool read_char(const std::string& v, std::size_t* i, char c) {
+  skip_space(v, i);
+  if (*i >= v.size() || v[*i] != c) return false;
+  ++*i;
+  return true;
+}
+// An MF value: 'name' : 'type' , [params] (spaces anywhere between the parts, comma optional).
+inline bool parse_mf_value(const std::string& v, std::string* name, std::string* kind, std::string* params) {
+  std::size_t i = 0;
+  if (!read_quoted(v, &i, name) || !read_char(v, &i, ':') || !read_quoted(v, &i, kind)) return false;
+  read_char(v, &i, ',');
+  skip_space(v, &i);
+  *params = v.substr(i);
+  return true;
 }
 inline bool parse_vector(const std::string& v, std::vector<double>* out) {
   std::string s = trim(v);
@@ -61,12 +109,21 @@ inline bool parse_int(const std::string& s, int* v) {
   *v = static_cast<int>(d);
   return true;
 }
+// The names MATLAB writes, else the Octave toolkit's / fuzzylite's.
+inline const char* fis_name(AndOp v) {
+  constexpr const char* n[] = {"min", "prod", "bounded_difference", "drastic_product", "einstein_product", "hamacher_product", "nilpotent_minimum"};
+  return n[static_cast<int>(v)];
+}
+inline const char* fis_name(OrOp v) {
+  constexpr const char* n[] = {"max", "probor", "bounded_sum", "drastic_sum", "einstein_sum", "hamacher_sum", "nilpotent_maximum"};
+  return n[static_cast<int>(v)];
+}
 inline const char* fis_name(Implication v) {
-  constexpr const char* n[] = {"min", "prod", "bounded_difference", "drastic_product", "kleene_dienes"};
+  constexpr const char* n[] = {"min", "prod", "bounded_difference", "drastic_product", "kleene_dienes", "einstein_product", "hamacher_product", "nilpotent_minimum"};
   return n[static_cast<int>(v)];
 }
 inline const char* fis_name(Aggregation v) {
-  constexpr const char* n[] = {"max", "sum", "bounded_sum", "probor", "drastic_sum", "min"};
+  constexpr const char* n[] = {"max", "sum", "bounded_sum", "probor", "drastic_sum", "min", "einstein_sum", "hamacher_sum", "nilpotent_maximum"};
   return n[static_cast<int>(v)];
 }
 inline const char* fis_name(Defuzz v) {
@@ -81,10 +138,12 @@ inline std::string to_fis(const SystemSpec& s) {
   o += "[System]\nName='" + s.name + "'\nType='" + name_of(s.type) + "'\nVersion=2.0\n";
   o += "NumInputs=" + std::to_string(s.inputs.size()) + "\nNumOutputs=" + std::to_string(s.outputs.size()) +
        "\nNumRules=" + std::to_string(s.rules.size()) + "\n";
-  o += std::string("AndMethod='") + name_of(s.and_op) + "'\nOrMethod='" + name_of(s.or_op) + "'\nImpMethod='" +
+  o += std::string("AndMethod='") + detail::fis_name(s.and_op) + "'\nOrMethod='" + detail::fis_name(s.or_op) + "'\nImpMethod='" +
        detail::fis_name(s.implication) + "'\nAggMethod='" + detail::fis_name(s.aggregation) + "'\nDefuzzMethod='" +
        detail::fis_name(s.defuzz) + "'\n";
   o += std::string("%fuzzyarm Integration='") + name_of(s.integration) + "'\n%fuzzyarm Resolution=" + std::to_string(s.resolution) + "\n";
+  // A file without this line evaluates out-of-range inputs as given (MATLAB).
+  if (s.input_policy == InputPolicy::clamp) o += "%fuzzyarm InputPolicy='clamp'\n";
   for (int io = 0; io < 2; ++io) {
     const auto& vars = io == 0 ? s.inputs : s.outputs;
     for (std::size_t v = 0; v < vars.size(); ++v) {
@@ -110,12 +169,42 @@ inline std::string to_fis(const SystemSpec& s) {
   return o;
 }
 
+namespace detail {
+// An MF line read but not yet checked: its checks need the system type and NumInputs, which
+// may come later in [System] (any key order).
+struct PendingMf {
+  int line, io, var, index;  // index: the k of "MFk", 1-based
+  TermSpec term;
+};
+// Old MATLAB files pad every parameter vector with zeros to one length: keep the leading
+// parameters, refuse nonzero extras (they would be silently ignored otherwise).
+inline Status unpad(const PendingMf& mf, const VariableSpec& var, int n_in, TermSpec* t) {
+  const int np = mf_param_count(t->kind, n_in);
+  if (static_cast<int>(t->params.size()) <= np) return Status::success();
+  for (std::size_t k = static_cast<std::size_t>(np); k < t->params.size(); ++k)
+    if (t->params[k] != 0.0) {
+      Error e = Error::make(mf.io ? "output '" : "input '", var.name.c_str(), "' MF", mf.index, " '", t->name.c_str(), "' (",
+                            mf_name(t->kind), ") has ", static_cast<int>(t->params.size()), " parameters [");
+      for (std::size_t j = 0; j < t->params.size(); ++j) { if (j) e.append(' '); e.append(t->params[j]); }
+      e.append("], needs ");
+      e.append(np);
+      e.append(": extra parameters must be 0 (old-format padding)");
+      return e;
+    }
+  t->params.resize(static_cast<std::size_t>(np));
+  return Status::success();
+}
+}  // namespace detail
+
 inline Result<SystemSpec> parse_fis(const std::string& text) {
   SystemSpec s;
   s.name.clear();
+  s.input_policy = InputPolicy::evaluate;  // MATLAB's semantics unless the file says clamp
   enum class Sec { none, system, input, output, rules } sec = Sec::none;
   int cur = -1, num_in = -1, num_out = -1, num_rules = -1;
   std::vector<int> num_mfs_in, num_mfs_out;
+  std::vector<detail::PendingMf> mfs;
+  std::vector<int> rule_lines;
   int line_no = 0;
   std::size_t pos = 0;
   auto err = [&](auto... parts) { return Error::make("line ", line_no, ": ", parts...); };
@@ -127,9 +216,10 @@ inline Result<SystemSpec> parse_fis(const std::string& text) {
     ++line_no;
     bool ext = false;
     if (line.rfind("%fuzzyarm", 0) == 0) { ext = true; line = detail::trim(line.substr(9)); }
-    else if (line.empty() || line[0] == '%' || line[0] == '#') continue;
+    else line = detail::strip_comment(line);
+    if (line.empty()) continue;
     if (!ext && line.front() == '[' && line.back() == ']') {
-      const std::string name = line.substr(1, line.size() - 2);
+      const std::string name = detail::trim(line.substr(1, line.size() - 2));
       if (name == "System") sec = Sec::system;
       else if (name == "Rules") {
         sec = Sec::rules;
@@ -140,6 +230,7 @@ inline Result<SystemSpec> parse_fis(const std::string& text) {
         if (!detail::parse_int(name.substr(in ? 5 : 6), &k)) return err("bad section name [", name.c_str(), "]");
         auto& vars = in ? s.inputs : s.outputs;
         if (k != static_cast<int>(vars.size()) + 1) return err("section [", name.c_str(), "] out of order (expected ", static_cast<int>(vars.size()) + 1, ")");
+        if (k > (in ? kMaxInputs : kMaxOutputs)) return err("section [", name.c_str(), "]: at most ", in ? kMaxInputs : kMaxOutputs, in ? " inputs" : " outputs");
         vars.emplace_back();
         vars.back().name.clear();
         (in ? num_mfs_in : num_mfs_out).push_back(-1);
@@ -172,16 +263,14 @@ inline Result<SystemSpec> parse_fis(const std::string& text) {
       r.use_or = c == 2;
       if (static_cast<int>(r.antecedent.size()) != num_in) return err("rule has ", static_cast<int>(r.antecedent.size()), " antecedent indices, NumInputs is ", num_in);
       if (static_cast<int>(r.consequent.size()) != num_out) return err("rule has ", static_cast<int>(r.consequent.size()), " consequent indices, NumOutputs is ", num_out);
-      for (int i = 0; i < num_in; ++i) {
-        const int nt = i < static_cast<int>(s.inputs.size()) ? static_cast<int>(s.inputs[i].terms.size()) : 0;
-        if (r.antecedent[i] < -nt || r.antecedent[i] > nt) return err("rule input ", i + 1, " index ", r.antecedent[i], " out of range [-", nt, ", ", nt, "]");
-      }
-      for (int o = 0; o < num_out; ++o) {
-        const int nt = o < static_cast<int>(s.outputs.size()) ? static_cast<int>(s.outputs[o].terms.size()) : 0;
-        if (r.consequent[o] < -nt || r.consequent[o] > nt) return err("rule output ", o + 1, " index ", r.consequent[o], " out of range [-", nt, ", ", nt, "]");
-      }
+      // Term indices are checked at the end (MF lines may follow in any order); bound them here
+      // so the int8 rule tables cannot overflow.
+      for (int k : r.antecedent) if (k < -kMaxTerms || k > kMaxTerms) return err("rule input index ", k, " out of range [-", kMaxTerms, ", ", kMaxTerms, "]");
+      for (int k : r.consequent) if (k < -kMaxTerms || k > kMaxTerms) return err("rule output index ", k, " out of range [-", kMaxTerms, ", ", kMaxTerms, "]");
       if (!std::isfinite(r.weight) || r.weight < 0 || r.weight > 1) return err("rule weight ", r.weight, " not in [0, 1]");
       s.rules.push_back(r);
+      rule_lines.push_back(line_no);
+      if (static_cast<int>(s.rules.size()) > kMaxRules) return err("more than ", kMaxRules, " rules (FUZZYARM_FUZZY_MAX_RULES)");
       continue;
     }
     const std::size_t eq = line.find('=');
@@ -190,8 +279,7 @@ inline Result<SystemSpec> parse_fis(const std::string& text) {
     std::string str;
     const bool quoted = detail::unquote(val, &str);
     if (sec == Sec::system) {
-      auto need_str = [&]() { return quoted; };
-      if (key == "Name") { if (!need_str()) return err("Name must be quoted"); s.name = str; }
+      if (key == "Name") { if (!quoted) return err("Name must be quoted"); s.name = str; }
       else if (key == "Type") { if (!quoted || !parse_name(str.c_str(), &s.type)) return err("unknown Type ", val.c_str(), " (mamdani or sugeno)"); }
       else if (key == "Version") {}
       else if (key == "NumInputs") {
@@ -204,13 +292,14 @@ inline Result<SystemSpec> parse_fis(const std::string& text) {
         if (num_out > kMaxOutputs) return err("NumOutputs is ", num_out, "; the engine supports at most ", kMaxOutputs, " (FUZZYARM_FUZZY_MAX_OUTPUTS)");
       }
       else if (key == "NumRules") { if (!detail::parse_int(val, &num_rules) || num_rules < 0) return err("NumRules '", val.c_str(), "' is not an integer >= 0"); }
-      else if (key == "AndMethod") { if (!quoted || !parse_name(str.c_str(), &s.and_op)) return err("unknown AndMethod ", val.c_str(), " (min, prod)"); }
-      else if (key == "OrMethod") { if (!quoted || !parse_name(str.c_str(), &s.or_op)) return err("unknown OrMethod ", val.c_str(), " (max, probor)"); }
+      else if (key == "AndMethod") { if (!quoted || !parse_name(str.c_str(), &s.and_op)) return err("unknown AndMethod ", val.c_str(), " (min, prod, bounded_difference, drastic_product, einstein_product, hamacher_product, nilpotent_minimum)"); }
+      else if (key == "OrMethod") { if (!quoted || !parse_name(str.c_str(), &s.or_op)) return err("unknown OrMethod ", val.c_str(), " (max, probor, bounded_sum, drastic_sum, einstein_sum, hamacher_sum, nilpotent_maximum)"); }
       else if (key == "ImpMethod") { if (!quoted || !parse_name(str.c_str(), &s.implication)) return err("unknown ImpMethod ", val.c_str()); }
       else if (key == "AggMethod") { if (!quoted || !parse_name(str.c_str(), &s.aggregation)) return err("unknown AggMethod ", val.c_str()); }
       else if (key == "DefuzzMethod") { if (!quoted || !parse_name(str.c_str(), &s.defuzz)) return err("unknown DefuzzMethod ", val.c_str()); }
       else if (key == "Integration") { if (!quoted || !parse_name(str.c_str(), &s.integration)) return err("unknown Integration ", val.c_str(), " (matlab, midpoint, exact)"); }
       else if (key == "Resolution") { if (!detail::parse_int(val, &s.resolution)) return err("Resolution '", val.c_str(), "' is not an integer"); }
+      else if (key == "InputPolicy" && ext) { if (!quoted || !parse_name(str.c_str(), &s.input_policy)) return err("unknown InputPolicy ", val.c_str(), " (clamp, evaluate)"); }
       else if (!ext) return err("unknown [System] key '", key.c_str(), "'");
     } else if (sec == Sec::input || sec == Sec::output) {
       const bool in = sec == Sec::input;
@@ -223,28 +312,23 @@ inline Result<SystemSpec> parse_fis(const std::string& text) {
         var.min = r[0];
         var.max = r[1];
         if (!(var.min < var.max)) return err("Range [", var.min, " ", var.max, "] is empty: need min < max");
-      } else if (key == "NumMFs") { if (!detail::parse_int(val, &nmf) || nmf < 0) return err("NumMFs '", val.c_str(), "' is not an integer"); }
+      } else if (key == "NumMFs") {
+        if (!detail::parse_int(val, &nmf) || nmf < 0) return err("NumMFs '", val.c_str(), "' is not an integer");
+        if (nmf > kMaxTerms) return err("NumMFs is ", nmf, "; at most ", kMaxTerms, " (FUZZYARM_FUZZY_MAX_TERMS)");
+      }
       else if (key == "Default" && ext) { if (!detail::parse_double(val, &var.default_value)) return err("Default '", val.c_str(), "' is not a number"); }
       else if (key.rfind("MF", 0) == 0) {
         int k;
-        if (!detail::parse_int(key.substr(2), &k) || k != static_cast<int>(var.terms.size()) + 1) return err("membership function key '", key.c_str(), "' out of order");
-        // 'name':'type',[params]
-        // Search after the opening quote: a line starting ':'... has no name (libFuzzer finding).
-        const std::size_t c1 = val.find("':'", 1);
-        const std::size_t c2 = val.find("',");
-        if (val.empty() || val[0] != '\'' || c1 == std::string::npos || c2 == std::string::npos || c2 < c1 + 3)
+        if (!detail::parse_int(key.substr(2), &k) || k < 1 || k > kMaxTerms) return err("membership function key '", key.c_str(), "' is not MF1 ... MF", kMaxTerms);
+        for (const detail::PendingMf& m : mfs)
+          if (m.io == (in ? 0 : 1) && m.var == cur && m.index == k) return err("membership function ", key.c_str(), " appears twice (first on line ", m.line, ")");
+        detail::PendingMf mf{line_no, in ? 0 : 1, cur, k, {}};
+        std::string kind, params;
+        if (!detail::parse_mf_value(val, &mf.term.name, &kind, &params))
           return err("membership function must look like 'name':'trimf',[a b c], got ", val.c_str());
-        TermSpec t;
-        t.name = val.substr(1, c1 - 1);
-        const std::string kind = val.substr(c1 + 3, c2 - c1 - 3);
-        if (!mf_from_name(kind.c_str(), &t.kind)) return err("unknown membership function type '", kind.c_str(), "'");
-        if (!detail::parse_vector(val.substr(c2 + 2), &t.params)) return err("parameters of '", t.name.c_str(), "' must be [numbers], got ", val.substr(c2 + 2).c_str());
-        if (num_in < 0) return err("membership function before NumInputs in [System]");
-        SystemSpec probe;
-        probe.type = s.type;
-        probe.inputs.resize(num_in);
-        if (Status st = validate_term(probe, !in, var, t); !st) return err(st.error().message());
-        var.terms.push_back(t);
+        if (!mf_from_name(kind.c_str(), &mf.term.kind)) return err("unknown membership function type '", kind.c_str(), "'");
+        if (!detail::parse_vector(params, &mf.term.params)) return err("parameters of '", mf.term.name.c_str(), "' must be [numbers], got ", params.c_str());
+        mfs.push_back(std::move(mf));
       } else if (!ext) return err("unknown key '", key.c_str(), "'");
     } else {
       return err("key '", key.c_str(), "' outside a section");
@@ -254,13 +338,42 @@ inline Result<SystemSpec> parse_fis(const std::string& text) {
   if (num_in < 0 || num_out < 0) return Error::make("file has no [System] section with NumInputs and NumOutputs");
   if (static_cast<int>(s.inputs.size()) != num_in) return Error::make("NumInputs is ", num_in, " but the file has ", static_cast<int>(s.inputs.size()), " [Input] sections");
   if (static_cast<int>(s.outputs.size()) != num_out) return Error::make("NumOutputs is ", num_out, " but the file has ", static_cast<int>(s.outputs.size()), " [Output] sections");
+  // Place the MF lines by their number, then check them with the final type and NumInputs.
   for (int io = 0; io < 2; ++io)
     for (std::size_t v = 0; v < (io ? s.outputs : s.inputs).size(); ++v) {
-      const VariableSpec& var = (io ? s.outputs : s.inputs)[v];
+      VariableSpec& var = (io ? s.outputs : s.inputs)[v];
+      int count = 0;
+      for (const detail::PendingMf& m : mfs) count += m.io == io && m.var == static_cast<int>(v);
+      var.terms.resize(static_cast<std::size_t>(count));
+      for (const detail::PendingMf& m : mfs) {
+        if (m.io != io || m.var != static_cast<int>(v)) continue;
+        line_no = m.line;
+        if (m.index > count)
+          return err(io ? "output '" : "input '", var.name.c_str(), "' has ", count, " MF lines but one is MF", m.index);
+        TermSpec t = m.term;
+        if (Status st = detail::unpad(m, var, num_in, &t); !st) return err(st.error().message());
+        SystemSpec probe;
+        probe.type = s.type;
+        probe.inputs.resize(static_cast<std::size_t>(num_in));
+        if (Status st = validate_term(probe, io == 1, var, t); !st) return err(st.error().message());
+        var.terms[static_cast<std::size_t>(m.index - 1)] = std::move(t);
+      }
+      line_no = 0;
       const int n = (io ? num_mfs_out : num_mfs_in)[v];
-      if (n >= 0 && n != static_cast<int>(var.terms.size()))
-        return Error::make(io ? "output '" : "input '", var.name.c_str(), "' NumMFs is ", n, " but ", static_cast<int>(var.terms.size()), " MF lines follow");
+      if (n >= 0 && n != count)
+        return Error::make(io ? "output '" : "input '", var.name.c_str(), "' NumMFs is ", n, " but ", count, " MF lines follow");
     }
+  for (std::size_t r = 0; r < s.rules.size(); ++r)
+    for (int io = 0; io < 2; ++io) {
+      const auto& idx = io ? s.rules[r].consequent : s.rules[r].antecedent;
+      for (std::size_t i = 0; i < idx.size(); ++i) {
+        const int nt = static_cast<int>((io ? s.outputs : s.inputs)[i].terms.size());
+        line_no = rule_lines[r];
+        if (idx[i] < -nt || idx[i] > nt)
+          return err("rule ", io ? "output " : "input ", static_cast<int>(i + 1), " index ", idx[i], " out of range [-", nt, ", ", nt, "]");
+      }
+    }
+  line_no = 0;
   if (num_rules >= 0 && num_rules != static_cast<int>(s.rules.size()))
     return Error::make("NumRules is ", num_rules, " but [Rules] has ", static_cast<int>(s.rules.size()), " rules");
   if (Status st = validate(s); !st) return st.error();

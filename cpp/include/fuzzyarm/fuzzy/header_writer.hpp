@@ -90,7 +90,9 @@ std::string header_source(const System<S>& sys, const std::string& ident) {
        en("Defuzz", static_cast<int>(v.defuzz)) + ", " + en("Integration", static_cast<int>(v.integration)) + ",\n  " +
        std::to_string(v.n_in) + ", " + std::to_string(v.n_out) + ", " + std::to_string(v.n_rules) + ", " + std::to_string(v.resolution) +
        ", " + std::to_string(v.mask_words) + ",\n  inputs, outputs, in_terms, out_terms, " + xs + ", " + samples + ", " + coefs +
-       ",\n  " + ant + ", " + con + ", " + wt + ", " + ro + ", " + masks + "};\n";
+       ",\n  " + ant + ", " + con + ", " + wt + ", " + ro + ", " + masks +
+       // Written only when not the default, so headers of clamping systems stay as they were.
+       (v.input_policy == InputPolicy::clamp ? std::string() : ", " + en("InputPolicy", static_cast<int>(v.input_policy))) + "};\n";
   o += "}  // namespace " + ident + "\n}  // namespace fuzzyarm_generated\n";
   return o;
 }

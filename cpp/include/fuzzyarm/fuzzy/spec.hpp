@@ -48,14 +48,26 @@ constexpr int kMaxResolution = FUZZYARM_FUZZY_MAX_RESOLUTION;
 static_assert(kMaxTerms <= 127, "term indices are stored as int8");
 
 enum class FisType : std::uint8_t { mamdani, sugeno };
-enum class AndOp : std::uint8_t { min, prod };
-enum class OrOp : std::uint8_t { max, probor };
-// Implication t(w, mu): min, product, bounded product max(0, w + mu - 1), drastic product,
-// and Kleene-Dienes max(1 - w, mu) (only with min aggregation: the paper's "min-max").
-enum class Implication : std::uint8_t { min, prod, bounded_prod, drastic_prod, kleene_dienes };
-// Aggregation s(a, b) over rules: max, plain sum (not clipped), bounded sum min(1, a + b),
-// algebraic sum a + b - ab (probor), drastic sum, and min (only with Kleene-Dienes).
-enum class Aggregation : std::uint8_t { max, sum, bounded_sum, probor, drastic_sum, min };
+// The t-norms and s-norms of MATLAB, Octave's fuzzy-logic-toolkit and fuzzylite (names below).
+// Rule AND: t(a, b): min, algebraic product ab, bounded (Lukasiewicz) max(0, a + b - 1), drastic
+// (b if a = 1, a if b = 1, else 0), Einstein ab / (2 - (a + b - ab)), Hamacher ab / (a + b - ab)
+// (0 at a = b = 0), nilpotent minimum (min(a, b) if a + b > 1, else 0).
+enum class AndOp : std::uint8_t { min, prod, bounded_prod, drastic_prod, einstein_prod, hamacher_prod, nilpotent_min };
+// Rule OR: s(a, b): max, algebraic sum a + b - ab (probor), bounded min(1, a + b), drastic (b if
+// a = 0, a if b = 0, else 1), Einstein (a + b) / (1 + ab), Hamacher (a + b - 2ab) / (1 - ab) (1 at
+// ab = 1), nilpotent maximum (max(a, b) if a + b < 1, else 1).
+enum class OrOp : std::uint8_t { max, probor, bounded_sum, drastic_sum, einstein_sum, hamacher_sum, nilpotent_max };
+// Implication t(w, mu): the t-norms above, and Kleene-Dienes max(1 - w, mu) (only with min
+// aggregation: the paper's "min-max"). Values are stored in generated headers: append only.
+enum class Implication : std::uint8_t { min, prod, bounded_prod, drastic_prod, kleene_dienes, einstein_prod, hamacher_prod, nilpotent_min };
+// Aggregation s(a, b) over rules: the s-norms above, plain sum (not clipped), and min (only with
+// Kleene-Dienes). Append only (generated headers store the values).
+enum class Aggregation : std::uint8_t { max, sum, bounded_sum, probor, drastic_sum, min, einstein_sum, hamacher_sum, nilpotent_max };
+// Inputs outside their range: clamp to it (the built-in controllers' rule bases; fixed point
+// always clamps, its saturating arithmetic would anyway), or evaluate every membership function
+// at the given value (MATLAB's evalfis and fuzzylite; the default of systems read from a .fis).
+// Either way EvalReport::inputs_out_of_range counts them.
+enum class InputPolicy : std::uint8_t { clamp, evaluate };
 // cog: eq. 17, centroid of the sum of the rule outputs ("center of sums", ignores aggregation);
 // coa: eq. 18, centroid of the aggregated set (MATLAB's and fuzzylite's "centroid").
 enum class Defuzz : std::uint8_t { cog, coa, bisector, mom, som, lom, wtaver, wtsum };
@@ -71,16 +83,23 @@ enum class Preset : std::uint8_t {
   max_min, sum_min, max_bounded_product, max_drastic_product, max_bounded_sum, max_algebraic_sum, min_max
 };
 
-inline const char* name_of(AndOp v) noexcept { return v == AndOp::min ? "min" : "prod"; }
-inline const char* name_of(OrOp v) noexcept { return v == OrOp::max ? "max" : "probor"; }
+inline const char* name_of(AndOp v) noexcept {
+  constexpr const char* n[] = {"min", "prod", "bounded_prod", "drastic_prod", "einstein_prod", "hamacher_prod", "nilpotent_min"};
+  return n[static_cast<int>(v)];
+}
+inline const char* name_of(OrOp v) noexcept {
+  constexpr const char* n[] = {"max", "probor", "bounded_sum", "drastic_sum", "einstein_sum", "hamacher_sum", "nilpotent_max"};
+  return n[static_cast<int>(v)];
+}
 inline const char* name_of(Implication v) noexcept {
-  constexpr const char* n[] = {"min", "prod", "bounded_prod", "drastic_prod", "kleene_dienes"};
+  constexpr const char* n[] = {"min", "prod", "bounded_prod", "drastic_prod", "kleene_dienes", "einstein_prod", "hamacher_prod", "nilpotent_min"};
   return n[static_cast<int>(v)];
 }
 inline const char* name_of(Aggregation v) noexcept {
-  constexpr const char* n[] = {"max", "sum", "bounded_sum", "probor", "drastic_sum", "min"};
+  constexpr const char* n[] = {"max", "sum", "bounded_sum", "probor", "drastic_sum", "min", "einstein_sum", "hamacher_sum", "nilpotent_max"};
   return n[static_cast<int>(v)];
 }
+inline const char* name_of(InputPolicy v) noexcept { return v == InputPolicy::clamp ? "clamp" : "evaluate"; }
 inline const char* name_of(Defuzz v) noexcept {
   constexpr const char* n[] = {"cog", "coa", "bisector", "mom", "som", "lom", "wtaver", "wtsum"};
   return n[static_cast<int>(v)];
@@ -100,36 +119,77 @@ namespace detail {
 inline bool eq(const char* a, const char* b) noexcept { return std::strcmp(a, b) == 0; }
 }  // namespace detail
 
-// Parsers accept our names and common aliases (MATLAB / fuzzylite spellings).
+// Parsers accept our names and the MATLAB, Octave and fuzzylite spellings (fuzzylite's .fis names
+// and its class names). One table per norm family: AND and implication share the t-norms, OR and
+// aggregation the s-norms.
+namespace detail {
+struct NormName {
+  const char* name;
+  int t;  // t-norm index (AndOp / Implication numbering of the shared kinds), -1: not a t-norm
+};
+// Index k of a t-norm means AndOp k; Implication numbering differs (kleene_dienes sits at 4).
+inline int tnorm_index(const char* s) noexcept {
+  static constexpr NormName names[] = {
+      {"min", 0}, {"minimum", 0}, {"Minimum", 0},
+      {"prod", 1}, {"product", 1}, {"algebraic_product", 1}, {"AlgebraicProduct", 1},
+      {"bounded_prod", 2}, {"bounded_product", 2}, {"bounded_difference", 2}, {"lukasiewicz", 2}, {"BoundedDifference", 2},
+      {"drastic_prod", 3}, {"drastic_product", 3}, {"DrasticProduct", 3},
+      {"einstein_prod", 4}, {"einstein_product", 4}, {"EinsteinProduct", 4},
+      {"hamacher_prod", 5}, {"hamacher_product", 5}, {"HamacherProduct", 5},
+      {"nilpotent_min", 6}, {"nilpotent_minimum", 6}, {"NilpotentMinimum", 6}};
+  for (const NormName& n : names)
+    if (eq(s, n.name)) return n.t;
+  return -1;
+}
+inline int snorm_index(const char* s) noexcept {  // OrOp numbering
+  static constexpr NormName names[] = {
+      {"max", 0}, {"maximum", 0}, {"Maximum", 0},
+      {"probor", 1}, {"algebraic_sum", 1}, {"AlgebraicSum", 1},
+      {"bounded_sum", 2}, {"lukasiewicz_sum", 2}, {"BoundedSum", 2},
+      {"drastic_sum", 3}, {"DrasticSum", 3},
+      {"einstein_sum", 4}, {"EinsteinSum", 4},
+      {"hamacher_sum", 5}, {"HamacherSum", 5},
+      {"nilpotent_max", 6}, {"nilpotent_maximum", 6}, {"NilpotentMaximum", 6}};
+  for (const NormName& n : names)
+    if (eq(s, n.name)) return n.t;
+  return -1;
+}
+}  // namespace detail
+
 inline bool parse_name(const char* s, AndOp* v) noexcept {
-  using detail::eq;
-  if (eq(s, "min") || eq(s, "minimum")) { *v = AndOp::min; return true; }
-  if (eq(s, "prod") || eq(s, "product") || eq(s, "algebraic_product")) { *v = AndOp::prod; return true; }
-  return false;
+  const int k = detail::tnorm_index(s);
+  if (k < 0) return false;
+  *v = static_cast<AndOp>(k);
+  return true;
 }
 inline bool parse_name(const char* s, OrOp* v) noexcept {
-  using detail::eq;
-  if (eq(s, "max") || eq(s, "maximum")) { *v = OrOp::max; return true; }
-  if (eq(s, "probor") || eq(s, "algebraic_sum")) { *v = OrOp::probor; return true; }
-  return false;
+  const int k = detail::snorm_index(s);
+  if (k < 0) return false;
+  *v = static_cast<OrOp>(k);
+  return true;
 }
 inline bool parse_name(const char* s, Implication* v) noexcept {
-  using detail::eq;
-  if (eq(s, "min") || eq(s, "minimum")) { *v = Implication::min; return true; }
-  if (eq(s, "prod") || eq(s, "product") || eq(s, "algebraic_product")) { *v = Implication::prod; return true; }
-  if (eq(s, "bounded_prod") || eq(s, "bounded_difference") || eq(s, "bounded_product")) { *v = Implication::bounded_prod; return true; }
-  if (eq(s, "drastic_prod") || eq(s, "drastic_product")) { *v = Implication::drastic_prod; return true; }
-  if (eq(s, "kleene_dienes")) { *v = Implication::kleene_dienes; return true; }
-  return false;
+  constexpr Implication from_t[] = {Implication::min, Implication::prod, Implication::bounded_prod, Implication::drastic_prod,
+                                    Implication::einstein_prod, Implication::hamacher_prod, Implication::nilpotent_min};
+  if (detail::eq(s, "kleene_dienes")) { *v = Implication::kleene_dienes; return true; }
+  const int k = detail::tnorm_index(s);
+  if (k < 0) return false;
+  *v = from_t[k];
+  return true;
 }
 inline bool parse_name(const char* s, Aggregation* v) noexcept {
-  using detail::eq;
-  if (eq(s, "max") || eq(s, "maximum")) { *v = Aggregation::max; return true; }
-  if (eq(s, "sum") || eq(s, "unbounded_sum")) { *v = Aggregation::sum; return true; }
-  if (eq(s, "bounded_sum")) { *v = Aggregation::bounded_sum; return true; }
-  if (eq(s, "probor") || eq(s, "algebraic_sum")) { *v = Aggregation::probor; return true; }
-  if (eq(s, "drastic_sum")) { *v = Aggregation::drastic_sum; return true; }
-  if (eq(s, "min") || eq(s, "minimum")) { *v = Aggregation::min; return true; }
+  constexpr Aggregation from_s[] = {Aggregation::max, Aggregation::probor, Aggregation::bounded_sum, Aggregation::drastic_sum,
+                                    Aggregation::einstein_sum, Aggregation::hamacher_sum, Aggregation::nilpotent_max};
+  if (detail::eq(s, "sum") || detail::eq(s, "unbounded_sum") || detail::eq(s, "UnboundedSum")) { *v = Aggregation::sum; return true; }
+  if (detail::eq(s, "min") || detail::eq(s, "minimum")) { *v = Aggregation::min; return true; }
+  const int k = detail::snorm_index(s);
+  if (k < 0) return false;
+  *v = from_s[k];
+  return true;
+}
+inline bool parse_name(const char* s, InputPolicy* v) noexcept {
+  if (detail::eq(s, "clamp")) { *v = InputPolicy::clamp; return true; }
+  if (detail::eq(s, "evaluate")) { *v = InputPolicy::evaluate; return true; }
   return false;
 }
 inline bool parse_name(const char* s, Defuzz* v) noexcept {
@@ -199,6 +259,7 @@ struct SystemSpec {
   Defuzz defuzz = Defuzz::coa;
   Integration integration = Integration::matlab;
   int resolution = 101;
+  InputPolicy input_policy = InputPolicy::clamp;  // parse_fis sets evaluate (MATLAB's semantics)
   std::vector<VariableSpec> inputs, outputs;
   std::vector<RuleSpec> rules;
 
@@ -386,6 +447,9 @@ inline Status validate(const SystemSpec& s) {
   if (!sugeno && ((s.implication == Implication::kleene_dienes) != (s.aggregation == Aggregation::min)))
     return Error::make("implication '", name_of(s.implication), "' with aggregation '", name_of(s.aggregation),
                        "': Kleene-Dienes implication goes only with min aggregation (the min-max preset)");
+  if (!sugeno && s.integration == Integration::exact && s.defuzz != Defuzz::cog && s.aggregation == Aggregation::nilpotent_max)
+    return Error::make("aggregation 'nilpotent_max' with integration 'exact': its jumps depend on pairs of rule outputs, "
+                       "which the exact integrator does not locate; use matlab or midpoint");
   int total_in_terms = 0;
   for (int io = 0; io < 2; ++io) {
     const auto& vars = io == 0 ? s.inputs : s.outputs;

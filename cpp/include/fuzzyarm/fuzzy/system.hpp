@@ -93,6 +93,15 @@ inline Status check_fixed(const SystemSpec& s) {
   const double fmax = (s.aggregation == Aggregation::sum || s.defuzz == Defuzz::cog) ? static_cast<double>(s.rules.size()) : 1.0;
   if (s.integration == Integration::exact)
     return Error::make("integration 'exact' is not available for fixed point: use 'matlab' or 'midpoint'");
+  // Einstein and Hamacher norms divide per sample: not exact in Q16.16, so not offered there.
+  auto divides = [](int k) { return k == 4 || k == 5; };
+  const bool mamdani = s.type == FisType::mamdani;
+  const char* bad = divides(static_cast<int>(s.and_op)) ? name_of(s.and_op)
+                    : divides(static_cast<int>(s.or_op)) ? name_of(s.or_op)
+                    : (mamdani && (s.implication == Implication::einstein_prod || s.implication == Implication::hamacher_prod)) ? name_of(s.implication)
+                    : (mamdani && (s.aggregation == Aggregation::einstein_sum || s.aggregation == Aggregation::hamacher_sum)) ? name_of(s.aggregation)
+                    : nullptr;
+  if (bad) return Error::make("norm '", bad, "' divides per sample and is not available for fixed point: use double or float");
   for (int io = 0; io < 2; ++io) {
     const auto& vars = io == 0 ? s.inputs : s.outputs;
     for (const VariableSpec& v : vars) {
@@ -178,8 +187,12 @@ Result<System<S>> compile(const SystemSpec& spec) {
         }
         double lo, hi;
         mf_support(ts.kind, p, &lo, &hi);
-        lo = std::fmax(lo, v.min);
-        hi = std::fmin(hi, v.max);
+        // Clamped inputs never leave the range, so the support can be cut to it; evaluated ones
+        // (InputPolicy::evaluate) can, and then need the term's whole support.
+        if (io == 1 || spec.input_policy == InputPolicy::clamp || !A::kFloating) {
+          lo = std::fmax(lo, v.min);
+          hi = std::fmin(hi, v.max);
+        }
         tt.lo = conv(lo);
         tt.hi = conv(hi);
         tt.sample_first = 0;
@@ -251,6 +264,7 @@ Result<System<S>> compile(const SystemSpec& spec) {
   v.aggregation = spec.aggregation;
   v.defuzz = spec.defuzz;
   v.integration = spec.integration;
+  v.input_policy = spec.input_policy;
   v.n_in = n_in;
   v.n_out = n_out;
   v.n_rules = n_rules;
@@ -307,6 +321,8 @@ inline SystemSpec pd_rule_base_spec(const BuiltinOptions& opt = {}) {
     }
   return s;
 }
+// The built-in rule bases clamp inputs to [-1, 1] (InputPolicy::clamp, the SystemSpec default):
+// the controller feeds them saturated, normalised errors, and the end terms act as shoulders.
 // One input e, output u, seven rules NB -> NB ... PB -> PB (the paper's "7 rules" variant).
 inline SystemSpec single_input_rule_base_spec(const BuiltinOptions& opt = {}) {
   SystemSpec s = detail::builtin_base("single_input_rule_base", opt);

@@ -24,7 +24,8 @@ namespace fuzzyarm::fuzzy {
 // What happened during one evaluate() call.
 struct EvalReport {
   int outputs_without_rule = 0;  // outputs set to their default: no rule fired (or empty aggregated set)
-  int inputs_clamped = 0;        // inputs outside their universe, clamped to it
+  int inputs_clamped = 0;        // inputs outside their universe, clamped to it (InputPolicy::clamp)
+  int inputs_out_of_range = 0;   // inputs outside their universe, under either policy
   int inputs_invalid = 0;        // NaN inputs: treated as matching no term
   int rules_fired = 0;           // rules with non-zero firing strength
 };
@@ -56,6 +57,21 @@ template <class S> struct TDrastic {
   static S op(S w, S v) noexcept { return w == Arith<S>::one() ? v : (v == Arith<S>::one() ? w : Arith<S>::zero()); }
 };
 template <class S> struct TKleeneDienes { static S op(S w, S v) noexcept { return smax(Arith<S>::one() - w, v); } };
+// Einstein and Hamacher divide: floating point only (check_fixed rejects them for Fixed).
+template <class S> struct TEinstein {
+  static S op(S a, S b) noexcept {
+    if constexpr (Arith<S>::kFloating) return a * b / (S(2) - (a + b - a * b)); else { (void)a; (void)b; return Arith<S>::zero(); }
+  }
+};
+template <class S> struct THamacher {
+  static S op(S a, S b) noexcept {
+    if constexpr (Arith<S>::kFloating) { const S p = a * b; return p == S(0) ? S(0) : p / (a + b - p); }
+    else { (void)a; (void)b; return Arith<S>::zero(); }
+  }
+};
+template <class S> struct TNilpotent {
+  static S op(S a, S b) noexcept { return a + b > Arith<S>::one() ? smin(a, b) : Arith<S>::zero(); }
+};
 
 template <class S> struct AMax { static S id() noexcept { return Arith<S>::zero(); } static S op(S a, S b) noexcept { return smax(a, b); } };
 template <class S> struct ASum { static S id() noexcept { return Arith<S>::zero(); } static S op(S a, S b) noexcept { return a + b; } };
@@ -66,11 +82,49 @@ template <class S> struct ADrasticSum {
   static S op(S a, S b) noexcept { return a == Arith<S>::zero() ? b : (b == Arith<S>::zero() ? a : Arith<S>::one()); }
 };
 template <class S> struct AMin { static S id() noexcept { return Arith<S>::one(); } static S op(S a, S b) noexcept { return smin(a, b); } };
+template <class S> struct AEinstein {
+  static S id() noexcept { return Arith<S>::zero(); }
+  static S op(S a, S b) noexcept {
+    if constexpr (Arith<S>::kFloating) return (a + b) / (S(1) + a * b); else { (void)a; (void)b; return Arith<S>::zero(); }
+  }
+};
+template <class S> struct AHamacher {
+  static S id() noexcept { return Arith<S>::zero(); }
+  static S op(S a, S b) noexcept {
+    if constexpr (Arith<S>::kFloating) { const S p = a * b; return p == S(1) ? S(1) : (a + b - S(2) * p) / (S(1) - p); }
+    else { (void)a; (void)b; return Arith<S>::zero(); }
+  }
+};
+template <class S> struct ANilpotent {
+  static S id() noexcept { return Arith<S>::zero(); }
+  static S op(S a, S b) noexcept { return a + b < Arith<S>::one() ? smax(a, b) : Arith<S>::one(); }
+};
 
-template <class S> struct AndMin { static S op(S a, S b) noexcept { return smin(a, b); } };
-template <class S> struct AndProd { static S op(S a, S b) noexcept { return a * b; } };
-template <class S> struct OrMax { static S op(S a, S b) noexcept { return smax(a, b); } };
-template <class S> struct OrProbor { static S op(S a, S b) noexcept { return a + b - a * b; } };
+// Rule AND / OR use the same norm types (one switch per evaluation picks the instantiation).
+template <class S, class F>
+void with_and(AndOp op, F&& f) noexcept {
+  switch (op) {
+    case AndOp::min: f(TMin<S>{}); break;
+    case AndOp::prod: f(TProd<S>{}); break;
+    case AndOp::bounded_prod: f(TBounded<S>{}); break;
+    case AndOp::drastic_prod: f(TDrastic<S>{}); break;
+    case AndOp::einstein_prod: f(TEinstein<S>{}); break;
+    case AndOp::hamacher_prod: f(THamacher<S>{}); break;
+    case AndOp::nilpotent_min: f(TNilpotent<S>{}); break;
+  }
+}
+template <class S, class F>
+void with_or(OrOp op, F&& f) noexcept {
+  switch (op) {
+    case OrOp::max: f(AMax<S>{}); break;
+    case OrOp::probor: f(AProbor<S>{}); break;
+    case OrOp::bounded_sum: f(ABoundedSum<S>{}); break;
+    case OrOp::drastic_sum: f(ADrasticSum<S>{}); break;
+    case OrOp::einstein_sum: f(AEinstein<S>{}); break;
+    case OrOp::hamacher_sum: f(AHamacher<S>{}); break;
+    case OrOp::nilpotent_max: f(ANilpotent<S>{}); break;
+  }
+}
 
 template <class S, class F>
 void with_implication(Implication im, F&& f) noexcept {
@@ -80,6 +134,9 @@ void with_implication(Implication im, F&& f) noexcept {
     case Implication::bounded_prod: f(TBounded<S>{}); break;
     case Implication::drastic_prod: f(TDrastic<S>{}); break;
     case Implication::kleene_dienes: f(TKleeneDienes<S>{}); break;
+    case Implication::einstein_prod: f(TEinstein<S>{}); break;
+    case Implication::hamacher_prod: f(THamacher<S>{}); break;
+    case Implication::nilpotent_min: f(TNilpotent<S>{}); break;
   }
 }
 template <class S, class F>
@@ -91,6 +148,9 @@ void with_aggregation(Aggregation ag, F&& f) noexcept {
     case Aggregation::probor: f(AProbor<S>{}); break;
     case Aggregation::drastic_sum: f(ADrasticSum<S>{}); break;
     case Aggregation::min: f(AMin<S>{}); break;
+    case Aggregation::einstein_sum: f(AEinstein<S>{}); break;
+    case Aggregation::hamacher_sum: f(AHamacher<S>{}); break;
+    case Aggregation::nilpotent_max: f(ANilpotent<S>{}); break;
   }
 }
 
@@ -290,6 +350,11 @@ void implied_line(Implication im, S w, S va, S vb, S vm, S* ga, S* gb) noexcept 
     case Implication::kleene_dienes:
       if (vm > S(1) - w) { *ga = smax(va, S(1) - w); *gb = smax(vb, S(1) - w); } else { *ga = S(1) - w; *gb = S(1) - w; }
       return;
+    case Implication::einstein_prod:  // not linear: exact_output integrates these as curved
+    case Implication::hamacher_prod:
+    case Implication::nilpotent_min:
+      *ga = S(0); *gb = S(0);
+      return;
   }
 }
 
@@ -343,12 +408,16 @@ struct SystemView {
   const S* rule_weight;
   const std::uint8_t* rule_or;
   const std::uint64_t* masks;   // per input i: block at (i + first_term_i) * W: don't-care mask, then one per term
+  // Last, with a default: headers generated before it existed stay valid (they clamp).
+  InputPolicy input_policy = InputPolicy::clamp;
 
   int num_inputs() const noexcept { return n_in; }
   int num_outputs() const noexcept { return n_out; }
 
   // Evaluates the system at inputs[0..n_in) into outputs[0..n_out). Inputs outside their
-  // universe are clamped to it; NaN inputs match no term. Outputs whose rules do not fire take
+  // universe are clamped to it (InputPolicy::clamp, and always for Fixed) or used as given
+  // (InputPolicy::evaluate, MATLAB); NaN inputs match no term. Mamdani outputs lie in their
+  // range; Sugeno outputs are the weighted average / sum as is (the range is informational). Outputs whose rules do not fire take
   // their default value and are counted in outputs_without_rule. Never NaN for finite tables.
   EvalReport evaluate(const S* in, S* out) const noexcept {
     // Up to 64 rules (the usual case) the rule masks are one word: a compile-time W lets the
@@ -372,8 +441,10 @@ struct SystemView {
       S x = in[i];
       const bool nan = detail::is_nan(x);
       if (nan) ++rep.inputs_invalid;
-      else if (x < v.min) { x = v.min; ++rep.inputs_clamped; }
-      else if (x > v.max) { x = v.max; ++rep.inputs_clamped; }
+      else if (x < v.min || x > v.max) {
+        ++rep.inputs_out_of_range;
+        if (clamps()) { x = x < v.min ? v.min : v.max; ++rep.inputs_clamped; }
+      }
       const std::uint64_t* base = masks + static_cast<std::ptrdiff_t>(i + v.first_term) * W;
       std::uint64_t acc[(kMaxRules + 63) / 64];
       for (int k = 0; k < W; ++k) acc[k] = base[k];
@@ -393,7 +464,7 @@ struct SystemView {
     std::int16_t fired[kMaxRules];
     S fw[kMaxRules];
     int nf = 0;
-    auto fire = [&](auto and_f, auto or_f) {
+    auto fire = [&](auto and_f, auto or_f) {  // and_f, or_f: norm types (one instantiation per pair)
       using A = decltype(and_f);
       using O = decltype(or_f);
       for (int k = 0; k < W; ++k) {
@@ -416,11 +487,7 @@ struct SystemView {
         }
       }
     };
-    if (and_op == AndOp::min) {
-      if (or_op == OrOp::max) fire(detail::AndMin<S>{}, detail::OrMax<S>{}); else fire(detail::AndMin<S>{}, detail::OrProbor<S>{});
-    } else {
-      if (or_op == OrOp::max) fire(detail::AndProd<S>{}, detail::OrMax<S>{}); else fire(detail::AndProd<S>{}, detail::OrProbor<S>{});
-    }
+    detail::with_and<S>(and_op, [&](auto and_f) { detail::with_or<S>(or_op, [&](auto or_f) { fire(and_f, or_f); }); });
     rep.rules_fired = nf;
     // 3. Per output: implication, aggregation, defuzzification.
     for (int o = 0; o < n_out; ++o) {
@@ -430,14 +497,19 @@ struct SystemView {
       if (type == FisType::sugeno) ok = sugeno_output(o, fired, fw, nf, in, &y);
       else ok = mamdani_output(o, fired, fw, nf, &y);
       if (!ok) { y = v.default_value; ++rep.outputs_without_rule; }
-      if (y < v.min) y = v.min;
-      if (y > v.max) y = v.max;
+      if (type == FisType::mamdani) {  // in range by construction; guards rounding and defaults
+        if (y < v.min) y = v.min;
+        if (y > v.max) y = v.max;
+      }
       out[o] = y;
     }
     return rep;
   }
 
  public:
+  // Whether inputs outside their range are clamped (fixed point always saturates to the range).
+  bool clamps() const noexcept { return !Arith<S>::kFloating || input_policy == InputPolicy::clamp; }
+
   // Membership of an input term at x (x inside the term's support).
   static S fuzzify(const TermTable<S>& t, S x) noexcept {
     const S* p = t.p;
@@ -464,7 +536,7 @@ struct SystemView {
     for (int i = 0; i < n_in; ++i) {
       S xi = in[i];
       if (detail::is_nan(xi)) xi = inputs[i].min;  // such rules do not fire anyway unless negated
-      x[i] = smin(smax(xi, inputs[i].min), inputs[i].max);
+      x[i] = clamps() ? smin(smax(xi, inputs[i].min), inputs[i].max) : xi;
     }
     for (int f = 0; f < nf; ++f) {
       const int k = rule_con[static_cast<std::ptrdiff_t>(fired[f]) * n_out + o];
@@ -520,13 +592,25 @@ struct SystemView {
     }
     if (np == 0) return false;
     bool ok = false;
+    auto run = [&](auto imp, auto ag) {
+      if constexpr (Arith<S>::kFloating) {
+        if (integration == Integration::exact) { ok = exact_output(imp, ag, o, pieces, np, y); return; }
+      }
+      ok = sampled_output(imp, ag, o, pieces, np, y);
+    };
+    // validate(): Kleene-Dienes goes with min aggregation (or the sum of eq. 17) and min
+    // aggregation only with it, so only those pairs are instantiated.
+    if (implication == Implication::kleene_dienes) {
+      if (agg == Aggregation::min) run(detail::TKleeneDienes<S>{}, detail::AMin<S>{});
+      else run(detail::TKleeneDienes<S>{}, detail::ASum<S>{});
+      return ok;
+    }
     detail::with_implication<S>(implication, [&](auto imp) {
-      detail::with_aggregation<S>(agg, [&](auto ag) {
-        if constexpr (Arith<S>::kFloating) {
-          if (integration == Integration::exact) { ok = exact_output(imp, ag, o, pieces, np, y); return; }
-        }
-        ok = sampled_output(imp, ag, o, pieces, np, y);
-      });
+      if constexpr (!std::is_same<decltype(imp), detail::TKleeneDienes<S>>::value) {
+        detail::with_aggregation<S>(agg, [&](auto ag) {
+          if constexpr (!std::is_same<decltype(ag), detail::AMin<S>>::value) run(imp, ag);
+        });
+      }
     });
     return ok;
   }
@@ -636,16 +720,27 @@ struct SystemView {
       S tmp[6];
       const int nv = mf_breakpoints(kind, t.p, tmp);
       for (int k = 0; k < nv; ++k) push(tmp[k]);
-      S level = S(-1);
-      if (std::is_same<Imp, detail::TMin<S>>::value) level = pc[p].w;
-      else if (std::is_same<Imp, detail::TBounded<S>>::value || std::is_same<Imp, detail::TKleeneDienes<S>>::value) level = S(1) - pc[p].w;
-      if (pc[p].neg) level = S(1) - level;
-      const int nc = mf_level_crossings(kind, t.p, level, tmp);
-      for (int k = 0; k < nc; ++k) push(tmp[k]);
+      // Levels of mu where t(w, mu) has a kink or a jump: w (min, nilpotent), 1 - w (bounded,
+      // Kleene-Dienes, nilpotent).
+      S levels[2] = {S(-1), S(-1)};
+      if (std::is_same<Imp, detail::TMin<S>>::value || std::is_same<Imp, detail::TNilpotent<S>>::value) levels[0] = pc[p].w;
+      if (std::is_same<Imp, detail::TBounded<S>>::value || std::is_same<Imp, detail::TKleeneDienes<S>>::value ||
+          std::is_same<Imp, detail::TNilpotent<S>>::value)
+        levels[1] = S(1) - pc[p].w;
+      for (S level : levels) {
+        if (level < S(0)) continue;
+        if (pc[p].neg) level = S(1) - level;
+        const int nc = mf_level_crossings(kind, t.p, level, tmp);
+        for (int k = 0; k < nc; ++k) push(tmp[k]);
+      }
     }
     std::sort(bp, bp + nb);
     nb = static_cast<int>(std::unique(bp, bp + nb) - bp);
-    const bool curved = v.curved != 0 || std::is_same<Agg, detail::AProbor<S>>::value;
+    // Rule outputs or their combination not piecewise linear: dense quadrature between breakpoints.
+    const bool curved = v.curved != 0 || std::is_same<Agg, detail::AProbor<S>>::value ||
+                        std::is_same<Agg, detail::AEinstein<S>>::value || std::is_same<Agg, detail::AHamacher<S>>::value ||
+                        std::is_same<Imp, detail::TEinstein<S>>::value || std::is_same<Imp, detail::THamacher<S>>::value ||
+                        std::is_same<Imp, detail::TNilpotent<S>>::value;
     const bool zero_id = !std::is_same<Agg, detail::AMin<S>>::value;
     auto walk = [&](auto& sink) {
       for (int k = 0; k + 1 < nb; ++k) {
@@ -674,7 +769,7 @@ struct SystemView {
           va = smin(smax(va, S(0)), S(1));
           vb = smin(smax(vb, S(0)), S(1));
           if (pc[p].neg) { va = S(1) - va; vb = S(1) - vb; }
-          S g0, g1;
+          S g0 = S(0), g1 = S(0);
           detail::implied_line(implication, pc[p].w, va, vb, (va + vb) / S(2), &g0, &g1);
           if (zero_id && g0 == S(0) && g1 == S(0)) continue;
           if (g0 + g1 > S(0)) ++nonzero_mid;
