@@ -1,5 +1,7 @@
-// fl_oracle FILE.fis RESOLUTION < inputs: one row of input values per line; prints one row of
-// outputs per line (%.17g). The integral defuzzifiers use RESOLUTION midpoint cells.
+// fl_oracle FILE.fis RESOLUTION [degrees] < inputs: one row of input values per line; prints one
+// row of outputs per line (%.17g). The integral defuzzifiers use RESOLUTION midpoint cells. With
+// "degrees", each row also gets " |" and every rule's activation degree (fuzzylite skips rules
+// whose degree is at most 1e-6: the tests use this to leave such input rows out).
 // Prints "ERROR <message>" and exits 2 if fuzzylite cannot load the file.
 #include <fl/Headers.h>
 
@@ -11,8 +13,8 @@
 #include <vector>
 
 int main(int argc, char** argv) {
-  if (argc != 3) {
-    std::fprintf(stderr, "usage: fl_oracle FILE.fis RESOLUTION < inputs\n");
+  if (argc != 3 && !(argc == 4 && std::string(argv[3]) == "degrees")) {
+    std::fprintf(stderr, "usage: fl_oracle FILE.fis RESOLUTION [degrees] < inputs\n");
     return 1;
   }
   std::ifstream f(argv[1]);
@@ -46,6 +48,12 @@ int main(int argc, char** argv) {
     engine->process();
     for (std::size_t o = 0; o < engine->numberOfOutputVariables(); ++o)
       std::printf(o ? " %.17g" : "%.17g", engine->getOutputVariable(o)->getValue());
+    if (argc == 4) {
+      std::printf(" |");
+      for (std::size_t b = 0; b < engine->numberOfRuleBlocks(); ++b)
+        for (std::size_t r = 0; r < engine->getRuleBlock(b)->numberOfRules(); ++r)
+          std::printf(" %.17g", engine->getRuleBlock(b)->getRule(r)->getActivationDegree());
+    }
     std::printf("\n");
   }
   delete engine;
