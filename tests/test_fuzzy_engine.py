@@ -253,7 +253,7 @@ def test_fis_round_trip_and_line_errors(tmp_path):
     bad = p.read_text().replace("MF3='NS':'trimf',[-0.6666666666666666 -0.3333333333333333 0]",
                                 "MF3='NS':'trimf',[-0.6666666666666666 -0.3333333333333333]")
     (tmp_path / "bad.fis").write_text(bad)
-    with pytest.raises(ValueError, match=r"bad.fis: line 22: input 'e' term 'NS' \(trimf\) has 2 parameters, needs 3"):
+    with pytest.raises(ValueError, match=r"bad.fis: line 23: input 'e' term 'NS' \(trimf\) has 2 parameters, needs 3"):
         fuzzy.load_fis(tmp_path / "bad.fis")
     assert fuzzy.load_fis(ROOT / "tests" / "data" / "pd_rule_base.fis").to_fis() == fuzzy.pd_rule_base().to_fis()
 

@@ -1,0 +1,88 @@
+"""Issue 17 from Python: input_policy, the report, Sugeno outputs outside their range, the new norm
+names, and the errors a MATLAB user sees for a bad old-format file. Hand-computed values; the
+cross-check against fuzzylite is tests/test_fuzzy_matlab_corpus.py."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from fuzzyarm import fuzzy
+
+
+def sugeno():
+    fs = fuzzy.System("s", type="sugeno", and_method="prod")
+    fs.add_input("x", (0, 1), {"lo": ("trapmf", [-2, -1, 0, 1]), "hi": ("trimf", [0, 1, 2])})
+    fs.add_output("z", (0, 1), {"z1": ("linear", [2.0, -1.0]), "z2": ("constant", [3.0])})
+    fs.add_rule("if x is lo then z is z1")
+    fs.add_rule("if x is hi then z is z2")
+    return fs
+
+
+def test_sugeno_output_leaves_its_range_and_policy_decides_out_of_range_inputs():
+    fs = sugeno()
+    assert fs.input_policy == "clamp"  # systems built here clamp, as before
+    # x = 0.5: (0.5 * 0 + 0.5 * 3) / 1 = 1.5, outside [0, 1]; x = 0: z1 = -1.
+    assert fs.evaluate([0.5])[0] == pytest.approx(1.5, abs=1e-15)
+    assert fs.evaluate([0.0])[0] == -1.0
+    y, rep = fs.evaluate_report([-0.5])  # clamped to 0
+    assert y[0] == -1.0 and rep["inputs_clamped"] == 1 and rep["inputs_out_of_range"] == 1
+    fs.input_policy = "evaluate"
+    y, rep = fs.evaluate_report([-0.5])  # lo = 1 at -0.5: z1 = 2 * -0.5 - 1
+    assert y[0] == -2.0 and rep["inputs_clamped"] == 0 and rep["inputs_out_of_range"] == 1
+    fs.configure(input_policy="clamp")
+    assert fs.evaluate([-0.5])[0] == -1.0
+    with pytest.raises(ValueError, match="unknown input_policy .* 'saturate'"):
+        fs.input_policy = "saturate"
+    # Fixed point saturates its inputs whatever the policy.
+    fs.input_policy = "evaluate"
+    assert fs.evaluate_batch(np.array([[-0.5]]), scalar="fixed")[0, 0] == pytest.approx(-1.0, abs=1e-4)
+
+
+def test_fis_files_default_to_evaluate_and_round_trip_the_policy(tmp_path):
+    fs = sugeno()
+    text = fs.to_fis()
+    assert "%fuzzyarm InputPolicy='clamp'" in text
+    assert fuzzy.System.from_fis(text).input_policy == "clamp"
+    plain = text.replace("%fuzzyarm InputPolicy='clamp'\n", "")
+    back = fuzzy.System.from_fis(plain)
+    assert back.input_policy == "evaluate" and back.evaluate([-0.5])[0] == -2.0
+    assert fuzzy.pd_rule_base().input_policy == "clamp"
+
+
+@pytest.mark.parametrize("name, ours", [("einstein_product", "einstein_prod"), ("hamacher_product", "hamacher_prod"),
+                                        ("nilpotent_minimum", "nilpotent_min"), ("bounded_difference", "bounded_prod"),
+                                        ("drastic_product", "drastic_prod")])
+def test_tnorm_names(name, ours):
+    fs = fuzzy.System("n", and_method=name, implication=name)
+    assert fs.and_method == ours and fs.implication == ours
+
+
+@pytest.mark.parametrize("name, ours", [("einstein_sum", "einstein_sum"), ("hamacher_sum", "hamacher_sum"),
+                                        ("nilpotent_maximum", "nilpotent_max"), ("bounded_sum", "bounded_sum"),
+                                        ("drastic_sum", "drastic_sum")])
+def test_snorm_names(name, ours):
+    fs = fuzzy.System("n", or_method=name, aggregation=name)
+    assert fs.or_method == ours and fs.aggregation == ours
+
+
+def test_hamacher_and_by_hand_and_fixed_refusal():
+    fs = fuzzy.System("h", type="sugeno", and_method="hamacher_product", defuzz="wtsum")
+    fs.add_input("a", (0, 1), {"t": ("trimf", [0, 0, 1])})
+    fs.add_input("b", (0, 1), {"t": ("trimf", [0, 1, 1])})
+    fs.add_output("z", (0, 1), {"one": ("constant", [1.0])})
+    fs.add_rule("if a is t and b is t then z is one")
+    # a = 0.5, b = 0.5: 0.25 / (0.5 + 0.5 - 0.25) = 1/3.
+    assert fs.evaluate([0.5, 0.5])[0] == pytest.approx(1 / 3, abs=1e-15)
+    with pytest.raises(ValueError, match="norm 'hamacher_prod' divides per sample"):
+        fs.evaluate_batch(np.array([[0.5, 0.5]]), scalar="fixed")
+
+
+def test_padded_vector_errors_name_file_line_and_mf(tmp_path):
+    fs = sugeno()
+    p = tmp_path / "old.fis"
+    p.write_text(fs.to_fis().replace("MF2='hi':'trimf',[0 1 2]", "MF2='hi':'trimf',[0 1 2 0]"))
+    assert fuzzy.load_fis(p).terms("x")[1][2] == [0.0, 1.0, 2.0]
+    p.write_text(fs.to_fis().replace("MF2='hi':'trimf',[0 1 2]", "MF2='hi':'trimf',[0 1 2 7]"))
+    with pytest.raises(ValueError, match=r"old.fis: line 22: input 'x' MF2 'hi' \(trimf\) has 4 parameters \[0 1 2 7\], "
+                                         r"needs 3: extra parameters must be 0"):
+        fuzzy.load_fis(p)
