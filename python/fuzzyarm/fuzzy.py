@@ -25,10 +25,14 @@ PRESETS = ("max-min", "sum-min", "max-bounded-product", "max-drastic-product", "
            "max-algebraic-sum", "min-max")
 DEFUZZIFIERS = ("cog", "coa", "bisector", "mom", "som", "lom", "wtaver", "wtsum")
 INTEGRATIONS = ("matlab", "midpoint", "exact")
+INPUT_POLICIES = ("clamp", "evaluate")
 
 
 def load_fis(path: str | os.PathLike) -> System:
-    """Read a MATLAB .fis file. Errors raise ValueError naming the file and line."""
+    """Read a MATLAB or Octave .fis file (current or old padded format). Errors raise ValueError
+    naming the file and line. The system evaluates out-of-range inputs as given, as MATLAB does
+    (``input_policy="evaluate"``), unless the file says ``%fuzzyarm InputPolicy='clamp'``; set
+    ``system.input_policy = "clamp"`` to clamp them."""
     text = Path(path).read_text()
     try:
         return System.from_fis(text)
@@ -50,4 +54,4 @@ def to_header(system: System, path: str | os.PathLike, scalar: str = "double", n
 
 
 __all__ = ["System", "pd_rule_base", "single_input_rule_base", "load_fis", "save_fis", "to_header",
-           "PRESETS", "DEFUZZIFIERS", "INTEGRATIONS"]
+           "PRESETS", "DEFUZZIFIERS", "INTEGRATIONS", "INPUT_POLICIES"]
