@@ -49,20 +49,21 @@ def test_fis_files_default_to_evaluate_and_round_trip_the_policy(tmp_path):
     assert fuzzy.pd_rule_base().input_policy == "clamp"
 
 
-@pytest.mark.parametrize("name, ours", [("einstein_product", "einstein_prod"), ("hamacher_product", "hamacher_prod"),
-                                        ("nilpotent_minimum", "nilpotent_min"), ("bounded_difference", "bounded_prod"),
-                                        ("drastic_product", "drastic_prod")])
-def test_tnorm_names(name, ours):
-    fs = fuzzy.System("n", and_method=name, implication=name)
-    assert fs.and_method == ours and fs.implication == ours
+T_ROLES, S_ROLES = ("and_method", "implication"), ("or_method", "aggregation")
 
 
-@pytest.mark.parametrize("name, ours", [("einstein_sum", "einstein_sum"), ("hamacher_sum", "hamacher_sum"),
-                                        ("nilpotent_maximum", "nilpotent_max"), ("bounded_sum", "bounded_sum"),
-                                        ("drastic_sum", "drastic_sum")])
-def test_snorm_names(name, ours):
-    fs = fuzzy.System("n", or_method=name, aggregation=name)
-    assert fs.or_method == ours and fs.aggregation == ours
+@pytest.mark.parametrize("name, ours, roles", [
+    ("einstein_product", "einstein_prod", T_ROLES), ("hamacher_product", "hamacher_prod", T_ROLES),
+    ("nilpotent_minimum", "nilpotent_min", T_ROLES), ("bounded_difference", "bounded_prod", T_ROLES),
+    ("drastic_product", "drastic_prod", T_ROLES), ("einstein_sum", "einstein_sum", S_ROLES),
+    ("hamacher_sum", "hamacher_sum", S_ROLES), ("nilpotent_maximum", "nilpotent_max", S_ROLES),
+    ("bounded_sum", "bounded_sum", S_ROLES), ("drastic_sum", "drastic_sum", S_ROLES)])
+def test_norm_names(name, ours, roles):
+    """Octave / fuzzylite spellings are accepted in both roles of their family."""
+    fs = fuzzy.System("n", **{role: name for role in roles})
+    assert all(getattr(fs, role) == ours for role in roles)
+    with pytest.raises(ValueError, match=f"unknown {roles[0]} '{name}x'"):
+        fs.configure(**{roles[0]: name + "x"})
 
 
 def test_hamacher_and_by_hand_and_fixed_refusal():

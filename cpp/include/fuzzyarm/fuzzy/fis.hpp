@@ -46,8 +46,13 @@ inline std::string trim(const std::string& s) {
   return s.substr(a, b - a);
 }
 inline bool is_quote(char c) { return c == '\'' || c == '"'; }
+// A quoted value; quotes of either kind inside are refused (the writer uses single quotes, and
+// MATLAB has no escape for them).
 inline bool unquote(const std::string& v, std::string* out) {
-  if (v.size() >= 2 && is_quote(v.front()) && v.back() == v.front()) { *out = v.substr(1, v.size() - 2); return true; }
+  if (v.size() >= 2 && is_quote(v.front()) && v.back() == v.front() && v.find_first_of("'\"", 1) == v.size() - 1) {
+    *out = v.substr(1, v.size() - 2);
+    return true;
+  }
   return false;
 }
 // Cuts a '%' or '#' comment that starts outside quotes.
@@ -68,8 +73,8 @@ inline void skip_space(const std::string& v, std::size_t* i) {
 inline bool read_quoted(const std::string& v, std::size_t* i, std::string* out) {
   skip_space(v, i);
   if (*i >= v.size() || !is_quote(v[*i])) return false;
-  const std::size_t end = v.find(v[*i], *i + 1);
-  if (end == std::string::npos) return false;
+  const std::size_t end = v.find_first_of("'\"", *i + 1);
+  if (end == std::string::npos || v[end] != v[*i]) return false;
   *out = v.substr(*i + 1, end - *i - 1);
   *i = end + 1;
   return true;

@@ -435,16 +435,15 @@ struct SystemView {
     std::uint64_t cand[(kMaxRules + 63) / 64];
     const int W = kWords > 0 ? kWords : mask_words;
     for (int k = 0; k < W; ++k) cand[k] = ~std::uint64_t{0};
+    const bool clamp = clamps();
     // 1. Fuzzification: only terms whose support holds the input are evaluated.
     for (int i = 0; i < n_in; ++i) {
       const VariableTable<S>& v = inputs[i];
       S x = in[i];
       const bool nan = detail::is_nan(x);
       if (nan) ++rep.inputs_invalid;
-      else if (x < v.min || x > v.max) {
-        ++rep.inputs_out_of_range;
-        if (clamps()) { x = x < v.min ? v.min : v.max; ++rep.inputs_clamped; }
-      }
+      else if (x < v.min) { ++rep.inputs_out_of_range; if (clamp) { x = v.min; ++rep.inputs_clamped; } }
+      else if (x > v.max) { ++rep.inputs_out_of_range; if (clamp) { x = v.max; ++rep.inputs_clamped; } }
       const std::uint64_t* base = masks + static_cast<std::ptrdiff_t>(i + v.first_term) * W;
       std::uint64_t acc[(kMaxRules + 63) / 64];
       for (int k = 0; k < W; ++k) acc[k] = base[k];
@@ -463,31 +462,19 @@ struct SystemView {
     // 2. Rule strengths, only for rules that can fire.
     std::int16_t fired[kMaxRules];
     S fw[kMaxRules];
-    int nf = 0;
-    auto fire = [&](auto and_f, auto or_f) {  // and_f, or_f: norm types (one instantiation per pair)
-      using A = decltype(and_f);
-      using O = decltype(or_f);
-      for (int k = 0; k < W; ++k) {
-        std::uint64_t bits = cand[k];
-        while (bits) {
-          const int r = k * 64 + __builtin_ctzll(bits);
-          bits &= bits - 1;
-          const std::int8_t* ant = rule_ant + static_cast<std::ptrdiff_t>(r) * n_in;
-          const bool use_or = rule_or[r] != 0;
-          S w = use_or ? Arith<S>::zero() : Arith<S>::one();
-          for (int i = 0; i < n_in; ++i) {
-            const int a = ant[i];
-            if (a == 0) continue;
-            S m = mu[inputs[i].first_term + (a > 0 ? a : -a) - 1];
-            if (a < 0) m = Arith<S>::one() - m;
-            w = use_or ? O::op(w, m) : A::op(w, m);
-          }
-          w = w * rule_weight[r];
-          if (w > Arith<S>::zero()) { fired[nf] = static_cast<std::int16_t>(r); fw[nf] = w; ++nf; }
-        }
-      }
-    };
-    detail::with_and<S>(and_op, [&](auto and_f) { detail::with_or<S>(or_op, [&](auto or_f) { fire(and_f, or_f); }); });
+    int nf;
+    // MATLAB's operators inline, as before; the other norms behind one call (keeps this loop small).
+    if (and_op == AndOp::min) {
+      if (or_op == OrOp::max) nf = rule_strengths<detail::TMin<S>, detail::AMax<S>>(cand, W, mu, fired, fw);
+      else if (or_op == OrOp::probor) nf = rule_strengths<detail::TMin<S>, detail::AProbor<S>>(cand, W, mu, fired, fw);
+      else nf = rule_strengths_any(cand, W, mu, fired, fw);
+    } else if (and_op == AndOp::prod) {
+      if (or_op == OrOp::max) nf = rule_strengths<detail::TProd<S>, detail::AMax<S>>(cand, W, mu, fired, fw);
+      else if (or_op == OrOp::probor) nf = rule_strengths<detail::TProd<S>, detail::AProbor<S>>(cand, W, mu, fired, fw);
+      else nf = rule_strengths_any(cand, W, mu, fired, fw);
+    } else {
+      nf = rule_strengths_any(cand, W, mu, fired, fw);
+    }
     rep.rules_fired = nf;
     // 3. Per output: implication, aggregation, defuzzification.
     for (int o = 0; o < n_out; ++o) {
@@ -504,6 +491,41 @@ struct SystemView {
       out[o] = y;
     }
     return rep;
+  }
+
+ private:
+  // Rule strengths of the candidate rules (AND norm A, OR norm O); returns how many fired.
+  template <class A, class O>
+  int rule_strengths(const std::uint64_t* cand, int W, const S* mu, std::int16_t* fired, S* fw) const noexcept {
+    int nf = 0;
+    for (int k = 0; k < W; ++k) {
+      std::uint64_t bits = cand[k];
+      while (bits) {
+        const int r = k * 64 + __builtin_ctzll(bits);
+        bits &= bits - 1;
+        const std::int8_t* ant = rule_ant + static_cast<std::ptrdiff_t>(r) * n_in;
+        const bool use_or = rule_or[r] != 0;
+        S w = use_or ? Arith<S>::zero() : Arith<S>::one();
+        for (int i = 0; i < n_in; ++i) {
+          const int a = ant[i];
+          if (a == 0) continue;
+          S m = mu[inputs[i].first_term + (a > 0 ? a : -a) - 1];
+          if (a < 0) m = Arith<S>::one() - m;
+          w = use_or ? O::op(w, m) : A::op(w, m);
+        }
+        w = w * rule_weight[r];
+        if (w > Arith<S>::zero()) { fired[nf] = static_cast<std::int16_t>(r); fw[nf] = w; ++nf; }
+      }
+    }
+    return nf;
+  }
+  // Any AND x OR pair (the Octave / fuzzylite norms): one switch per evaluation.
+  [[gnu::noinline]] int rule_strengths_any(const std::uint64_t* cand, int W, const S* mu, std::int16_t* fired, S* fw) const noexcept {
+    int nf = 0;
+    detail::with_and<S>(and_op, [&](auto and_f) {
+      detail::with_or<S>(or_op, [&](auto or_f) { nf = rule_strengths<decltype(and_f), decltype(or_f)>(cand, W, mu, fired, fw); });
+    });
+    return nf;
   }
 
  public:
@@ -591,26 +613,44 @@ struct SystemView {
       }
     }
     if (np == 0) return false;
+    // MATLAB's and the paper's operators inline, as before; the other norms behind one call.
+    const auto classic_imp = [](Implication im) { return static_cast<int>(im) <= static_cast<int>(Implication::kleene_dienes); };
+    const auto classic_agg = [](Aggregation ag) { return static_cast<int>(ag) <= static_cast<int>(Aggregation::min); };
+    if (!classic_imp(implication) || !classic_agg(agg)) return norms_output(agg, o, pieces, np, y);
     bool ok = false;
-    auto run = [&](auto imp, auto ag) {
-      if constexpr (Arith<S>::kFloating) {
-        if (integration == Integration::exact) { ok = exact_output(imp, ag, o, pieces, np, y); return; }
-      }
-      ok = sampled_output(imp, ag, o, pieces, np, y);
-    };
-    // validate(): Kleene-Dienes goes with min aggregation (or the sum of eq. 17) and min
-    // aggregation only with it, so only those pairs are instantiated.
-    if (implication == Implication::kleene_dienes) {
-      if (agg == Aggregation::min) run(detail::TKleeneDienes<S>{}, detail::AMin<S>{});
-      else run(detail::TKleeneDienes<S>{}, detail::ASum<S>{});
-      return ok;
-    }
     detail::with_implication<S>(implication, [&](auto imp) {
-      if constexpr (!std::is_same<decltype(imp), detail::TKleeneDienes<S>>::value) {
-        detail::with_aggregation<S>(agg, [&](auto ag) {
-          if constexpr (!std::is_same<decltype(ag), detail::AMin<S>>::value) run(imp, ag);
-        });
-      }
+      detail::with_aggregation<S>(agg, [&](auto ag) {
+        using I = decltype(imp);
+        using G = decltype(ag);
+        // validate(): Kleene-Dienes goes with min aggregation (or eq. 17's sum), min only with it.
+        constexpr bool kd = std::is_same<I, detail::TKleeneDienes<S>>::value, mn = std::is_same<G, detail::AMin<S>>::value;
+        constexpr bool sum = std::is_same<G, detail::ASum<S>>::value;
+        if constexpr (!(kd && !mn && !sum) && !(mn && !kd) && !std::is_same<I, detail::TEinstein<S>>::value &&
+                      !std::is_same<I, detail::THamacher<S>>::value && !std::is_same<I, detail::TNilpotent<S>>::value &&
+                      !std::is_same<G, detail::AEinstein<S>>::value && !std::is_same<G, detail::AHamacher<S>>::value &&
+                      !std::is_same<G, detail::ANilpotent<S>>::value)
+          ok = integrate(imp, ag, o, pieces, np, y);
+      });
+    });
+    return ok;
+  }
+
+  template <class Imp, class Agg>
+  bool integrate(Imp imp, Agg ag, int o, const detail::Piece<S>* pieces, int np, S* y) const noexcept {
+    if constexpr (Arith<S>::kFloating) {
+      if (integration == Integration::exact) return exact_output(imp, ag, o, pieces, np, y);
+    }
+    return sampled_output(imp, ag, o, pieces, np, y);
+  }
+
+  // Output sets with the Octave / fuzzylite norms (not Kleene-Dienes, not min aggregation).
+  [[gnu::noinline]] bool norms_output(Aggregation agg, int o, const detail::Piece<S>* pieces, int np, S* y) const noexcept {
+    bool ok = false;
+    detail::with_implication<S>(implication, [&](auto imp) {
+      detail::with_aggregation<S>(agg, [&](auto ag) {
+        if constexpr (!std::is_same<decltype(imp), detail::TKleeneDienes<S>>::value && !std::is_same<decltype(ag), detail::AMin<S>>::value)
+          ok = integrate(imp, ag, o, pieces, np, y);
+      });
     });
     return ok;
   }
