@@ -129,5 +129,8 @@ def test_corpus_file_matches_fuzzylite(oracle, tmp_path, path):  # noqa: F811
           + (f"; {100 * beyond:.0f}% of Sugeno outputs outside the range" if fs.type == "sugeno" else ""))
     assert keep.sum() >= 150 and (keep & outside[:, None]).sum() >= 40, "too many rows left out"
     assert err < 1e-9
+    # float runs the same paths (the norms included) within its precision.
+    ours_f = fs.evaluate_batch(X, scalar="float")
+    assert np.max(np.abs(ours_f - ours)[keep] / np.broadcast_to(spans, ours.shape)[keep], initial=0.0) < 1e-4
     if fs.type == "sugeno":
         assert beyond > 0.05, "the corpus' Sugeno files are built to leave their [0 1] range"
