@@ -35,6 +35,16 @@
 #ifndef FUZZYARM_FUZZY_MAX_RESOLUTION
 #define FUZZYARM_FUZZY_MAX_RESOLUTION 100001
 #endif
+// The Einstein, Hamacher and nilpotent norms and the bounded/drastic ones as rule AND/OR (issue 17)
+// double the engine's code (every norm pair is instantiated). Builds limited to 64 rules (firmware)
+// leave them out unless this is set to 1; validate() then refuses them by name.
+#ifndef FUZZYARM_FUZZY_ALL_NORMS
+#if FUZZYARM_FUZZY_MAX_RULES > 64
+#define FUZZYARM_FUZZY_ALL_NORMS 1
+#else
+#define FUZZYARM_FUZZY_ALL_NORMS 0
+#endif
+#endif
 
 namespace fuzzyarm::fuzzy {
 
@@ -45,6 +55,7 @@ constexpr int kMaxInputTerms = FUZZYARM_FUZZY_MAX_INPUT_TERMS;
 constexpr int kMaxRules = FUZZYARM_FUZZY_MAX_RULES;
 constexpr int kMaxBreakpoints = FUZZYARM_FUZZY_MAX_BREAKPOINTS;
 constexpr int kMaxResolution = FUZZYARM_FUZZY_MAX_RESOLUTION;
+constexpr bool kAllNorms = FUZZYARM_FUZZY_ALL_NORMS != 0;
 static_assert(kMaxTerms <= 127, "term indices are stored as int8");
 
 enum class FisType : std::uint8_t { mamdani, sugeno };
@@ -447,6 +458,14 @@ inline Status validate(const SystemSpec& s) {
   if (!sugeno && ((s.implication == Implication::kleene_dienes) != (s.aggregation == Aggregation::min)))
     return Error::make("implication '", name_of(s.implication), "' with aggregation '", name_of(s.aggregation),
                        "': Kleene-Dienes implication goes only with min aggregation (the min-max preset)");
+  if (!kAllNorms) {
+    const char* extra = static_cast<int>(s.and_op) > static_cast<int>(AndOp::prod) ? name_of(s.and_op)
+                        : static_cast<int>(s.or_op) > static_cast<int>(OrOp::probor) ? name_of(s.or_op)
+                        : !sugeno && static_cast<int>(s.implication) > static_cast<int>(Implication::kleene_dienes) ? name_of(s.implication)
+                        : !sugeno && static_cast<int>(s.aggregation) > static_cast<int>(Aggregation::min) ? name_of(s.aggregation)
+                        : nullptr;
+    if (extra) return Error::make("norm '", extra, "' is not in this build (FUZZYARM_FUZZY_ALL_NORMS=0, the default when FUZZYARM_FUZZY_MAX_RULES <= 64)");
+  }
   if (!sugeno && s.integration == Integration::exact && s.defuzz != Defuzz::cog && s.aggregation == Aggregation::nilpotent_max)
     return Error::make("aggregation 'nilpotent_max' with integration 'exact': its jumps depend on pairs of rule outputs, "
                        "which the exact integrator does not locate; use matlab or midpoint");

@@ -522,9 +522,13 @@ struct SystemView {
   // Any AND x OR pair (the Octave / fuzzylite norms): one switch per evaluation.
   [[gnu::noinline]] int rule_strengths_any(const std::uint64_t* cand, int W, const S* mu, std::int16_t* fired, S* fw) const noexcept {
     int nf = 0;
-    detail::with_and<S>(and_op, [&](auto and_f) {
-      detail::with_or<S>(or_op, [&](auto or_f) { nf = rule_strengths<decltype(and_f), decltype(or_f)>(cand, W, mu, fired, fw); });
-    });
+    if constexpr (kAllNorms) {
+      detail::with_and<S>(and_op, [&](auto and_f) {
+        detail::with_or<S>(or_op, [&](auto or_f) { nf = rule_strengths<decltype(and_f), decltype(or_f)>(cand, W, mu, fired, fw); });
+      });
+    } else {
+      (void)cand; (void)W; (void)mu; (void)fired; (void)fw;  // validate() refuses these norms here: no rule fires
+    }
     return nf;
   }
 
@@ -646,12 +650,16 @@ struct SystemView {
   // Output sets with the Octave / fuzzylite norms (not Kleene-Dienes, not min aggregation).
   [[gnu::noinline]] bool norms_output(Aggregation agg, int o, const detail::Piece<S>* pieces, int np, S* y) const noexcept {
     bool ok = false;
-    detail::with_implication<S>(implication, [&](auto imp) {
-      detail::with_aggregation<S>(agg, [&](auto ag) {
-        if constexpr (!std::is_same<decltype(imp), detail::TKleeneDienes<S>>::value && !std::is_same<decltype(ag), detail::AMin<S>>::value)
-          ok = integrate(imp, ag, o, pieces, np, y);
+    if constexpr (kAllNorms) {
+      detail::with_implication<S>(implication, [&](auto imp) {
+        detail::with_aggregation<S>(agg, [&](auto ag) {
+          if constexpr (!std::is_same<decltype(imp), detail::TKleeneDienes<S>>::value && !std::is_same<decltype(ag), detail::AMin<S>>::value)
+            ok = integrate(imp, ag, o, pieces, np, y);
+        });
       });
-    });
+    } else {
+      (void)agg; (void)o; (void)pieces; (void)np; (void)y;  // refused by validate() in this build: the default value
+    }
     return ok;
   }
 
