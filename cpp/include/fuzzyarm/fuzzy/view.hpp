@@ -134,9 +134,17 @@ void with_implication(Implication im, F&& f) noexcept {
     case Implication::bounded_prod: f(TBounded<S>{}); break;
     case Implication::drastic_prod: f(TDrastic<S>{}); break;
     case Implication::kleene_dienes: f(TKleeneDienes<S>{}); break;
+    default: break;  // the Octave / fuzzylite norms: with_any_implication
+  }
+}
+template <class S, class F>
+void with_any_implication(Implication im, F&& f) noexcept {
+  switch (im) {
     case Implication::einstein_prod: f(TEinstein<S>{}); break;
     case Implication::hamacher_prod: f(THamacher<S>{}); break;
     case Implication::nilpotent_min: f(TNilpotent<S>{}); break;
+    case Implication::kleene_dienes: break;  // only with min aggregation: with_implication
+    default: with_implication<S>(im, f); break;
   }
 }
 template <class S, class F>
@@ -148,9 +156,17 @@ void with_aggregation(Aggregation ag, F&& f) noexcept {
     case Aggregation::probor: f(AProbor<S>{}); break;
     case Aggregation::drastic_sum: f(ADrasticSum<S>{}); break;
     case Aggregation::min: f(AMin<S>{}); break;
+    default: break;  // the Octave / fuzzylite norms: with_any_aggregation
+  }
+}
+template <class S, class F>
+void with_any_aggregation(Aggregation ag, F&& f) noexcept {
+  switch (ag) {
     case Aggregation::einstein_sum: f(AEinstein<S>{}); break;
     case Aggregation::hamacher_sum: f(AHamacher<S>{}); break;
     case Aggregation::nilpotent_max: f(ANilpotent<S>{}); break;
+    case Aggregation::min: break;  // only with Kleene-Dienes: with_aggregation
+    default: with_aggregation<S>(ag, f); break;
   }
 }
 
@@ -624,43 +640,35 @@ struct SystemView {
     bool ok = false;
     detail::with_implication<S>(implication, [&](auto imp) {
       detail::with_aggregation<S>(agg, [&](auto ag) {
-        using I = decltype(imp);
-        using G = decltype(ag);
-        // validate(): Kleene-Dienes goes with min aggregation (or eq. 17's sum), min only with it.
-        constexpr bool kd = std::is_same<I, detail::TKleeneDienes<S>>::value, mn = std::is_same<G, detail::AMin<S>>::value;
-        constexpr bool sum = std::is_same<G, detail::ASum<S>>::value;
-        if constexpr (!(kd && !mn && !sum) && !(mn && !kd) && !std::is_same<I, detail::TEinstein<S>>::value &&
-                      !std::is_same<I, detail::THamacher<S>>::value && !std::is_same<I, detail::TNilpotent<S>>::value &&
-                      !std::is_same<G, detail::AEinstein<S>>::value && !std::is_same<G, detail::AHamacher<S>>::value &&
-                      !std::is_same<G, detail::ANilpotent<S>>::value)
-          ok = integrate(imp, ag, o, pieces, np, y);
+        if constexpr (Arith<S>::kFloating) {
+          if (integration == Integration::exact) { ok = exact_output(imp, ag, o, pieces, np, y); return; }
+        }
+        ok = sampled_output(imp, ag, o, pieces, np, y);
       });
     });
     return ok;
   }
 
-  template <class Imp, class Agg>
-  bool integrate(Imp imp, Agg ag, int o, const detail::Piece<S>* pieces, int np, S* y) const noexcept {
-    if constexpr (Arith<S>::kFloating) {
-      if (integration == Integration::exact) return exact_output(imp, ag, o, pieces, np, y);
-    }
-    return sampled_output(imp, ag, o, pieces, np, y);
-  }
-
-  // Output sets with the Octave / fuzzylite norms (not Kleene-Dienes, not min aggregation).
+  // Output sets with the Octave / fuzzylite norms (never Kleene-Dienes: validate() pairs it with min).
   [[gnu::noinline]] bool norms_output(Aggregation agg, int o, const detail::Piece<S>* pieces, int np, S* y) const noexcept {
     bool ok = false;
     if constexpr (kAllNorms) {
-      detail::with_implication<S>(implication, [&](auto imp) {
-        detail::with_aggregation<S>(agg, [&](auto ag) {
-          if constexpr (!std::is_same<decltype(imp), detail::TKleeneDienes<S>>::value && !std::is_same<decltype(ag), detail::AMin<S>>::value)
-            ok = integrate(imp, ag, o, pieces, np, y);
+      detail::with_any_implication<S>(implication, [&](auto imp) {
+        detail::with_any_aggregation<S>(agg, [&](auto ag) {
+          ok = Arith<S>::kFloating && integration == Integration::exact ? exact_if_floating(imp, ag, o, pieces, np, y)
+                                                                        : sampled_output(imp, ag, o, pieces, np, y);
         });
       });
     } else {
       (void)agg; (void)o; (void)pieces; (void)np; (void)y;  // refused by validate() in this build: the default value
     }
     return ok;
+  }
+
+  template <class Imp, class Agg>
+  bool exact_if_floating(Imp imp, Agg ag, int o, const detail::Piece<S>* pc, int np, S* y) const noexcept {
+    if constexpr (Arith<S>::kFloating) return exact_output(imp, ag, o, pc, np, y);
+    else { (void)imp; (void)ag; (void)o; (void)pc; (void)np; (void)y; return false; }
   }
 
   // eq. 17 (COG, center of sums; also the COA of a sum-aggregated set) in exact mode with min or
@@ -769,17 +777,17 @@ struct SystemView {
       const int nv = mf_breakpoints(kind, t.p, tmp);
       for (int k = 0; k < nv; ++k) push(tmp[k]);
       // Levels of mu where t(w, mu) has a kink or a jump: w (min, nilpotent), 1 - w (bounded,
-      // Kleene-Dienes, nilpotent).
-      S levels[2] = {S(-1), S(-1)};
-      if (std::is_same<Imp, detail::TMin<S>>::value || std::is_same<Imp, detail::TNilpotent<S>>::value) levels[0] = pc[p].w;
-      if (std::is_same<Imp, detail::TBounded<S>>::value || std::is_same<Imp, detail::TKleeneDienes<S>>::value ||
-          std::is_same<Imp, detail::TNilpotent<S>>::value)
-        levels[1] = S(1) - pc[p].w;
-      for (S level : levels) {
-        if (level < S(0)) continue;
-        if (pc[p].neg) level = S(1) - level;
-        const int nc = mf_level_crossings(kind, t.p, level, tmp);
-        for (int k = 0; k < nc; ++k) push(tmp[k]);
+      // Kleene-Dienes, nilpotent). The second level is compiled for nilpotent only (code size).
+      constexpr bool nilpotent = std::is_same<Imp, detail::TNilpotent<S>>::value;
+      S level = S(-1);
+      if (std::is_same<Imp, detail::TMin<S>>::value || nilpotent) level = pc[p].w;
+      else if (std::is_same<Imp, detail::TBounded<S>>::value || std::is_same<Imp, detail::TKleeneDienes<S>>::value) level = S(1) - pc[p].w;
+      if (pc[p].neg) level = S(1) - level;
+      const int nc = mf_level_crossings(kind, t.p, level, tmp);
+      for (int k = 0; k < nc; ++k) push(tmp[k]);
+      if constexpr (nilpotent) {
+        const int n2 = mf_level_crossings(kind, t.p, pc[p].neg ? pc[p].w : S(1) - pc[p].w, tmp);
+        for (int k = 0; k < n2; ++k) push(tmp[k]);
       }
     }
     std::sort(bp, bp + nb);
