@@ -24,7 +24,8 @@ namespace fuzzyarm::fuzzy {
 // What happened during one evaluate() call.
 struct EvalReport {
   int outputs_without_rule = 0;  // outputs set to their default: no rule fired (or empty aggregated set)
-  int inputs_clamped = 0;        // inputs outside their universe, clamped to it
+  int inputs_clamped = 0;        // inputs outside their universe, clamped to it (InputPolicy::clamp)
+  int inputs_out_of_range = 0;   // inputs outside their universe, under either policy
   int inputs_invalid = 0;        // NaN inputs: treated as matching no term
   int rules_fired = 0;           // rules with non-zero firing strength
 };
@@ -56,6 +57,21 @@ template <class S> struct TDrastic {
   static S op(S w, S v) noexcept { return w == Arith<S>::one() ? v : (v == Arith<S>::one() ? w : Arith<S>::zero()); }
 };
 template <class S> struct TKleeneDienes { static S op(S w, S v) noexcept { return smax(Arith<S>::one() - w, v); } };
+// Einstein and Hamacher divide: floating point only (check_fixed rejects them for Fixed).
+template <class S> struct TEinstein {
+  static S op(S a, S b) noexcept {
+    if constexpr (Arith<S>::kFloating) return a * b / (S(2) - (a + b - a * b)); else { (void)a; (void)b; return Arith<S>::zero(); }
+  }
+};
+template <class S> struct THamacher {
+  static S op(S a, S b) noexcept {
+    if constexpr (Arith<S>::kFloating) { const S p = a * b; return p == S(0) ? S(0) : p / (a + b - p); }
+    else { (void)a; (void)b; return Arith<S>::zero(); }
+  }
+};
+template <class S> struct TNilpotent {
+  static S op(S a, S b) noexcept { return a + b > Arith<S>::one() ? smin(a, b) : Arith<S>::zero(); }
+};
 
 template <class S> struct AMax { static S id() noexcept { return Arith<S>::zero(); } static S op(S a, S b) noexcept { return smax(a, b); } };
 template <class S> struct ASum { static S id() noexcept { return Arith<S>::zero(); } static S op(S a, S b) noexcept { return a + b; } };
@@ -66,11 +82,49 @@ template <class S> struct ADrasticSum {
   static S op(S a, S b) noexcept { return a == Arith<S>::zero() ? b : (b == Arith<S>::zero() ? a : Arith<S>::one()); }
 };
 template <class S> struct AMin { static S id() noexcept { return Arith<S>::one(); } static S op(S a, S b) noexcept { return smin(a, b); } };
+template <class S> struct AEinstein {
+  static S id() noexcept { return Arith<S>::zero(); }
+  static S op(S a, S b) noexcept {
+    if constexpr (Arith<S>::kFloating) return (a + b) / (S(1) + a * b); else { (void)a; (void)b; return Arith<S>::zero(); }
+  }
+};
+template <class S> struct AHamacher {
+  static S id() noexcept { return Arith<S>::zero(); }
+  static S op(S a, S b) noexcept {
+    if constexpr (Arith<S>::kFloating) { const S p = a * b; return p == S(1) ? S(1) : (a + b - S(2) * p) / (S(1) - p); }
+    else { (void)a; (void)b; return Arith<S>::zero(); }
+  }
+};
+template <class S> struct ANilpotent {
+  static S id() noexcept { return Arith<S>::zero(); }
+  static S op(S a, S b) noexcept { return a + b < Arith<S>::one() ? smax(a, b) : Arith<S>::one(); }
+};
 
-template <class S> struct AndMin { static S op(S a, S b) noexcept { return smin(a, b); } };
-template <class S> struct AndProd { static S op(S a, S b) noexcept { return a * b; } };
-template <class S> struct OrMax { static S op(S a, S b) noexcept { return smax(a, b); } };
-template <class S> struct OrProbor { static S op(S a, S b) noexcept { return a + b - a * b; } };
+// Rule AND / OR use the same norm types (one switch per evaluation picks the instantiation).
+template <class S, class F>
+void with_and(AndOp op, F&& f) noexcept {
+  switch (op) {
+    case AndOp::min: f(TMin<S>{}); break;
+    case AndOp::prod: f(TProd<S>{}); break;
+    case AndOp::bounded_prod: f(TBounded<S>{}); break;
+    case AndOp::drastic_prod: f(TDrastic<S>{}); break;
+    case AndOp::einstein_prod: f(TEinstein<S>{}); break;
+    case AndOp::hamacher_prod: f(THamacher<S>{}); break;
+    case AndOp::nilpotent_min: f(TNilpotent<S>{}); break;
+  }
+}
+template <class S, class F>
+void with_or(OrOp op, F&& f) noexcept {
+  switch (op) {
+    case OrOp::max: f(AMax<S>{}); break;
+    case OrOp::probor: f(AProbor<S>{}); break;
+    case OrOp::bounded_sum: f(ABoundedSum<S>{}); break;
+    case OrOp::drastic_sum: f(ADrasticSum<S>{}); break;
+    case OrOp::einstein_sum: f(AEinstein<S>{}); break;
+    case OrOp::hamacher_sum: f(AHamacher<S>{}); break;
+    case OrOp::nilpotent_max: f(ANilpotent<S>{}); break;
+  }
+}
 
 template <class S, class F>
 void with_implication(Implication im, F&& f) noexcept {
@@ -80,6 +134,17 @@ void with_implication(Implication im, F&& f) noexcept {
     case Implication::bounded_prod: f(TBounded<S>{}); break;
     case Implication::drastic_prod: f(TDrastic<S>{}); break;
     case Implication::kleene_dienes: f(TKleeneDienes<S>{}); break;
+    default: break;  // the Octave / fuzzylite norms: with_any_implication
+  }
+}
+template <class S, class F>
+void with_any_implication(Implication im, F&& f) noexcept {
+  switch (im) {
+    case Implication::einstein_prod: f(TEinstein<S>{}); break;
+    case Implication::hamacher_prod: f(THamacher<S>{}); break;
+    case Implication::nilpotent_min: f(TNilpotent<S>{}); break;
+    case Implication::kleene_dienes: break;  // only with min aggregation: with_implication
+    default: with_implication<S>(im, f); break;
   }
 }
 template <class S, class F>
@@ -91,6 +156,17 @@ void with_aggregation(Aggregation ag, F&& f) noexcept {
     case Aggregation::probor: f(AProbor<S>{}); break;
     case Aggregation::drastic_sum: f(ADrasticSum<S>{}); break;
     case Aggregation::min: f(AMin<S>{}); break;
+    default: break;  // the Octave / fuzzylite norms: with_any_aggregation
+  }
+}
+template <class S, class F>
+void with_any_aggregation(Aggregation ag, F&& f) noexcept {
+  switch (ag) {
+    case Aggregation::einstein_sum: f(AEinstein<S>{}); break;
+    case Aggregation::hamacher_sum: f(AHamacher<S>{}); break;
+    case Aggregation::nilpotent_max: f(ANilpotent<S>{}); break;
+    case Aggregation::min: break;  // only with Kleene-Dienes: with_aggregation
+    default: with_aggregation<S>(ag, f); break;
   }
 }
 
@@ -290,6 +366,11 @@ void implied_line(Implication im, S w, S va, S vb, S vm, S* ga, S* gb) noexcept 
     case Implication::kleene_dienes:
       if (vm > S(1) - w) { *ga = smax(va, S(1) - w); *gb = smax(vb, S(1) - w); } else { *ga = S(1) - w; *gb = S(1) - w; }
       return;
+    case Implication::einstein_prod:  // not linear: exact_output integrates these as curved
+    case Implication::hamacher_prod:
+    case Implication::nilpotent_min:
+      *ga = S(0); *gb = S(0);
+      return;
   }
 }
 
@@ -343,12 +424,16 @@ struct SystemView {
   const S* rule_weight;
   const std::uint8_t* rule_or;
   const std::uint64_t* masks;   // per input i: block at (i + first_term_i) * W: don't-care mask, then one per term
+  // Last, with a default: headers generated before it existed stay valid (they clamp).
+  InputPolicy input_policy = InputPolicy::clamp;
 
   int num_inputs() const noexcept { return n_in; }
   int num_outputs() const noexcept { return n_out; }
 
   // Evaluates the system at inputs[0..n_in) into outputs[0..n_out). Inputs outside their
-  // universe are clamped to it; NaN inputs match no term. Outputs whose rules do not fire take
+  // universe are clamped to it (InputPolicy::clamp, and always for Fixed) or used as given
+  // (InputPolicy::evaluate, MATLAB); NaN inputs match no term. Mamdani outputs lie in their
+  // range; Sugeno outputs are the weighted average / sum as is (the range is informational). Outputs whose rules do not fire take
   // their default value and are counted in outputs_without_rule. Never NaN for finite tables.
   EvalReport evaluate(const S* in, S* out) const noexcept {
     // Up to 64 rules (the usual case) the rule masks are one word: a compile-time W lets the
@@ -366,14 +451,15 @@ struct SystemView {
     std::uint64_t cand[(kMaxRules + 63) / 64];
     const int W = kWords > 0 ? kWords : mask_words;
     for (int k = 0; k < W; ++k) cand[k] = ~std::uint64_t{0};
+    const bool clamp = clamps();
     // 1. Fuzzification: only terms whose support holds the input are evaluated.
     for (int i = 0; i < n_in; ++i) {
       const VariableTable<S>& v = inputs[i];
       S x = in[i];
       const bool nan = detail::is_nan(x);
       if (nan) ++rep.inputs_invalid;
-      else if (x < v.min) { x = v.min; ++rep.inputs_clamped; }
-      else if (x > v.max) { x = v.max; ++rep.inputs_clamped; }
+      else if (x < v.min) { ++rep.inputs_out_of_range; if (clamp) { x = v.min; ++rep.inputs_clamped; } }
+      else if (x > v.max) { ++rep.inputs_out_of_range; if (clamp) { x = v.max; ++rep.inputs_clamped; } }
       const std::uint64_t* base = masks + static_cast<std::ptrdiff_t>(i + v.first_term) * W;
       std::uint64_t acc[(kMaxRules + 63) / 64];
       for (int k = 0; k < W; ++k) acc[k] = base[k];
@@ -392,34 +478,18 @@ struct SystemView {
     // 2. Rule strengths, only for rules that can fire.
     std::int16_t fired[kMaxRules];
     S fw[kMaxRules];
-    int nf = 0;
-    auto fire = [&](auto and_f, auto or_f) {
-      using A = decltype(and_f);
-      using O = decltype(or_f);
-      for (int k = 0; k < W; ++k) {
-        std::uint64_t bits = cand[k];
-        while (bits) {
-          const int r = k * 64 + __builtin_ctzll(bits);
-          bits &= bits - 1;
-          const std::int8_t* ant = rule_ant + static_cast<std::ptrdiff_t>(r) * n_in;
-          const bool use_or = rule_or[r] != 0;
-          S w = use_or ? Arith<S>::zero() : Arith<S>::one();
-          for (int i = 0; i < n_in; ++i) {
-            const int a = ant[i];
-            if (a == 0) continue;
-            S m = mu[inputs[i].first_term + (a > 0 ? a : -a) - 1];
-            if (a < 0) m = Arith<S>::one() - m;
-            w = use_or ? O::op(w, m) : A::op(w, m);
-          }
-          w = w * rule_weight[r];
-          if (w > Arith<S>::zero()) { fired[nf] = static_cast<std::int16_t>(r); fw[nf] = w; ++nf; }
-        }
-      }
-    };
+    int nf;
+    // MATLAB's operators inline, as before; the other norms behind one call (keeps this loop small).
     if (and_op == AndOp::min) {
-      if (or_op == OrOp::max) fire(detail::AndMin<S>{}, detail::OrMax<S>{}); else fire(detail::AndMin<S>{}, detail::OrProbor<S>{});
+      if (or_op == OrOp::max) nf = rule_strengths<detail::TMin<S>, detail::AMax<S>>(cand, W, mu, fired, fw);
+      else if (or_op == OrOp::probor) nf = rule_strengths<detail::TMin<S>, detail::AProbor<S>>(cand, W, mu, fired, fw);
+      else nf = rule_strengths_any(cand, W, mu, fired, fw);
+    } else if (and_op == AndOp::prod) {
+      if (or_op == OrOp::max) nf = rule_strengths<detail::TProd<S>, detail::AMax<S>>(cand, W, mu, fired, fw);
+      else if (or_op == OrOp::probor) nf = rule_strengths<detail::TProd<S>, detail::AProbor<S>>(cand, W, mu, fired, fw);
+      else nf = rule_strengths_any(cand, W, mu, fired, fw);
     } else {
-      if (or_op == OrOp::max) fire(detail::AndProd<S>{}, detail::OrMax<S>{}); else fire(detail::AndProd<S>{}, detail::OrProbor<S>{});
+      nf = rule_strengths_any(cand, W, mu, fired, fw);
     }
     rep.rules_fired = nf;
     // 3. Per output: implication, aggregation, defuzzification.
@@ -430,14 +500,58 @@ struct SystemView {
       if (type == FisType::sugeno) ok = sugeno_output(o, fired, fw, nf, in, &y);
       else ok = mamdani_output(o, fired, fw, nf, &y);
       if (!ok) { y = v.default_value; ++rep.outputs_without_rule; }
-      if (y < v.min) y = v.min;
-      if (y > v.max) y = v.max;
+      if (type == FisType::mamdani) {  // in range by construction; guards rounding and defaults
+        if (y < v.min) y = v.min;
+        if (y > v.max) y = v.max;
+      }
       out[o] = y;
     }
     return rep;
   }
 
+ private:
+  // Rule strengths of the candidate rules (AND norm A, OR norm O); returns how many fired.
+  template <class A, class O>
+  int rule_strengths(const std::uint64_t* cand, int W, const S* mu, std::int16_t* fired, S* fw) const noexcept {
+    int nf = 0;
+    for (int k = 0; k < W; ++k) {
+      std::uint64_t bits = cand[k];
+      while (bits) {
+        const int r = k * 64 + __builtin_ctzll(bits);
+        bits &= bits - 1;
+        const std::int8_t* ant = rule_ant + static_cast<std::ptrdiff_t>(r) * n_in;
+        const bool use_or = rule_or[r] != 0;
+        S w = use_or ? Arith<S>::zero() : Arith<S>::one();
+        for (int i = 0; i < n_in; ++i) {
+          const int a = ant[i];
+          if (a == 0) continue;
+          S m = mu[inputs[i].first_term + (a > 0 ? a : -a) - 1];
+          if (a < 0) m = Arith<S>::one() - m;
+          w = use_or ? O::op(w, m) : A::op(w, m);
+        }
+        w = w * rule_weight[r];
+        if (w > Arith<S>::zero()) { fired[nf] = static_cast<std::int16_t>(r); fw[nf] = w; ++nf; }
+      }
+    }
+    return nf;
+  }
+  // Any AND x OR pair (the Octave / fuzzylite norms): one switch per evaluation.
+  [[gnu::noinline]] int rule_strengths_any(const std::uint64_t* cand, int W, const S* mu, std::int16_t* fired, S* fw) const noexcept {
+    int nf = 0;
+    if constexpr (kAllNorms) {
+      detail::with_and<S>(and_op, [&](auto and_f) {
+        detail::with_or<S>(or_op, [&](auto or_f) { nf = rule_strengths<decltype(and_f), decltype(or_f)>(cand, W, mu, fired, fw); });
+      });
+    } else {
+      (void)cand; (void)W; (void)mu; (void)fired; (void)fw;  // validate() refuses these norms here: no rule fires
+    }
+    return nf;
+  }
+
  public:
+  // Whether inputs outside their range are clamped (fixed point always saturates to the range).
+  bool clamps() const noexcept { return !Arith<S>::kFloating || input_policy == InputPolicy::clamp; }
+
   // Membership of an input term at x (x inside the term's support).
   static S fuzzify(const TermTable<S>& t, S x) noexcept {
     const S* p = t.p;
@@ -464,7 +578,7 @@ struct SystemView {
     for (int i = 0; i < n_in; ++i) {
       S xi = in[i];
       if (detail::is_nan(xi)) xi = inputs[i].min;  // such rules do not fire anyway unless negated
-      x[i] = smin(smax(xi, inputs[i].min), inputs[i].max);
+      x[i] = clamps() ? smin(smax(xi, inputs[i].min), inputs[i].max) : xi;
     }
     for (int f = 0; f < nf; ++f) {
       const int k = rule_con[static_cast<std::ptrdiff_t>(fired[f]) * n_out + o];
@@ -519,6 +633,10 @@ struct SystemView {
       }
     }
     if (np == 0) return false;
+    // MATLAB's and the paper's operators inline, as before; the other norms behind one call.
+    const auto classic_imp = [](Implication im) { return static_cast<int>(im) <= static_cast<int>(Implication::kleene_dienes); };
+    const auto classic_agg = [](Aggregation ag) { return static_cast<int>(ag) <= static_cast<int>(Aggregation::min); };
+    if (!classic_imp(implication) || !classic_agg(agg)) return norms_output(agg, o, pieces, np, y);
     bool ok = false;
     detail::with_implication<S>(implication, [&](auto imp) {
       detail::with_aggregation<S>(agg, [&](auto ag) {
@@ -529,6 +647,28 @@ struct SystemView {
       });
     });
     return ok;
+  }
+
+  // Output sets with the Octave / fuzzylite norms (never Kleene-Dienes: validate() pairs it with min).
+  [[gnu::noinline]] bool norms_output(Aggregation agg, int o, const detail::Piece<S>* pieces, int np, S* y) const noexcept {
+    bool ok = false;
+    if constexpr (kAllNorms) {
+      detail::with_any_implication<S>(implication, [&](auto imp) {
+        detail::with_any_aggregation<S>(agg, [&](auto ag) {
+          ok = Arith<S>::kFloating && integration == Integration::exact ? exact_if_floating(imp, ag, o, pieces, np, y)
+                                                                        : sampled_output(imp, ag, o, pieces, np, y);
+        });
+      });
+    } else {
+      (void)agg; (void)o; (void)pieces; (void)np; (void)y;  // refused by validate() in this build: the default value
+    }
+    return ok;
+  }
+
+  template <class Imp, class Agg>
+  bool exact_if_floating(Imp imp, Agg ag, int o, const detail::Piece<S>* pc, int np, S* y) const noexcept {
+    if constexpr (Arith<S>::kFloating) return exact_output(imp, ag, o, pc, np, y);
+    else { (void)imp; (void)ag; (void)o; (void)pc; (void)np; (void)y; return false; }
   }
 
   // eq. 17 (COG, center of sums; also the COA of a sum-aggregated set) in exact mode with min or
@@ -636,16 +776,27 @@ struct SystemView {
       S tmp[6];
       const int nv = mf_breakpoints(kind, t.p, tmp);
       for (int k = 0; k < nv; ++k) push(tmp[k]);
+      // Levels of mu where t(w, mu) has a kink or a jump: w (min, nilpotent), 1 - w (bounded,
+      // Kleene-Dienes, nilpotent). The second level is compiled for nilpotent only (code size).
+      constexpr bool nilpotent = std::is_same<Imp, detail::TNilpotent<S>>::value;
       S level = S(-1);
-      if (std::is_same<Imp, detail::TMin<S>>::value) level = pc[p].w;
+      if (std::is_same<Imp, detail::TMin<S>>::value || nilpotent) level = pc[p].w;
       else if (std::is_same<Imp, detail::TBounded<S>>::value || std::is_same<Imp, detail::TKleeneDienes<S>>::value) level = S(1) - pc[p].w;
       if (pc[p].neg) level = S(1) - level;
       const int nc = mf_level_crossings(kind, t.p, level, tmp);
       for (int k = 0; k < nc; ++k) push(tmp[k]);
+      if constexpr (nilpotent) {
+        const int n2 = mf_level_crossings(kind, t.p, pc[p].neg ? pc[p].w : S(1) - pc[p].w, tmp);
+        for (int k = 0; k < n2; ++k) push(tmp[k]);
+      }
     }
     std::sort(bp, bp + nb);
     nb = static_cast<int>(std::unique(bp, bp + nb) - bp);
-    const bool curved = v.curved != 0 || std::is_same<Agg, detail::AProbor<S>>::value;
+    // Rule outputs or their combination not piecewise linear: dense quadrature between breakpoints.
+    const bool curved = v.curved != 0 || std::is_same<Agg, detail::AProbor<S>>::value ||
+                        std::is_same<Agg, detail::AEinstein<S>>::value || std::is_same<Agg, detail::AHamacher<S>>::value ||
+                        std::is_same<Imp, detail::TEinstein<S>>::value || std::is_same<Imp, detail::THamacher<S>>::value ||
+                        std::is_same<Imp, detail::TNilpotent<S>>::value;
     const bool zero_id = !std::is_same<Agg, detail::AMin<S>>::value;
     auto walk = [&](auto& sink) {
       for (int k = 0; k + 1 < nb; ++k) {
@@ -674,7 +825,7 @@ struct SystemView {
           va = smin(smax(va, S(0)), S(1));
           vb = smin(smax(vb, S(0)), S(1));
           if (pc[p].neg) { va = S(1) - va; vb = S(1) - vb; }
-          S g0, g1;
+          S g0 = S(0), g1 = S(0);
           detail::implied_line(implication, pc[p].w, va, vb, (va + vb) / S(2), &g0, &g1);
           if (zero_id && g0 == S(0) && g1 == S(0)) continue;
           if (g0 + g1 > S(0)) ++nonzero_mid;
