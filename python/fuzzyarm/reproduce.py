@@ -46,12 +46,12 @@ def run(out_dir: str | os.PathLike = "fuzzyarm-results", gains_sources: Sequence
     if int(seeds) != seeds or seeds < 2:
         raise ValueError(f"seeds must be an integer >= 2 (intervals need two draws), got {seeds}")
     t0 = time.perf_counter()
+    table = load_gains(gains_sources)
     out = Path(out_dir)
-    # The folder is checked before any work; an old manifest goes first, so a run interrupted
-    # from here on leaves a folder without one (fuzzyarm.outputs.verify_manifest says so).
+    # The folder is checked before any simulation; an old manifest goes first, so a run
+    # interrupted from here on leaves a folder without one (fuzzyarm.outputs.verify_manifest).
     outputs.check_writable(out / MANIFEST, make_parents=True)
     (out / MANIFEST).unlink(missing_ok=True)
-    table = load_gains(gains_sources)
     groups = ("paper", "held-out", "readings", "pareto") if plant == "ours" else ("paper", "held-out")
     cases = build_cases(int(seeds), groups)
     progress(f"simulating {len(cases)} closed-loop runs ({DURATION:g} s each), {seeds} noise draws per disturbed case")
@@ -76,7 +76,8 @@ def run(out_dir: str | os.PathLike = "fuzzyarm-results", gains_sources: Sequence
         files += plotting.reproduce_figures(out, kept, STEPS, PROPOSED, experiment.pareto_points(rows) if plant == "ours" else {})
     arguments = {"gains": [str(g) for g in gains_sources], "plant": plant, "plots": plots, "seeds": seeds,
                  "default_gains": defaults}
-    files.append(outputs.write_manifest(out, files, arguments, name=MANIFEST, command="fuzzyarm reproduce"))
+    files.append(outputs.write_manifest(out, [Path(f).absolute() for f in files], arguments, name=MANIFEST,
+                                        command="fuzzyarm reproduce"))
     elapsed = time.perf_counter() - t0
     progress(f"done in {elapsed:.1f} s")
     return {"rows": rows, "summary": summary, "diagnostics": diags, "claims": items, "files": files,
