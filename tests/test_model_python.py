@@ -94,6 +94,8 @@ def test_variations():
                                  [0, 0, -9.81], [1, 1]), "dh_rows[0]: a is nan"),
     (lambda: models.serial_chain([(0, 0, 1, 0)] * 2, [{"mass": 1, "com": [0, 0, 0], "inertia": np.eye(3)}] * 2,
                                  [0, 0, np.nan], [1, 1]), "gravity[2] is nan"),
+    (lambda: models.serial_chain([(0, 0, 1, 0)] * 2, [{"mass": 1e300, "com": [0, 0, 0], "inertia": np.eye(3)}] * 2,
+                                 [0, 0, -9.81], [1, 1]), "the mass of link 1 is 1e300; its magnitude must be at most 1e100"),
 ])
 def test_value_errors_name_the_field(call, field):
     with pytest.raises(ValueError) as err:

@@ -313,6 +313,12 @@ TEST_CASE("validation names the bad field and value") {
   bad = base;
   bad.l2 = 0.0;
   CHECK(contains(Arm<2>::two_link(bad).error(), "l2 is 0"));
+  bad = base;
+  bad.m1 = 1e200;  // finite, but M and N would overflow
+  CHECK(contains(Arm<2>::two_link(bad).error(), "m1 is 1e200; its magnitude must be at most 1e100"));
+  bad = base;
+  bad.friction[1].viscous = 1e120;
+  CHECK(contains(Arm<2>::two_link(bad).error(), "a friction parameter of joint 2 is 1e120"));
 
   const auto chain = pelican_chain();
   auto links = chain->links();
@@ -321,6 +327,13 @@ TEST_CASE("validation names the bad field and value") {
   const Eigen::Vector2d lim = chain->torque_limits();
   links[1].mass = -2.5;
   CHECK(contains(Arm<2>::serial_chain(dh, links, g, lim).error(), "link 2 mass is -2.5"));
+  links[1].mass = 1e300;
+  CHECK(contains(Arm<2>::serial_chain(dh, links, g, lim).error(), "the mass of link 2 is 1e300"));
+  CHECK(contains(Arm<2, float>::serial_chain(chain->cast<float>().dh(), [&] {
+                   auto lf = chain->cast<float>().links();
+                   lf[0].mass = 1e20f;
+                   return lf;
+                 }(), g.cast<float>(), lim.cast<float>()).error(), "the mass of link 1 is 1"));
   links = chain->links();
   links[0].inertia(0, 1) = 0.01;
   CHECK(contains(Arm<2>::serial_chain(dh, links, g, lim).error(), "link 1 inertia is not symmetric"));

@@ -155,7 +155,8 @@ TEST_CASE("simulate: contracts and bounds (issue 15), each with an error that sa
   // Memory a recorded run needs, known before it starts.
   SimulationOptions<2> big;
   big.duration = 1e5;
-  CHECK(recorded_bytes(big) == doctest::Approx(1e8 * (8 * 15 + 4 + 1 + 4)));
+  // t and 9 tables of N = 2 doubles (state, reference, torque, disturbance, fuzzy torque, B + C), 3 status columns
+  CHECK(recorded_bytes(big) == doctest::Approx(1e8 * (8 * 19 + 4 + 1 + 4)));
   big.record = false;
   CHECK(recorded_bytes(big) == 0);
 }

@@ -76,7 +76,8 @@ enum class OrOp : std::uint8_t { max, probor, bounded_sum, drastic_sum, einstein
 // aggregation: the paper's "min-max"). Values are stored in generated headers: append only.
 enum class Implication : std::uint8_t { min, prod, bounded_prod, drastic_prod, kleene_dienes, einstein_prod, hamacher_prod, nilpotent_min };
 // Aggregation s(a, b) over rules: the s-norms above, plain sum (not clipped), and min (only with
-// Kleene-Dienes). Append only (generated headers store the values).
+// Kleene-Dienes). max with min implication is eq. 15 (max-min); sum with min is eq. 16 (sum-min).
+// Append only (generated headers store the values).
 enum class Aggregation : std::uint8_t { max, sum, bounded_sum, probor, drastic_sum, min, einstein_sum, hamacher_sum, nilpotent_max };
 // Inputs outside their range: clamp to it (the built-in controllers' rule bases; fixed point
 // always clamps, its saturating arithmetic would anyway), or evaluate every membership function
@@ -255,8 +256,10 @@ struct VariableSpec {
   }
 };
 
-// MATLAB-style rule row: antecedent[i] = k > 0 uses term k (1-based) of input i, -k its
-// complement (NOT), 0 = input not used; consequent[o] likewise for outputs (0 = output untouched).
+// MATLAB-style rule row, the "if x is A and y is B then z is C" of eq. 14 (Mamdani; Sugeno
+// consequents are functions of the inputs): antecedent[i] = k > 0 uses term k (1-based) of input
+// i, -k its complement (NOT), 0 = input not used; consequent[o] likewise for outputs (0 = output
+// untouched).
 struct RuleSpec {
   std::vector<int> antecedent;
   std::vector<int> consequent;

@@ -562,8 +562,12 @@ class Arm {
   static Status validate_two_link(const TwoLinkParameters<S>& p) noexcept {
     const char* names[] = {"m1", "m2", "l1", "l2", "lc1", "lc2", "I1", "I2", "g"};
     const S values[] = {p.m1, p.m2, p.l1, p.l2, p.lc1, p.lc2, p.I1, p.I2, p.g};
-    for (int i = 0; i < 9; ++i)
+    for (int i = 0; i < 9; ++i) {
       if (!detail::finite(values[i])) return Error::make("two_link: ", names[i], " is ", values[i], "; must be finite");
+      if (!(std::abs(static_cast<double>(values[i])) <= kMaxMagnitude))
+        return Error::make("two_link: ", names[i], " is ", values[i], "; its magnitude must be at most ", kMaxMagnitude,
+                           " (larger values overflow the dynamics)");
+    }
     if (p.m1 < S(0)) return Error::make("two_link: m1 is ", p.m1, " kg; must be >= 0");
     if (p.m2 < S(0)) return Error::make("two_link: m2 is ", p.m2, " kg; must be >= 0");
     if (p.I1 < S(0)) return Error::make("two_link: I1 is ", p.I1, " kg m^2; must be >= 0");
@@ -630,6 +634,7 @@ class Arm {
         return Error::make("friction of joint ", i + 1, ": velocity_scale is ", fr.velocity_scale,
                            "; must be finite and > 0");
     }
+    if (Status m = check_magnitudes(); !m) return m;
     // Every joint must move some inertia: M(0) positive definite.
     const Matrix m0 = crba(Vector::Zero());
     const Eigen::LDLT<Matrix> ldlt(m0);
@@ -640,6 +645,36 @@ class Arm {
       if (!(ldlt.vectorD()[i] > S(64) * Eigen::NumTraits<S>::epsilon() * mscale))
         return Error::make("mass matrix at q = 0 is not positive definite (pivot ", i + 1, " is ",
                            ldlt.vectorD()[i], "): a joint moves no inertia");
+    return Status::success();
+  }
+
+  // Every model number must be small enough that the dynamics' products of a few of them stay
+  // finite: a mass of 1e300 would make M, N and the RNEA overflow to inf or NaN at run time.
+  static constexpr double kMaxMagnitude = std::is_same<S, float>::value ? 1e15 : 1e100;
+
+  Status check_magnitudes() const noexcept {
+    using std::abs;
+    auto big = [](S v) { return !(abs(static_cast<double>(v)) <= kMaxMagnitude); };
+    auto say = [](const char* what, int k, S v) {
+      return Error::make(what, k, " is ", v, "; its magnitude must be at most ", kMaxMagnitude,
+                         " (larger values overflow the dynamics)");
+    };
+    for (int i = 0; i < N; ++i) {
+      const DHParameters<S>& r = dh_[i];
+      for (S v : {r.theta_offset, r.d, r.a, r.alpha})
+        if (big(v)) return say("a parameter of dh row ", i + 1, v);
+      const LinkInertia<S>& l = links_[i];
+      if (big(l.mass)) return say("the mass of link ", i + 1, l.mass);
+      if (big(l.com.cwiseAbs().maxCoeff())) return say("a com coordinate of link ", i + 1, l.com.cwiseAbs().maxCoeff());
+      if (big(l.inertia.cwiseAbs().maxCoeff()))
+        return say("an inertia element of link ", i + 1, l.inertia.cwiseAbs().maxCoeff());
+      if (big(torque_limits_[i])) return say("the torque limit of joint ", i + 1, torque_limits_[i]);
+      const JointFriction<S>& fr = friction_[i];
+      for (S v : {fr.viscous, fr.coulomb, fr.velocity_scale})
+        if (big(v)) return say("a friction parameter of joint ", i + 1, v);
+    }
+    for (int c = 0; c < 3; ++c)
+      if (big(gravity_[c])) return say("gravity[", c, gravity_[c]);
     return Status::success();
   }
 
