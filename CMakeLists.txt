@@ -13,6 +13,18 @@ option(FUZZYARM_BUILD_BENCH "Build bench/fuzzyarm-bench (Google Benchmark)" OFF)
 option(FUZZYARM_WERROR "Treat warnings as errors (CI)" OFF)
 option(FUZZYARM_TESTS_NO_EXCEPTIONS "Build the C++ tests with -fno-exceptions -fno-rtti, as embedded users do" ON)
 set(FUZZYARM_SANITIZE "" CACHE STRING "Sanitizers for tests, e.g. address,undefined or thread")
+# Link-time optimization of the extension: its link took 40 s of a 90 s build, and the
+# simulations ran within 2 % of the non-LTO build (docs/DESIGN.md, "Build times").
+option(FUZZYARM_LTO "Link-time optimization of the Python extension" OFF)
+option(FUZZYARM_CCACHE "Compile through ccache when it is installed" ON)
+
+if(FUZZYARM_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(FUZZYARM_CCACHE_PROGRAM ccache)
+  if(FUZZYARM_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER "${FUZZYARM_CCACHE_PROGRAM}")
+    message(STATUS "fuzzyarm: compiling through ${FUZZYARM_CCACHE_PROGRAM}")
+  endif()
+endif()
 
 include(GNUInstallDirs)
 
@@ -60,7 +72,11 @@ if(FUZZYARM_BUILD_PYTHON)
   find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
   find_package(pybind11 CONFIG REQUIRED)
   file(GLOB FUZZYARM_BINDING_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/python/src/*.cpp)
+  # pybind11 adds -flto itself unless CMAKE_INTERPROCEDURAL_OPTIMIZATION is defined; define it
+  # for this one target only, so the tests keep their own flags.
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ${FUZZYARM_LTO})
   pybind11_add_module(_core MODULE ${FUZZYARM_BINDING_SOURCES})
+  unset(CMAKE_INTERPROCEDURAL_OPTIMIZATION)
   target_link_libraries(_core PRIVATE fuzzyarm fuzzyarm_warnings)
   target_compile_definitions(_core PRIVATE FUZZYARM_VERSION="${PROJECT_VERSION}")
   find_package(Threads REQUIRED)

@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from fuzzyarm import _core, metrics
+from fuzzyarm import _core, sim
 
 
 def quintic_oracle(q0: float, qf: float, T: float) -> np.poly1d:
@@ -21,7 +21,7 @@ def quintic_oracle(q0: float, qf: float, T: float) -> np.poly1d:
 def test_quintic_matches_boundary_value_solution():
     q0, qf, T, t0 = np.array([0.2, -1.0, 0.0]), np.array([1.4, 0.5, 0.0]), 1.5, 0.25
     t = np.linspace(-0.5, 3.0, 3501)
-    q, qd, qdd = metrics.reference("quintic", t, q0=q0, q_f=qf, duration=T, t0=t0)
+    q, qd, qdd = sim.sample_reference("quintic", t, q0=q0, q_f=qf, duration=T, t0=t0)
     assert q.shape == qd.shape == qdd.shape == (len(t), 3)
     for j in range(3):
         p = quintic_oracle(q0[j], qf[j], T)
@@ -69,4 +69,4 @@ def test_reference_errors_name_values():
     with pytest.raises(ValueError, match="sinusoid frequency of joint 0 is -1 Hz"):
         _core.sim.sinusoid_reference(np.zeros(3), 0.0, np.ones(1), np.array([-1.0]))
     with pytest.raises(ValueError, match="reference kind is 'ramp'"):
-        metrics.reference("ramp", [0.0])
+        sim.sample_reference("ramp", [0.0])

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from scipy import signal
 
-from fuzzyarm import _core, metrics
+from fuzzyarm import _core, sim
 
 N = 100_000
 
@@ -56,7 +56,7 @@ def test_flat_spectrum_up_to_nyquist_and_level_is_power():
 def test_held_constant_within_tn_and_changes_at_boundaries():
     tn, dt = 0.1, 1e-3
     t = np.arange(0, 5.0, dt)
-    x = metrics.band_limited_noise(t, tn, sigma=[0.4 * 2.0, 0.4 * 0.5], seed=9, stream=2)
+    x = sim.band_limited_noise(t, tn, sigma=[0.4 * 2.0, 0.4 * 0.5], seed=9, stream=2)
     k = np.floor(t / tn + 1e-9).astype(int)
     for i in range(2):
         for interval in range(50):
@@ -85,10 +85,10 @@ def test_streams_and_seeds():
 
 def test_noise_errors_name_values():
     with pytest.raises(ValueError, match="noise sample time Tn is 0; it must be finite and > 0"):
-        metrics.band_limited_noise([0.0], 0.0, sigma=[1.0])
+        sim.band_limited_noise([0.0], 0.0, sigma=[1.0])
     with pytest.raises(ValueError, match="noise sigma of channel 1 is -1"):
-        metrics.band_limited_noise([0.0], 0.1, sigma=[1.0, -1.0])
+        sim.band_limited_noise([0.0], 0.1, sigma=[1.0, -1.0])
     with pytest.raises(ValueError, match="noise power of channel 0 is nan"):
-        metrics.band_limited_noise([0.0], 0.1, power=[np.nan])
+        sim.band_limited_noise([0.0], 0.1, power=[np.nan])
     with pytest.raises(ValueError, match="exactly one of sigma and power"):
-        metrics.band_limited_noise([0.0], 0.1, sigma=[1.0], power=[1.0])
+        sim.band_limited_noise([0.0], 0.1, sigma=[1.0], power=[1.0])

@@ -71,28 +71,4 @@ def step_metrics(t: Any, q: Any, q_ref: Any, tau: Optional[Any] = None, settle_b
     return _core.sim.step_metrics(t_arr, q_arr, ref, tau_arr, settle_band, final_window, rise_low, rise_high)
 
 
-def band_limited_noise(t: Any, sample_time: float, sigma: Optional[Any] = None,
-                       power: Optional[Any] = None, seed: int = 0, stream: int = 0) -> np.ndarray:
-    """Band-limited white noise at times ``t`` (n,), shape (n, dof) (C++ ``BandLimitedWhiteNoise``).
-
-    Give ``sigma`` (dof,) (the project's 40 % rule: ``sigma = 0.40 * U``) or Simulink's noise
-    ``power`` (dof,), ``sigma = sqrt(power / sample_time)``.
-    """
-    t_arr = np.ascontiguousarray(t, dtype=np.float64)
-    sig = None if sigma is None else np.atleast_1d(np.asarray(sigma, dtype=np.float64))
-    pw = None if power is None else np.atleast_1d(np.asarray(power, dtype=np.float64))
-    return _core.sim.band_limited_noise(t_arr, sample_time, sig, pw, seed, stream)
-
-
-def reference(kind: str, t: Any, **params: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(q_d, qd_d, qdd_d), each (n, dof), of a ``"step"`` (q0, q_f, t0), ``"quintic"``
-    (q0, q_f, duration, t0) or ``"sinusoid"`` (offset, amplitude, frequency, phase) reference."""
-    t_arr = np.ascontiguousarray(t, dtype=np.float64)
-    funcs = {"step": _core.sim.step_reference, "quintic": _core.sim.quintic_reference,
-             "sinusoid": _core.sim.sinusoid_reference}
-    if kind not in funcs:
-        raise ValueError(f"reference kind is {kind!r}; expected one of {sorted(funcs)}")
-    return funcs[kind](t_arr, **params)
-
-
-__all__ = ["METRIC_NAMES", "step_metrics", "band_limited_noise", "reference"]
+__all__ = ["METRIC_NAMES", "step_metrics"]

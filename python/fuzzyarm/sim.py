@@ -18,7 +18,7 @@ from __future__ import annotations
 import dataclasses
 import os
 from pathlib import Path
-from typing import Any, Iterable, Sequence
+from typing import Any, Iterable, Optional, Sequence
 
 import numpy as np
 
@@ -28,7 +28,8 @@ _cs = _core.simulator
 
 __all__ = [
     "step", "quintic", "sinusoid", "simulate", "simulate_batch", "scenario", "SCENARIOS",
-    "paper_disturbance", "NOMINAL_VISCOUS_FRICTION", "write_csv", "Job",
+    "paper_disturbance", "NOMINAL_VISCOUS_FRICTION", "write_csv", "Job", "sample_reference",
+    "band_limited_noise",
 ]
 
 # Viscous friction [N m s/rad] that the experiments' Pelican model and its certain plant
@@ -79,6 +80,32 @@ def sinusoid(offset, amplitude, frequency, phase=0.0):
     n = off.shape[0]
     return getattr(_cs, f"Reference{n}").sinusoid(off, _vec(amplitude, n, "amplitude"),
                                                   _vec(frequency, n, "frequency"), _vec(phase, n, "phase"))
+
+
+def band_limited_noise(t: Any, sample_time: float, sigma: Optional[Any] = None,
+                       power: Optional[Any] = None, seed: int = 0, stream: int = 0) -> np.ndarray:
+    """Band-limited white noise at times ``t`` (n,), shape (n, dof) (C++ ``BandLimitedWhiteNoise``).
+
+    Give ``sigma`` (dof,) (the project's 40 % rule: ``sigma = 0.40 * U``) or Simulink's noise
+    ``power`` (dof,), ``sigma = sqrt(power / sample_time)``.
+    """
+    t_arr = np.ascontiguousarray(t, dtype=np.float64)
+    sig = None if sigma is None else np.atleast_1d(np.asarray(sigma, dtype=np.float64))
+    pw = None if power is None else np.atleast_1d(np.asarray(power, dtype=np.float64))
+    return _core.sim.band_limited_noise(t_arr, sample_time, sig, pw, seed, stream)
+
+
+def sample_reference(kind: str, t: Any, **params: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(q_d, qd_d, qdd_d), each (n, dof), of a ``"step"`` (q0, q_f, t0), ``"quintic"``
+    (q0, q_f, duration, t0) or ``"sinusoid"`` (offset, amplitude, frequency, phase) reference
+    sampled at the times ``t`` (n,): the same formulas (``sim/reference.hpp``) as the reference
+    objects :func:`step`, :func:`quintic` and :func:`sinusoid` that the simulator follows."""
+    t_arr = np.ascontiguousarray(t, dtype=np.float64)
+    funcs = {"step": _core.sim.step_reference, "quintic": _core.sim.quintic_reference,
+             "sinusoid": _core.sim.sinusoid_reference}
+    if kind not in funcs:
+        raise ValueError(f"reference kind is {kind!r}; expected one of {sorted(funcs)}")
+    return funcs[kind](t_arr, **params)
 
 
 def scenario(name: str, model=None):

@@ -24,7 +24,9 @@ namespace py = pybind11;
 void bind_model(py::module_& m);
 void bind_fuzzy(py::module_& m);
 void bind_control(py::module_& m);
-void bind_sim(py::module_& m);
+// fuzzyarm._core.sim (the simulation building blocks) is filled by two files:
+void bind_signals(py::module_& sim);
+void bind_metrics(py::module_& sim);
 void bind_simulator(py::module_& m);
 
 // A core Result becomes its value, or a ValueError carrying the core's message.

@@ -2,12 +2,16 @@
 // and lets the two cores compile in parallel.
 #include "bindings.hpp"
 
+namespace py = pybind11;
+
 PYBIND11_MODULE(_core, m) {
   m.doc() = "fuzzyarm C++ core";
   m.attr("__version__") = FUZZYARM_VERSION;
   fuzzyarm_py::bind_model(m);
   fuzzyarm_py::bind_fuzzy(m);
   fuzzyarm_py::bind_control(m);
-  fuzzyarm_py::bind_sim(m);
+  py::module_ sim = m.def_submodule("sim", "Simulation building blocks: random source, noise, references, metrics");
+  fuzzyarm_py::bind_signals(sim);
+  fuzzyarm_py::bind_metrics(sim);
   fuzzyarm_py::bind_simulator(m);
 }
