@@ -14,6 +14,16 @@ fault until ``reset()``. A finite but implausible measurement (beyond ``max_posi
 defaults 100 rad, 1000 rad/s, ``max_velocity * Ts``, 2000 rad/s) is a bad sample too, and
 ``status["implausible"]`` names the checks that fired. Torques are saturated at the arm's torque limits (documented
 clamping; ``status["saturated_mask"]`` says which joints).
+
+Parameters have one path: each C++ ``Params`` struct is bound as ``<Class><N>.Params`` (e.g.
+``_core.control.PDGravity2.Params``) from the single field table of the bindings: typed
+properties with the C++ defaults, ``to_dict()`` / ``from_dict()``, ``fields``, ``docs`` and
+``choices`` (enumeration names, from C++). ``Params.for_arm(arm, **fields)`` gives the
+documented defaults for an arm (only FuzzyPDGravity's theta depends on it). A controller takes
+a Params object (used whole) or keyword parameters (over the arm's defaults);
+``controller.params`` is the dict, ``controller.parameters`` the object. The controller's name
+(``pid``...) is its class's ``name`` attribute; :class:`fuzzyarm.spec.ControllerSpec` pairs it
+with parameters and a label.
 """
 from __future__ import annotations
 
@@ -22,14 +32,26 @@ from typing import Any, Callable
 import numpy as np
 
 from . import _core
+from .spec import ControllerSpec
 
 _cc = _core.control
 
 __all__ = [
     "PID", "PDGravity", "ComputedTorque", "ModifiedPDGravity", "FuzzyPDGravity",
-    "CONTROLLERS", "make", "to_spec", "from_spec", "boundary_derivative_coefficients",
+    "CONTROLLERS", "make", "to_spec", "from_spec", "params_class", "default_params", "ControllerSpec",
+    "DISCRETIZATIONS", "RULE_BASES", "INERTIA_ESTIMATES", "TUNING_MODES", "boundary_derivative_coefficients",
     "boundary_derivative_response",
 ]
+
+# Enumeration names, as the C++ bindings spell them.
+DISCRETIZATIONS: tuple = tuple(_cc.DISCRETIZATIONS)
+RULE_BASES: tuple = tuple(_cc.RULE_BASES)
+INERTIA_ESTIMATES: tuple = tuple(_cc.INERTIA_ESTIMATES)
+TUNING_MODES: tuple = tuple(_cc.TUNING_MODES)
+
+_BASES = ("PID", "PDGravity", "ComputedTorque", "ModifiedPDGravity", "FuzzyPDGravity")
+# controller name (the bound class's `name`) -> class name without its joint count
+_BASE_OF_NAME = {getattr(_cc, f"{base}2").name: base for base in _BASES}
 
 
 def _cls(base: str, arm: Any):
@@ -38,6 +60,29 @@ def _cls(base: str, arm: Any):
         return getattr(_cc, f"{base}{dof}")
     except AttributeError:
         raise ValueError(f"{base} is bound for 2 and 6 joints only; the arm has {dof}") from None
+
+
+def _base_of(name: str) -> str:
+    try:
+        return _BASE_OF_NAME[name]
+    except (KeyError, TypeError):
+        raise ValueError(f"unknown controller {name!r}; choose one of {', '.join(_BASE_OF_NAME)}") from None
+
+
+def params_class(name: str, arm):
+    """The bound Params class of the controller ``name`` for ``arm``'s number of joints."""
+    return _cls(_base_of(name), arm).Params
+
+
+def default_params(name: str, arm, validate: bool = True, **fixed) -> dict:
+    """The full parameter dict of ``name`` for ``arm``: the documented defaults with ``fixed``
+    over them, read from the Params class (no controller is built). Names and types are checked
+    always; values too with ``validate`` (ValueError naming the first bad field, as
+    :func:`make` would raise)."""
+    params = params_class(name, arm).for_arm(arm, **fixed)
+    if validate:
+        params.validate(arm)
+    return params.to_dict()
 
 
 def PID(arm, **params):
@@ -87,15 +132,11 @@ def FuzzyPDGravity(arm, fuzzy_system=None, **params):
 
 
 CONTROLLERS: dict[str, Callable[..., Any]] = {
-    "pid": PID,
-    "pd-gravity": PDGravity,
-    "computed-torque": ComputedTorque,
-    "modified-pd-gravity": ModifiedPDGravity,
-    "fuzzy-pd-gravity": FuzzyPDGravity,
-}
-_NAME_OF_CLASS = {
-    "PID": "pid", "PDGravity": "pd-gravity", "ComputedTorque": "computed-torque",
-    "ModifiedPDGravity": "modified-pd-gravity", "FuzzyPDGravity": "fuzzy-pd-gravity",
+    _cc.PID2.name: PID,
+    _cc.PDGravity2.name: PDGravity,
+    _cc.ComputedTorque2.name: ComputedTorque,
+    _cc.ModifiedPDGravity2.name: ModifiedPDGravity,
+    _cc.FuzzyPDGravity2.name: FuzzyPDGravity,
 }
 
 
@@ -110,25 +151,15 @@ def make(name: str, arm, **params):
 
 
 def to_spec(controller) -> dict:
-    """``{"controller": name, "params": {...}}``: JSON-serializable."""
-    cls = type(controller).__name__.rstrip("0123456789")
-    return {"controller": _NAME_OF_CLASS[cls], "params": controller.params}
+    """``{"controller": name, "params": {...}}``: JSON-serializable (:class:`ControllerSpec`'s form)."""
+    return ControllerSpec.of(controller).to_dict()
 
 
 def from_spec(spec: dict, arm):
     """Inverse of :func:`to_spec` for the given arm model. A spec that is not a dict, lacks
     ``controller`` or has ``params`` that are not a dict of named values is a ValueError /
     TypeError naming what is wrong (never a KeyError)."""
-    if not isinstance(spec, dict):
-        raise TypeError(f"a controller spec is a dict {{'controller': name, 'params': {{...}}}}, got {type(spec).__name__}")
-    if "controller" not in spec:
-        raise ValueError(f"controller spec has no 'controller' key (the controller's name); keys: {sorted(spec)}")
-    params = spec.get("params", {})
-    if not isinstance(params, dict) or not all(isinstance(k, str) for k in params):
-        raise TypeError(f"controller spec 'params' must be a dict of named values, got {type(params).__name__}")
-    if not isinstance(spec["controller"], str):
-        raise TypeError(f"controller spec 'controller' must be a name, got {spec['controller']!r}")
-    return make(spec["controller"], arm, **params)
+    return ControllerSpec.from_dict(spec).build(arm)
 
 
 def boundary_derivative_coefficients(Kf: float, A: float, Ts: float, method: str = "tustin"):

@@ -18,7 +18,8 @@ from typing import Callable, Iterable, Optional, Sequence
 
 import numpy as np
 
-from . import control, gains, metrics, sim, stats
+from . import gains, metrics, sim, stats
+from .spec import ControllerSpec
 
 
 # --------------------------------------------------------------------------- what is compared
@@ -203,17 +204,28 @@ def _label_of(spec: dict, path) -> str:
     raise ValueError(f"--gains {path}: unknown controller {name!r}")
 
 
-def controller_params(label: str, table: dict, effort_weight: float = 0.0, defaults: bool = False) -> tuple:
-    """(controller name, parameters) of a label of :data:`CONTROLLERS`."""
+# The untuned row: the proposed controller on its documented defaults (the label is only a label).
+UNTUNED_SPEC = ControllerSpec("fuzzy-pd-gravity", {"rule_base": "7"}, UNTUNED)
+
+
+def controller_spec(label: str, table: dict, effort_weight: float = 0.0, defaults: bool = False) -> ControllerSpec:
+    """The spec (controller, parameters, ``label``) of a label of :data:`CONTROLLERS`: its tuned
+    gains from ``table`` (or, with ``defaults``, only its fixed parameters over the documented
+    defaults); an ablation is the proposed controller's spec with one part changed."""
     if label == UNTUNED:
-        return "fuzzy-pd-gravity", {"rule_base": "7"}
+        return UNTUNED_SPEC
     if label in ABLATIONS:
-        name, params = controller_params(PROPOSED, table, effort_weight, defaults)
-        return name, {**params, **ABLATIONS[label]}
+        return controller_spec(PROPOSED, table, effort_weight, defaults).with_params(**ABLATIONS[label]).with_label(label)
     name, fixed = gains.TUNED.get(label) or gains.ABLATION_RETUNED[label]
     if defaults:
-        return name, dict(fixed)
-    return name, dict(table[(label, effort_weight)]["params"])
+        return ControllerSpec(name, fixed, label)
+    return ControllerSpec.from_dict(table[(label, effort_weight)], label)
+
+
+def controller_params(label: str, table: dict, effort_weight: float = 0.0, defaults: bool = False) -> tuple:
+    """(controller name, parameters) of a label of :data:`CONTROLLERS` (see :func:`controller_spec`)."""
+    spec = controller_spec(label, table, effort_weight, defaults)
+    return spec.controller, dict(spec.params)
 
 
 # --------------------------------------------------------------------------- running
@@ -226,8 +238,7 @@ def _jobs(cases: Sequence[Case], table: dict, defaults: bool) -> list:
         model, plant = arms[case.plant]
         key = (case.controller, case.effort_weight)
         if key not in built:
-            name, params = controller_params(case.controller, table, case.effort_weight, defaults)
-            built[key] = control.make(name, model, **params)
+            built[key] = controller_spec(case.controller, table, case.effort_weight, defaults).build(model)
         q_d = q_target(case.step)
         sigma = 0.0 if case.disturbance == "none" else disturbance_sigma(plant, q_d, case.disturbance, case.reading,
                                                                           case.Tn)

@@ -24,9 +24,10 @@ from pathlib import Path
 from typing import Callable, Iterable, Optional
 
 from . import tuning
+from .spec import ControllerSpec
 
 __all__ = ["TUNED", "ABLATION_RETUNED", "EFFORT_WEIGHTS", "BUDGET", "file_name", "tune_command", "load",
-           "load_all", "tune_all", "DATA_DIR"]
+           "load_all", "load_spec", "tune_all", "DATA_DIR"]
 
 # label -> (controller name, fixed parameters)
 TUNED = {
@@ -98,6 +99,12 @@ def load(label: str, effort_weight: float = 0.0, folder: Optional[str | Path] = 
     except FileNotFoundError:
         raise FileNotFoundError(f"no gains file {where}; make it with `fuzzyarm tune-all`") from None
     return tuning.parse_gains(text, where)
+
+
+def load_spec(label: str, effort_weight: float = 0.0, folder: Optional[str | Path] = None) -> ControllerSpec:
+    """:func:`load` as a :class:`~fuzzyarm.spec.ControllerSpec` labelled ``label`` (the rest of
+    the file in its ``extra``)."""
+    return ControllerSpec.from_dict(load(label, effort_weight, folder), label)
 
 
 def entries(weights: Iterable[float] = EFFORT_WEIGHTS) -> list:

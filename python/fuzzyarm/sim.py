@@ -12,6 +12,11 @@ signal" is sigma_i = 0.40 U_i, with two injection points (:func:`paper_disturban
 Measurement noise on q and qd is separate (``measurement_sigma_q``, ``measurement_sigma_qd``,
 held for one control period). Random streams: PCG64 seeded by ``seed`` with independent
 streams for the disturbance and each measurement, so results are reproducible bit for bit.
+
+Options have one path: :class:`Job`'s keywords become one C++ ``SimulationOptions<N>``
+(bound as ``_core.simulator.SimulationOptions2`` / ``6``: typed fields, C++ defaults,
+``to_dict``) in :attr:`Job.options`, converted once by the bindings' field table; the
+simulation takes that object as it is. :data:`INJECTIONS` are the C++ names.
 """
 from __future__ import annotations
 
@@ -28,8 +33,10 @@ _cs = _core.simulator
 
 __all__ = [
     "step", "quintic", "sinusoid", "simulate", "simulate_batch", "scenario", "SCENARIOS",
-    "paper_disturbance", "NOMINAL_VISCOUS_FRICTION", "write_csv", "Job",
+    "paper_disturbance", "NOMINAL_VISCOUS_FRICTION", "write_csv", "Job", "INJECTIONS", "options_class",
 ]
+
+INJECTIONS: tuple = tuple(_cs.INJECTIONS)  # where a disturbance enters, as C++ names them
 
 # Viscous friction [N m s/rad] that the experiments' Pelican model and its certain plant
 # assume. Kelly et al.'s Pelican model has none; these are our assumption, small against
@@ -117,16 +124,12 @@ def paper_disturbance(plant, q_target, injection: str = "torque", fraction: floa
     return fraction * np.asarray(scale)
 
 
-def _options(duration, Ts, substeps, injection, disturbance_sigma, disturbance_Tn,
-             measurement_sigma_q, measurement_sigma_qd, seed, divergence_limit, record, n) -> dict:
-    return {
-        "duration": float(duration), "Ts": float(Ts), "substeps": _integer(substeps, "substeps", 1),
-        "injection": injection, "disturbance_sigma": _vec(disturbance_sigma, n, "disturbance_sigma").tolist(),
-        "disturbance_Tn": float(disturbance_Tn),
-        "measurement_sigma_q": _vec(measurement_sigma_q, n, "measurement_sigma_q").tolist(),
-        "measurement_sigma_qd": _vec(measurement_sigma_qd, n, "measurement_sigma_qd").tolist(),
-        "seed": _integer(seed, "seed", 0), "divergence_limit": float(divergence_limit), "record": bool(record),
-    }
+def options_class(dof: int):
+    """The bound SimulationOptions class for ``dof`` joints (2 or 6)."""
+    try:
+        return getattr(_cs, f"SimulationOptions{int(dof)}")
+    except AttributeError:
+        raise ValueError(f"simulations are bound for 2 and 6 joints only; the plant has {dof}") from None
 
 
 @dataclasses.dataclass
@@ -150,14 +153,17 @@ class Job:
     q0: Any = None
     qd0: Any = None
 
-    def _native(self):
-        n = _dof(self.plant)
-        opts = _options(self.duration, self.Ts, self.substeps, self.injection, self.disturbance_sigma,
-                        self.disturbance_Tn, self.measurement_sigma_q, self.measurement_sigma_qd, self.seed,
-                        self.divergence_limit, self.record, n)
-        q0 = None if self.q0 is None else _vec(self.q0, n, "q0")
-        qd0 = None if self.qd0 is None else _vec(self.qd0, n, "qd0")
-        return (self.plant, self.controller, self.reference, opts, q0, qd0)
+    @property
+    def options(self):
+        """The C++ SimulationOptions of this job: every option field converted and checked once
+        (ValueError/TypeError naming it). ``record`` is taken by truth value, as it always was."""
+        fields = {name: getattr(self, name) for name in _OPTION_FIELDS}
+        fields["record"] = bool(self.record)
+        return options_class(_dof(self.plant))(**fields)
+
+
+# Job's option fields: the C++ SimulationOptions' fields (the same names, in the same order).
+_OPTION_FIELDS = options_class(2).fields
 
 
 def simulate(plant, controller, reference, duration: float = 3.0, **options):
@@ -177,11 +183,10 @@ def simulate(plant, controller, reference, duration: float = 3.0, **options):
     raises MemoryError before it starts. Ctrl-C raises KeyboardInterrupt within a second.
     """
     job = Job(plant, controller, reference, duration, **options)
-    p, c, r, opts, q0, qd0 = job._native()
-    return getattr(_cs, f"simulate{_dof(plant)}")(p, c, r, opts, q0, qd0)
+    return getattr(_cs, f"simulate{_dof(plant)}")(plant, controller, reference, job.options, job.q0, job.qd0)
 
 
-def simulate_batch(jobs: Iterable[Job], threads: int = 0, executor=None, chunk: int | None = None) -> list:
+def simulate_batch(jobs: Iterable[Job], threads: int = 0) -> list:
     """Runs many jobs on the C++ thread pool (``threads=0``: all cores). Results equal
     running the jobs one by one, bit for bit. All jobs must have the same number of joints.
     """
@@ -191,8 +196,7 @@ def simulate_batch(jobs: Iterable[Job], threads: int = 0, executor=None, chunk: 
     n = _dof(jobs[0].plant)
     if any(_dof(j.plant) != n for j in jobs):
         raise ValueError("all jobs of a batch must have the same number of joints")
-    native = [j._native() for j in jobs]
-    return list(getattr(_cs, f"simulate_batch{n}")(native, _integer(threads, "threads", 0)))
+    return list(getattr(_cs, f"simulate_batch{n}")(jobs, _integer(threads, "threads", 0)))
 
 
 def write_csv(result, path: str | os.PathLike) -> Path:

@@ -82,6 +82,8 @@ from typing import Any, Callable, Optional, Sequence
 
 import numpy as np
 
+from .spec import ControllerSpec
+
 __all__ = [
     "constriction", "paper_constriction", "OptimizeResult", "pso", "gradient_descent",
     "Param", "Case", "TuningProblem", "BatchCost", "default_free_params", "bounds_hit", "pelican_problem",
@@ -394,8 +396,8 @@ class Case:
 
         if self.plant not in sim.SCENARIOS:
             raise ValueError(f"unknown scenario {self.plant!r}; choose one of {', '.join(sim.SCENARIOS)}")
-        if self.injection not in ("none", "torque", "reference"):
-            raise ValueError(f"injection is {self.injection!r}; choose none, torque or reference")
+        if self.injection not in sim.INJECTIONS:
+            raise ValueError(f"injection is {self.injection!r}; choose {', '.join(sim.INJECTIONS)}")
         if not all(math.isfinite(float(q)) for q in self.q_target):
             raise ValueError(f"q_target must be finite, got {self.q_target}")
         object.__setattr__(self, "q_target", tuple(float(q) for q in self.q_target))
@@ -415,7 +417,7 @@ class Case:
 
         aliases = {"disturbed": "certain+torque"}
         plant, _, inj = aliases.get(name, name).partition("+")
-        if plant not in sim.SCENARIOS or inj not in ("", "none", "torque", "reference"):
+        if plant not in sim.SCENARIOS or inj not in ("", *sim.INJECTIONS):
             raise ValueError(f"unknown scenario {name!r}; choose certain, uncertain, disturbed (= certain+torque) "
                              "or <certain|uncertain>+<torque|reference>")
         return Case(plant, tuple(q_target), inj or "none", fraction, tuple(seeds))
@@ -514,7 +516,7 @@ class TuningProblem:
             if not (math.isfinite(val) and val >= 0):
                 raise ValueError(f"{name} must be finite and >= 0, got {val}")
         arm, _ = _arms(self.cases[0].plant)
-        known = _defaults(self.controller, arm, self.fixed)  # validates the fixed params
+        known = _defaults(self.controller, arm, self.fixed, validate=True)
         for p in self.free:
             if p.name not in known:
                 raise ValueError(f"free parameter {p.name!r} is not a parameter of {self.controller}; "
@@ -602,19 +604,22 @@ def _arms(plant: str):
     return _ARMS[plant]
 
 
-def _defaults(controller: str, arm, fixed: dict) -> dict:
+def _defaults(controller: str, arm, fixed: dict, validate: bool = False) -> dict:
+    """The full parameter dict: the controller's Params defaults for ``arm`` with ``fixed`` over
+    them (names and types checked; values too with ``validate``, once per problem)."""
     from . import control
 
-    return dict(control.make(controller, arm, **fixed).params)
+    return control.default_params(controller, arm, validate=validate, **fixed)
 
 
 def _jobs_for(problem: TuningProblem, params: dict) -> list:
-    from . import control, sim
+    from . import sim
 
     jobs = []
+    spec = ControllerSpec(problem.controller, params)
     for case in problem.cases:
         model, plant = _arms(case.plant)
-        ctl = control.make(problem.controller, model, **params)
+        ctl = spec.build(model)
         ref = sim.step(case.q_target)
         sigma = sim.paper_disturbance(plant, case.q_target, "torque" if case.injection == "none" else case.injection,
                                       case.fraction) if case.injection != "none" else 0.0
@@ -774,9 +779,7 @@ def save_gains(path, problem: TuningProblem, result: OptimizeResult, command: st
     the budget, the problem and the exact command line."""
     from . import __version__
 
-    doc = {
-        "controller": problem.controller,
-        "params": result.params,
+    extra = {
         "tuned": {lab: float(p.from_search(x)) for lab, p, x in zip(problem.labels, problem.free, result.x)},
         "bounds_hit": bounds_hit(problem.free, result.x),
         "cost": float(result.cost),
@@ -787,6 +790,7 @@ def save_gains(path, problem: TuningProblem, result: OptimizeResult, command: st
         "command": command,
         "fuzzyarm_version": __version__,
     }
+    doc = ControllerSpec(problem.controller, result.params, extra=extra).to_dict()
     path = Path(path)
     path.write_text(json.dumps(doc, indent=2) + "\n")
     return path

@@ -18,6 +18,8 @@ import shlex
 import sys
 import time
 
+from . import _core  # the enumeration names (C++'s); _core is loaded with the package anyway
+
 METHODS = ("pso", "gdo", "gradient")
 
 
@@ -135,7 +137,8 @@ def register(commands) -> None:
     p.add_argument("--seeds", type=_seeds, default=(1, 2), help="noise seeds of the disturbed scenarios (default 1,2)")
     p.add_argument("--fraction", type=float, default=0.40, help="disturbance sigma / input signal (default 0.40)")
     p.add_argument("--duration", type=_positive, default=2.0, help="simulated seconds per run (default 2)")
-    p.add_argument("--rule-base", choices=("7", "49"), default=None, help="fuzzy-pd-gravity rule base (default 7)")
+    p.add_argument("--rule-base", choices=_core.control.RULE_BASES, default=None,
+                   help="fuzzy-pd-gravity rule base (default 7)")
     p.add_argument("--fix", action="append", type=_fixed_param, default=None, metavar="NAME=VALUE",
                    help="hold a controller parameter fixed (not tuned), e.g. theta=0; repeatable")
     p.add_argument("--effort-weight", type=float, default=0.0, help="weight of sum rms_torque/tau_max (default 0)")

@@ -12,6 +12,27 @@ namespace {
 
 using namespace fuzzyarm;
 
+// The enumerations' names: the only place they are spelled (Python reads them from here).
+const EnumTable<Discretization>& discretizations() {
+  static const EnumTable<Discretization> t{{{"tustin", Discretization::Tustin},
+                                            {"backward_euler", Discretization::BackwardEuler},
+                                            {"zoh", Discretization::ZeroOrderHold}}};
+  return t;
+}
+const EnumTable<FuzzyRuleBase>& rule_bases() {
+  static const EnumTable<FuzzyRuleBase> t{{{"7", FuzzyRuleBase::SevenRules}, {"49", FuzzyRuleBase::FortyNineRules}}};
+  return t;
+}
+const EnumTable<InertiaEstimate>& inertia_estimates() {
+  static const EnumTable<InertiaEstimate> t{{{"model", InertiaEstimate::Model}, {"identity", InertiaEstimate::Identity}}};
+  return t;
+}
+const EnumTable<TuningMode>& tuning_modes() {
+  static const EnumTable<TuningMode> t{
+      {{"bounded", TuningMode::Bounded}, {"literal", TuningMode::Literal}, {"off", TuningMode::Off}}};
+  return t;
+}
+
 template <int N, class Params>
 void add_settings(FieldTable<Params>& t) {
   t.template scalar<double>("Ts", [](Params& p) -> auto& { return p.settings.Ts; }, "sample time [s]");
@@ -36,12 +57,8 @@ void add_derivative(FieldTable<Params>& t) {
                                "boundary derivative A of eq. 24 (pole at A/100 rad/s)");
   t.template vector<N, double>("Kf", [](Params& p) -> auto& { return p.derivative.Kf; },
                                "boundary derivative gain K of eq. 24 (Kf = A: unit derivative)");
-  t.template choice<Discretization>(
-      "derivative_method", [](Params& p) -> auto& { return p.derivative.method; },
-      {{"tustin", Discretization::Tustin},
-       {"backward_euler", Discretization::BackwardEuler},
-       {"zoh", Discretization::ZeroOrderHold}},
-      "discretization of eq. 24");
+  t.template choice<Discretization>("derivative_method", [](Params& p) -> auto& { return p.derivative.method; },
+                                    discretizations(), "discretization of eq. 24");
   t.template scalar<bool>("derivative_kick", [](Params& p) -> auto& { return p.derivative.kick_on_reset; },
                           "false: no derivative kick at reset; true: the filter starts from rest and "
                           "sees the step as Simulink does");
@@ -88,8 +105,7 @@ FieldTable<typename FuzzyPDGravity<N>::Params> fuzzy_fields() {
   add_pd<N>(t, "proportional gain inside M^ [1/s^2]", "derivative gain inside M^ [1/s]");
   t.template vector<N, double>("theta", [](P& p) -> auto& { return p.theta; },
                                "fuzzy gain updating factor of eqs. 27-29 [N m]");
-  t.template choice<FuzzyRuleBase>("rule_base", [](P& p) -> auto& { return p.rule_base; },
-                                   {{"7", FuzzyRuleBase::SevenRules}, {"49", FuzzyRuleBase::FortyNineRules}},
+  t.template choice<FuzzyRuleBase>("rule_base", [](P& p) -> auto& { return p.rule_base; }, rule_bases(),
                                    "built-in rule base: 7 rules on s, or 49 rules on (e, de)");
   t.template vector<N, double>("E", [](P& p) -> auto& { return p.E; }, "error scale of the 49-rule input [rad]");
   t.template vector<N, double>("dE", [](P& p) -> auto& { return p.dE; },
@@ -98,13 +114,10 @@ FieldTable<typename FuzzyPDGravity<N>::Params> fuzzy_fields() {
                                "s = de_f + lambda e of the 7-rule input [1/s]");
   t.template vector<N, double>("S_scale", [](P& p) -> auto& { return p.S_scale; },
                                "scale of s for the 7-rule input [rad/s]");
-  t.template choice<InertiaEstimate>("inertia", [](P& p) -> auto& { return p.inertia; },
-                                     {{"model", InertiaEstimate::Model}, {"identity", InertiaEstimate::Identity}},
+  t.template choice<InertiaEstimate>("inertia", [](P& p) -> auto& { return p.inertia; }, inertia_estimates(),
                                      "M^ of eq. 26: the model's M(q), or the identity");
   add_derivative<N>(t);
-  t.template choice<TuningMode>("tuning_mode", [](P& p) -> auto& { return p.tuning.mode; },
-                                {{"bounded", TuningMode::Bounded}, {"literal", TuningMode::Literal},
-                                 {"off", TuningMode::Off}},
+  t.template choice<TuningMode>("tuning_mode", [](P& p) -> auto& { return p.tuning.mode; }, tuning_modes(),
                                 "eq. 30 online tuning: bounded (default), literal, off");
   t.template vector<N, double>("K", [](P& p) -> auto& { return p.tuning.K; }, "eq. 30's K [1/s]");
   t.template vector<N, double>("gamma", [](P& p) -> auto& { return p.tuning.gamma; },
@@ -140,6 +153,59 @@ Eigen::Matrix<double, N, 1> vec_or_zero(const std::optional<Eigen::Matrix<double
   return v ? *v : Eigen::Matrix<double, N, 1>::Zero();
 }
 
+// Each controller's Params as its own Python class (the tag keeps them apart even if two
+// controllers shared one Params type).
+template <class C>
+struct ParamsTag {};
+template <class C>
+using ParamsOf = Record<typename C::Params, ParamsTag<C>>;
+
+// The documented defaults for an arm: FuzzyPDGravity's theta depends on it, the others' do not.
+template <class C>
+struct IsFuzzy : std::false_type {};
+template <int N>
+struct IsFuzzy<FuzzyPDGravity<N>> : std::true_type {};
+
+template <int N, class C>
+typename C::Params defaults_for(const Arm<N, double>& arm) {
+  if constexpr (IsFuzzy<C>::value) return C::defaults_for(arm);
+  else {
+    (void)arm;
+    return typename C::Params{};
+  }
+}
+
+// A controller's parameters from its Params object (taken whole) or a dict (over the arm's defaults).
+template <int N, class C>
+typename C::Params params_from(py::handle params, const FieldTable<typename C::Params>& table,
+                               const Arm<N, double>& arm, const std::string& name) {
+  if (py::isinstance<ParamsOf<C>>(params)) return params.cast<const ParamsOf<C>&>().value;
+  if (py::isinstance<py::dict>(params)) return table.apply(defaults_for<N, C>(arm), params.cast<py::dict>());
+  throw py::type_error(name + ": params must be a " + name + ".Params or a dict, got " +
+                       py::str(py::type::of(params).attr("__name__")).cast<std::string>());
+}
+
+// C.Params: the bound parameter class, with for_arm (the defaults an arm implies) and validate.
+template <int N, class C>
+void bind_params(py::class_<C>& cls, const std::string& name, const FieldTable<typename C::Params>& table) {
+  using P = typename C::Params;
+  using R = ParamsOf<C>;
+  bind_record<R, P>(cls, "Params", name + ".Params",
+                    "Parameters of " + name + ": Params(**fields) starts from the C++ defaults (Params{}); "
+                    "Params.for_arm(arm, **fields) from the documented defaults for an arm (they differ only "
+                    "for FuzzyPDGravity, whose theta is 5 % of each torque limit).",
+                    table)
+      .def_static(
+          "for_arm",
+          [&table](const Arm<N, double>& arm, const py::kwargs& fields) {
+            return R{table.apply(defaults_for<N, C>(arm), fields)};
+          },
+          py::arg("arm"), "The documented defaults for `arm`, the given fields replaced.")
+      .def(
+          "validate", [](const R& r, const Arm<N, double>& arm) { (void)unwrap(C::create(arm, r.value)); },
+          py::arg("arm"), "Raises ValueError naming the first bad field, as the controller's constructor does.");
+}
+
 // Methods every controller class has.
 template <int N, class C, class Table>
 void add_common(py::class_<C>& cls, const Table& table) {
@@ -169,23 +235,28 @@ void add_common(py::class_<C>& cls, const Table& table) {
           py::arg("q") = py::none(), py::arg("qd") = py::none(), "Clears internal states and a latched fault.")
       .def_property_readonly("status", [](const C& c) { return status_dict(c.status()); },
                              "Status of the last update: saturation, fuzzy no-rule count, fault flags.")
-      .def_property_readonly("params", [table](const C& c) { return table.to_dict(c.params()); },
+      .def_property_readonly("params", [&table](const C& c) { return table.to_dict(c.params()); },
                              "Parameters as a JSON-serializable dict (accepted back as keyword arguments).")
+      .def_property_readonly("parameters", [](const C& c) { return ParamsOf<C>{c.params()}; },
+                             "Parameters as this class's Params object (a copy).")
       .def_property_readonly("torque_limits", [](const C& c) { return V(c.torque_limits()); })
       .def_property_readonly("sample_time", &C::sample_time)
       .def_property_readonly_static("dof", [](py::object) { return N; })
       .def("copy", [](const C& c) { return C(c); }, "An independent copy (same parameters and state).");
 }
 
-// A controller class built from (arm, params dict), with the methods every controller has.
+// A controller class built from (arm, params: Params object or dict), with the methods every
+// controller has; `spec_name` is its name in specs and on the command line (class attribute `name`).
 template <int N, class C, class Table>
-py::class_<C> bind_controller(py::module_& m, const std::string& name, const std::string& summary,
-                              const Table& table) {
+py::class_<C> bind_controller(py::module_& m, const std::string& name, const char* spec_name,
+                              const std::string& summary, const Table& table) {
   py::class_<C> cls(m, name.c_str(), (summary + "\n\nParameters:\n" + table.describe()).c_str());
-  cls.def(py::init([&table](const Arm<N, double>& arm, const py::dict& params) {
-            return unwrap(C::create(arm, table.apply(typename C::Params{}, params)));
+  cls.def(py::init([&table, name](const Arm<N, double>& arm, py::handle params) {
+            return unwrap(C::create(arm, params_from<N, C>(params, table, arm, name)));
           }),
           py::arg("arm"), py::arg("params") = py::dict());
+  cls.attr("name") = spec_name;
+  bind_params<N>(cls, name, table);
   add_common<N>(cls, table);
   return cls;
 }
@@ -196,22 +267,22 @@ void bind_dof(py::module_& m) {
   const std::string suffix = std::to_string(N);
 
   static const auto pid_table = pid_fields<N>();
-  bind_controller<N, PID<N>>(m, "PID" + suffix,
+  bind_controller<N, PID<N>>(m, "PID" + suffix, "pid",
                              "PID of eq. 12 with the boundary derivative of eq. 24; e = q_d - q.", pid_table)
       .def_property_readonly("integral", [](const PID<N>& c) { return V(c.integral()); });
 
   static const auto pd_table =
       pd_fields<PDGravity<N>, N>("proportional gain [N m/rad]", "derivative gain on qd_d - qd [N m s/rad]");
-  bind_controller<N, PDGravity<N>>(m, "PDGravity" + suffix, "PD + gravity: tau = Kp e + Kv de + G^(q).",
+  bind_controller<N, PDGravity<N>>(m, "PDGravity" + suffix, "pd-gravity", "PD + gravity: tau = Kp e + Kv de + G^(q).",
                                    pd_table);
 
   static const auto ct_table = pd_fields<ComputedTorque<N>, N>("proportional gain [1/s^2]", "derivative gain [1/s]");
   bind_controller<N, ComputedTorque<N>>(
-      m, "ComputedTorque" + suffix, "Computed torque (eq. 13): tau = M^(q)(qdd_d + Kv de + Kp e) + N^(q, qd).",
+      m, "ComputedTorque" + suffix, "computed-torque", "Computed torque (eq. 13): tau = M^(q)(qdd_d + Kv de + Kp e) + N^(q, qd).",
       ct_table);
 
   static const auto mpd_table = modified_fields<N>();
-  bind_controller<N, ModifiedPDGravity<N>>(m, "ModifiedPDGravity" + suffix,
+  bind_controller<N, ModifiedPDGravity<N>>(m, "ModifiedPDGravity" + suffix, "modified-pd-gravity",
                                            "Modified PD + gravity (eqs. 24-25): tau = Kp e + Kv de_f + G^(q).",
                                            mpd_table);
 
@@ -223,12 +294,15 @@ void bind_dof(py::module_& m) {
                      "G^(q), online tuning of eq. 30.\n\nParameters:\n" +
                      fuzzy_table.describe())
                         .c_str());
-  cls.def(py::init([](const Arm<N, double>& arm, const py::dict& params, py::object system) {
-            const auto p = fuzzy_table.apply(F::defaults_for(arm), params);
+  const std::string name = "FuzzyPDGravity" + suffix;
+  cls.def(py::init([name](const Arm<N, double>& arm, py::handle params, py::object system) {
+            const auto p = params_from<N, F>(params, fuzzy_table, arm, name);
             if (system.is_none()) return unwrap(F::create(arm, p));
             return unwrap(F::create(arm, p, system.cast<const fuzzy::System<double>&>()));
           }),
           py::arg("arm"), py::arg("params") = py::dict(), py::arg("fuzzy_system") = py::none());
+  cls.attr("name") = "fuzzy-pd-gravity";
+  bind_params<N>(cls, name, fuzzy_table);
   cls.def_property_readonly("gain_factor", [](const F& c) { return V(c.gain_factor()); },
                             "alpha of eq. 30 in the last update");
   cls.def_property_readonly("fuzzy_torque", [](const F& c) { return V(c.fuzzy_torque()); },
@@ -237,19 +311,12 @@ void bind_dof(py::module_& m) {
   add_common<N>(cls, fuzzy_table);
 }
 
-Discretization parse_method(const std::string& method) {
-  if (method == "tustin") return Discretization::Tustin;
-  if (method == "backward_euler") return Discretization::BackwardEuler;
-  if (method == "zoh") return Discretization::ZeroOrderHold;
-  throw py::value_error("method must be tustin, backward_euler or zoh, got '" + method + "'");
-}
-
 // The eq. 24 filter for one signal, as the controllers build it.
 BoundaryDerivative<1> make_filter(double Kf, double A, double Ts, const std::string& method) {
   typename BoundaryDerivative<1>::Params p;
   p.A[0] = A;
   p.Kf[0] = Kf;
-  p.method = parse_method(method);
+  p.method = discretizations().parse(method, "method");
   return unwrap(BoundaryDerivative<1>::create(p, Ts));
 }
 
@@ -259,6 +326,10 @@ void bind_control(py::module_& root) {
   py::module_ m = root.def_submodule("control", "Controllers (C++), N = 2 and N = 6");
   bind_dof<2>(m);
   bind_dof<6>(m);
+  m.attr("DISCRETIZATIONS") = discretizations().names();
+  m.attr("RULE_BASES") = rule_bases().names();
+  m.attr("INERTIA_ESTIMATES") = inertia_estimates().names();
+  m.attr("TUNING_MODES") = tuning_modes().names();
 
   m.def(
       "boundary_derivative_coefficients",

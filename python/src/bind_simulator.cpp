@@ -7,6 +7,7 @@
 
 #include "bindings.hpp"
 #include "controllers.hpp"
+#include "params.hpp"
 
 namespace fuzzyarm_py {
 namespace {
@@ -20,51 +21,77 @@ struct PyReference {
   std::string kind;
 };
 
+const EnumTable<DisturbanceInjection>& injections() {
+  static const EnumTable<DisturbanceInjection> t{{{"none", DisturbanceInjection::None},
+                                                  {"torque", DisturbanceInjection::Torque},
+                                                  {"reference", DisturbanceInjection::Reference}}};
+  return t;
+}
+
+// SimulationOptions<N>'s fields, in the order of sim.Job; errors name the bare option, e.g.
+// "disturbance_sigma needs 2 values", as they always did.
 template <int N>
-SimulationOptions<N> options_from(const py::dict& d) {
-  using V = Eigen::Matrix<double, N, 1>;
-  SimulationOptions<N> o;
-  auto vec = [&](const char* key, V& out) {
-    py::object v = d[key];
-    if (py::isinstance<py::float_>(v) || py::isinstance<py::int_>(v)) {
-      out.setConstant(v.cast<double>());
-      return;
-    }
-    const auto xs = v.cast<std::vector<double>>();
-    if (static_cast<int>(xs.size()) != N)
-      throw py::value_error(std::string("option '") + key + "' needs " + std::to_string(N) + " values, got " +
-                            std::to_string(xs.size()));
-    for (int i = 0; i < N; ++i) out[i] = xs[i];
-  };
-  for (auto item : d) {
-    const std::string key = py::str(item.first).cast<std::string>();
-    if (key == "duration") o.duration = item.second.cast<double>();
-    else if (key == "Ts") o.Ts = item.second.cast<double>();
-    else if (key == "substeps") o.substeps = static_cast<int>(std::min<long long>(integer_arg(item.second, "substeps", 1), kMaxSubsteps + 1));
-    else if (key == "disturbance_Tn") o.disturbance_Tn = item.second.cast<double>();
-    else if (key == "seed") o.seed = static_cast<std::uint64_t>(integer_arg(item.second, "seed", 0));
-    else if (key == "divergence_limit") o.divergence_limit = item.second.cast<double>();
-    else if (key == "record") {
-      if (!py::isinstance<py::bool_>(item.second) && !py::isinstance<py::int_>(item.second))
-        throw py::type_error("record must be True or False, got " + py::repr(item.second).cast<std::string>());
-      o.record = item.second.cast<bool>();
-    }
-    else if (key == "disturbance_sigma") vec("disturbance_sigma", o.disturbance_sigma);
-    else if (key == "measurement_sigma_q") vec("measurement_sigma_q", o.measurement_sigma_q);
-    else if (key == "measurement_sigma_qd") vec("measurement_sigma_qd", o.measurement_sigma_qd);
-    else if (key == "injection") {
-      const std::string s = item.second.cast<std::string>();
-      if (s == "none") o.injection = DisturbanceInjection::None;
-      else if (s == "torque") o.injection = DisturbanceInjection::Torque;
-      else if (s == "reference") o.injection = DisturbanceInjection::Reference;
-      else throw py::value_error("injection must be none, torque or reference, got '" + s + "'");
-    } else {
-      throw py::value_error("unknown simulation option '" + key +
-                            "'; known: duration, Ts, substeps, injection, disturbance_sigma, disturbance_Tn, "
-                            "measurement_sigma_q, measurement_sigma_qd, seed, divergence_limit, record");
-    }
-  }
-  return o;
+const FieldTable<SimulationOptions<N>>& options_table() {
+  using O = SimulationOptions<N>;
+  static const FieldTable<O> table = [] {
+    FieldTable<O> t("simulation option", false);
+    t.template scalar<double>("duration", [](O& o) -> auto& { return o.duration; }, "simulated time [s]");
+    t.template scalar<double>("Ts", [](O& o) -> auto& { return o.Ts; }, "control period [s]");
+    t.custom(
+        "substeps", [](const O& o) { return py::object(py::int_(o.substeps)); },
+        [](O& o, py::handle v) {  // beyond the bound: validate() names it
+          o.substeps = static_cast<int>(std::min<long long>(integer_arg(v, "substeps", 1), kMaxSubsteps + 1));
+        },
+        "RK4 steps per control period (an integer in [1, 10000])");
+    t.template choice<DisturbanceInjection>("injection", [](O& o) -> auto& { return o.injection; }, injections(),
+                                            "where the band-limited disturbance enters");
+    t.template vector<N, double>("disturbance_sigma", [](O& o) -> auto& { return o.disturbance_sigma; },
+                                 "disturbance standard deviation per joint [N m] or [rad]");
+    t.template scalar<double>("disturbance_Tn", [](O& o) -> auto& { return o.disturbance_Tn; },
+                              "disturbance sample (hold) time [s]");
+    t.template vector<N, double>("measurement_sigma_q", [](O& o) -> auto& { return o.measurement_sigma_q; },
+                                 "position measurement noise per joint [rad]");
+    t.template vector<N, double>("measurement_sigma_qd", [](O& o) -> auto& { return o.measurement_sigma_qd; },
+                                 "velocity measurement noise per joint [rad/s]");
+    t.custom(
+        "seed", [](const O& o) { return py::object(py::int_(o.seed)); },
+        [](O& o, py::handle v) { o.seed = static_cast<std::uint64_t>(integer_arg(v, "seed", 0)); },
+        "seed of the noise streams (an integer >= 0)");
+    t.template scalar<double>("divergence_limit", [](O& o) -> auto& { return o.divergence_limit; },
+                              "|q| or |qd| beyond this ends the run: diverged");
+    t.custom(
+        "record", [](const O& o) { return py::object(py::bool_(o.record)); },
+        [](O& o, py::handle v) {
+          if (!py::isinstance<py::bool_>(v) && !py::isinstance<py::int_>(v))
+            throw py::type_error("record must be True or False, got " + py::repr(v).cast<std::string>());
+          o.record = v.cast<bool>();
+        },
+        "False: summary only (for tuning), nothing per sample is stored");
+    return t;
+  }();
+  return table;
+}
+
+template <int N>
+struct OptionsTag {};
+template <int N>
+using Options = Record<SimulationOptions<N>, OptionsTag<N>>;
+
+// The options of a run: a SimulationOptions object, or a dict of some of its fields.
+template <int N>
+SimulationOptions<N> options_from(py::handle options) {
+  if (py::isinstance<Options<N>>(options)) return options.cast<const Options<N>&>().value;
+  if (py::isinstance<py::dict>(options)) return options_table<N>().apply(SimulationOptions<N>{}, options.cast<py::dict>());
+  throw py::type_error("options must be a SimulationOptions" + std::to_string(N) + " or a dict, got " +
+                       py::repr(options).cast<std::string>());
+}
+
+// An initial state: None (zeros), a number (every joint) or N numbers.
+template <int N>
+Eigen::Matrix<double, N, 1> initial_from(py::handle value, const char* name) {
+  Eigen::Matrix<double, N, 1> v = Eigen::Matrix<double, N, 1>::Zero();
+  if (!value.is_none()) assign_vector<N, double>(v, value, name);
+  return v;
 }
 
 template <int N>
@@ -85,6 +112,11 @@ void bind_dof(py::module_& m) {
   using Ref = PyReference<N>;
   using Res = SimulationResult<N>;
   const std::string suffix = std::to_string(N);
+
+  bind_record<Options<N>, SimulationOptions<N>>(
+      m, ("SimulationOptions" + suffix).c_str(), "SimulationOptions" + suffix,
+      "Options of one closed-loop run (SimulationOptions<" + suffix + "> in C++), with their C++ defaults.",
+      options_table<N>());
 
   py::class_<Ref>(m, ("Reference" + suffix).c_str(), "A reference trajectory (q_d, qd_d, qdd_d) of t.")
       .def_static(
@@ -149,11 +181,11 @@ void bind_dof(py::module_& m) {
 
   m.def(
       ("simulate" + suffix).c_str(),
-      [](const Arm<N, double>& plant, py::handle controller, const Ref& reference, const py::dict& options,
-         std::optional<V> q0, std::optional<V> qd0) {
+      [](const Arm<N, double>& plant, py::handle controller, const Ref& reference, py::handle options,
+         py::handle q0, py::handle qd0) {
         const AnyController<N> c = controller_from<N>(controller);
         const SimulationOptions<N> o = options_from<N>(options);
-        const V x0 = q0 ? *q0 : V::Zero(), v0 = qd0 ? *qd0 : V::Zero();
+        const V x0 = initial_from<N>(q0, "q0"), v0 = initial_from<N>(qd0, "qd0");
         unwrap(validate(o));
         const std::string what = "simulate: recording " + std::to_string(sample_count(o)) + " samples";
         check_memory(recorded_bytes(o), what);
@@ -184,14 +216,10 @@ void bind_dof(py::module_& m) {
         batch.reserve(jobs.size());
         std::atomic<bool> cancel{false};
         double bytes = 0;
-        for (py::handle item : jobs) {
-          const auto t = item.cast<py::tuple>();
-          if (t.size() != 6)
-            throw py::value_error("each job is (plant, controller, reference, options, q0, qd0)");
-          const V x0 = t[4].is_none() ? V::Zero() : t[4].cast<V>();
-          const V v0 = t[5].is_none() ? V::Zero() : t[5].cast<V>();
-          batch.push_back({controller_from<N>(t[1]), t[0].cast<const Arm<N, double>&>(),
-                           t[2].cast<const Ref&>().reference, options_from<N>(t[3].cast<py::dict>()), x0, v0});
+        for (py::handle job : jobs) {  // a sim.Job or any object with these attributes
+          batch.push_back({controller_from<N>(job.attr("controller")), job.attr("plant").cast<const Arm<N, double>&>(),
+                           job.attr("reference").cast<const Ref&>().reference, options_from<N>(job.attr("options")),
+                           initial_from<N>(job.attr("q0"), "q0"), initial_from<N>(job.attr("qd0"), "qd0")});
           batch.back().options.cancel = &cancel;
           if (validate(batch.back().options)) bytes += recorded_bytes(batch.back().options);
         }
@@ -213,17 +241,13 @@ void bind_dof(py::module_& m) {
         return out;
       },
       py::arg("jobs"), py::arg("threads") = 0,
-      "Runs (plant, controller, reference, options, q0, qd0) jobs on a C++ thread pool (0: all cores).");
+      "Runs jobs (objects with plant, controller, reference, options, q0, qd0: sim.Job) on a C++ thread pool "
+      "(0: all cores).");
 
   m.def(
       ("disturbance_scale" + suffix).c_str(),
       [](const Arm<N, double>& plant, const V& q_home, const V& q_target, const std::string& injection) {
-        DisturbanceInjection d = DisturbanceInjection::None;
-        if (injection == "torque") d = DisturbanceInjection::Torque;
-        else if (injection == "reference") d = DisturbanceInjection::Reference;
-        else if (injection != "none")
-          throw py::value_error("injection must be none, torque or reference, got '" + injection + "'");
-        return V(disturbance_scale(plant, q_home, q_target, d));
+        return V(disturbance_scale(plant, q_home, q_target, injections().parse(injection, "injection")));
       },
       py::arg("plant"), py::arg("q_home"), py::arg("q_target"), py::arg("injection"),
       "U_i of the paper's 40 % disturbance: |G_i(q_target)| (torque) or |q_target - q_home| (reference).");
@@ -235,6 +259,7 @@ void bind_simulator(py::module_& root) {
   py::module_ m = root.def_submodule("simulator", "Closed-loop simulation (C++)");
   bind_dof<2>(m);
   bind_dof<6>(m);
+  m.attr("INJECTIONS") = injections().names();
 }
 
 }  // namespace fuzzyarm_py

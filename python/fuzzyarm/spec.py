@@ -1,0 +1,90 @@
+"""The controller spec: which controller, with which parameters, under which label.
+
+One type for every layer that names a controller: :mod:`fuzzyarm.control` (``to_spec`` /
+``from_spec``), :mod:`fuzzyarm.tuning` (the gains files it writes), :mod:`fuzzyarm.gains` and
+:mod:`fuzzyarm.experiment` / ``fuzzyarm reproduce`` (the rows of the comparison).
+
+* ``controller``: the controller's name (``pid``, ``pd-gravity``, ``computed-torque``,
+  ``modified-pd-gravity``, ``fuzzy-pd-gravity``), the bound class's ``name`` attribute;
+* ``params``: the parameters that differ from the documented defaults for the arm (any subset
+  of the controller's ``Params.fields``; a full dict is fine too);
+* ``label``: what a table calls this row (e.g. ``"Fuzzy MPD+G (7), untuned defaults"``). A
+  label is never a parameter; gains files carry none;
+* ``extra``: the rest of a gains document (``cost``, ``budget``, ``problem``, ``command``...),
+  kept in order so that ``ControllerSpec.from_dict(doc).to_dict() == doc`` key for key and a
+  gains file written back is byte-identical.
+"""
+from __future__ import annotations
+
+import dataclasses
+from typing import Any, Optional
+
+__all__ = ["ControllerSpec"]
+
+
+@dataclasses.dataclass(frozen=True)
+class ControllerSpec:
+    controller: str
+    params: dict = dataclasses.field(default_factory=dict)
+    label: Optional[str] = None
+    extra: dict = dataclasses.field(default_factory=dict, compare=False, repr=False)
+
+    def __post_init__(self):
+        if not isinstance(self.controller, str):
+            raise TypeError(f"controller spec 'controller' must be a name, got {self.controller!r}")
+        if not isinstance(self.params, dict) or not all(isinstance(k, str) for k in self.params):
+            raise TypeError(f"controller spec 'params' must be a dict of named values, got {type(self.params).__name__}")
+        if self.label is not None and not isinstance(self.label, str):
+            raise TypeError(f"controller spec 'label' must be a string, got {self.label!r}")
+        object.__setattr__(self, "params", dict(self.params))  # the caller's dict stays the caller's
+        object.__setattr__(self, "extra", dict(self.extra))
+
+    @staticmethod
+    def from_dict(doc: Any, label: Optional[str] = None) -> "ControllerSpec":
+        """From ``{"controller": name, "params": {...}, ...}`` (a gains file's JSON form). A doc
+        that is not a dict, lacks ``controller`` or has ``params`` that are not a dict of named
+        values is a ValueError / TypeError naming what is wrong (never a KeyError)."""
+        if not isinstance(doc, dict):
+            raise TypeError("a controller spec is a dict {'controller': name, 'params': {...}}, "
+                            f"got {type(doc).__name__}")
+        if "controller" not in doc:
+            raise ValueError(f"controller spec has no 'controller' key (the controller's name); keys: {sorted(doc)}")
+        extra = {k: v for k, v in doc.items() if k not in ("controller", "params", "label")}
+        return ControllerSpec(doc["controller"], doc.get("params", {}), doc.get("label", label), extra)
+
+    def to_dict(self) -> dict:
+        """The JSON form: ``controller``, ``params``, then ``extra`` in its order; ``label`` last,
+        only when there is one (gains files have none)."""
+        out = {"controller": self.controller, "params": dict(self.params), **self.extra}
+        if self.label is not None:
+            out["label"] = self.label
+        return out
+
+    def with_params(self, **changes) -> "ControllerSpec":
+        """The same spec with some parameters replaced (an ablation of a tuned controller)."""
+        return dataclasses.replace(self, params={**self.params, **changes})
+
+    def with_label(self, label: Optional[str]) -> "ControllerSpec":
+        return dataclasses.replace(self, label=label)
+
+    def parameters(self, arm):
+        """The controller's Params object for ``arm``: its documented defaults, ``params`` over them."""
+        from . import control
+
+        return control.params_class(self.controller, arm).for_arm(arm, **self.params)
+
+    def build(self, arm, fuzzy_system=None):
+        """The controller for the arm model ``arm``."""
+        from . import control
+
+        if fuzzy_system is not None:
+            return control.make(self.controller, arm, fuzzy_system=fuzzy_system, **self.params)
+        return control.make(self.controller, arm, **self.params)
+
+    @staticmethod
+    def of(controller, label: Optional[str] = None) -> "ControllerSpec":
+        """The spec of a built controller: its class's ``name`` and all its parameters."""
+        name = getattr(type(controller), "name", None)
+        if not isinstance(name, str):
+            raise TypeError(f"not a fuzzyarm controller: {type(controller).__name__}")
+        return ControllerSpec(name, controller.params, label)
