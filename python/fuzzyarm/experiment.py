@@ -191,13 +191,17 @@ def load_gains(sources: Sequence[str | os.PathLike] = ()) -> dict:
 
 
 def _label_of(spec: dict, path) -> str:
+    """The label a gains file's controller stands for; the proposed controller's rule base and
+    theta are read from its full parameters (the file's over the documented defaults)."""
     name = spec["controller"]
     if name == "fuzzy-pd-gravity":
-        rb = str(spec["params"].get("rule_base", "7"))
-        theta = spec["params"].get("theta", 1.0)
-        if rb == "7" and not np.any(np.asarray(theta, dtype=float)):
+        try:
+            full = ControllerSpec.from_dict(spec).parameters(plants()["certain"][0])
+        except (TypeError, ValueError) as exc:
+            raise ValueError(f"--gains {path}: {exc}") from None
+        if full.rule_base == "7" and not np.any(full.theta):
             return RETUNED
-        return f"Fuzzy MPD+G ({rb})"
+        return f"Fuzzy MPD+G ({full.rule_base})"
     for label, (controller, _) in gains.TUNED.items():
         if controller == name:
             return label
