@@ -212,14 +212,16 @@ def _label_of(spec: dict, path) -> str:
 UNTUNED_SPEC = ControllerSpec("fuzzy-pd-gravity", {"rule_base": "7"}, UNTUNED)
 
 
-def controller_spec(label: str, table: dict, effort_weight: float = 0.0, defaults: bool = False) -> ControllerSpec:
+def controller_spec(label: str, table: dict, effort_weight: float = 0.0,
+                    defaults: bool = False) -> ControllerSpec:
     """The spec (controller, parameters, ``label``) of a label of :data:`CONTROLLERS`: its tuned
     gains from ``table`` (or, with ``defaults``, only its fixed parameters over the documented
     defaults); an ablation is the proposed controller's spec with one part changed."""
     if label == UNTUNED:
         return UNTUNED_SPEC
     if label in ABLATIONS:
-        return controller_spec(PROPOSED, table, effort_weight, defaults).with_params(**ABLATIONS[label]).with_label(label)
+        proposed = controller_spec(PROPOSED, table, effort_weight, defaults)
+        return proposed.with_params(**ABLATIONS[label]).with_label(label)
     name, fixed = gains.TUNED.get(label) or gains.ABLATION_RETUNED[label]
     if defaults:
         return ControllerSpec(name, fixed, label)

@@ -33,7 +33,8 @@ class ControllerSpec:
         if not isinstance(self.controller, str):
             raise TypeError(f"controller spec 'controller' must be a name, got {self.controller!r}")
         if not isinstance(self.params, dict) or not all(isinstance(k, str) for k in self.params):
-            raise TypeError(f"controller spec 'params' must be a dict of named values, got {type(self.params).__name__}")
+            raise TypeError("controller spec 'params' must be a dict of named values, "
+                            f"got {type(self.params).__name__}")
         if self.label is not None and not isinstance(self.label, str):
             raise TypeError(f"controller spec 'label' must be a string, got {self.label!r}")
         object.__setattr__(self, "params", dict(self.params))  # the caller's dict stays the caller's
@@ -48,7 +49,8 @@ class ControllerSpec:
             raise TypeError("a controller spec is a dict {'controller': name, 'params': {...}}, "
                             f"got {type(doc).__name__}")
         if "controller" not in doc:
-            raise ValueError(f"controller spec has no 'controller' key (the controller's name); keys: {sorted(doc)}")
+            raise ValueError("controller spec has no 'controller' key (the controller's name); "
+                             f"keys: {sorted(doc)}")
         extra = {k: v for k, v in doc.items() if k not in ("controller", "params", "label")}
         return ControllerSpec(doc["controller"], doc.get("params", {}), doc.get("label", label), extra)
 

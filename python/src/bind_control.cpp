@@ -20,11 +20,13 @@ const EnumTable<Discretization>& discretizations() {
   return t;
 }
 const EnumTable<FuzzyRuleBase>& rule_bases() {
-  static const EnumTable<FuzzyRuleBase> t{{{"7", FuzzyRuleBase::SevenRules}, {"49", FuzzyRuleBase::FortyNineRules}}};
+  static const EnumTable<FuzzyRuleBase> t{
+      {{"7", FuzzyRuleBase::SevenRules}, {"49", FuzzyRuleBase::FortyNineRules}}};
   return t;
 }
 const EnumTable<InertiaEstimate>& inertia_estimates() {
-  static const EnumTable<InertiaEstimate> t{{{"model", InertiaEstimate::Model}, {"identity", InertiaEstimate::Identity}}};
+  static const EnumTable<InertiaEstimate> t{
+      {{"model", InertiaEstimate::Model}, {"identity", InertiaEstimate::Identity}}};
   return t;
 }
 const EnumTable<TuningMode>& tuning_modes() {
@@ -57,8 +59,9 @@ void add_derivative(FieldTable<Params>& t) {
                                "boundary derivative A of eq. 24 (pole at A/100 rad/s)");
   t.template vector<N, double>("Kf", [](Params& p) -> auto& { return p.derivative.Kf; },
                                "boundary derivative gain K of eq. 24 (Kf = A: unit derivative)");
-  t.template choice<Discretization>("derivative_method", [](Params& p) -> auto& { return p.derivative.method; },
-                                    discretizations(), "discretization of eq. 24");
+  t.template choice<Discretization>(
+      "derivative_method", [](Params& p) -> auto& { return p.derivative.method; }, discretizations(),
+      "discretization of eq. 24");
   t.template scalar<bool>("derivative_kick", [](Params& p) -> auto& { return p.derivative.kick_on_reset; },
                           "false: no derivative kick at reset; true: the filter starts from rest and "
                           "sees the step as Simulink does");
@@ -203,7 +206,8 @@ void bind_params(py::class_<C>& cls, const std::string& name, const FieldTable<t
           py::arg("arm"), "The documented defaults for `arm`, the given fields replaced.")
       .def(
           "validate", [](const R& r, const Arm<N, double>& arm) { (void)unwrap(C::create(arm, r.value)); },
-          py::arg("arm"), "Raises ValueError naming the first bad field, as the controller's constructor does.");
+          py::arg("arm"),
+          "Raises ValueError naming the first bad field, as the controller's constructor does.");
 }
 
 // Methods every controller class has.
@@ -273,12 +277,13 @@ void bind_dof(py::module_& m) {
 
   static const auto pd_table =
       pd_fields<PDGravity<N>, N>("proportional gain [N m/rad]", "derivative gain on qd_d - qd [N m s/rad]");
-  bind_controller<N, PDGravity<N>>(m, "PDGravity" + suffix, "pd-gravity", "PD + gravity: tau = Kp e + Kv de + G^(q).",
-                                   pd_table);
+  bind_controller<N, PDGravity<N>>(m, "PDGravity" + suffix, "pd-gravity",
+                                   "PD + gravity: tau = Kp e + Kv de + G^(q).", pd_table);
 
   static const auto ct_table = pd_fields<ComputedTorque<N>, N>("proportional gain [1/s^2]", "derivative gain [1/s]");
   bind_controller<N, ComputedTorque<N>>(
-      m, "ComputedTorque" + suffix, "computed-torque", "Computed torque (eq. 13): tau = M^(q)(qdd_d + Kv de + Kp e) + N^(q, qd).",
+      m, "ComputedTorque" + suffix, "computed-torque",
+      "Computed torque (eq. 13): tau = M^(q)(qdd_d + Kv de + Kp e) + N^(q, qd).",
       ct_table);
 
   static const auto mpd_table = modified_fields<N>();

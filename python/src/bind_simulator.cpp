@@ -43,8 +43,8 @@ const FieldTable<SimulationOptions<N>>& options_table() {
           o.substeps = static_cast<int>(std::min<long long>(integer_arg(v, "substeps", 1), kMaxSubsteps + 1));
         },
         "RK4 steps per control period (an integer in [1, 10000])");
-    t.template choice<DisturbanceInjection>("injection", [](O& o) -> auto& { return o.injection; }, injections(),
-                                            "where the band-limited disturbance enters");
+    t.template choice<DisturbanceInjection>("injection", [](O& o) -> auto& { return o.injection; },
+                                            injections(), "where the band-limited disturbance enters");
     t.template vector<N, double>("disturbance_sigma", [](O& o) -> auto& { return o.disturbance_sigma; },
                                  "disturbance standard deviation per joint [N m] or [rad]");
     t.template scalar<double>("disturbance_Tn", [](O& o) -> auto& { return o.disturbance_Tn; },
@@ -81,7 +81,8 @@ using Options = Record<SimulationOptions<N>, OptionsTag<N>>;
 template <int N>
 SimulationOptions<N> options_from(py::handle options) {
   if (py::isinstance<Options<N>>(options)) return options.cast<const Options<N>&>().value;
-  if (py::isinstance<py::dict>(options)) return options_table<N>().apply(SimulationOptions<N>{}, options.cast<py::dict>());
+  if (py::isinstance<py::dict>(options))
+    return options_table<N>().apply(SimulationOptions<N>{}, options.cast<py::dict>());
   throw py::type_error("options must be a SimulationOptions" + std::to_string(N) + " or a dict, got " +
                        py::repr(options).cast<std::string>());
 }
@@ -217,9 +218,11 @@ void bind_dof(py::module_& m) {
         std::atomic<bool> cancel{false};
         double bytes = 0;
         for (py::handle job : jobs) {  // a sim.Job or any object with these attributes
-          batch.push_back({controller_from<N>(job.attr("controller")), job.attr("plant").cast<const Arm<N, double>&>(),
-                           job.attr("reference").cast<const Ref&>().reference, options_from<N>(job.attr("options")),
-                           initial_from<N>(job.attr("q0"), "q0"), initial_from<N>(job.attr("qd0"), "qd0")});
+          batch.push_back({controller_from<N>(job.attr("controller")),
+                           job.attr("plant").cast<const Arm<N, double>&>(),
+                           job.attr("reference").cast<const Ref&>().reference,
+                           options_from<N>(job.attr("options")), initial_from<N>(job.attr("q0"), "q0"),
+                           initial_from<N>(job.attr("qd0"), "qd0")});
           batch.back().options.cancel = &cancel;
           if (validate(batch.back().options)) bytes += recorded_bytes(batch.back().options);
         }

@@ -58,8 +58,8 @@ void assign_vector(Eigen::Matrix<S, N, 1>& v, py::handle value, const std::strin
   try {
     xs = value.cast<std::vector<double>>();
   } catch (const py::cast_error&) {
-    throw py::value_error(label + " must be a number or a sequence of " + std::to_string(N) + " numbers, got " +
-                          py::repr(value).cast<std::string>());
+    throw py::value_error(label + " must be a number or a sequence of " + std::to_string(N) +
+                          " numbers, got " + py::repr(value).cast<std::string>());
   }
   if (static_cast<int>(xs.size()) != N)
     throw py::value_error(label + " needs " + std::to_string(N) + " values (one per joint), got " +
@@ -78,7 +78,8 @@ struct FieldTable {
   };
   // `noun` names a key in "unknown <noun> 'x'"; `quoted`: field errors say "<noun> 'x'"
   // (parameters) rather than the bare name (simulation options, as their messages always did).
-  explicit FieldTable(std::string noun = "parameter", bool quoted = true) : noun_(std::move(noun)), quoted_(quoted) {}
+  explicit FieldTable(std::string noun = "parameter", bool quoted = true)
+      : noun_(std::move(noun)), quoted_(quoted) {}
 
   const std::vector<Field>& fields() const { return fields_; }
 
@@ -110,7 +111,8 @@ struct FieldTable {
                   try {
                     access(p) = value.cast<T>();
                   } catch (const py::cast_error&) {
-                    throw py::value_error(label + " has the wrong type: " + py::repr(value).cast<std::string>());
+                    throw py::value_error(label + " has the wrong type: " +
+                                          py::repr(value).cast<std::string>());
                   }
                 },
                 {}});
@@ -118,7 +120,8 @@ struct FieldTable {
 
   // Enumerations travel as their names (the table's).
   template <class E, class Access>
-  FieldTable& choice(const std::string& name, Access access, const EnumTable<E>& names, const std::string& doc) {
+  FieldTable& choice(const std::string& name, Access access, const EnumTable<E>& names,
+                     const std::string& doc) {
     std::vector<std::string> choices;
     for (const auto& entry : names.entries) choices.push_back(entry.first);
     return add({name, doc,
@@ -195,8 +198,8 @@ struct Record {
 // `docs` (name -> doc) and `choices` (enumeration field -> accepted names).
 // `table` must outlive the module (the callers' tables are function-level statics).
 template <class R, class P>
-py::class_<R> bind_record(py::handle scope, const char* name, const std::string& qualname, const std::string& doc,
-                          const FieldTable<P>& table) {
+py::class_<R> bind_record(py::handle scope, const char* name, const std::string& qualname,
+                          const std::string& doc, const FieldTable<P>& table) {
   py::class_<R> cls(scope, name, (doc + "\n\nFields:\n" + table.describe()).c_str());
   cls.def(py::init([&table](const py::kwargs& fields) { return R{table.apply(P{}, fields)}; }),
           "Every field at its default, the given ones (by name) replaced.");
