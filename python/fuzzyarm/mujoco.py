@@ -41,10 +41,9 @@ import mujoco
 import numpy as np
 
 from . import _core
+from .sim import INJECTIONS  # where a disturbance enters, as C++ names them
 
 __all__ = ["mjcf", "build_model", "run_mujoco", "simulate_mujoco", "MujocoResult", "INJECTIONS"]
-
-INJECTIONS = ("none", "torque", "reference")
 
 
 def _f(x: float) -> str:
