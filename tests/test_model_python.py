@@ -105,11 +105,12 @@ def test_value_errors_name_the_field(call, field):
 
 def test_cli_demo_prints_pelican_m_n_g(capsys):
     from fuzzyarm import cli
+    from fuzzyarm.commands import demo
 
     assert cli.main(["demo"]) == 0
     out = capsys.readouterr().out
     arm = models.pelican()
-    q, qd = np.array(cli.DEMO_Q), np.array(cli.DEMO_QD)
+    q, qd = np.array(demo.DEMO_Q), np.array(demo.DEMO_QD)
     assert "M(q)" in out and "N(q, qd)" in out and "G(q)" in out
     assert f"{arm.mass_matrix(q)[0, 0]:.6f}" in out
     assert f"{arm.gravity(q)[1]:.6f}" in out

@@ -18,7 +18,6 @@ command that wrote it (``command``), which reproduces it bit for bit on the same
 from __future__ import annotations
 
 import math
-import sys
 from importlib import resources
 from pathlib import Path
 from typing import Callable, Iterable, Optional
@@ -138,25 +137,3 @@ def tune_all(out_dir: str | Path, only: Optional[Iterable[str]] = None, weights:
             raise RuntimeError(f"fuzzyarm {' '.join(argv)} failed")
         files.append(path)
     return files
-
-
-def _handler(args) -> int:
-    unknown = [label for label in args.only or [] if label not in TUNED and label not in ABLATION_RETUNED]
-    if unknown:
-        print(f"fuzzyarm tune-all: unknown --only {unknown[0]!r}; choose from {', '.join([*TUNED, *ABLATION_RETUNED])}",
-              file=sys.stderr)
-        return 2
-    files = tune_all(args.out, only=args.only or None,
-                     progress=lambda msg: print(f"[tune-all] {msg}", file=sys.stderr, flush=True))
-    print(f"wrote {len(files)} gains files to {args.out}")
-    return 0
-
-
-def register(commands) -> None:
-    p = commands.add_parser("tune-all", help="tune every controller alike (the shipped gains of `reproduce`)",
-                            description=__doc__)
-    p.add_argument("--out", default="gains", help="output folder (default ./gains/); the shipped files are "
-                                                  "python/fuzzyarm/data/gains/")
-    p.add_argument("--only", action="append", default=None, metavar="LABEL",
-                   help="tune only this controller label (repeatable), e.g. 'PD+G'")
-    p.set_defaults(handler=_handler)

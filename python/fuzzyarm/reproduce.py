@@ -21,9 +21,7 @@ run (:func:`claims`). Seeds are fixed: two runs give identical files.
 """
 from __future__ import annotations
 
-import argparse
 import os
-import sys
 import time
 from pathlib import Path
 from typing import Callable, Optional, Sequence
@@ -34,6 +32,7 @@ from .experiment import DURATION, PROPOSED, SEED_BASE, SEEDS, STEPS, build_cases
 
 
 MANIFEST = "manifest.json"  # written last: a folder without it is an interrupted run
+PLANTS = ("ours", "mujoco")  # the plant's integrator: our C++ RK4, or MuJoCo stepped from Python
 
 
 def run(out_dir: str | os.PathLike = "fuzzyarm-results", gains_sources: Sequence = (), plant: str = "ours",
@@ -41,8 +40,8 @@ def run(out_dir: str | os.PathLike = "fuzzyarm-results", gains_sources: Sequence
         progress: Optional[Callable[[str], None]] = None) -> dict:
     """Runs the whole experiment; returns {"rows", "summary", "diagnostics", "claims", "files"}."""
     progress = progress or (lambda msg: None)
-    if plant not in ("ours", "mujoco"):
-        raise ValueError(f"unknown plant {plant!r}; choose ours or mujoco")
+    if plant not in PLANTS:
+        raise ValueError(f"unknown plant {plant!r}; choose one of {', '.join(PLANTS)}")
     if int(seeds) != seeds or seeds < 2:
         raise ValueError(f"seeds must be an integer >= 2 (intervals need two draws), got {seeds}")
     t0 = time.perf_counter()
@@ -82,36 +81,3 @@ def run(out_dir: str | os.PathLike = "fuzzyarm-results", gains_sources: Sequence
     progress(f"done in {elapsed:.1f} s")
     return {"rows": rows, "summary": summary, "diagnostics": diags, "claims": items, "files": files,
             "seconds": elapsed, "cases": cases}
-
-
-def _handler(args: argparse.Namespace) -> int:
-    def progress(msg: str) -> None:
-        print(f"[reproduce] {msg}", file=sys.stderr, flush=True)
-
-    try:
-        result = run(args.out, gains_sources=args.gains or (), plant=args.plant, plots=not args.no_plots,
-                     seeds=args.seeds, defaults=args.default_gains, progress=progress)
-    except (ValueError, FileNotFoundError) as exc:  # outputs.OutputError is a ValueError
-        print(f"fuzzyarm reproduce: {exc}", file=sys.stderr)
-        return 2
-    for it in result["claims"]:
-        print(f"- {it['claim']} Verdict: {it['verdict']}.")
-    print(f"wrote {', '.join(str(f) for f in result['files'])}")
-    print(f"{len(result['rows'])} runs in {result['seconds']:.1f} s")
-    return 0
-
-
-def register(commands) -> None:
-    p = commands.add_parser("reproduce", help="the paper's experiment as a fair test of its claims",
-                            description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--out", default="fuzzyarm-results", help="output folder (default ./fuzzyarm-results/)")
-    p.add_argument("--gains", action="append", default=None, metavar="PATH",
-                   help="gains replacing the shipped ones: a `fuzzyarm tune` file (any controller), a "
-                        "`fuzzyarm tune-all` folder, or a JSON {\"controllers\": {label: spec}}; repeatable")
-    p.add_argument("--default-gains", action="store_true",
-                   help="run every controller on its documented untuned defaults")
-    p.add_argument("--plant", choices=("ours", "mujoco"), default="ours",
-                   help="plant integrator: ours (C++ RK4) or MuJoCo (stepped from Python: use --seeds 2, minutes)")
-    p.add_argument("--seeds", type=int, default=SEEDS, help=f"noise draws per disturbed case (default {SEEDS})")
-    p.add_argument("--no-plots", action="store_true", help="tables only")
-    p.set_defaults(handler=_handler)

@@ -1,10 +1,11 @@
 """``fuzzyarm tune``: offline gain tuning on the Pelican (see :mod:`fuzzyarm.tuning`).
 
-Example (the shipped gains, ``fuzzyarm/data/pelican_fuzzy_pd_gravity.json``)::
+Example (each shipped file in ``python/fuzzyarm/data/gains/`` holds the exact command that
+wrote it, written by ``fuzzyarm tune-all``)::
 
-    fuzzyarm tune --controller fuzzy-pd-gravity --scenario certain --scenario uncertain \
-        --scenario disturbed --target 0.3141592653589793,0.10471975511965977 \
-        --target 1.5707963267948966,0.7853981633974483 --seeds 1,2 --swarm 16 --iterations 20 --out gains.json
+    fuzzyarm tune --controller fuzzy-pd-gravity --rule-base 7 --scenario certain \
+        --scenario uncertain --scenario disturbed --target pi/10,pi/30 --target pi/2,pi/4 \
+        --seeds 1,2 --swarm 20 --iterations 30 --out gains.json
 
 ``--method gdo`` is accepted as an alias of ``pso``: the paper calls its particle swarm
 "gradient descent optimization" although it uses no gradient; ``--method gradient`` is a real
@@ -18,7 +19,8 @@ import shlex
 import sys
 import time
 
-from . import _core  # the enumeration names (C++'s); _core is loaded with the package anyway
+from .. import _core, control  # the enumeration names (C++'s); _core is loaded with the package anyway
+from ..cli import UsageError
 
 METHODS = ("pso", "gdo", "gradient")
 
@@ -127,7 +129,8 @@ PELICAN_JOINTS = 2
 def register(commands) -> None:
     p = commands.add_parser("tune", help="tune controller gains by particle swarm / gradient descent",
                             description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--controller", default="fuzzy-pd-gravity", help="controller name (default fuzzy-pd-gravity)")
+    p.add_argument("--controller", default="fuzzy-pd-gravity", choices=tuple(control.CONTROLLERS),
+                   help="controller: %(choices)s (default fuzzy-pd-gravity)")
     p.add_argument("--scenario", action="append", default=None,
                    help="certain, uncertain, disturbed (= certain+torque) or <plant>+<torque|reference>; "
                         "repeatable (default: certain, uncertain, disturbed)")
@@ -161,18 +164,16 @@ def register(commands) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from . import outputs, tuning
+    from .. import outputs, tuning
 
     for t in args.target or []:
         if len(t) != PELICAN_JOINTS:
-            print(f"fuzzyarm tune: --target needs {PELICAN_JOINTS} values (one per Pelican joint), got "
-                  f"{len(t)}: {','.join(repr(v) for v in t)}", file=sys.stderr)
-            return 2
+            raise UsageError(f"--target needs {PELICAN_JOINTS} values (one per Pelican joint), got "
+                             f"{len(t)}: {','.join(repr(v) for v in t)}")
     try:  # before the work: a bad --out must not cost a whole tuning run
         outputs.check_writable(args.out)
     except outputs.OutputError as exc:
-        print(f"fuzzyarm tune: {exc}", file=sys.stderr)
-        return 2
+        raise UsageError(str(exc)) from None
 
     canonical = canonical_command(args)
     # the command as typed when run as `fuzzyarm tune ...`, else (called through cli.main(argv)) the canonical one
@@ -187,8 +188,7 @@ def run(args: argparse.Namespace) -> int:
                                          duration=args.duration, effort_weight=args.effort_weight,
                                          saturation_weight=args.saturation_weight)
     except ValueError as exc:
-        print(f"fuzzyarm tune: {exc}", file=sys.stderr)
-        return 2
+        raise UsageError(str(exc)) from None
     if args.method == "gdo":
         print("note: --method gdo is the paper's name ('gradient descent optimization') for what is a "
               "particle swarm (eqs. 19-23); running pso", file=sys.stderr)
