@@ -17,6 +17,7 @@
 
 Timings on a shared machine are noisy; ratios are the figures to read.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -69,10 +70,18 @@ def machine() -> dict:
         pass
     nproc = subprocess.run(["nproc"], capture_output=True, text=True).stdout.strip() or str(os.cpu_count())
     try:
-        commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"], capture_output=True,
-                                text=True).stdout.strip()
-        dirty = [l[3:] for l in subprocess.run(["git", "-C", str(ROOT), "status", "--porcelain", "--untracked-files=no"],
-                                               capture_output=True, text=True).stdout.splitlines() if l.strip()]
+        commit = subprocess.run(
+            ["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"], capture_output=True, text=True
+        ).stdout.strip()
+        dirty = [
+            l[3:]
+            for l in subprocess.run(
+                ["git", "-C", str(ROOT), "status", "--porcelain", "--untracked-files=no"],
+                capture_output=True,
+                text=True,
+            ).stdout.splitlines()
+            if l.strip()
+        ]
         if dirty:
             commit += " plus uncommitted changes (in the built tree) to " + ", ".join(f"`{d}`" for d in dirty)
     except OSError:
@@ -83,17 +92,35 @@ def machine() -> dict:
         fa = f"{fuzzyarm.__version__} at {Path(fuzzyarm.__file__).parent}"
     except Exception:  # noqa: BLE001
         fa = "?"
-    return {"fuzzyarm": fa, "cpu": cpu, "nproc": nproc, "load": " ".join(f"{x:.2f}" for x in os.getloadavg()),
-            "python": platform.python_version(), "commit": commit,
-            "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")}
+    return {
+        "fuzzyarm": fa,
+        "cpu": cpu,
+        "nproc": nproc,
+        "load": " ".join(f"{x:.2f}" for x in os.getloadavg()),
+        "python": platform.python_version(),
+        "commit": commit,
+        "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+    }
 
 
 # ----------------------------------------------------------------------------------------------
 # C++ benchmarks
 def build(build_dir: Path) -> None:
-    subprocess.run(["cmake", "-S", str(ROOT), "-B", str(build_dir), "-DCMAKE_BUILD_TYPE=Release",
-                    "-DFUZZYARM_BUILD_BENCH=ON", "-DFUZZYARM_BUILD_TESTS=OFF",
-                    f"-DPython_EXECUTABLE={sys.executable}"], check=True, stdout=subprocess.DEVNULL)
+    subprocess.run(
+        [
+            "cmake",
+            "-S",
+            str(ROOT),
+            "-B",
+            str(build_dir),
+            "-DCMAKE_BUILD_TYPE=Release",
+            "-DFUZZYARM_BUILD_BENCH=ON",
+            "-DFUZZYARM_BUILD_TESTS=OFF",
+            f"-DPython_EXECUTABLE={sys.executable}",
+        ],
+        check=True,
+        stdout=subprocess.DEVNULL,
+    )
     subprocess.run(["cmake", "--build", str(build_dir)], check=True, stdout=subprocess.DEVNULL)
 
 
@@ -105,9 +132,14 @@ def run_cpp(build_dir: Path, quick: bool) -> dict:
         return out
     json_path = build_dir / "bench" / "fuzzyarm-bench.json"
     reps = 3 if quick else 5
-    args = [str(exe), f"--benchmark_repetitions={reps}", "--benchmark_report_aggregates_only=true",
-            f"--benchmark_min_time={0.02 if quick else 0.1}", f"--benchmark_out={json_path}",
-            "--benchmark_out_format=json"]
+    args = [
+        str(exe),
+        f"--benchmark_repetitions={reps}",
+        "--benchmark_report_aggregates_only=true",
+        f"--benchmark_min_time={0.02 if quick else 0.1}",
+        f"--benchmark_out={json_path}",
+        "--benchmark_out_format=json",
+    ]
     if quick:
         args.append("--latency-steps=100000")
     r = subprocess.run(args, capture_output=True, text=True, check=True)
@@ -117,8 +149,11 @@ def run_cpp(build_dir: Path, quick: bool) -> dict:
             continue
         name = b["run_name"]
         scale = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}[b["time_unit"]]
-        out["benchmarks"][name] = {"cpu_ns": b["cpu_time"] * scale, "real_ns": b["real_time"] * scale,
-                                   "items_per_second": b.get("items_per_second")}
+        out["benchmarks"][name] = {
+            "cpu_ns": b["cpu_time"] * scale,
+            "real_ns": b["real_time"] * scale,
+            "items_per_second": b.get("items_per_second"),
+        }
     out["repetitions"] = reps
     return out
 
@@ -152,8 +187,14 @@ def parse_fis(path: Path) -> dict:
             ant, rest = line.split(",")
             con, tail = rest.split("(")
             w, conn = tail.split(")")
-            rules.append(([int(v) for v in ant.split()], [int(v) for v in con.split()], float(w),
-                          int(conn.split(":")[1])))
+            rules.append(
+                (
+                    [int(v) for v in ant.split()],
+                    [int(v) for v in con.split()],
+                    float(w),
+                    int(conn.split(":")[1]),
+                )
+            )
             continue
         key, val = (s.strip() for s in line.split("=", 1))
         if cur is sys_:
@@ -174,22 +215,45 @@ def to_fll(fis: dict, resolution: int) -> str:
     kind = {"trimf": "Triangle", "trapmf": "Trapezoid"}
     out = [f"Engine: {fis['system']['Name']}"]
     for v in fis["inputs"]:
-        out += [f"InputVariable: {v['name']}", "  enabled: true", f"  range: {v['range'][0]!r} {v['range'][1]!r}",
-                "  lock-range: false"]
+        out += [
+            f"InputVariable: {v['name']}",
+            "  enabled: true",
+            f"  range: {v['range'][0]!r} {v['range'][1]!r}",
+            "  lock-range: false",
+        ]
         out += [f"  term: {n} {kind[k]} " + " ".join(repr(p) for p in ps) for n, k, ps in v["terms"]]
     for v in fis["outputs"]:
-        out += [f"OutputVariable: {v['name']}", "  enabled: true", f"  range: {v['range'][0]!r} {v['range'][1]!r}",
-                "  lock-range: false", "  aggregation: Maximum", f"  defuzzifier: Centroid {resolution}",
-                "  default: nan", "  lock-previous: false"]
+        out += [
+            f"OutputVariable: {v['name']}",
+            "  enabled: true",
+            f"  range: {v['range'][0]!r} {v['range'][1]!r}",
+            "  lock-range: false",
+            "  aggregation: Maximum",
+            f"  defuzzifier: Centroid {resolution}",
+            "  default: nan",
+            "  lock-previous: false",
+        ]
         out += [f"  term: {n} {kind[k]} " + " ".join(repr(p) for p in ps) for n, k, ps in v["terms"]]
-    out += ["RuleBlock: rules", "  enabled: true", "  conjunction: Minimum", "  disjunction: Maximum",
-            "  implication: Minimum", "  activation: General"]
+    out += [
+        "RuleBlock: rules",
+        "  enabled: true",
+        "  conjunction: Minimum",
+        "  disjunction: Maximum",
+        "  implication: Minimum",
+        "  activation: General",
+    ]
     for ant, con, w, conn in fis["rules"]:
         assert w == 1.0 and conn == 1 and all(a > 0 for a in ant)
-        a = " and ".join(f"{fis['inputs'][i]['name']} is {fis['inputs'][i]['terms'][k - 1][0]}"
-                         for i, k in enumerate(ant) if k)
-        c = " and ".join(f"{fis['outputs'][o]['name']} is {fis['outputs'][o]['terms'][k - 1][0]}"
-                         for o, k in enumerate(con) if k)
+        a = " and ".join(
+            f"{fis['inputs'][i]['name']} is {fis['inputs'][i]['terms'][k - 1][0]}"
+            for i, k in enumerate(ant)
+            if k
+        )
+        c = " and ".join(
+            f"{fis['outputs'][o]['name']} is {fis['outputs'][o]['terms'][k - 1][0]}"
+            for o, k in enumerate(con)
+            if k
+        )
         out.append(f"  rule: if {a} then {c}")
     return "\n".join(out) + "\n"
 
@@ -275,15 +339,31 @@ def fuzzy_peers(quick: bool) -> list[dict]:
                 eng.process()
                 return np.asarray(ov.value, dtype=float).reshape(-1)
 
-            diff, t_fl = timed_agreement(fl_eval, ours, X[:200 if quick else 1000])
+            diff, t_fl = timed_agreement(fl_eval, ours, X[: 200 if quick else 1000])
             diff_b = float(np.max(np.abs(fl_batch(X) - ours.evaluate_batch(X)[:, 0])))
             pc, pb = ours_timings(ours)
             t_flb = median_time(lambda: fl_batch(X), 3 if quick else 5) / len(X) * 1e9
             tol = 1e-12
-            rows.append({"what": f"{label}, centroid midpoint N=100: pyfuzzylite {fl.__version__} process() per evaluation",
-                         "ours": pc, "ours_label": "evaluate", "peer": t_fl, "diff": diff, "tol": tol})
-            rows.append({"what": f"{label}, centroid midpoint N=100: pyfuzzylite vectorised process() per element",
-                         "ours": pb, "ours_label": "evaluate_batch", "peer": t_flb, "diff": diff_b, "tol": tol})
+            rows.append(
+                {
+                    "what": f"{label}, centroid midpoint N=100: pyfuzzylite {fl.__version__} process() per evaluation",
+                    "ours": pc,
+                    "ours_label": "evaluate",
+                    "peer": t_fl,
+                    "diff": diff,
+                    "tol": tol,
+                }
+            )
+            rows.append(
+                {
+                    "what": f"{label}, centroid midpoint N=100: pyfuzzylite vectorised process() per element",
+                    "ours": pb,
+                    "ours_label": "evaluate_batch",
+                    "peer": t_flb,
+                    "diff": diff_b,
+                    "tol": tol,
+                }
+            )
         except Exception as exc:  # noqa: BLE001 - reported as a gap
             rows.append({"what": f"{label}: pyfuzzylite", "gap": f"{type(exc).__name__}: {exc}"})
 
@@ -293,13 +373,29 @@ def fuzzy_peers(quick: bool) -> list[dict]:
             skf = skfuzzy_system(fis, points)
             ours = fuzzy.System.from_fis(text)
             ours.configure(integration="exact")
-            sub = X[:40 if quick else 150]
+            sub = X[: 40 if quick else 150]
             diff, t_sk = timed_agreement(skf, ours, sub)
             pc, pb = ours_timings(ours)
-            rows.append({"what": f"{label}: scikit-fuzzy control (universe {points} points) vs our exact integration",
-                         "ours": pc, "ours_label": "evaluate", "peer": t_sk, "diff": diff, "tol": 2e-3})
-            rows.append({"what": f"{label}: scikit-fuzzy control per evaluation (median of single calls) vs our batch per element",
-                         "ours": pb, "ours_label": "evaluate_batch", "peer": t_sk, "diff": diff, "tol": 2e-3})
+            rows.append(
+                {
+                    "what": f"{label}: scikit-fuzzy control (universe {points} points) vs our exact integration",
+                    "ours": pc,
+                    "ours_label": "evaluate",
+                    "peer": t_sk,
+                    "diff": diff,
+                    "tol": 2e-3,
+                }
+            )
+            rows.append(
+                {
+                    "what": f"{label}: scikit-fuzzy control per evaluation (median of single calls) vs our batch per element",
+                    "ours": pb,
+                    "ours_label": "evaluate_batch",
+                    "peer": t_sk,
+                    "diff": diff,
+                    "tol": 2e-3,
+                }
+            )
         except Exception as exc:  # noqa: BLE001
             rows.append({"what": f"{label}: scikit-fuzzy", "gap": f"{type(exc).__name__}: {exc}"})
     return rows
@@ -315,12 +411,19 @@ def pelican_terms(q, qd):
     """M, Coriolis/centrifugal torques and G of the Pelican (Kelly, Santibanez, Loria 2005, ch. 3)."""
     p = PELICAN
     c2, s2 = np.cos(q[1]), np.sin(q[1])
-    m11 = p["m1"] * p["lc1"] ** 2 + p["m2"] * (p["l1"] ** 2 + p["lc2"] ** 2 + 2 * p["l1"] * p["lc2"] * c2) + p["I1"] + p["I2"]
+    m11 = (
+        p["m1"] * p["lc1"] ** 2
+        + p["m2"] * (p["l1"] ** 2 + p["lc2"] ** 2 + 2 * p["l1"] * p["lc2"] * c2)
+        + p["I1"]
+        + p["I2"]
+    )
     m12 = p["m2"] * (p["lc2"] ** 2 + p["l1"] * p["lc2"] * c2) + p["I2"]
     m22 = p["m2"] * p["lc2"] ** 2 + p["I2"]
     h = p["m2"] * p["l1"] * p["lc2"] * s2
     c = np.array([-h * (2 * qd[0] * qd[1] + qd[1] ** 2), h * qd[0] ** 2])
-    g1 = (p["m1"] * p["lc1"] + p["m2"] * p["l1"]) * p["g"] * np.sin(q[0]) + p["m2"] * p["lc2"] * p["g"] * np.sin(q[0] + q[1])
+    g1 = (p["m1"] * p["lc1"] + p["m2"] * p["l1"]) * p["g"] * np.sin(q[0]) + p["m2"] * p["lc2"] * p[
+        "g"
+    ] * np.sin(q[0] + q[1])
     g2 = p["m2"] * p["lc2"] * p["g"] * np.sin(q[0] + q[1])
     return np.array([[m11, m12], [m12, m22]]), c, np.array([g1, g2])
 
@@ -361,16 +464,26 @@ def closed_loop_peer(quick: bool) -> list[dict]:
     t_ours = median_time(ours_run, 5 if quick else 11)
     t_sp = median_time(lambda: scipy_closed_loop(q_target, duration), 1 if quick else 3)
     steps = int(round(duration / 1e-3))
-    return [{"what": f"Pelican PD+gravity step to (0.5, 0.3) rad, {duration:g} s, Ts = 1 ms ZOH: "
-                     f"SciPy solve_ivp RK45 (rtol 1e-10) per interval vs fuzzyarm.sim.simulate (RK4 x 10, record=True)",
-             "ours": t_ours / steps * 1e9, "ours_label": "simulate per control step", "peer": t_sp / steps * 1e9,
-             "diff": diff, "tol": tol, "unit_note": f"ours {steps / t_ours:,.0f} steps/s, SciPy {steps / t_sp:,.0f} steps/s"}]
+    return [
+        {
+            "what": f"Pelican PD+gravity step to (0.5, 0.3) rad, {duration:g} s, Ts = 1 ms ZOH: "
+            f"SciPy solve_ivp RK45 (rtol 1e-10) per interval vs fuzzyarm.sim.simulate (RK4 x 10, record=True)",
+            "ours": t_ours / steps * 1e9,
+            "ours_label": "simulate per control step",
+            "peer": t_sp / steps * 1e9,
+            "diff": diff,
+            "tol": tol,
+            "unit_note": f"ours {steps / t_ours:,.0f} steps/s, SciPy {steps / t_sp:,.0f} steps/s",
+        }
+    ]
 
 
 def tuning_peer(quick: bool) -> dict:
     path = ROOT / "bench" / "compare_tuning.py"
     if not path.exists():
-        return {"gap": "bench/compare_tuning.py is not in the tree yet (tuning engineer): no pyswarms figures"}
+        return {
+            "gap": "bench/compare_tuning.py is not in the tree yet (tuning engineer): no pyswarms figures"
+        }
     try:
         spec = importlib.util.spec_from_file_location("compare_tuning", path)
         mod = importlib.util.module_from_spec(spec)
@@ -400,11 +513,19 @@ def targets(cpp: dict, fl_lines: list[str], pin_lines: list[str]) -> list[tuple[
 
     r49 = ratio_from(fl_lines, r"49 rules centroid midpoint N=100: fuzzyarm .* fuzzylite/fuzzyarm ([\d.]+)x")
     agree49 = any("49 rules centroid midpoint N=100: max" in l and "(agree)" in l for l in fl_lines)
-    rows.append(("49-rule Mamdani >= 20x faster than fuzzylite 6, identical results",
-                 "n/a" if r49 is None else f"{r49:.1f}x" + (" (results agree)" if agree49 else " (results DISAGREE)"),
-                 "?" if r49 is None else ("met" if r49 >= 20 and agree49 else "missed")))
+    rows.append(
+        (
+            "49-rule Mamdani >= 20x faster than fuzzylite 6, identical results",
+            "n/a"
+            if r49 is None
+            else f"{r49:.1f}x" + (" (results agree)" if agree49 else " (results DISAGREE)"),
+            "?" if r49 is None else ("met" if r49 >= 20 and agree49 else "missed"),
+        )
+    )
     t7 = cpp_value(cpp, "fuzzy/7/double/coa/matlab/N=101")
-    best7 = min(((v["cpu_ns"], k) for k, v in cpp["benchmarks"].items() if k.startswith("fuzzy/7/")), default=None)
+    best7 = min(
+        ((v["cpu_ns"], k) for k, v in cpp["benchmarks"].items() if k.startswith("fuzzy/7/")), default=None
+    )
     if t7 is not None:
         # Judged in the fastest mode (exact COG, the closed-form center of sums); the default
         # mode (COA on MATLAB's 101-point grid) is reported beside it.
@@ -412,57 +533,98 @@ def targets(cpp: dict, fl_lines: list[str], pin_lines: list[str]) -> list[tuple[
         verdict = "met" if fast < 50 else f"missed ({fast / 50:.1f}x over)"
         if fast < 50 <= t7:
             verdict += f" in the fastest mode; default mode {t7 / 50:.1f}x over"
-        rows.append(("7-rule evaluation < 50 ns",
-                     (f"fastest mode {best7[1]} {fmt_ns(best7[0])}; " if best7 else "") +
-                     f"default (double, COA, matlab N = 101) {fmt_ns(t7)}", verdict))
+        rows.append(
+            (
+                "7-rule evaluation < 50 ns",
+                (f"fastest mode {best7[1]} {fmt_ns(best7[0])}; " if best7 else "")
+                + f"default (double, COA, matlab N = 101) {fmt_ns(t7)}",
+                verdict,
+            )
+        )
     for n, arm, lim in ((2, "pelican", 1000.0), (6, "puma560", 3000.0)):
         t = cpp_value(cpp, f"controller/FuzzyPDGravity7/{arm}")
         t49 = cpp_value(cpp, f"controller/FuzzyPDGravity49/{arm}")
         if t is not None:
             ok = t < lim and (t49 is None or t49 < lim)
-            rows.append((f"FuzzyPDGravity::update < {lim / 1000:g} us for N = {n}",
-                         f"7 rules {fmt_ns(t)}, 49 rules {fmt_ns(t49) if t49 else '?'}",
-                         "met" if ok else "missed"))
+            rows.append(
+                (
+                    f"FuzzyPDGravity::update < {lim / 1000:g} us for N = {n}",
+                    f"7 rules {fmt_ns(t)}, 49 rules {fmt_ns(t49) if t49 else '?'}",
+                    "met" if ok else "missed",
+                )
+            )
     for l in cpp["lines"]:
         m = re.match(r"latency FuzzyPDGravity(\d+)/(\w+): .* p99.9 (\d+) ns .* max (\d+) ns", l)
         if m:
             p999 = int(m.group(3))
-            rows.append((f"p99.9 of FuzzyPDGravity{m.group(1)} update ({m.group(2)}) < 5 us",
-                         f"{fmt_ns(p999)} (max {fmt_ns(int(m.group(4)))})", "met" if p999 < 5000 else "missed"))
+            rows.append(
+                (
+                    f"p99.9 of FuzzyPDGravity{m.group(1)} update ({m.group(2)}) < 5 us",
+                    f"{fmt_ns(p999)} (max {fmt_ns(int(m.group(4)))})",
+                    "met" if p999 < 5000 else "missed",
+                )
+            )
         m = re.match(r"allocations FuzzyPDGravity(\d+)/(\w+): (\d+) in (\d+)", l)
         if m:
-            rows.append((f"zero allocations, FuzzyPDGravity{m.group(1)} ({m.group(2)})",
-                         f"{m.group(3)} in {int(m.group(4)):,} updates", "met" if m.group(3) == "0" else "missed"))
+            rows.append(
+                (
+                    f"zero allocations, FuzzyPDGravity{m.group(1)} ({m.group(2)})",
+                    f"{m.group(3)} in {int(m.group(4)):,} updates",
+                    "met" if m.group(3) == "0" else "missed",
+                )
+            )
     for name in ("sim/pelican/FuzzyPDGravity7/rk4x10/record=0", "sim/pelican/PDGravity/rk4x10/record=0"):
         ips = cpp_value(cpp, name, "items_per_second")
         if ips:
-            rows.append((f">= 500 000 control steps/s per core, Pelican RK4 x 10 ({name.split('/')[2]})",
-                         f"{ips:,.0f} steps/s (CPU time)",
-                         "met" if ips >= 5e5 else f"missed ({5e5 / ips:.2f}x short)"))
+            rows.append(
+                (
+                    f">= 500 000 control steps/s per core, Pelican RK4 x 10 ({name.split('/')[2]})",
+                    f"{ips:,.0f} steps/s (CPU time)",
+                    "met" if ips >= 5e5 else f"missed ({5e5 / ips:.2f}x short)",
+                )
+            )
     for what in ("rnea (inverse dynamics)", "crba (mass matrix)", "aba (forward dynamics)"):
-        r = ratio_from(pin_lines, r"puma560 \(recursive\) " + re.escape(what) + r": fuzzyarm .* fuzzyarm/pinocchio ([\d.]+)x")
+        r = ratio_from(
+            pin_lines,
+            r"puma560 \(recursive\) " + re.escape(what) + r": fuzzyarm .* fuzzyarm/pinocchio ([\d.]+)x",
+        )
         if r is not None:
-            rows.append((f"PUMA 560 {what} no slower than Pinocchio", f"fuzzyarm/pinocchio = {r:.2f}x",
-                         "met" if r <= 1.0 else f"missed ({r:.2f}x slower)"))
+            rows.append(
+                (
+                    f"PUMA 560 {what} no slower than Pinocchio",
+                    f"fuzzyarm/pinocchio = {r:.2f}x",
+                    "met" if r <= 1.0 else f"missed ({r:.2f}x slower)",
+                )
+            )
     return rows
 
 
-def write_report(path: Path, info: dict, cpp: dict, fl: dict, pin: dict, pyrows: list[dict], loop: list[dict],
-                 tune: dict) -> str:
-    L = ["# fuzzyarm benchmark results", "",
-         f"- Date: {info['date']}", f"- Commit: {info['commit']}",
-         f"- Machine: {info['cpu']}, nproc = {info['nproc']}, load average at the end {info['load']} "
-         "(shared machine: other builds ran at the same time)",
-         f"- Python {info['python']}, installed fuzzyarm {info['fuzzyarm']} (the Python rows time the installed "
-         "package, the C++ rows the tree); produced by `python bench/compare.py`", "",
-         "C++ figures are Google Benchmark CPU time per call, median of "
-         f"{cpp.get('repetitions', '?')} repetitions; peer figures are thread CPU time per call, median of "
-         "repeated batches (C++) or wall time, median of repeated runs (Python). The latency tail is wall "
-         "time per update (steady_clock).", ""]
+def write_report(
+    path: Path, info: dict, cpp: dict, fl: dict, pin: dict, pyrows: list[dict], loop: list[dict], tune: dict
+) -> str:
+    L = [
+        "# fuzzyarm benchmark results",
+        "",
+        f"- Date: {info['date']}",
+        f"- Commit: {info['commit']}",
+        f"- Machine: {info['cpu']}, nproc = {info['nproc']}, load average at the end {info['load']} "
+        "(shared machine: other builds ran at the same time)",
+        f"- Python {info['python']}, installed fuzzyarm {info['fuzzyarm']} (the Python rows time the installed "
+        "package, the C++ rows the tree); produced by `python bench/compare.py`",
+        "",
+        "C++ figures are Google Benchmark CPU time per call, median of "
+        f"{cpp.get('repetitions', '?')} repetitions; peer figures are thread CPU time per call, median of "
+        "repeated batches (C++) or wall time, median of repeated runs (Python). The latency tail is wall "
+        "time per update (steady_clock).",
+        "",
+    ]
     L += ["## Targets", "", "| target | measured | verdict |", "|---|---|---|"]
     L += [f"| {a} | {b} | {c} |" for a, b, c in targets(cpp, fl.get("lines", []), pin.get("lines", []))]
     L += ["", "## C++ peers", ""]
-    for name, peer in (("fuzzylite 6 (fuzzyarm-bench-fuzzylite)", fl), ("Pinocchio (fuzzyarm-bench-pinocchio)", pin)):
+    for name, peer in (
+        ("fuzzylite 6 (fuzzyarm-bench-fuzzylite)", fl),
+        ("Pinocchio (fuzzyarm-bench-pinocchio)", pin),
+    ):
         L.append(f"### {name}")
         L.append("")
         if "missing" in peer:
@@ -474,32 +636,42 @@ def write_report(path: Path, info: dict, cpp: dict, fl: dict, pin: dict, pyrows:
             if peer["rc"] != 0:
                 L.append(f"exit code {peer['rc']} (a DISAGREE line above)")
         L.append("")
-    L += ["## Python peers", "", "| comparison | fuzzyarm | peer | peer / fuzzyarm | max abs diff (tolerance) |",
-          "|---|---|---|---|---|"]
+    L += [
+        "## Python peers",
+        "",
+        "| comparison | fuzzyarm | peer | peer / fuzzyarm | max abs diff (tolerance) |",
+        "|---|---|---|---|---|",
+    ]
     for r in pyrows + loop:
         if "gap" in r:
             L.append(f"| {r['what']} | GAP: {r['gap']} | | | |")
             continue
         agree = "ok" if r["diff"] <= r["tol"] else "DISAGREE"
         note = f" ({r['unit_note']})" if "unit_note" in r else ""
-        L.append(f"| {r['what']}{note} | {r['ours_label']} {fmt_ns(r['ours'])} | {fmt_ns(r['peer'])} | "
-                 f"{r['peer'] / r['ours']:.1f}x | {r['diff']:.2g} ({r['tol']:g}, {agree}) |")
+        L.append(
+            f"| {r['what']}{note} | {r['ours_label']} {fmt_ns(r['ours'])} | {fmt_ns(r['peer'])} | "
+            f"{r['peer'] / r['ours']:.1f}x | {r['diff']:.2g} ({r['tol']:g}, {agree}) |"
+        )
     L += ["", "### Tuning: our PSO vs pyswarms (bench/compare_tuning.py)", ""]
     if "gap" in tune:
         L.append(f"GAP: {tune['gap']}")
     else:
         t = tune["result"]
         b = t["budget"]
-        L += [f"Budget: {b['swarm']} particles x {b['generations']} generations ({b['simulations_per_run']} simulations "
-              f"per run), {b['seeds']} seeds.", "",
-              "| | ours | pyswarms | pyswarms / ours |", "|---|---|---|---|",
-              f"| Pelican tuning: median best cost | {t['ours_median_best_cost']:.6g} | {t['pyswarms_median_best_cost']:.6g} | |",
-              f"| Pelican tuning: median wall time | {t['ours_median_wall_s']:.3f} s | {t['pyswarms_median_wall_s']:.3f} s | "
-              f"{t['pyswarms_median_wall_s'] / t['ours_median_wall_s']:.2f}x |",
-              f"| 10-D Rastrigin: median best cost | {t['rastrigin10_ours_median_cost']:.6g} | {t['rastrigin10_pyswarms_median_cost']:.6g} | |",
-              f"| 10-D Rastrigin: median wall time | {t['rastrigin10_ours_median_wall_s'] * 1e3:.1f} ms | "
-              f"{t['rastrigin10_pyswarms_median_wall_s'] * 1e3:.1f} ms | "
-              f"{t['rastrigin10_pyswarms_median_wall_s'] / t['rastrigin10_ours_median_wall_s']:.2f}x |"]
+        L += [
+            f"Budget: {b['swarm']} particles x {b['generations']} generations ({b['simulations_per_run']} simulations "
+            f"per run), {b['seeds']} seeds.",
+            "",
+            "| | ours | pyswarms | pyswarms / ours |",
+            "|---|---|---|---|",
+            f"| Pelican tuning: median best cost | {t['ours_median_best_cost']:.6g} | {t['pyswarms_median_best_cost']:.6g} | |",
+            f"| Pelican tuning: median wall time | {t['ours_median_wall_s']:.3f} s | {t['pyswarms_median_wall_s']:.3f} s | "
+            f"{t['pyswarms_median_wall_s'] / t['ours_median_wall_s']:.2f}x |",
+            f"| 10-D Rastrigin: median best cost | {t['rastrigin10_ours_median_cost']:.6g} | {t['rastrigin10_pyswarms_median_cost']:.6g} | |",
+            f"| 10-D Rastrigin: median wall time | {t['rastrigin10_ours_median_wall_s'] * 1e3:.1f} ms | "
+            f"{t['rastrigin10_pyswarms_median_wall_s'] * 1e3:.1f} ms | "
+            f"{t['rastrigin10_pyswarms_median_wall_s'] / t['rastrigin10_ours_median_wall_s']:.2f}x |",
+        ]
     L += ["", "## Latency tail (fuzzyarm-bench)", "", "```"] + cpp.get("lines", []) + ["```", ""]
     L += ["## All C++ cases (fuzzyarm-bench, median CPU time per call)", ""]
     if "missing" in cpp:
@@ -508,7 +680,11 @@ def write_report(path: Path, info: dict, cpp: dict, fl: dict, pin: dict, pyrows:
         L += ["| case | CPU time | items/s |", "|---|---|---|"]
         for name, b in cpp["benchmarks"].items():
             ips = b["items_per_second"]
-            L.append(f"| {name} | {fmt_ns(b['cpu_ns'])} | {ips:,.0f} |" if ips else f"| {name} | {fmt_ns(b['cpu_ns'])} | |")
+            L.append(
+                f"| {name} | {fmt_ns(b['cpu_ns'])} | {ips:,.0f} |"
+                if ips
+                else f"| {name} | {fmt_ns(b['cpu_ns'])} | |"
+            )
     text = "\n".join(L) + "\n"
     path.write_text(text)
     return text

@@ -1,4 +1,5 @@
 """Shared fixtures: a CMake build of the C++ tree (tests, examples), made once per session."""
+
 from __future__ import annotations
 
 import os
@@ -16,8 +17,10 @@ def run(cmd: list[str], cwd: Path | None = None, timeout: float = 1800) -> subpr
     """Run a command; on failure, fail the test with its full output."""
     proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout)
     if proc.returncode != 0:
-        pytest.fail(f"command failed ({proc.returncode}): {' '.join(map(str, cmd))}\n"
-                    f"--- stdout\n{proc.stdout[-20000:]}\n--- stderr\n{proc.stderr[-20000:]}")
+        pytest.fail(
+            f"command failed ({proc.returncode}): {' '.join(map(str, cmd))}\n"
+            f"--- stdout\n{proc.stdout[-20000:]}\n--- stderr\n{proc.stderr[-20000:]}"
+        )
     return proc
 
 
@@ -32,8 +35,19 @@ def cmake_configure_args() -> list[str]:
 def cpp_build() -> Path:
     """Configure and build the C++ tests (with -Werror, as CI does); returns the build folder."""
     build = ROOT / "build" / "pytest-cpp"
-    run(["cmake", "-S", str(ROOT), "-B", str(build), "-DCMAKE_BUILD_TYPE=Release",
-         "-DFUZZYARM_BUILD_TESTS=ON", "-DFUZZYARM_WERROR=ON", *cmake_configure_args()])
+    run(
+        [
+            "cmake",
+            "-S",
+            str(ROOT),
+            "-B",
+            str(build),
+            "-DCMAKE_BUILD_TYPE=Release",
+            "-DFUZZYARM_BUILD_TESTS=ON",
+            "-DFUZZYARM_WERROR=ON",
+            *cmake_configure_args(),
+        ]
+    )
     run(["cmake", "--build", str(build), "--parallel", str(os.cpu_count() or 2)])
     return build
 
@@ -41,12 +55,21 @@ def cpp_build() -> Path:
 # Modules that build C++ trees (ctest, sanitizers, the fuzzylite oracle, the firmware under QEMU,
 # the benchmarks), step MuJoCo closed loops or run the whole experiment. `pytest -m "not slow"`
 # leaves them out for a quick loop (docs/DESIGN.md); CI runs everything.
-SLOW_MODULES = {"test_cpp", "test_embedded", "test_hardening", "test_bench", "test_fuzzy_fuzzylite", "test_mujoco",
-                "test_reproduce"}
+SLOW_MODULES = {
+    "test_cpp",
+    "test_embedded",
+    "test_hardening",
+    "test_bench",
+    "test_fuzzy_fuzzylite",
+    "test_mujoco",
+    "test_reproduce",
+}
 
 
 def pytest_configure(config) -> None:
-    config.addinivalue_line("markers", "slow: builds C++, runs sanitizers/QEMU/MuJoCo or whole tunings (CI runs it)")
+    config.addinivalue_line(
+        "markers", "slow: builds C++, runs sanitizers/QEMU/MuJoCo or whole tunings (CI runs it)"
+    )
 
 
 def pytest_collection_modifyitems(config, items) -> None:

@@ -7,6 +7,7 @@ compiles Pinocchio's templates (minutes, ~3 GB of RAM); it is built whenever the
 installed (CI installs it), unless FUZZYARM_TEST_BENCH_PINOCCHIO=0. Skipped only when Google
 Benchmark, Pinocchio or cmake is really absent.
 """
+
 from __future__ import annotations
 
 import os
@@ -47,10 +48,21 @@ def bench_dir() -> Path:
     cmake = _cmake()
     if cmake is None:
         pytest.skip("no cmake to build bench/")
-    pinocchio = "AUTO" if _has_pinocchio() and os.environ.get("FUZZYARM_TEST_BENCH_PINOCCHIO") != "0" else "OFF"
-    args = [cmake, "-S", str(ROOT), "-B", str(BUILD), "-DCMAKE_BUILD_TYPE=Release", "-DFUZZYARM_BUILD_BENCH=ON",
-            "-DFUZZYARM_BUILD_TESTS=OFF", f"-DFUZZYARM_BENCH_PINOCCHIO={pinocchio}",
-            f"-DPython_EXECUTABLE={sys.executable}"]
+    pinocchio = (
+        "AUTO" if _has_pinocchio() and os.environ.get("FUZZYARM_TEST_BENCH_PINOCCHIO") != "0" else "OFF"
+    )
+    args = [
+        cmake,
+        "-S",
+        str(ROOT),
+        "-B",
+        str(BUILD),
+        "-DCMAKE_BUILD_TYPE=Release",
+        "-DFUZZYARM_BUILD_BENCH=ON",
+        "-DFUZZYARM_BUILD_TESTS=OFF",
+        f"-DFUZZYARM_BENCH_PINOCCHIO={pinocchio}",
+        f"-DPython_EXECUTABLE={sys.executable}",
+    ]
     if shutil.which("ninja") and not (BUILD / "CMakeCache.txt").exists():
         args += ["-G", "Ninja"]
     conf = subprocess.run(args, capture_output=True, text=True)
@@ -63,14 +75,24 @@ def bench_dir() -> Path:
 
 
 def test_bench_smoke(bench_dir: Path):
-    r = subprocess.run([str(bench_dir / "fuzzyarm-bench"), "--smoke"], capture_output=True, text=True, timeout=600)
+    r = subprocess.run(
+        [str(bench_dir / "fuzzyarm-bench"), "--smoke"], capture_output=True, text=True, timeout=600
+    )
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     out = r.stdout
-    for case in ("fuzzy/49/double/coa/matlab", "fuzzy/7/fixed/coa/midpoint", "controller/FuzzyPDGravity7/puma560",
-                 "model/forward_dynamics/pelican_chain", "sim/pelican/FuzzyPDGravity7/rk4x10/record=1"):
+    for case in (
+        "fuzzy/49/double/coa/matlab",
+        "fuzzy/7/fixed/coa/midpoint",
+        "controller/FuzzyPDGravity7/puma560",
+        "model/forward_dynamics/pelican_chain",
+        "sim/pelican/FuzzyPDGravity7/rk4x10/record=1",
+    ):
         assert case in out, f"missing case {case}"
-    latency = re.findall(r"^latency FuzzyPDGravity\d+/\w+: steps (\d+) +p50 \d+ ns +p99 \d+ ns +p99\.9 \d+ ns +max \d+ ns",
-                         out, re.M)
+    latency = re.findall(
+        r"^latency FuzzyPDGravity\d+/\w+: steps (\d+) +p50 \d+ ns +p99 \d+ ns +p99\.9 \d+ ns +max \d+ ns",
+        out,
+        re.M,
+    )
     assert len(latency) == 3 and all(int(n) > 0 for n in latency), out[-2000:]
     allocs = re.findall(r"^allocations FuzzyPDGravity\d+/\w+: (\d+) in (\d+) updates", out, re.M)
     assert len(allocs) == 3, out[-2000:]
@@ -83,8 +105,11 @@ def test_fuzzylite_peer_agrees(bench_dir: Path):
         pytest.skip("fuzzylite 6 not installed: no fuzzylite peer was built (Debian: libfuzzylite-dev)")
     r = subprocess.run([str(exe), "--smoke"], capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stdout + r.stderr
-    agree = re.findall(r"^peer fuzzylite (49|7) rules centroid midpoint N=\d+: max \|diff\| \S+ over \d+ inputs \(agree\)",
-                       r.stdout, re.M)
+    agree = re.findall(
+        r"^peer fuzzylite (49|7) rules centroid midpoint N=\d+: max \|diff\| \S+ over \d+ inputs \(agree\)",
+        r.stdout,
+        re.M,
+    )
     assert sorted(set(agree)) == ["49", "7"], r.stdout
     assert "DISAGREE" not in r.stdout
     assert re.search(r"fuzzylite/fuzzyarm [\d.]+x", r.stdout)
@@ -100,4 +125,6 @@ def test_pinocchio_peer_agrees(bench_dir: Path):
     assert r.returncode == 0, r.stdout + r.stderr
     assert "DISAGREE" not in r.stdout
     for what in ("rnea", "crba", "aba"):
-        assert re.search(rf"^peer pinocchio puma560 \(recursive\) {what} .*\(agree\)", r.stdout, re.M), r.stdout
+        assert re.search(rf"^peer pinocchio puma560 \(recursive\) {what} .*\(agree\)", r.stdout, re.M), (
+            r.stdout
+        )

@@ -1,5 +1,6 @@
 """Controllers from Python: filter against python-control, fault policy, params as dicts,
 and no non-finite torque for any input (hypothesis)."""
+
 from __future__ import annotations
 
 import json
@@ -7,10 +8,9 @@ import math
 
 import numpy as np
 import pytest
+from fuzzyarm import control, models
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-
-from fuzzyarm import control, models
 
 control_lib = pytest.importorskip("control")
 
@@ -42,7 +42,8 @@ def test_boundary_derivative_matches_python_control(method, Kf, A):
 
 def _all_controllers(arm):
     return [control.make(name, arm) for name in control.CONTROLLERS] + [
-        control.FuzzyPDGravity(arm, rule_base="49")]
+        control.FuzzyPDGravity(arm, rule_base="49")
+    ]
 
 
 @pytest.mark.parametrize("arm_factory", [models.pelican, models.puma560])
@@ -78,7 +79,7 @@ def test_fault_policy_holds_then_latches_then_recovers_on_reset():
         q, qd, q_d = np.zeros(2), np.zeros(2), np.array([0.3, 0.1])
         good = c.update(q, qd, q_d)
         assert np.all(np.isfinite(good)) and c.status["fault"] is False
-        for k in range(1, 10):
+        for _k in range(1, 10):
             held = c.update(np.array([np.nan, 0.0]), qd, q_d)
             np.testing.assert_array_equal(held, good)
             assert c.status["fault"] and not c.status["fault_latched"]

@@ -1,4 +1,5 @@
 """Runs the C++ unit tests (ctest) and builds the example against the installed CMake package."""
+
 from __future__ import annotations
 
 import re
@@ -24,8 +25,19 @@ def test_example_builds_against_installed_package(tmp_path):
     assert (prefix / "include" / "fuzzyarm" / "core" / "result.hpp").exists()
     # The consumer finds Eigen where the library did (system or cmeel prefix).
     eigen_dir = re.search(r"Eigen3_DIR:PATH=(.*)", (build / "CMakeCache.txt").read_text()).group(1)
-    run(["cmake", "-S", str(ROOT / "examples"), "-B", str(app), f"-DCMAKE_PREFIX_PATH={prefix}",
-         f"-DEigen3_DIR={eigen_dir}", "-DCMAKE_BUILD_TYPE=Release", *cmake_configure_args()])
+    run(
+        [
+            "cmake",
+            "-S",
+            str(ROOT / "examples"),
+            "-B",
+            str(app),
+            f"-DCMAKE_PREFIX_PATH={prefix}",
+            f"-DEigen3_DIR={eigen_dir}",
+            "-DCMAKE_BUILD_TYPE=Release",
+            *cmake_configure_args(),
+        ]
+    )
     run(["cmake", "--build", str(app), "--parallel", "2"])
     for exe in sorted(p for p in app.iterdir() if p.is_file() and p.stat().st_mode & 0o111):
         out = subprocess.run([str(exe)], capture_output=True, text=True, timeout=120)

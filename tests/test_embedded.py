@@ -3,6 +3,7 @@ float within 1e-5 relative; no allocator and (Cortex-M0) no soft-float helper li
 
 Needs arm-none-eabi-gcc (+ newlib) and qemu-system-arm; skipped only where they are absent
 (.ci/run installs them)."""
+
 from __future__ import annotations
 
 import os
@@ -13,22 +14,30 @@ import subprocess
 from pathlib import Path
 
 import pytest
-
 from conftest import ROOT, run
 
 FW = ROOT / "examples" / "firmware"
-TOOLS = ["arm-none-eabi-g++", "arm-none-eabi-gcc", "arm-none-eabi-nm", "arm-none-eabi-size", "qemu-system-arm"]
+TOOLS = [
+    "arm-none-eabi-g++",
+    "arm-none-eabi-gcc",
+    "arm-none-eabi-nm",
+    "arm-none-eabi-size",
+    "qemu-system-arm",
+]
 missing = [t for t in TOOLS if shutil.which(t) is None]
 pytestmark = pytest.mark.skipif(bool(missing), reason=f"not installed: {', '.join(missing)}")
 
 # (FUZZYARM_ARM_CPU, QEMU machine, runs the float controller)
 BUILDS = {"cortex-m0": ("microbit", False), "cortex-m4f": ("mps2-an386", True)}
 
-ALLOCATOR = re.compile(r"^(malloc|_malloc_r|calloc|_calloc_r|realloc|_realloc_r|free|_free_r|_Znwj|_Znaj|_Znwjm?|_ZnwjRKSt9nothrow_t)$")
+ALLOCATOR = re.compile(
+    r"^(malloc|_malloc_r|calloc|_calloc_r|realloc|_realloc_r|free|_free_r|_Znwj|_Znaj|_Znwjm?|_ZnwjRKSt9nothrow_t)$"
+)
 # ARM EABI and generic libgcc soft-float routines (single and double precision).
 SOFT_FLOAT = re.compile(
     r"^(__aeabi_(f|d|cf|cd)\w+|__aeabi_u?[il]2[fd]|__(add|sub|mul|div|neg)[sd]f3|__(extendsfdf2|truncdfsf2)"
-    r"|__fix(uns)?[sd]f[sd]i|__float(un)?[sd]i[sd]f|__(eq|ne|lt|le|gt|ge|un|cmp)[sd]f2)$")
+    r"|__fix(uns)?[sd]f[sd]i|__float(un)?[sd]i[sd]f|__(eq|ne|lt|le|gt|ge|un|cmp)[sd]f2)$"
+)
 
 
 def eigen_include() -> list[str]:
@@ -45,8 +54,23 @@ def eigen_include() -> list[str]:
 def host_reference(tmp_path_factory) -> Path:
     out = tmp_path_factory.mktemp("fw-host") / "host_reference"
     cxx = os.environ.get("CXX", "c++")
-    run([cxx, "-std=c++17", "-O2", "-ffp-contract=off", "-fno-exceptions", "-fno-rtti", "-Wall", "-Wextra",
-         f"-I{ROOT / 'cpp' / 'include'}", *eigen_include(), str(FW / "host_reference.cpp"), "-o", str(out)])
+    run(
+        [
+            cxx,
+            "-std=c++17",
+            "-O2",
+            "-ffp-contract=off",
+            "-fno-exceptions",
+            "-fno-rtti",
+            "-Wall",
+            "-Wextra",
+            f"-I{ROOT / 'cpp' / 'include'}",
+            *eigen_include(),
+            str(FW / "host_reference.cpp"),
+            "-o",
+            str(out),
+        ]
+    )
     return out
 
 
@@ -62,17 +86,34 @@ def firmware(tmp_path_factory) -> dict[str, Path]:
     for cpu in BUILDS:
         build = base / cpu
         args = ["-G", "Ninja"] if shutil.which("ninja") else []
-        run(["cmake", "-S", str(FW), "-B", str(build), *args, "-DCMAKE_BUILD_TYPE=MinSizeRel",
-             f"-DCMAKE_TOOLCHAIN_FILE={ROOT / 'cmake' / 'arm-none-eabi.cmake'}", f"-DFUZZYARM_ARM_CPU={cpu}"])
+        run(
+            [
+                "cmake",
+                "-S",
+                str(FW),
+                "-B",
+                str(build),
+                *args,
+                "-DCMAKE_BUILD_TYPE=MinSizeRel",
+                f"-DCMAKE_TOOLCHAIN_FILE={ROOT / 'cmake' / 'arm-none-eabi.cmake'}",
+                f"-DFUZZYARM_ARM_CPU={cpu}",
+            ]
+        )
         run(["cmake", "--build", str(build), "--parallel", "2"])
         elfs[cpu] = build / "fuzzyarm_fw.elf"
     return elfs
 
 
 def qemu(elf: Path, machine: str) -> list[str]:
-    proc = subprocess.run(["qemu-system-arm", "-M", machine, "-semihosting", "-nographic", "-kernel", str(elf)],
-                          capture_output=True, text=True, timeout=300)
-    assert proc.returncode == 0, f"firmware exit {proc.returncode}\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}"
+    proc = subprocess.run(
+        ["qemu-system-arm", "-M", machine, "-semihosting", "-nographic", "-kernel", str(elf)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert proc.returncode == 0, (
+        f"firmware exit {proc.returncode}\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}"
+    )
     lines = proc.stdout.replace("\r", "").splitlines()
     assert lines and lines[-1] == "done", proc.stdout[-3000:]
     return lines
@@ -87,7 +128,8 @@ def test_generated_headers_are_current(host_reference, tmp_path):
     run([str(host_reference), "--headers", str(tmp_path)])
     for name in ("pd49_fixed.hpp", "pd7_fixed.hpp", "pd7_float.hpp"):
         assert (tmp_path / name).read_text() == (FW / "generated" / name).read_text(), (
-            f"examples/firmware/generated/{name} is stale: regenerate with host_reference --headers examples/firmware/generated")
+            f"examples/firmware/generated/{name} is stale: regenerate with host_reference --headers examples/firmware/generated"
+        )
 
 
 @pytest.mark.parametrize("cpu", list(BUILDS))

@@ -4,13 +4,13 @@ simulations with good and bad options, controller updates with glitches and NaN.
 crash, only ValueError/TypeError as errors, no NaN torque, no torque beyond the limits, and
 bit-identical results where determinism is promised (a simulation repeated, a batch evaluated
 twice on an unchanged system). Bounded by a fixed case count (a few seconds), printed."""
+
 from __future__ import annotations
 
 import math
 import threading
 
 import numpy as np
-
 from fuzzyarm import control, fuzzy, models, sim
 
 THREADS = 4
@@ -59,10 +59,14 @@ class Campaign:
                 s.configure(preset=str(rng.choice(["max-min", "sum-min", "max-drastic-product", "bad"])))
             elif choice == 3:  # terms cannot be removed: change a copy, evaluate it
                 t = s.copy()
-                t.add_term("e", f"t{rng.integers(1 << 30)}", "trimf", [-1.0, 0.0, float(rng.choice([1.0, -2.0]))])
+                t.add_term(
+                    "e", f"t{rng.integers(1 << 30)}", "trimf", [-1.0, 0.0, float(rng.choice([1.0, -2.0]))]
+                )
                 t.evaluate_batch(rng.uniform(-1, 1, (10, 2)))
             elif choice == 4:
-                s.add_rule(str(rng.choice(["if e is NB then u is PB", "if e is nothing then u is PB", "garbage"])))
+                s.add_rule(
+                    str(rng.choice(["if e is NB then u is PB", "if e is nothing then u is PB", "garbage"]))
+                )
             else:
                 s.validate()
         except USER_ERRORS:
@@ -92,16 +96,27 @@ class Campaign:
 
     def simulate(self, rng):
         name = str(rng.choice(CONTROLLERS))
-        options = {"Ts": 1e-3, "substeps": int(rng.integers(1, 12)), "seed": int(rng.integers(0, 1000)),
-                   "injection": str(rng.choice(["none", "torque", "reference"])), "disturbance_sigma": [0.5, 0.05],
-                   "measurement_sigma_q": float(rng.choice([0.0, 1e-4])), "record": True}
+        options = {
+            "Ts": 1e-3,
+            "substeps": int(rng.integers(1, 12)),
+            "seed": int(rng.integers(0, 1000)),
+            "injection": str(rng.choice(["none", "torque", "reference"])),
+            "disturbance_sigma": [0.5, 0.05],
+            "measurement_sigma_q": float(rng.choice([0.0, 1e-4])),
+            "record": True,
+        }
         duration = float(rng.uniform(0.01, 0.15))
         bad = rng.random() < 0.3
         if bad:  # one invalid option or argument
             key = str(rng.choice(["substeps", "seed", "Ts", "duration", "disturbance_sigma", "injection"]))
-            value = {"substeps": rng.choice([0, 1.5, 10**6]), "seed": rng.choice([-1, 2.5]),
-                     "Ts": _bad_number(rng), "duration": rng.choice([1e-5, -1.0, math.nan]),
-                     "disturbance_sigma": [math.nan, 1.0], "injection": "sideways"}[key]
+            value = {
+                "substeps": rng.choice([0, 1.5, 10**6]),
+                "seed": rng.choice([-1, 2.5]),
+                "Ts": _bad_number(rng),
+                "duration": rng.choice([1e-5, -1.0, math.nan]),
+                "disturbance_sigma": [math.nan, 1.0],
+                "injection": "sideways",
+            }[key]
             if key == "duration":
                 duration = float(value)
             else:
@@ -161,8 +176,10 @@ def test_fault_campaign():
     for t in threads:
         t.join()
     total = sum(campaign.counts.values())
-    print(f"fault campaign: {total} cases on {THREADS} threads: "
-          + ", ".join(f"{k} {v}" for k, v in sorted(campaign.counts.items())))
+    print(
+        f"fault campaign: {total} cases on {THREADS} threads: "
+        + ", ".join(f"{k} {v}" for k, v in sorted(campaign.counts.items()))
+    )
     assert campaign.failures == []
     assert total == THREADS * CASES_PER_THREAD
     # Both the accepted and the refused paths were reached.

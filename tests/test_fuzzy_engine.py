@@ -1,9 +1,9 @@
 """fuzzyarm.fuzzy: exact integration against an independent dense NumPy integration, API, files."""
+
 from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from conftest import ROOT
 from fuzzyarm import fuzzy
 
@@ -41,16 +41,25 @@ def np_mf(kind, p, x):
     return np_trimf(x, *p) if kind == "trimf" else np_trapmf(x, *p)
 
 
-IMPL = {"min": np.minimum, "prod": np.multiply, "bounded_prod": lambda w, m: np.maximum(0.0, w + m - 1.0),
-        "kleene_dienes": lambda w, m: np.maximum(1.0 - w, m)}
-AGG = {"max": (0.0, np.maximum), "sum": (0.0, np.add), "bounded_sum": (0.0, lambda a, b: np.minimum(1.0, a + b)),
-       "probor": (0.0, lambda a, b: a + b - a * b), "min": (1.0, np.minimum)}
+IMPL = {
+    "min": np.minimum,
+    "prod": np.multiply,
+    "bounded_prod": lambda w, m: np.maximum(0.0, w + m - 1.0),
+    "kleene_dienes": lambda w, m: np.maximum(1.0 - w, m),
+}
+AGG = {
+    "max": (0.0, np.maximum),
+    "sum": (0.0, np.add),
+    "bounded_sum": (0.0, lambda a, b: np.minimum(1.0, a + b)),
+    "probor": (0.0, lambda a, b: a + b - a * b),
+    "min": (1.0, np.minimum),
+}
 
 
 def reference(spec, x_in, defuzz):
     """Dense-integration defuzzified output of a one-output Mamdani system described by `spec`."""
     w = []
-    for ant, con, weight, conn in spec["rules"]:
+    for ant, _con, weight, conn in spec["rules"]:
         mus = []
         for i, k in enumerate(ant):
             if k == 0:
@@ -74,7 +83,7 @@ def reference(spec, x_in, defuzz):
     ident, op = AGG[agg_name]
     f = np.full_like(x, ident)
     fired = False
-    for (ant, con, weight, conn), wr in zip(spec["rules"], w):
+    for (_ant, con, _weight, _conn), wr in zip(spec["rules"], w):
         if wr <= 0 or con[0] == 0:
             continue
         fired = True
@@ -94,7 +103,7 @@ def reference(spec, x_in, defuzz):
     # set at every output vertex.
     xv = np.array(sorted({v for (_, p) in spec["output"][2] for v in p if lo <= v <= hi}))
     fv = np.full_like(xv, ident)
-    for (ant, con, weight, conn), wr in zip(spec["rules"], w):
+    for (_ant, con, _weight, _conn), wr in zip(spec["rules"], w):
         if wr <= 0 or con[0] == 0:
             continue
         kind, p = spec["output"][2][abs(con[0]) - 1]
@@ -119,30 +128,58 @@ def random_pl_term(rng, lo, hi):
 
 def random_spec(rng):
     n_in = int(rng.integers(1, 4))
-    imp, agg = [("min", "max"), ("prod", "max"), ("bounded_prod", "max"), ("min", "sum"), ("min", "bounded_sum"),
-                ("min", "probor"), ("kleene_dienes", "min"), ("prod", "sum")][rng.integers(0, 8)]
-    spec = {"and": ["min", "prod"][rng.integers(0, 2)], "or": ["max", "probor"][rng.integers(0, 2)],
-            "imp": imp, "agg": agg, "inputs": [], "rules": []}
+    imp, agg = [
+        ("min", "max"),
+        ("prod", "max"),
+        ("bounded_prod", "max"),
+        ("min", "sum"),
+        ("min", "bounded_sum"),
+        ("min", "probor"),
+        ("kleene_dienes", "min"),
+        ("prod", "sum"),
+    ][rng.integers(0, 8)]
+    spec = {
+        "and": ["min", "prod"][rng.integers(0, 2)],
+        "or": ["max", "probor"][rng.integers(0, 2)],
+        "imp": imp,
+        "agg": agg,
+        "inputs": [],
+        "rules": [],
+    }
     for i in range(n_in):
         lo = float(rng.uniform(-5, 0))
         hi = lo + float(rng.uniform(0.5, 10))
-        spec["inputs"].append((f"x{i}", (lo, hi), [random_pl_term(rng, lo, hi) for _ in range(rng.integers(2, 5))]))
+        spec["inputs"].append(
+            (f"x{i}", (lo, hi), [random_pl_term(rng, lo, hi) for _ in range(rng.integers(2, 5))])
+        )
     lo = float(rng.uniform(-5, 0))
     hi = lo + float(rng.uniform(0.5, 10))
     spec["output"] = ("y", (lo, hi), [random_pl_term(rng, lo, hi) for _ in range(rng.integers(2, 6))])
     for _ in range(rng.integers(2, 9)):
-        ant = [int(rng.integers(-len(t), len(t) + 1)) if rng.random() < 0.85 else 0 for (_, _, t) in spec["inputs"]]
+        ant = [
+            int(rng.integers(-len(t), len(t) + 1)) if rng.random() < 0.85 else 0
+            for (_, _, t) in spec["inputs"]
+        ]
         if all(a == 0 for a in ant):
             ant[0] = 1
         n_out = len(spec["output"][2])
         con = [int(rng.integers(1, n_out + 1)) * (1 if rng.random() < 0.9 else -1)]
-        spec["rules"].append((ant, con, float(rng.choice([1.0, rng.uniform(0.2, 1)])), ["and", "or"][rng.integers(0, 2)]))
+        spec["rules"].append(
+            (ant, con, float(rng.choice([1.0, rng.uniform(0.2, 1)])), ["and", "or"][rng.integers(0, 2)])
+        )
     return spec
 
 
 def build(spec, defuzz, integration="exact"):
-    fs = fuzzy.System("random", and_method=spec["and"], or_method=spec["or"], implication=spec["imp"],
-                      aggregation=spec["agg"], defuzz=defuzz, integration=integration)
+    fs = fuzzy.System(
+        "random",
+        and_method=spec["and"],
+        or_method=spec["or"],
+        implication=spec["imp"],
+        aggregation=spec["agg"],
+        defuzz=defuzz,
+        integration=integration,
+    )
     for name, rng_, terms in spec["inputs"]:
         fs.add_input(name, rng_, {f"t{k}": term for k, term in enumerate(terms)})
     name, rng_, terms = spec["output"]
@@ -247,21 +284,35 @@ def test_fis_round_trip_and_line_errors(tmp_path):
     fuzzy.save_fis(fs, p)
     back = fuzzy.load_fis(p)
     assert back.to_fis() == fs.to_fis()
-    assert (back.implication, back.aggregation, back.defuzz, back.integration) == ("min", "sum", "cog", "exact")
+    assert (back.implication, back.aggregation, back.defuzz, back.integration) == (
+        "min",
+        "sum",
+        "cog",
+        "exact",
+    )
     X = np.random.default_rng(1).uniform(-1, 1, (50, 2))
     assert np.array_equal(back.evaluate_batch(X), fs.evaluate_batch(X))
-    bad = p.read_text().replace("MF3='NS':'trimf',[-0.6666666666666666 -0.3333333333333333 0]",
-                                "MF3='NS':'trimf',[-0.6666666666666666 -0.3333333333333333]")
+    bad = p.read_text().replace(
+        "MF3='NS':'trimf',[-0.6666666666666666 -0.3333333333333333 0]",
+        "MF3='NS':'trimf',[-0.6666666666666666 -0.3333333333333333]",
+    )
     (tmp_path / "bad.fis").write_text(bad)
-    with pytest.raises(ValueError, match=r"bad.fis: line 23: input 'e' term 'NS' \(trimf\) has 2 parameters, needs 3"):
+    with pytest.raises(
+        ValueError, match=r"bad.fis: line 23: input 'e' term 'NS' \(trimf\) has 2 parameters, needs 3"
+    ):
         fuzzy.load_fis(tmp_path / "bad.fis")
-    assert fuzzy.load_fis(ROOT / "tests" / "data" / "pd_rule_base.fis").to_fis() == fuzzy.pd_rule_base().to_fis()
+    assert (
+        fuzzy.load_fis(ROOT / "tests" / "data" / "pd_rule_base.fis").to_fis() == fuzzy.pd_rule_base().to_fis()
+    )
 
 
 def test_to_header_matches_checked_in_headers(tmp_path):
     """The doctest suite compiles these headers; they must be what to_header writes today."""
-    for scalar, fname, kw in [("double", "pd49_double", {}), ("fixed", "pd49_fixed", {}),
-                              ("float", "pd49_exact_float", {"integration": "exact"})]:
+    for scalar, fname, kw in [
+        ("double", "pd49_double", {}),
+        ("fixed", "pd49_fixed", {}),
+        ("float", "pd49_exact_float", {"integration": "exact"}),
+    ]:
         out = tmp_path / f"{fname}.hpp"
         fuzzy.to_header(fuzzy.pd_rule_base(**kw), out, scalar=scalar, name=fname)
         assert out.read_text() == (ROOT / "tests" / "data" / "fuzzy" / f"{fname}.hpp").read_text()

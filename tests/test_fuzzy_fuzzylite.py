@@ -7,6 +7,7 @@ fuzzylite skips rules whose strength is at most 1e-6 and compares memberships wi
 tolerance at vertices: the test *chooses inputs* at least 1e-3 away from every input vertex,
 so every non-zero membership exceeds 3e-3 (products > 1e-5) and no rule is in that band.
 """
+
 from __future__ import annotations
 
 import glob
@@ -16,28 +17,43 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from conftest import ROOT, cmake_configure_args, run
 from fuzzyarm import fuzzy
 
 HAVE_FL = Path("/usr/include/fl/Headers.h").exists() and bool(
-    glob.glob("/usr/lib/*/libfuzzylite.so*") + glob.glob("/usr/lib/libfuzzylite.so*") + glob.glob("/usr/local/lib/libfuzzylite.so*"))
-pytestmark = pytest.mark.skipif(not HAVE_FL or shutil.which("cmake") is None,
-                                reason="fuzzylite headers/library not installed (Debian libfuzzylite-dev)")
+    glob.glob("/usr/lib/*/libfuzzylite.so*")
+    + glob.glob("/usr/lib/libfuzzylite.so*")
+    + glob.glob("/usr/local/lib/libfuzzylite.so*")
+)
+pytestmark = pytest.mark.skipif(
+    not HAVE_FL or shutil.which("cmake") is None,
+    reason="fuzzylite headers/library not installed (Debian libfuzzylite-dev)",
+)
 
 
 @pytest.fixture(scope="module")
 def oracle() -> Path:
     build = ROOT / "build" / "fuzzylite-oracle"
-    run(["cmake", "-S", str(ROOT / "tests" / "fuzzylite_oracle"), "-B", str(build), "-DCMAKE_BUILD_TYPE=Release",
-         *cmake_configure_args()])
+    run(
+        [
+            "cmake",
+            "-S",
+            str(ROOT / "tests" / "fuzzylite_oracle"),
+            "-B",
+            str(build),
+            "-DCMAKE_BUILD_TYPE=Release",
+            *cmake_configure_args(),
+        ]
+    )
     run(["cmake", "--build", str(build)])
     return build / "fl_oracle"
 
 
 def fl_eval(oracle, fis_path, X, n):
     text = "\n".join(" ".join(repr(float(v)) for v in row) for row in X) + "\n"
-    p = subprocess.run([str(oracle), str(fis_path), str(n)], input=text, capture_output=True, text=True, timeout=300)
+    p = subprocess.run(
+        [str(oracle), str(fis_path), str(n)], input=text, capture_output=True, text=True, timeout=300
+    )
     assert p.returncode == 0 and not p.stdout.startswith("ERROR"), p.stdout + p.stderr
     return np.array([[float(v) for v in line.split()] for line in p.stdout.strip().splitlines()])
 
@@ -68,7 +84,9 @@ def compare(oracle, tmp_path, system, n_cells, X):
     return np.max(np.abs(ours - ref) / (1.0 + np.abs(ref)))
 
 
-@pytest.mark.parametrize("preset", ["max-min", "sum-min", "max-bounded-product", "max-bounded-sum", "max-algebraic-sum"])
+@pytest.mark.parametrize(
+    "preset", ["max-min", "sum-min", "max-bounded-product", "max-bounded-sum", "max-algebraic-sum"]
+)
 @pytest.mark.parametrize("n_cells", [100, 257])
 def test_pd_rule_base_centroid_matches_fuzzylite(oracle, tmp_path, preset, n_cells):
     fs = fuzzy.pd_rule_base(preset=preset)
@@ -80,15 +98,38 @@ def test_pd_rule_base_centroid_matches_fuzzylite(oracle, tmp_path, preset, n_cel
 
 @pytest.mark.parametrize("and_or", [("min", "max"), ("prod", "probor")])
 def test_mixed_shapes_match_fuzzylite(oracle, tmp_path, and_or):
-    fs = fuzzy.System("mixed", and_method=and_or[0], or_method=and_or[1], implication="prod", aggregation="max",
-                      defuzz="coa")
-    fs.add_input("a", (0, 10), {"lo": ("trapmf", [-1, 0, 2, 5]), "mid": ("trimf", [2, 5, 8]), "hi": ("trapmf", [5, 8, 10, 11])})
+    fs = fuzzy.System(
+        "mixed",
+        and_method=and_or[0],
+        or_method=and_or[1],
+        implication="prod",
+        aggregation="max",
+        defuzz="coa",
+    )
+    fs.add_input(
+        "a",
+        (0, 10),
+        {"lo": ("trapmf", [-1, 0, 2, 5]), "mid": ("trimf", [2, 5, 8]), "hi": ("trapmf", [5, 8, 10, 11])},
+    )
     fs.add_input("b", (-2, 2), {"n": ("trimf", [-2, -2, 0.5]), "p": ("trimf", [-0.5, 2, 2])})
-    fs.add_output("y", (0, 1), {"g": ("gaussmf", [0.1, 0.2]), "b": ("gbellmf", [0.15, 2.5, 0.5]),
-                                "s": ("sigmf", [20, 0.8]), "z": ("zmf", [0.1, 0.4]), "pi": ("pimf", [0.3, 0.45, 0.55, 0.9])})
-    for text in ["if a is lo and b is n then y is g", "if a is mid or b is p then y is b",
-                 "if a is hi and b is not n then y is s", "if a is not mid and b is p then y is z",
-                 "if a is mid and b is n then y is pi with 0.7"]:
+    fs.add_output(
+        "y",
+        (0, 1),
+        {
+            "g": ("gaussmf", [0.1, 0.2]),
+            "b": ("gbellmf", [0.15, 2.5, 0.5]),
+            "s": ("sigmf", [20, 0.8]),
+            "z": ("zmf", [0.1, 0.4]),
+            "pi": ("pimf", [0.3, 0.45, 0.55, 0.9]),
+        },
+    )
+    for text in [
+        "if a is lo and b is n then y is g",
+        "if a is mid or b is p then y is b",
+        "if a is hi and b is not n then y is s",
+        "if a is not mid and b is p then y is z",
+        "if a is mid and b is n then y is pi with 0.7",
+    ]:
         fs.add_rule(text)
     X = safe_inputs(fs, 300, 6)
     err = compare(oracle, tmp_path, fs, 200, X)
@@ -100,7 +141,11 @@ def test_sugeno_matches_fuzzylite(oracle, tmp_path):
     fs = fuzzy.System("sug", type="sugeno", and_method="prod")
     fs.add_input("x", (-1, 1), {"n": ("trimf", [-1, -1, 1]), "p": ("trimf", [-1, 1, 1])})
     fs.add_input("y", (0, 4), {"s": ("trapmf", [0, 0, 1, 3]), "l": ("trapmf", [1, 3, 4, 4])})
-    fs.add_output("z", (-20, 20), {"c": ("constant", [1.5]), "l1": ("linear", [2.0, -1.0, 0.5]), "l2": ("linear", [-3.0, 0.25, 2.0])})
+    fs.add_output(
+        "z",
+        (-20, 20),
+        {"c": ("constant", [1.5]), "l1": ("linear", [2.0, -1.0, 0.5]), "l2": ("linear", [-3.0, 0.25, 2.0])},
+    )
     fs.add_rule("if x is n and y is s then z is c")
     fs.add_rule("if x is p and y is s then z is l1")
     fs.add_rule("if x is p or y is l then z is l2 with 0.6")

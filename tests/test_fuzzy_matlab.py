@@ -1,11 +1,11 @@
 """Issue 17 from Python: input_policy, the report, Sugeno outputs outside their range, the new norm
 names, and the errors a MATLAB user sees for a bad old-format file. Hand-computed values; the
 cross-check against fuzzylite is tests/test_fuzzy_matlab_corpus.py."""
+
 from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from fuzzyarm import fuzzy
 
 
@@ -52,12 +52,21 @@ def test_fis_files_default_to_evaluate_and_round_trip_the_policy(tmp_path):
 T_ROLES, S_ROLES = ("and_method", "implication"), ("or_method", "aggregation")
 
 
-@pytest.mark.parametrize("name, ours, roles", [
-    ("einstein_product", "einstein_prod", T_ROLES), ("hamacher_product", "hamacher_prod", T_ROLES),
-    ("nilpotent_minimum", "nilpotent_min", T_ROLES), ("bounded_difference", "bounded_prod", T_ROLES),
-    ("drastic_product", "drastic_prod", T_ROLES), ("einstein_sum", "einstein_sum", S_ROLES),
-    ("hamacher_sum", "hamacher_sum", S_ROLES), ("nilpotent_maximum", "nilpotent_max", S_ROLES),
-    ("bounded_sum", "bounded_sum", S_ROLES), ("drastic_sum", "drastic_sum", S_ROLES)])
+@pytest.mark.parametrize(
+    "name, ours, roles",
+    [
+        ("einstein_product", "einstein_prod", T_ROLES),
+        ("hamacher_product", "hamacher_prod", T_ROLES),
+        ("nilpotent_minimum", "nilpotent_min", T_ROLES),
+        ("bounded_difference", "bounded_prod", T_ROLES),
+        ("drastic_product", "drastic_prod", T_ROLES),
+        ("einstein_sum", "einstein_sum", S_ROLES),
+        ("hamacher_sum", "hamacher_sum", S_ROLES),
+        ("nilpotent_maximum", "nilpotent_max", S_ROLES),
+        ("bounded_sum", "bounded_sum", S_ROLES),
+        ("drastic_sum", "drastic_sum", S_ROLES),
+    ],
+)
 def test_norm_names(name, ours, roles):
     """Octave / fuzzylite spellings are accepted in both roles of their family."""
     fs = fuzzy.System("n", **{role: name for role in roles})
@@ -84,6 +93,9 @@ def test_padded_vector_errors_name_file_line_and_mf(tmp_path):
     p.write_text(fs.to_fis().replace("MF2='hi':'trimf',[0 1 2]", "MF2='hi':'trimf',[0 1 2 0]"))
     assert fuzzy.load_fis(p).terms("x")[1][2] == [0.0, 1.0, 2.0]
     p.write_text(fs.to_fis().replace("MF2='hi':'trimf',[0 1 2]", "MF2='hi':'trimf',[0 1 2 7]"))
-    with pytest.raises(ValueError, match=r"old.fis: line 22: input 'x' MF2 'hi' \(trimf\) has 4 parameters \[0 1 2 7\], "
-                                         r"needs 3: extra parameters must be 0"):
+    with pytest.raises(
+        ValueError,
+        match=r"old.fis: line 22: input 'x' MF2 'hi' \(trimf\) has 4 parameters \[0 1 2 7\], "
+        r"needs 3: extra parameters must be 0",
+    ):
         fuzzy.load_fis(p)

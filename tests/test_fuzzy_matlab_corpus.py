@@ -11,6 +11,7 @@ reads (double quotes, trailing comments; zero-padded vectors: it errors on padde
 evaluates padded trimf [a b c 0] as NaN); for those it gets the file rewritten textually (single
 quotes, comments and padding cut), never our writer's output.
 """
+
 from __future__ import annotations
 
 import re
@@ -19,18 +20,29 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from conftest import ROOT
 from fuzzyarm import fuzzy
 from test_fuzzy_fuzzylite import HAVE_FL, oracle  # noqa: F401  (fixture: builds tests/fuzzylite_oracle)
 
 CORPUS = sorted((ROOT / "tests" / "data" / "fis").glob("*.fis"))
 N_CELLS = 100  # fuzzylite's default resolution
-pytestmark = pytest.mark.skipif(not HAVE_FL, reason="fuzzylite headers/library not installed (Debian libfuzzylite-dev)")
+pytestmark = pytest.mark.skipif(
+    not HAVE_FL, reason="fuzzylite headers/library not installed (Debian libfuzzylite-dev)"
+)
 
 
-N_PARAMS = {"trimf": 3, "trapmf": 4, "gbellmf": 3, "gaussmf": 2, "gauss2mf": 4, "sigmf": 2, "smf": 2, "zmf": 2,
-            "pimf": 4, "constant": 1}
+N_PARAMS = {
+    "trimf": 3,
+    "trapmf": 4,
+    "gbellmf": 3,
+    "gaussmf": 2,
+    "gauss2mf": 4,
+    "sigmf": 2,
+    "smf": 2,
+    "zmf": 2,
+    "pimf": 4,
+    "constant": 1,
+}
 
 
 def for_fuzzylite(text: str) -> str:
@@ -45,17 +57,32 @@ def for_fuzzylite(text: str) -> str:
         vals = m.group(3).split()
         assert all(float(v) == 0 for v in vals[n:]), m.group(0)
         return f"{m.group(1)}[{' '.join(vals[:n])}]"
+
     return re.sub(r"('(\w+)'\s*,\s*)\[([^\]]*)\]", unpad, text)
 
 
 def fl_run(oracle, path: Path, X: np.ndarray, tmp_path: Path):
     rows = "\n".join(" ".join(repr(float(v)) for v in r) for r in X) + "\n"
     used = "raw"
-    p = subprocess.run([str(oracle), str(path), str(N_CELLS), "degrees"], input=rows, capture_output=True, text=True, timeout=120)
-    if p.stdout.startswith("ERROR") or for_fuzzylite(path.read_text()) != path.read_text().replace("\r\n", "\n"):
+    p = subprocess.run(
+        [str(oracle), str(path), str(N_CELLS), "degrees"],
+        input=rows,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    if p.stdout.startswith("ERROR") or for_fuzzylite(path.read_text()) != path.read_text().replace(
+        "\r\n", "\n"
+    ):
         fixed = tmp_path / path.name
         fixed.write_text(for_fuzzylite(path.read_text()))
-        p = subprocess.run([str(oracle), str(fixed), str(N_CELLS), "degrees"], input=rows, capture_output=True, text=True, timeout=120)
+        p = subprocess.run(
+            [str(oracle), str(fixed), str(N_CELLS), "degrees"],
+            input=rows,
+            capture_output=True,
+            text=True,
+            timeout=120,
+        )
         used = "rewritten"
     assert p.returncode == 0 and not p.stdout.startswith("ERROR"), p.stdout + p.stderr
     out, deg = [], []
@@ -89,13 +116,44 @@ def test_corpus_is_complete():
     text = "\n".join(p.read_text() for p in CORPUS)
     for style in ("new", "old", "octave", "quotes"):
         assert any(f"_{style}_" in p.name for p in CORPUS), style
-    for kind in ("trimf", "trapmf", "gbellmf", "gaussmf", "gauss2mf", "sigmf", "smf", "zmf", "pimf", "constant", "linear"):
+    for kind in (
+        "trimf",
+        "trapmf",
+        "gbellmf",
+        "gaussmf",
+        "gauss2mf",
+        "sigmf",
+        "smf",
+        "zmf",
+        "pimf",
+        "constant",
+        "linear",
+    ):
         assert f"'{kind}'" in text or f'"{kind}"' in text, kind
-    for norm in ("min", "prod", "bounded_difference", "drastic_product", "einstein_product", "hamacher_product",
-                 "nilpotent_minimum", "max", "probor", "bounded_sum", "drastic_sum", "einstein_sum", "hamacher_sum",
-                 "nilpotent_maximum", "sum"):
-        for key in ("AndMethod", "ImpMethod") if norm in ("min", "prod") or "product" in norm or "minimum" in norm or "difference" in norm \
-                else ("OrMethod", "AggMethod") if norm != "sum" else ("AggMethod",):
+    for norm in (
+        "min",
+        "prod",
+        "bounded_difference",
+        "drastic_product",
+        "einstein_product",
+        "hamacher_product",
+        "nilpotent_minimum",
+        "max",
+        "probor",
+        "bounded_sum",
+        "drastic_sum",
+        "einstein_sum",
+        "hamacher_sum",
+        "nilpotent_maximum",
+        "sum",
+    ):
+        for key in (
+            ("AndMethod", "ImpMethod")
+            if norm in ("min", "prod") or "product" in norm or "minimum" in norm or "difference" in norm
+            else ("OrMethod", "AggMethod")
+            if norm != "sum"
+            else ("AggMethod",)
+        ):
             assert re.search(rf"{key}\s*=\s*['\"]{norm}['\"]", text), (key, norm)
     assert "\r\n" in "".join(p.read_bytes().decode() for p in CORPUS), "a CRLF file"
     assert re.search(r"'trimf',\[[^\]]* 0\]", text), "a zero-padded old-format vector"
@@ -113,7 +171,10 @@ def test_corpus_file_matches_fuzzylite(oracle, tmp_path, path):  # noqa: F811
     spans = np.array([fs.range(n)[1] - fs.range(n)[0] for n in fs.output_names])
     mids = np.array([(fs.range(n)[0] + fs.range(n)[1]) / 2 for n in fs.output_names])
     tiny = np.any((deg > 0) & (deg <= 1e-5), axis=1)
-    outside = np.any([(X[:, i] < fs.range(n)[0]) | (X[:, i] > fs.range(n)[1]) for i, n in enumerate(fs.input_names)], axis=0)
+    outside = np.any(
+        [(X[:, i] < fs.range(n)[0]) | (X[:, i] > fs.range(n)[1]) for i, n in enumerate(fs.input_names)],
+        axis=0,
+    )
     fired = np.isfinite(ref)
     keep = ~tiny[:, None] & fired
     err = np.max(np.abs(ours - ref)[keep] / np.broadcast_to(spans, ours.shape)[keep], initial=0.0)
@@ -121,12 +182,16 @@ def test_corpus_file_matches_fuzzylite(oracle, tmp_path, path):  # noqa: F811
     none = ~tiny[:, None] & ~fired
     assert np.all(ours[none] == np.broadcast_to(mids, ours.shape)[none])
     assert np.all(counts[np.any(none, axis=1)] > 0)
-    beyond = np.mean((ours[keep] < np.broadcast_to(mids - spans / 2, ours.shape)[keep]) |
-                     (ours[keep] > np.broadcast_to(mids + spans / 2, ours.shape)[keep]))
-    print(f"{path.name}: fuzzylite read {used}; {int(keep.sum())} outputs compared "
-          f"({int((keep & outside[:, None]).sum())} at out-of-range inputs), {int(tiny.sum())} rows left out "
-          f"(degree in (0, 1e-5]), {int(none.sum())} without a rule; max |diff| / range {err:.1e}"
-          + (f"; {100 * beyond:.0f}% of Sugeno outputs outside the range" if fs.type == "sugeno" else ""))
+    beyond = np.mean(
+        (ours[keep] < np.broadcast_to(mids - spans / 2, ours.shape)[keep])
+        | (ours[keep] > np.broadcast_to(mids + spans / 2, ours.shape)[keep])
+    )
+    print(
+        f"{path.name}: fuzzylite read {used}; {int(keep.sum())} outputs compared "
+        f"({int((keep & outside[:, None]).sum())} at out-of-range inputs), {int(tiny.sum())} rows left out "
+        f"(degree in (0, 1e-5]), {int(none.sum())} without a rule; max |diff| / range {err:.1e}"
+        + (f"; {100 * beyond:.0f}% of Sugeno outputs outside the range" if fs.type == "sugeno" else "")
+    )
     assert keep.sum() >= 150 and (keep & outside[:, None]).sum() >= 40, "too many rows left out"
     assert err < 1e-9
     # float runs the same paths (the norms included) within its precision.

@@ -1,16 +1,25 @@
 """Property tests (hypothesis): finite outputs inside the universe; monotone rule bases give
 monotone outputs."""
+
 from __future__ import annotations
 
 import numpy as np
+from fuzzyarm import fuzzy
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from fuzzyarm import fuzzy
-
 KINDS = ["trimf", "trapmf", "gbellmf", "gaussmf", "gauss2mf", "sigmf", "smf", "zmf", "pimf"]
-OPS = [("min", "max"), ("prod", "max"), ("bounded_prod", "max"), ("drastic_prod", "max"), ("min", "sum"),
-       ("min", "bounded_sum"), ("min", "probor"), ("min", "drastic_sum"), ("kleene_dienes", "min")]
+OPS = [
+    ("min", "max"),
+    ("prod", "max"),
+    ("bounded_prod", "max"),
+    ("drastic_prod", "max"),
+    ("min", "sum"),
+    ("min", "bounded_sum"),
+    ("min", "probor"),
+    ("min", "drastic_sum"),
+    ("kleene_dienes", "min"),
+]
 
 
 @st.composite
@@ -47,9 +56,16 @@ def systems(draw):
     imp, agg = draw(st.sampled_from(OPS))
     defuzz = draw(st.sampled_from(["cog", "coa", "bisector", "mom", "som", "lom"]))
     integration = draw(st.sampled_from(["matlab", "midpoint", "exact"]))
-    fs = fuzzy.System("h", and_method=draw(st.sampled_from(["min", "prod"])), or_method=draw(st.sampled_from(["max", "probor"])),
-                      implication=imp, aggregation=agg, defuzz=defuzz, integration=integration,
-                      resolution=draw(st.integers(2, 300)))
+    fs = fuzzy.System(
+        "h",
+        and_method=draw(st.sampled_from(["min", "prod"])),
+        or_method=draw(st.sampled_from(["max", "probor"])),
+        implication=imp,
+        aggregation=agg,
+        defuzz=defuzz,
+        integration=integration,
+        resolution=draw(st.integers(2, 300)),
+    )
     n_in = draw(st.integers(1, 3))
     sizes = []
     for i in range(n_in + 1):
@@ -106,8 +122,13 @@ def monotone_systems(draw):
     n = draw(st.integers(2, 7))
     cfg = draw(st.sampled_from([("prod", "max", "cog"), ("prod", "sum", "coa"), ("min", "max", "coa")]))
     even = cfg[0] == "min"
-    fs = fuzzy.System("mono", implication=cfg[0], aggregation=cfg[1], defuzz=cfg[2],
-                      integration="exact" if even else draw(st.sampled_from(["exact", "matlab", "midpoint"])))
+    fs = fuzzy.System(
+        "mono",
+        implication=cfg[0],
+        aggregation=cfg[1],
+        defuzz=cfg[2],
+        integration="exact" if even else draw(st.sampled_from(["exact", "matlab", "midpoint"])),
+    )
     fs.add_input("x", (0, 1), partition(draw, n, even))
     fs.add_output("y", (0, 1), partition(draw, n, even))
     for k in range(n):

@@ -11,15 +11,15 @@ output terms on its grid, so its terms are exact and:
     scikit-fuzzy does not add), O(h^2): the test checks the residue is small and shrinks ~4x
     when the grid is refined 2x, i.e. it is scikit-fuzzy's discretisation, not a disagreement.
 """
+
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
 skfuzzy = pytest.importorskip("skfuzzy")
-from skfuzzy import control as ctrl  # noqa: E402
-
 from fuzzyarm import fuzzy  # noqa: E402
+from skfuzzy import control as ctrl  # noqa: E402
 
 LABELS = ["NB", "NM", "NS", "Z", "PS", "PM", "PB"]
 
@@ -71,7 +71,9 @@ def test_pd_maxima_match_skfuzzy(method):
 @pytest.mark.parametrize("method", ["centroid", "bisector"])
 def test_pd_centroid_bisector_agree_up_to_skfuzzy_grid(method):
     X = inputs_pd(150 if method == "centroid" else 60, 2)
-    ours = fuzzy.pd_rule_base(defuzz="coa" if method == "centroid" else "bisector", integration="exact").evaluate_batch(X)[:, 0]
+    ours = fuzzy.pd_rule_base(
+        defuzz="coa" if method == "centroid" else "bisector", integration="exact"
+    ).evaluate_batch(X)[:, 0]
     err1 = np.max(np.abs(sk_eval(sk_pd(601, method), X, ["e", "de"], "u") - ours))
     err2 = np.max(np.abs(sk_eval(sk_pd(1201, method), X, ["e", "de"], "u") - ours))
     print(f"pd {method}: max |ours - skfuzzy| = {err1:.2e} (601 pts), {err2:.2e} (1201 pts)")
@@ -89,19 +91,26 @@ def sk_tipping(n_out, method):
     tip["low"] = skfuzzy.trimf(tip.universe, [0, 0, 13])
     tip["medium"] = skfuzzy.trimf(tip.universe, [0, 13, 25])
     tip["high"] = skfuzzy.trimf(tip.universe, [13, 25, 25])
-    rules = [ctrl.Rule(quality["poor"] | service["poor"], tip["low"]),
-             ctrl.Rule(service["average"], tip["medium"]),
-             ctrl.Rule(service["good"] | quality["good"], tip["high"])]
+    rules = [
+        ctrl.Rule(quality["poor"] | service["poor"], tip["low"]),
+        ctrl.Rule(service["average"], tip["medium"]),
+        ctrl.Rule(service["good"] | quality["good"], tip["high"]),
+    ]
     return ctrl.ControlSystemSimulation(ctrl.ControlSystem(rules))
 
 
 def our_tipping(defuzz, integration, resolution=101):
-    fs = fuzzy.System("tipping", preset="max-min", defuzz=defuzz, integration=integration, resolution=resolution)
+    fs = fuzzy.System(
+        "tipping", preset="max-min", defuzz=defuzz, integration=integration, resolution=resolution
+    )
     three = {"poor": ("trimf", [0, 0, 5]), "average": ("trimf", [0, 5, 10]), "good": ("trimf", [5, 10, 10])}
     fs.add_input("quality", (0, 10), three)
     fs.add_input("service", (0, 10), three)
-    fs.add_output("tip", (0, 25), {"low": ("trimf", [0, 0, 13]), "medium": ("trimf", [0, 13, 25]),
-                                  "high": ("trimf", [13, 25, 25])})
+    fs.add_output(
+        "tip",
+        (0, 25),
+        {"low": ("trimf", [0, 0, 13]), "medium": ("trimf", [0, 13, 25]), "high": ("trimf", [13, 25, 25])},
+    )
     fs.add_rule("if quality is poor or service is poor then tip is low")
     fs.add_rule("if service is average then tip is medium")
     fs.add_rule("if service is good or quality is good then tip is high")
@@ -121,5 +130,7 @@ def test_tipping_all_defuzzifiers():
         ours = our_tipping(ours_name, "exact").evaluate_batch(X[:n])[:, 0]
         err1 = np.max(np.abs(sk_eval(sk_tipping(251, method), X[:n], ["quality", "service"], "tip") - ours))
         err2 = np.max(np.abs(sk_eval(sk_tipping(501, method), X[:n], ["quality", "service"], "tip") - ours))
-        print(f"tipping {method}: max |ours - skfuzzy| = {err1:.2e} (251 pts), {err2:.2e} (501 pts) on [0, 25]")
+        print(
+            f"tipping {method}: max |ours - skfuzzy| = {err1:.2e} (251 pts), {err2:.2e} (501 pts) on [0, 25]"
+        )
         assert err1 < 2e-3 and err2 < err1 / 2.5, method

@@ -1,13 +1,14 @@
 """Step-response metrics on signals with known answers, and python-control's step_info as a peer."""
+
 from __future__ import annotations
 
 import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings, strategies as st
-
 from fuzzyarm import metrics
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 TAU, T_END, DT = 0.1, 2.0, 1e-4
 
@@ -52,7 +53,9 @@ def test_second_order_overshoot_and_peer_step_info(zeta):
     t = np.linspace(0, 8.0, 80001)
     y = second_order(zeta, wn, t)
     m = metrics.step_metrics(t, y, 1.0)["joints"][0]
-    assert m["overshoot_pct"] == pytest.approx(100 * math.exp(-zeta * math.pi / math.sqrt(1 - zeta**2)), rel=1e-5)
+    assert m["overshoot_pct"] == pytest.approx(
+        100 * math.exp(-zeta * math.pi / math.sqrt(1 - zeta**2)), rel=1e-5
+    )
     info = control.step_info(y, t, yfinal=1.0, SettlingTimeThreshold=0.02, RiseTimeLimits=(0.1, 0.9))
     dt = t[1] - t[0]
     assert m["rise_time"] == pytest.approx(info["RiseTime"], abs=2 * dt)
@@ -139,7 +142,8 @@ def test_bad_inputs_raise_naming_the_value():
     with pytest.raises(ValueError, match=r"q_ref has shape \(3,\); expected \(11, 2\) or \(2,\)"):
         metrics.step_metrics(t, np.zeros((11, 2)), np.zeros(3))
     with pytest.raises(ValueError, match=r"q\[4\]\[0\] is nan"):
-        q = np.zeros(11); q[4] = np.nan
+        q = np.zeros(11)
+        q[4] = np.nan
         metrics.step_metrics(t, q, 1.0)
     with pytest.raises(ValueError, match=r"settle_band is 0; it must be in \(0, 1\)"):
         metrics.step_metrics(t, t, 1.0, settle_band=0.0)

@@ -5,12 +5,12 @@ gravity): joint i sits at DH frame i-1 and turns about its z axis; the body iner
 frame i is moved into the joint frame. M, N, G, inverse dynamics and the end-effector pose are
 then compared at 200 random states.
 """
+
 from __future__ import annotations
 
 import numpy as np
 import pinocchio as pin
 import pytest
-
 from fuzzyarm import models
 
 N_STATES = 200
@@ -19,6 +19,7 @@ TOL = 1e-9
 
 def dh_motion(row) -> pin.SE3:
     """Rz(theta_offset) Tz(d) Tx(a) Rx(alpha): DH frame i from the moving joint frame of joint i."""
+
     def rz(t):
         c, s = np.cos(t), np.sin(t)
         return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
@@ -106,7 +107,9 @@ def test_end_effector_pose_and_jacobian(pair):
         pose = (data.oMi[model.njoints - 1] * tip).homogeneous
         worst = max(worst, rel(arm.end_effector_pose(q), pose))
         # Pinocchio's world-aligned Jacobian of the tip frame, linear rows on top.
-        j = pin.computeFrameJacobian(model, data, q, model.getFrameId("tip"), pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
+        j = pin.computeFrameJacobian(
+            model, data, q, model.getFrameId("tip"), pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+        )
         worst_j = max(worst_j, rel(arm.jacobian(q), j))
     assert worst < TOL and worst_j < TOL
 
@@ -114,10 +117,21 @@ def test_end_effector_pose_and_jacobian(pair):
 def test_prismatic_chain_against_pinocchio():
     """An RP arm (revolute then prismatic joint) through the general path."""
     arm = models.serial_chain(
-        [(0.2, 0.1, 0.3, np.pi / 2), {"theta_offset": 0.4, "d": 0.2, "a": 0.1, "alpha": -0.3, "type": "prismatic"}],
-        [{"mass": 2.0, "com": [0.05, -0.02, 0.1], "inertia": np.diag([0.02, 0.03, 0.04])},
-         {"mass": 1.5, "com": [-0.01, 0.03, -0.1], "inertia": [[0.01, 0.001, 0], [0.001, 0.02, 0.002], [0, 0.002, 0.015]]}],
-        gravity=[0.0, -3.0, -9.81], torque_limits=[50, 100])
+        [
+            (0.2, 0.1, 0.3, np.pi / 2),
+            {"theta_offset": 0.4, "d": 0.2, "a": 0.1, "alpha": -0.3, "type": "prismatic"},
+        ],
+        [
+            {"mass": 2.0, "com": [0.05, -0.02, 0.1], "inertia": np.diag([0.02, 0.03, 0.04])},
+            {
+                "mass": 1.5,
+                "com": [-0.01, 0.03, -0.1],
+                "inertia": [[0.01, 0.001, 0], [0.001, 0.02, 0.002], [0, 0.002, 0.015]],
+            },
+        ],
+        gravity=[0.0, -3.0, -9.81],
+        torque_limits=[50, 100],
+    )
     model, tip = pinocchio_model(arm)
     data = model.createData()
     for q, qd, qdd in states(2, 5):

@@ -1,9 +1,9 @@
 """Python surface of the arm model: construction, rebuild data, variations, ValueErrors."""
+
 from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from fuzzyarm import models
 
 
@@ -12,12 +12,23 @@ def test_pelican_parameters_and_rebuild_data():
     assert arm.is_closed_form and arm.dof == 2
     p = arm.two_link_parameters
     assert (p.m1, p.m2, p.l1, p.l2, p.lc1, p.lc2, p.I1, p.I2, p.g) == (
-        6.5225, 2.0458, 0.26, 0.26, 0.0983, 0.0229, 0.1213, 0.01616, 9.81)
+        6.5225,
+        2.0458,
+        0.26,
+        0.26,
+        0.0983,
+        0.0229,
+        0.1213,
+        0.01616,
+        9.81,
+    )
     np.testing.assert_array_equal(arm.torque_limits, [150.0, 15.0])
     np.testing.assert_array_equal(arm.gravity_vector, [9.81, 0.0, 0.0])
     assert [r.a for r in arm.dh_rows] == [0.26, 0.26]
     # Rebuilding from the exposed rows gives the same dynamics.
-    again = models.serial_chain(arm.dh_rows, arm.links, arm.gravity_vector, arm.torque_limits, arm.joint_friction)
+    again = models.serial_chain(
+        arm.dh_rows, arm.links, arm.gravity_vector, arm.torque_limits, arm.joint_friction
+    )
     assert not again.is_closed_form and again.two_link_parameters is None
     q, qd = np.array([0.3, -1.1]), np.array([0.7, 0.2])
     np.testing.assert_allclose(again.nonlinear_effects(q, qd), arm.nonlinear_effects(q, qd), rtol=1e-12)
@@ -67,36 +78,107 @@ def test_variations():
     np.testing.assert_allclose(rough.friction([2.0, -1.0]), [1.0, -0.1 * np.tanh(100.0)])
 
 
-@pytest.mark.parametrize("call, field", [
-    (lambda: models.pelican().mass_matrix([0.0, 0.0, 0.0]), "q must have shape (2,)"),
-    (lambda: models.pelican().gravity([0.0, np.nan]), "q[1] is nan"),
-    (lambda: models.pelican().forward_dynamics([0, 0], [0, 0], [1.0]), "tau must have shape (2,)"),
-    (lambda: models.pelican().rk4_step([0, 0], [0, 0], [0, 0], -1e-3), "dt is"),
-    (lambda: models.two_link(-1, 2, 0.26, 0.26, 0.1, 0.02, 0.1, 0.01), "m1 is -1"),
-    (lambda: models.two_link(6, 2, 0.26, 0.26, 0.1, 0.02, 0.1, 0.01, torque_limits=(150, 0)), "torque limit of joint 2 is 0"),
-    (lambda: models.two_link(6, 2, 0.26, 0.26, 0.1, 0.02, 0.1, 0.01, torque_limits=(1, 2, 3)), "torque_limits must have shape (2,)"),
-    (lambda: models.pelican().with_tip_payload(-0.5), "payload mass is -0.5"),
-    (lambda: models.pelican().with_friction([models.JointFriction(coulomb=-1), models.JointFriction()]), "coulomb is -1"),
-    (lambda: models.pelican().with_friction([models.JointFriction()]), "friction has 1 entries"),
-    (lambda: models.serial_chain([(0, 0, 1, 0)] * 3, [{}] * 3, [0, 0, -9.81], [1, 1, 1]), "only 2 and 6 joints"),
-    (lambda: models.serial_chain([(0, 0, 1, 0)] * 2, [{}] * 3, [0, 0, -9.81], [1, 1]), "links has 3 entries"),
-    (lambda: models.serial_chain([(0, 0, 1, 0)] * 2, [{"mass": 1, "com": [0, 0], "inertia": np.eye(3)}] * 2,
-                                 [0, 0, -9.81], [1, 1]), "com must have shape (3,)"),
-    (lambda: models.serial_chain([(0, 0, 1, 0)] * 2, [{"mass": -1, "com": [0, 0, 0], "inertia": np.eye(3)}] * 2,
-                                 [0, 0, -9.81], [1, 1]), "link 1 mass is -1"),
-    (lambda: models.serial_chain([(0, 0, 1, 0)] * 2,
-                                 [{"mass": 1, "com": [0, 0, 0], "inertia": [[1, 0.5, 0], [0, 1, 0], [0, 0, 1]]}] * 2,
-                                 [0, 0, -9.81], [1, 1]), "link 1 inertia is not symmetric"),
-    (lambda: models.serial_chain([(0, 0, 1, 0)] * 2, [{"mass": 1, "com": [0, 0, 0], "inertia": np.diag([1, 1, -1])}] * 2,
-                                 [0, 0, -9.81], [1, 1]), "not positive semidefinite"),
-    (lambda: models.serial_chain([(0, 0, 1, 0, "screw")] * 2, [{}] * 2, [0, 0, -9.81], [1, 1]), "dh_rows[0].type"),
-    (lambda: models.serial_chain([(0, 0, np.nan, 0)] * 2, [{"mass": 1, "com": [0, 0, 0], "inertia": np.eye(3)}] * 2,
-                                 [0, 0, -9.81], [1, 1]), "dh_rows[0]: a is nan"),
-    (lambda: models.serial_chain([(0, 0, 1, 0)] * 2, [{"mass": 1, "com": [0, 0, 0], "inertia": np.eye(3)}] * 2,
-                                 [0, 0, np.nan], [1, 1]), "gravity[2] is nan"),
-    (lambda: models.serial_chain([(0, 0, 1, 0)] * 2, [{"mass": 1e300, "com": [0, 0, 0], "inertia": np.eye(3)}] * 2,
-                                 [0, 0, -9.81], [1, 1]), "the mass of link 1 is 1e300; its magnitude must be at most 1e100"),
-])
+@pytest.mark.parametrize(
+    "call, field",
+    [
+        (lambda: models.pelican().mass_matrix([0.0, 0.0, 0.0]), "q must have shape (2,)"),
+        (lambda: models.pelican().gravity([0.0, np.nan]), "q[1] is nan"),
+        (lambda: models.pelican().forward_dynamics([0, 0], [0, 0], [1.0]), "tau must have shape (2,)"),
+        (lambda: models.pelican().rk4_step([0, 0], [0, 0], [0, 0], -1e-3), "dt is"),
+        (lambda: models.two_link(-1, 2, 0.26, 0.26, 0.1, 0.02, 0.1, 0.01), "m1 is -1"),
+        (
+            lambda: models.two_link(6, 2, 0.26, 0.26, 0.1, 0.02, 0.1, 0.01, torque_limits=(150, 0)),
+            "torque limit of joint 2 is 0",
+        ),
+        (
+            lambda: models.two_link(6, 2, 0.26, 0.26, 0.1, 0.02, 0.1, 0.01, torque_limits=(1, 2, 3)),
+            "torque_limits must have shape (2,)",
+        ),
+        (lambda: models.pelican().with_tip_payload(-0.5), "payload mass is -0.5"),
+        (
+            lambda: models.pelican().with_friction(
+                [models.JointFriction(coulomb=-1), models.JointFriction()]
+            ),
+            "coulomb is -1",
+        ),
+        (lambda: models.pelican().with_friction([models.JointFriction()]), "friction has 1 entries"),
+        (
+            lambda: models.serial_chain([(0, 0, 1, 0)] * 3, [{}] * 3, [0, 0, -9.81], [1, 1, 1]),
+            "only 2 and 6 joints",
+        ),
+        (
+            lambda: models.serial_chain([(0, 0, 1, 0)] * 2, [{}] * 3, [0, 0, -9.81], [1, 1]),
+            "links has 3 entries",
+        ),
+        (
+            lambda: models.serial_chain(
+                [(0, 0, 1, 0)] * 2,
+                [{"mass": 1, "com": [0, 0], "inertia": np.eye(3)}] * 2,
+                [0, 0, -9.81],
+                [1, 1],
+            ),
+            "com must have shape (3,)",
+        ),
+        (
+            lambda: models.serial_chain(
+                [(0, 0, 1, 0)] * 2,
+                [{"mass": -1, "com": [0, 0, 0], "inertia": np.eye(3)}] * 2,
+                [0, 0, -9.81],
+                [1, 1],
+            ),
+            "link 1 mass is -1",
+        ),
+        (
+            lambda: models.serial_chain(
+                [(0, 0, 1, 0)] * 2,
+                [{"mass": 1, "com": [0, 0, 0], "inertia": [[1, 0.5, 0], [0, 1, 0], [0, 0, 1]]}] * 2,
+                [0, 0, -9.81],
+                [1, 1],
+            ),
+            "link 1 inertia is not symmetric",
+        ),
+        (
+            lambda: models.serial_chain(
+                [(0, 0, 1, 0)] * 2,
+                [{"mass": 1, "com": [0, 0, 0], "inertia": np.diag([1, 1, -1])}] * 2,
+                [0, 0, -9.81],
+                [1, 1],
+            ),
+            "not positive semidefinite",
+        ),
+        (
+            lambda: models.serial_chain([(0, 0, 1, 0, "screw")] * 2, [{}] * 2, [0, 0, -9.81], [1, 1]),
+            "dh_rows[0].type",
+        ),
+        (
+            lambda: models.serial_chain(
+                [(0, 0, np.nan, 0)] * 2,
+                [{"mass": 1, "com": [0, 0, 0], "inertia": np.eye(3)}] * 2,
+                [0, 0, -9.81],
+                [1, 1],
+            ),
+            "dh_rows[0]: a is nan",
+        ),
+        (
+            lambda: models.serial_chain(
+                [(0, 0, 1, 0)] * 2,
+                [{"mass": 1, "com": [0, 0, 0], "inertia": np.eye(3)}] * 2,
+                [0, 0, np.nan],
+                [1, 1],
+            ),
+            "gravity[2] is nan",
+        ),
+        (
+            lambda: models.serial_chain(
+                [(0, 0, 1, 0)] * 2,
+                [{"mass": 1e300, "com": [0, 0, 0], "inertia": np.eye(3)}] * 2,
+                [0, 0, -9.81],
+                [1, 1],
+            ),
+            "the mass of link 1 is 1e300; its magnitude must be at most 1e100",
+        ),
+    ],
+)
 def test_value_errors_name_the_field(call, field):
     with pytest.raises(ValueError) as err:
         call()
@@ -110,7 +192,7 @@ def test_cli_demo_prints_pelican_m_n_g(capsys):
     assert cli.main(["demo"]) == 0
     out = capsys.readouterr().out
     arm = models.pelican()
-    q, qd = np.array(demo.DEMO_Q), np.array(demo.DEMO_QD)
+    q = np.array(demo.DEMO_Q)
     assert "M(q)" in out and "N(q, qd)" in out and "G(q)" in out
     assert f"{arm.mass_matrix(q)[0, 0]:.6f}" in out
     assert f"{arm.gravity(q)[1]:.6f}" in out

@@ -1,5 +1,6 @@
 """MuJoCo as an oracle: its own model (CRBA, RNE, RK4) of the MJCF that fuzzyarm.mujoco writes
 against our closed form and DH chain, and the closed loop against fuzzyarm.sim.simulate."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -20,10 +21,18 @@ STATES = 200
 def random_two_link(seed: int):
     rng = np.random.default_rng(seed)
     l1, l2 = rng.uniform(0.2, 0.6, 2)
-    return fm.two_link(m1=rng.uniform(0.5, 8.0), m2=rng.uniform(0.5, 4.0), l1=l1, l2=l2,
-                       lc1=rng.uniform(0.1, 0.9) * l1, lc2=rng.uniform(0.1, 0.9) * l2,
-                       I1=rng.uniform(0.005, 0.2), I2=rng.uniform(0.002, 0.05), g=rng.uniform(9.0, 10.0),
-                       torque_limits=(150.0, 15.0))
+    return fm.two_link(
+        m1=rng.uniform(0.5, 8.0),
+        m2=rng.uniform(0.5, 4.0),
+        l1=l1,
+        l2=l2,
+        lc1=rng.uniform(0.1, 0.9) * l1,
+        lc2=rng.uniform(0.1, 0.9) * l2,
+        I1=rng.uniform(0.005, 0.2),
+        I2=rng.uniform(0.002, 0.05),
+        g=rng.uniform(9.0, 10.0),
+        torque_limits=(150.0, 15.0),
+    )
 
 
 def physical_inertia(rng):
@@ -38,9 +47,13 @@ def physical_inertia(rng):
 def spatial_chain(seed: int, second: str = "revolute"):
     """A non-planar 2-joint DH chain (alpha, d, theta offsets all non-zero), gravity off-axis."""
     rng = np.random.default_rng(seed)
-    rows = [dict(theta_offset=0.3, d=0.1, a=0.25, alpha=1.1),
-            dict(theta_offset=-0.4, d=0.05, a=0.2, alpha=-0.7, type=second)]
-    return fm.serial_chain(rows, [physical_inertia(rng), physical_inertia(rng)], [0.5, -9.0, -3.0], [50.0, 50.0])
+    rows = [
+        dict(theta_offset=0.3, d=0.1, a=0.25, alpha=1.1),
+        dict(theta_offset=-0.4, d=0.05, a=0.2, alpha=-0.7, type=second),
+    ]
+    return fm.serial_chain(
+        rows, [physical_inertia(rng), physical_inertia(rng)], [0.5, -9.0, -3.0], [50.0, 50.0]
+    )
 
 
 ARMS = {
@@ -73,10 +86,15 @@ def test_mass_matrix_bias_and_tip_match_mujoco(name):
         mujoco.mj_fullM(model, data, M)
         worst_m = max(worst_m, np.max(np.abs(M - arm.mass_matrix(q))))
         # qfrc_bias = C(q, qd) qd + G(q): our N(q, qd) minus friction (zero here).
-        worst_b = max(worst_b, np.max(np.abs(data.qfrc_bias - (arm.nonlinear_effects(q, qd) - arm.friction(qd)))))
+        worst_b = max(
+            worst_b, np.max(np.abs(data.qfrc_bias - (arm.nonlinear_effects(q, qd) - arm.friction(qd))))
+        )
         pose = arm.end_effector_pose(q)
-        worst_x = max(worst_x, np.max(np.abs(data.site_xpos[tip] - pose[:3, 3])),
-                      np.max(np.abs(data.site_xmat[tip].reshape(3, 3) - pose[:3, :3])))
+        worst_x = max(
+            worst_x,
+            np.max(np.abs(data.site_xpos[tip] - pose[:3, 3])),
+            np.max(np.abs(data.site_xmat[tip].reshape(3, 3) - pose[:3, :3])),
+        )
     assert worst_m < 1e-6, f"{name}: max |M_mujoco - M| = {worst_m}"
     assert worst_b < 1e-6, f"{name}: max |qfrc_bias - (C qd + G)| = {worst_b}"
     assert worst_x < 1e-9, f"{name}: max tip pose difference = {worst_x}"
@@ -92,8 +110,9 @@ def test_viscous_friction_is_joint_damping():
         data.qpos[:], data.qvel[:] = q, qd
         mujoco.mj_forward(model, data)
         # MuJoCo's passive force is applied: N = bias - passive.
-        np.testing.assert_allclose(data.qfrc_bias - data.qfrc_passive, arm.nonlinear_effects(q, qd), rtol=0,
-                                   atol=1e-9)
+        np.testing.assert_allclose(
+            data.qfrc_bias - data.qfrc_passive, arm.nonlinear_effects(q, qd), rtol=0, atol=1e-9
+        )
 
 
 def test_model_options_and_inertial_parameters():
@@ -160,8 +179,15 @@ def test_disturbance_and_measurement_noise_match_our_simulator(injection):
     controller = fc.FuzzyPDGravity(model)
     reference = fs.step(Q_D)
     sigma = fs.paper_disturbance(plant, Q_D, injection)
-    opts = dict(injection=injection, disturbance_sigma=sigma, measurement_sigma_q=1e-4, measurement_sigma_qd=1e-3,
-                seed=5, q0=(0.01, -0.02), qd0=(0.1, 0.0))
+    opts = dict(
+        injection=injection,
+        disturbance_sigma=sigma,
+        measurement_sigma_q=1e-4,
+        measurement_sigma_qd=1e-3,
+        seed=5,
+        q0=(0.01, -0.02),
+        qd0=(0.1, 0.0),
+    )
     ours = fs.simulate(plant, controller, reference, 1.5, **opts)
     theirs = fmj.simulate_mujoco(plant, controller, reference, 1.5, **opts)
     assert np.max(np.abs(theirs.disturbance)) > 0.1 * np.max(sigma)

@@ -1,4 +1,5 @@
 """fuzzyarm.outputs: atomic files, writable-path checks and the run manifest (issue 15)."""
+
 from __future__ import annotations
 
 import json
@@ -6,7 +7,6 @@ import os
 import stat
 
 import pytest
-
 from fuzzyarm import outputs
 
 
@@ -60,8 +60,13 @@ def test_manifest_is_written_last_and_detects_incomplete_runs(tmp_path):
     assert outputs.verify_manifest(tmp_path) == ["no manifest.json: the run did not finish"]
     outputs.write_atomic(tmp_path / "a.csv", "1,2\n")
     outputs.write_atomic(tmp_path / "fig.png", b"\x89PNG....")
-    path = outputs.write_manifest(tmp_path, ["a.csv", tmp_path / "fig.png"], {"gains": "tuned", "seed": 3},
-                                  commit="0" * 40, command="fuzzyarm reproduce")
+    path = outputs.write_manifest(
+        tmp_path,
+        ["a.csv", tmp_path / "fig.png"],
+        {"gains": "tuned", "seed": 3},
+        commit="0" * 40,
+        command="fuzzyarm reproduce",
+    )
     doc = json.loads(path.read_text())
     assert doc["commit"] == "0" * 40 and doc["arguments"] == {"gains": "tuned", "seed": 3}
     assert [f["path"] for f in doc["files"]] == ["a.csv", "fig.png"]

@@ -1,5 +1,6 @@
 """One path for parameters (issue 16): the bound Params and SimulationOptions classes, the
 enumeration names from C++, and the controller spec. Fast (no simulation longer than 10 ms)."""
+
 import copy
 import json
 import pickle
@@ -7,7 +8,6 @@ from importlib import resources
 
 import numpy as np
 import pytest
-
 from fuzzyarm import _core, control, experiment, models, sim
 from fuzzyarm.spec import ControllerSpec
 
@@ -80,20 +80,26 @@ def test_fuzzy_defaults_depend_on_the_arm_and_are_documented():
     assert "for_arm" in P.__doc__ and "theta" in P.__doc__
 
 
-@pytest.mark.parametrize("change,match", [
-    ({"Kd": 3}, "unknown parameter 'Kd'; known: Kp, Kv"),
-    ({"Kp": "abc"}, "parameter 'Kp' must be a number or a sequence of 2 numbers"),
-    ({"Kp": [1, 2, 3]}, r"parameter 'Kp' needs 2 values \(one per joint\), got 3"),
-    ({"tuning_mode": "paper"}, "parameter 'tuning_mode' must be one of bounded, literal, off, got 'paper'"),
-    ({"alpha_max": "big"}, "parameter 'alpha_max' has the wrong type"),
-])
+@pytest.mark.parametrize(
+    "change,match",
+    [
+        ({"Kd": 3}, "unknown parameter 'Kd'; known: Kp, Kv"),
+        ({"Kp": "abc"}, "parameter 'Kp' must be a number or a sequence of 2 numbers"),
+        ({"Kp": [1, 2, 3]}, r"parameter 'Kp' needs 2 values \(one per joint\), got 3"),
+        (
+            {"tuning_mode": "paper"},
+            "parameter 'tuning_mode' must be one of bounded, literal, off, got 'paper'",
+        ),
+        ({"alpha_max": "big"}, "parameter 'alpha_max' has the wrong type"),
+    ],
+)
 def test_bad_fields_are_named(change, match):
     P = _core.control.FuzzyPDGravity2.Params
     with pytest.raises(ValueError, match=match):
         P(**change)
     with pytest.raises(ValueError, match=match):
         P.from_dict(change)
-    (key, value), = change.items()
+    ((key, value),) = change.items()
     if key in P.fields:  # the property setter refuses as the constructor does
         p = P()
         with pytest.raises(ValueError, match=match):
@@ -114,8 +120,12 @@ def test_validate_names_the_bad_value_as_the_constructor_does():
 
 def test_enum_names_come_from_cpp_and_are_the_accepted_ones():
     F = _core.control.FuzzyPDGravity2.Params
-    assert F.choices == {"rule_base": control.RULE_BASES, "inertia": control.INERTIA_ESTIMATES,
-                         "derivative_method": control.DISCRETIZATIONS, "tuning_mode": control.TUNING_MODES}
+    assert F.choices == {
+        "rule_base": control.RULE_BASES,
+        "inertia": control.INERTIA_ESTIMATES,
+        "derivative_method": control.DISCRETIZATIONS,
+        "tuning_mode": control.TUNING_MODES,
+    }
     assert control.RULE_BASES == ("7", "49") and control.TUNING_MODES == ("bounded", "literal", "off")
     assert _core.control.PID6.Params.choices == {"derivative_method": control.DISCRETIZATIONS}
     for field, names in F.choices.items():
@@ -145,11 +155,26 @@ def test_job_options_are_the_cpp_simulation_options(n):
     for key, value in defaults.items():  # Job's keyword defaults are the C++ defaults
         np.testing.assert_array_equal(np.broadcast_to(getattr(job, key), np.shape(value)), value)
     assert job.options == O()
-    job = sim.Job(ARMS[n], None, None, 0.5, injection="torque", disturbance_sigma=0.25, seed=np.uint32(7),
-                  record=0, substeps=3)
+    job = sim.Job(
+        ARMS[n],
+        None,
+        None,
+        0.5,
+        injection="torque",
+        disturbance_sigma=0.25,
+        seed=np.uint32(7),
+        record=0,
+        substeps=3,
+    )
     o = job.options
-    assert (o.duration, o.injection, o.disturbance_sigma, o.seed, o.record, o.substeps) == \
-        (0.5, "torque", [0.25] * n, 7, False, 3)
+    assert (o.duration, o.injection, o.disturbance_sigma, o.seed, o.record, o.substeps) == (
+        0.5,
+        "torque",
+        [0.25] * n,
+        7,
+        False,
+        3,
+    )
     assert O.from_dict(o.to_dict()) == o
     with pytest.raises(ValueError, match="unknown simulation option 'dt'; known: duration, Ts, substeps"):
         O(dt=1e-3)
@@ -195,8 +220,11 @@ def test_every_shipped_gains_file_round_trips_through_a_spec_byte_for_byte():
         built = spec.build(arm)
         assert ControllerSpec.of(built).params == spec.parameters(arm).to_dict() == built.params
         for key, value in spec.params.items():
-            assert built.params[key] == (value if isinstance(value, (list, str)) or not isinstance(
-                built.params[key], list) else [float(value)] * arm.dof), (f.name, key)
+            assert built.params[key] == (
+                value
+                if isinstance(value, (list, str)) or not isinstance(built.params[key], list)
+                else [float(value)] * arm.dof
+            ), (f.name, key)
 
 
 def test_spec_of_a_controller_and_labels_are_not_parameters():

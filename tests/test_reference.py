@@ -1,9 +1,9 @@
 """References (step, quintic, sinusoid) against independent numpy constructions."""
+
 from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from fuzzyarm import _core, sim
 
 
@@ -11,9 +11,12 @@ def quintic_oracle(q0: float, qf: float, T: float) -> np.poly1d:
     """Solve the 6 boundary conditions q(0)=q0, q(T)=qf, q'=q''=0 at both ends for the coefficients."""
     rows, rhs = [], []
     for tb, val in ((0.0, q0), (T, qf)):
-        rows.append([tb**p for p in range(6)]); rhs.append(val)
-        rows.append([p * tb ** (p - 1) if p >= 1 else 0.0 for p in range(6)]); rhs.append(0.0)
-        rows.append([p * (p - 1) * tb ** (p - 2) if p >= 2 else 0.0 for p in range(6)]); rhs.append(0.0)
+        rows.append([tb**p for p in range(6)])
+        rhs.append(val)
+        rows.append([p * tb ** (p - 1) if p >= 1 else 0.0 for p in range(6)])
+        rhs.append(0.0)
+        rows.append([p * (p - 1) * tb ** (p - 2) if p >= 2 else 0.0 for p in range(6)])
+        rhs.append(0.0)
     c = np.linalg.solve(np.array(rows), np.array(rhs))
     return np.poly1d(c[::-1])
 

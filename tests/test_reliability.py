@@ -1,11 +1,11 @@
 """Reliability under misuse (issue 15): each case of the issue, reproduced on 82813f0, as a
 regression test. Crashes and hangs run in a subprocess so a regression fails the test instead
 of killing the test session."""
+
 from __future__ import annotations
 
 import json
 import math
-import os
 import signal
 import subprocess
 import sys
@@ -14,9 +14,7 @@ import time
 
 import numpy as np
 import pytest
-
-from fuzzyarm import control, fuzzy, models, sim
-from fuzzyarm import _core
+from fuzzyarm import _core, control, fuzzy, models, sim
 
 PELICAN = models.pelican()
 TARGET = (math.pi / 10, math.pi / 30)
@@ -39,11 +37,13 @@ def _interrupt(argv: list, after: float, wait_for_line: str | None = None) -> tu
 
 
 def _run_python(code: str, timeout: float = 120) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-c", textwrap.dedent(code)], capture_output=True, text=True,
-                          timeout=timeout)
+    return subprocess.run(
+        [sys.executable, "-c", textwrap.dedent(code)], capture_output=True, text=True, timeout=timeout
+    )
 
 
 # --- 1. thread safety of fuzzy.System: builder calls during GIL-released batches -------------
+
 
 def test_builder_calls_during_evaluate_batch_do_not_crash():
     # On 82813f0: SIGSEGV (3 of 3 runs of this script): configure() freed the compiled tables
@@ -76,6 +76,7 @@ def test_builder_calls_during_evaluate_batch_do_not_crash():
 
 # --- 2. bounded, cancellable runs ----------------------------------------------------------
 
+
 def test_huge_recorded_run_is_a_memory_error_not_an_abort():
     # On 82813f0: std::bad_alloc in a noexcept path, rc 134.
     out = _run_python("""
@@ -100,14 +101,17 @@ def test_limits_on_substeps_and_duration_say_why():
     c = control.PDGravity(PELICAN)
     ref = sim.step(TARGET)
     # On 82813f0 this ran for ever: a subprocess, so a regression fails instead of hanging.
-    out = _run_python("""
+    out = _run_python(
+        """
         from fuzzyarm import control, models, sim
         arm = models.pelican()
         try:
             sim.simulate(arm, control.PDGravity(arm), sim.step([0.3, 0.1]), 0.01, substeps=2**31 - 1)
         except ValueError as e:
             print(e)
-    """, timeout=60)
+    """,
+        timeout=60,
+    )
     assert "substeps must be in [1, 10000]" in out.stdout, out.stderr[-2000:]
     with pytest.raises(ValueError, match="more than the limit"):
         sim.simulate(PELICAN, c, ref, 2e6, record=False)
@@ -148,14 +152,31 @@ def test_ctrl_c_stops_long_runs(what):
 
 def test_ctrl_c_stops_tuning_and_writes_nothing(tmp_path):
     out_file = tmp_path / "gains.json"
-    rc, out, err = _interrupt([sys.executable, "-m", "fuzzyarm", "tune", "--duration", "500", "--swarm", "2",
-                               "--iterations", "1", "--quiet", "--out", str(out_file)], 3.0)
+    rc, out, err = _interrupt(
+        [
+            sys.executable,
+            "-m",
+            "fuzzyarm",
+            "tune",
+            "--duration",
+            "500",
+            "--swarm",
+            "2",
+            "--iterations",
+            "1",
+            "--quiet",
+            "--out",
+            str(out_file),
+        ],
+        3.0,
+    )
     assert rc == 130, err[-2000:]
     assert "interrupted" in err and "Traceback" not in err
     assert not out_file.exists() and list(tmp_path.iterdir()) == []
 
 
 # --- 4. plausibility stage -----------------------------------------------------------------
+
 
 def _smooth(k):
     t = k * 1e-3
@@ -204,20 +225,29 @@ def test_plausibility_bounds_are_parameters_with_errors_naming_them():
 
 # --- 5. contracts --------------------------------------------------------------------------
 
+
 def test_controller_ts_must_match_the_simulation():
     # On 82813f0: a 10 ms controller in a 1 ms simulation was accepted and ran 5x worse.
     c = control.PDGravity(PELICAN, Ts=0.01)
-    with pytest.raises(ValueError, match=r"controller's Ts = 0.01 s differs from the simulation's Ts = 0.001"):
+    with pytest.raises(
+        ValueError, match=r"controller's Ts = 0.01 s differs from the simulation's Ts = 0.001"
+    ):
         sim.simulate(PELICAN, c, sim.step(TARGET), 1.0)
     with pytest.raises(ValueError, match="job 0: the controller's Ts"):
         sim.simulate_batch([sim.Job(PELICAN, c, sim.step(TARGET), duration=0.1)])
     assert sim.simulate(PELICAN, c, sim.step(TARGET), 1.0, Ts=0.01).samples == 100
 
 
-@pytest.mark.parametrize("key,value,error", [
-    ("substeps", 1.5, TypeError), ("seed", 1.5, TypeError), ("seed", -1, ValueError),
-    ("substeps", True, TypeError), ("substeps", 0, ValueError),
-])
+@pytest.mark.parametrize(
+    "key,value,error",
+    [
+        ("substeps", 1.5, TypeError),
+        ("seed", 1.5, TypeError),
+        ("seed", -1, ValueError),
+        ("substeps", True, TypeError),
+        ("substeps", 0, ValueError),
+    ],
+)
 def test_integer_arguments_must_be_integers(key, value, error):
     # On 82813f0: 1.5 was truncated silently; a negative seed raised "RuntimeError: Unable to cast".
     with pytest.raises(error, match=key):
@@ -229,19 +259,25 @@ def test_integer_arguments_must_be_integers(key, value, error):
 
 
 def test_numpy_integers_are_integers():
-    r = sim.simulate(PELICAN, control.PDGravity(PELICAN), sim.step(TARGET), 0.01, substeps=np.int64(5),
-                     seed=np.uint32(3))
+    r = sim.simulate(
+        PELICAN, control.PDGravity(PELICAN), sim.step(TARGET), 0.01, substeps=np.int64(5), seed=np.uint32(3)
+    )
     assert r.samples == 10
 
 
 # --- 6. numerics ---------------------------------------------------------------------------
 
+
 @pytest.mark.parametrize("bound", [1e300, 1e101])
 def test_extreme_fuzzy_ranges_are_refused_at_construction(bound):
     # On 82813f0: +-1e300 ranges gave NaN or 0 while the report said a rule fired.
     s = fuzzy.System()
-    s.add_input("e", (-bound, bound), {"N": ("trimf", [-bound, -bound, 0]), "P": ("trimf", [0, bound, bound])})
-    s.add_output("u", (-bound, bound), {"N": ("trimf", [-bound, -bound, 0]), "P": ("trimf", [0, bound, bound])})
+    s.add_input(
+        "e", (-bound, bound), {"N": ("trimf", [-bound, -bound, 0]), "P": ("trimf", [0, bound, bound])}
+    )
+    s.add_output(
+        "u", (-bound, bound), {"N": ("trimf", [-bound, -bound, 0]), "P": ("trimf", [0, bound, bound])}
+    )
     s.add_rule("if e is N then u is N")
     s.add_rule("if e is P then u is P")
     with pytest.raises(ValueError, match="overflow|magnitude"):
@@ -254,8 +290,12 @@ def test_fuzzy_report_never_contradicts_the_output():
     # The largest accepted magnitudes evaluate to finite outputs in double; float refuses what it cannot hold.
     for bound in (1e100, 1e15, 1.0):
         s = fuzzy.System()
-        s.add_input("e", (-bound, bound), {"N": ("trimf", [-bound, -bound, 0]), "P": ("trimf", [0, bound, bound])})
-        s.add_output("u", (-bound, bound), {"N": ("trimf", [-bound, -bound, 0]), "P": ("trimf", [0, bound, bound])})
+        s.add_input(
+            "e", (-bound, bound), {"N": ("trimf", [-bound, -bound, 0]), "P": ("trimf", [0, bound, bound])}
+        )
+        s.add_output(
+            "u", (-bound, bound), {"N": ("trimf", [-bound, -bound, 0]), "P": ("trimf", [0, bound, bound])}
+        )
         s.add_rule("if e is N then u is N")
         s.add_rule("if e is P then u is P")
         for x in np.linspace(-bound, bound, 7):
@@ -273,8 +313,10 @@ def _singular_away_from_zero():
     # Link 1 massless, link 2 a point mass: det M = m2^2 l1^2 lc2^2 sin^2(theta2). With a
     # theta offset of pi/2 on joint 2, M is positive definite at q = 0 and singular at q2 = -pi/2.
     dh = [(0.0, 0.0, 0.5, 0.0), (math.pi / 2, 0.0, 0.5, 0.0)]
-    links = [{"mass": 1e-12, "com": [0, 0, 0], "inertia": np.zeros((3, 3))},
-             {"mass": 1.0, "com": [0, 0, 0], "inertia": np.zeros((3, 3))}]
+    links = [
+        {"mass": 1e-12, "com": [0, 0, 0], "inertia": np.zeros((3, 3))},
+        {"mass": 1.0, "com": [0, 0, 0], "inertia": np.zeros((3, 3))},
+    ]
     return models.serial_chain(dh, links, [0, -9.81, 0], [10, 10])
 
 
@@ -298,45 +340,54 @@ def test_rk4_with_huge_inputs_is_flagged():
 
 # --- 7. error hygiene ----------------------------------------------------------------------
 
+
 @pytest.mark.parametrize("value", [np.float32(30.0), np.float64(30.0), np.int64(30), [np.float32(30), 30]])
 def test_numpy_scalar_gains_are_accepted(value):
     c = control.PDGravity(PELICAN, Kp=value)
     assert c.params["Kp"] == [30.0, 30.0]
 
 
-@pytest.mark.parametrize("value,error", [("abc", ValueError), ([1, 2, 3], ValueError), ({"a": 1}, ValueError),
-                                         (None, ValueError)])
+@pytest.mark.parametrize(
+    "value,error", [("abc", ValueError), ([1, 2, 3], ValueError), ({"a": 1}, ValueError), (None, ValueError)]
+)
 def test_bad_gains_name_the_parameter(value, error):
     with pytest.raises(error, match="Kp"):
         control.PDGravity(PELICAN, Kp=value)
 
 
-@pytest.mark.parametrize("spec,error,match", [
-    ({}, ValueError, "no 'controller' key"),
-    ({"params": {}}, ValueError, "no 'controller' key"),
-    ({"controller": "pd-gravity", "params": [1, 2]}, TypeError, "'params' must be a dict"),
-    ({"controller": 3}, TypeError, "must be a name"),
-    ("pd-gravity", TypeError, "is a dict"),
-    ({"controller": "nope"}, ValueError, "unknown controller"),
-])
+@pytest.mark.parametrize(
+    "spec,error,match",
+    [
+        ({}, ValueError, "no 'controller' key"),
+        ({"params": {}}, ValueError, "no 'controller' key"),
+        ({"controller": "pd-gravity", "params": [1, 2]}, TypeError, "'params' must be a dict"),
+        ({"controller": 3}, TypeError, "must be a name"),
+        ("pd-gravity", TypeError, "is a dict"),
+        ({"controller": "nope"}, ValueError, "unknown controller"),
+    ],
+)
 def test_from_spec_errors(spec, error, match):
     with pytest.raises(error, match=match):
         control.from_spec(spec, PELICAN)
 
 
 def _cli(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "fuzzyarm", *args], capture_output=True, text=True, timeout=120,
-                          cwd=cwd)
+    return subprocess.run(
+        [sys.executable, "-m", "fuzzyarm", *args], capture_output=True, text=True, timeout=120, cwd=cwd
+    )
 
 
-@pytest.mark.parametrize("args,match", [
-    (["tune", "--target", "1,2,3"], "--target needs 2 values"),
-    (["tune", "--threads", "-1"], "--threads: must be >= 0"),
-    (["tune", "--seeds", "-1"], "seeds must be >= 0"),
-    (["tune", "--swarm", "0"], "--swarm: must be >= 1"),
-    (["tune", "--duration", "-1"], "--duration: must be positive"),
-    (["tune", "--out", "missing/dir/x.json"], "does not exist"),
-])
+@pytest.mark.parametrize(
+    "args,match",
+    [
+        (["tune", "--target", "1,2,3"], "--target needs 2 values"),
+        (["tune", "--threads", "-1"], "--threads: must be >= 0"),
+        (["tune", "--seeds", "-1"], "seeds must be >= 0"),
+        (["tune", "--swarm", "0"], "--swarm: must be >= 1"),
+        (["tune", "--duration", "-1"], "--duration: must be positive"),
+        (["tune", "--out", "missing/dir/x.json"], "does not exist"),
+    ],
+)
 def test_cli_user_errors_are_one_line_and_exit_2(args, match, tmp_path):
     # On 82813f0: tracebacks, or (--out missing/dir) the whole tuning ran and then failed.
     out = _cli("tune", "--iterations", "1", "--swarm", "2", *args[1:], cwd=tmp_path)
@@ -348,8 +399,22 @@ def test_cli_user_errors_are_one_line_and_exit_2(args, match, tmp_path):
 
 
 def test_tune_writes_its_gains_atomically(tmp_path):
-    out = _cli("tune", "--duration", "0.05", "--swarm", "2", "--iterations", "1", "--target", "0.3,0.1",
-               "--scenario", "certain", "--quiet", "--out", str(tmp_path / "g.json"))
+    out = _cli(
+        "tune",
+        "--duration",
+        "0.05",
+        "--swarm",
+        "2",
+        "--iterations",
+        "1",
+        "--target",
+        "0.3,0.1",
+        "--scenario",
+        "certain",
+        "--quiet",
+        "--out",
+        str(tmp_path / "g.json"),
+    )
     assert out.returncode == 0, out.stderr[-2000:]
     assert [p.name for p in tmp_path.iterdir()] == ["g.json"]  # no temporary left beside it
     spec = json.loads((tmp_path / "g.json").read_text())

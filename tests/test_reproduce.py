@@ -1,4 +1,5 @@
 """End to end: `fuzzyarm reproduce`, the fair experiment, its claims and the README's quote of them."""
+
 from __future__ import annotations
 
 import csv
@@ -10,19 +11,32 @@ import sys
 from pathlib import Path
 
 import pytest
-
 from fuzzyarm import claims, control, experiment, gains, report, reproduce, sim, tuning
 
 ROOT = Path(__file__).resolve().parents[1]
-FILES = ("runs.csv", "results.csv", "results.md", "claims.md", "fig2_tracking.png", "fig3_disturbance.png",
-         "torques.png", "uncertain.png", "pareto.png", "fuzzy_term.png")
+FILES = (
+    "runs.csv",
+    "results.csv",
+    "results.md",
+    "claims.md",
+    "fig2_tracking.png",
+    "fig3_disturbance.png",
+    "torques.png",
+    "uncertain.png",
+    "pareto.png",
+    "fuzzy_term.png",
+)
 
 
 @pytest.fixture(scope="module")
 def fresh_run(tmp_path_factory):
     out = tmp_path_factory.mktemp("reproduce") / "results"
-    proc = subprocess.run([sys.executable, "-m", "fuzzyarm", "reproduce", "--out", str(out)],
-                          capture_output=True, text=True, timeout=600)
+    proc = subprocess.run(
+        [sys.executable, "-m", "fuzzyarm", "reproduce", "--out", str(out)],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
     assert proc.returncode == 0, proc.stderr
     return out, proc
 
@@ -41,8 +55,13 @@ def test_reproduce_writes_tables_claims_and_figures(fresh_run):
     labels = {r["controller"] for r in rows}
     assert labels == set(experiment.CONTROLLERS)
     # the ablations the issue names are rows of the run
-    for label in ("Fuzzy MPD+G (7), theta = 0", "Fuzzy MPD+G (7), alpha literal eq. 30",
-                  "Fuzzy MPD+G (7), alpha off", "Fuzzy MPD+G (7), derivative kick", experiment.RETUNED):
+    for label in (
+        "Fuzzy MPD+G (7), theta = 0",
+        "Fuzzy MPD+G (7), alpha literal eq. 30",
+        "Fuzzy MPD+G (7), alpha off",
+        "Fuzzy MPD+G (7), derivative kick",
+        experiment.RETUNED,
+    ):
         assert label in labels
     # every disturbed condition of the paper's cases has 20 paired draws, the same seeds for everyone
     seeds = {}
@@ -90,8 +109,15 @@ def test_mujoco_plant_gives_the_same_rows(second_run):
     """The MuJoCo path of reproduce on a few cases: the same metrics as our integrator."""
     pytest.importorskip("mujoco")
     _, result = second_run
-    cases = [c for c in result["cases"] if c.group == "paper" and c.step == "small" and c.plant == "certain"
-             and c.controller in ("PD+G", experiment.PROPOSED) and c.seed in (None, experiment.SEED_BASE)]
+    cases = [
+        c
+        for c in result["cases"]
+        if c.group == "paper"
+        and c.step == "small"
+        and c.plant == "certain"
+        and c.controller in ("PD+G", experiment.PROPOSED)
+        and c.seed in (None, experiment.SEED_BASE)
+    ]
     assert len(cases) == 6
     table = experiment.load_gains()
     ours, _, _ = experiment.simulate_cases(cases, table)
@@ -112,7 +138,9 @@ def test_readme_quotes_the_claims_of_a_fresh_run(fresh_run):
     readme = (ROOT / "README.md").read_text()
     m = re.search(r"<!-- claims:begin -->\n(.*?)<!-- claims:end -->", readme, re.S)
     assert m, "README has no claims block"
-    assert m.group(1) == (out / "claims.md").read_text(), "README's claims differ from a fresh run: copy claims.md"
+    assert m.group(1) == (out / "claims.md").read_text(), (
+        "README's claims differ from a fresh run: copy claims.md"
+    )
     assert (ROOT / "docs" / "results" / "claims.md").read_text() == (out / "claims.md").read_text()
 
 
@@ -130,13 +158,18 @@ def test_every_shipped_gains_file_reproduces_its_cost():
         problem = tuning.TuningProblem.from_dict(spec["problem"])
         assert problem.effort_weight == w, label
         controller, fixed = gains.TUNED.get(label) or gains.ABLATION_RETUNED[label]
-        assert problem.controller == controller and all(spec["params"][k] == v or [v] * 2 == spec["params"][k]
-                                                         for k, v in fixed.items()), label
+        assert problem.controller == controller and all(
+            spec["params"][k] == v or [v] * 2 == spec["params"][k] for k, v in fixed.items()
+        ), label
         # same build: bit for bit; a rebuilt core may change the last bits
-        assert problem.evaluate_params([spec["params"]])[0] == pytest.approx(spec["cost"], rel=1e-9), (label, w)
+        assert problem.evaluate_params([spec["params"]])[0] == pytest.approx(spec["cost"], rel=1e-9), (
+            label,
+            w,
+        )
         assert spec["command"].startswith("fuzzyarm tune"), label
-        assert spec["bounds_hit"] == tuning.bounds_hit(problem.free, [p.to_search(spec["tuned"][p.label])
-                                                                      for p in problem.free]), label
+        assert spec["bounds_hit"] == tuning.bounds_hit(
+            problem.free, [p.to_search(spec["tuned"][p.label]) for p in problem.free]
+        ), label
         # the same tuner, cost, cases and budget for everyone
         assert {k: spec["budget"][k] for k in gains.BUDGET} == gains.BUDGET, label
         assert spec["problem"]["cases"] == gains.load("PD+G", 0.0)["problem"]["cases"], label
@@ -164,7 +197,9 @@ def test_gains_for_any_controller(tmp_path):
     assert table[("PD+G", 0.0)]["params"]["Kp"] == [11.0, 3.0]
     assert table[(experiment.PROPOSED, 0.0)] == gains.load(experiment.PROPOSED, 0.0)
     both = tmp_path / "all.json"
-    both.write_text(json.dumps({"controllers": {"CTC": dict(gains.load("CTC", 0.0), params={"Kp": 50.0, "Kv": 9.0})}}))
+    both.write_text(
+        json.dumps({"controllers": {"CTC": dict(gains.load("CTC", 0.0), params={"Kp": 50.0, "Kv": 9.0})}})
+    )
     assert experiment.load_gains([both])[("CTC", 0.0)]["params"] == {"Kp": 50.0, "Kv": 9.0}
     folder = tmp_path / "folder"
     folder.mkdir()
@@ -174,14 +209,34 @@ def test_gains_for_any_controller(tmp_path):
     assert control.make(name, sim.scenario("certain")[0], **params).params["Kp"] == [11.0, 3.0]
 
 
-@pytest.mark.parametrize("content,message", [("{}", "no 'controller' entry"), ("[1, 2]", "not a gains object"),
-                                             ('{"controller": "pid", "params": {}}', "no gains in 'params'"),
-                                             ("not json", "cannot read --gains")])
+@pytest.mark.parametrize(
+    "content,message",
+    [
+        ("{}", "no 'controller' entry"),
+        ("[1, 2]", "not a gains object"),
+        ('{"controller": "pid", "params": {}}', "no gains in 'params'"),
+        ("not json", "cannot read --gains"),
+    ],
+)
 def test_gains_files_without_gains_are_refused(tmp_path, content, message):
     bad = tmp_path / "gains.json"
     bad.write_text(content)
-    proc = subprocess.run([sys.executable, "-m", "fuzzyarm", "reproduce", "--out", str(tmp_path / "o"),
-                           "--gains", str(bad), "--no-plots"], capture_output=True, text=True, timeout=300)
+    proc = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "fuzzyarm",
+            "reproduce",
+            "--out",
+            str(tmp_path / "o"),
+            "--gains",
+            str(bad),
+            "--no-plots",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert proc.returncode == 2
     assert message in proc.stderr and proc.stderr.count("\n") == 1
     assert not (tmp_path / "o").exists()  # refused before any work
@@ -194,7 +249,7 @@ def test_power_reading_of_the_disturbance():
     amp = experiment.disturbance_sigma(plant, q, "torque", "amplitude", 1e-3)
     power = experiment.disturbance_sigma(plant, q, "torque", "power", 1e-2)
     assert amp == pytest.approx(0.4 * U)
-    assert power ** 2 * 1e-2 == pytest.approx(0.4 * U ** 2)  # variance = Simulink power / Tn
+    assert power**2 * 1e-2 == pytest.approx(0.4 * U**2)  # variance = Simulink power / Tn
 
 
 def test_formatting_for_people():
@@ -240,7 +295,11 @@ def test_an_interrupted_run_leaves_no_half_file_and_no_manifest(tmp_path, monkey
 def test_an_unwritable_out_fails_before_any_work(tmp_path):
     blocker = tmp_path / "file"
     blocker.write_text("not a folder")
-    proc = subprocess.run([sys.executable, "-m", "fuzzyarm", "reproduce", "--out", str(blocker / "sub")],
-                          capture_output=True, text=True, timeout=120)
+    proc = subprocess.run(
+        [sys.executable, "-m", "fuzzyarm", "reproduce", "--out", str(blocker / "sub")],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert proc.returncode == 2
     assert "simulating" not in proc.stderr and proc.stderr.count("\n") == 1, proc.stderr

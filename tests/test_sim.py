@@ -1,9 +1,9 @@
 """The simulator from Python: batch == serial bit for bit, disturbance definition, scenarios."""
+
 from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from fuzzyarm import control, models, sim
 
 Q_D = np.array([np.pi / 10, np.pi / 30])
@@ -16,17 +16,37 @@ def _jobs(n=8):
         name = list(control.CONTROLLERS)[i % len(control.CONTROLLERS)]
         inj = ("none", "torque", "reference")[i % 3]
         sigma = 0.0 if inj == "none" else sim.paper_disturbance(plant, Q_D, inj)
-        jobs.append(sim.Job(plant, control.make(name, model), sim.step(Q_D), 1.0, injection=inj,
-                            disturbance_sigma=sigma, seed=i, measurement_sigma_q=1e-4))
+        jobs.append(
+            sim.Job(
+                plant,
+                control.make(name, model),
+                sim.step(Q_D),
+                1.0,
+                injection=inj,
+                disturbance_sigma=sigma,
+                seed=i,
+                measurement_sigma_q=1e-4,
+            )
+        )
     return jobs
 
 
 def test_batch_on_two_threads_equals_serial_bit_for_bit():
     jobs = _jobs()
     parallel = sim.simulate_batch(jobs, threads=2)
-    serial = [sim.simulate(j.plant, j.controller, j.reference, j.duration, injection=j.injection,
-                           disturbance_sigma=j.disturbance_sigma, seed=j.seed,
-                           measurement_sigma_q=j.measurement_sigma_q) for j in jobs]
+    serial = [
+        sim.simulate(
+            j.plant,
+            j.controller,
+            j.reference,
+            j.duration,
+            injection=j.injection,
+            disturbance_sigma=j.disturbance_sigma,
+            seed=j.seed,
+            measurement_sigma_q=j.measurement_sigma_q,
+        )
+        for j in jobs
+    ]
     for a, b in zip(parallel, serial):
         for name in ("q", "qd", "torque", "disturbance"):
             np.testing.assert_array_equal(np.asarray(getattr(a, name)), np.asarray(getattr(b, name)))
@@ -46,12 +66,20 @@ def test_seeded_runs_repeat_and_differ_across_seeds():
 
 def test_paper_disturbance_is_forty_percent_of_the_input_signal():
     _, plant = sim.scenario("certain")
-    np.testing.assert_allclose(sim.paper_disturbance(plant, Q_D, "torque"),
-                               0.4 * np.abs(plant.gravity(Q_D)), rtol=1e-15)
+    np.testing.assert_allclose(
+        sim.paper_disturbance(plant, Q_D, "torque"), 0.4 * np.abs(plant.gravity(Q_D)), rtol=1e-15
+    )
     np.testing.assert_allclose(sim.paper_disturbance(plant, Q_D, "reference"), 0.4 * np.abs(Q_D), rtol=1e-15)
     # The torque disturbance a run applies has that standard deviation (Tn = Ts = 1 ms).
-    r = sim.simulate(plant, control.PDGravity(plant), sim.step(Q_D), 20.0, injection="torque",
-                     disturbance_sigma=sim.paper_disturbance(plant, Q_D, "torque"), seed=11)
+    r = sim.simulate(
+        plant,
+        control.PDGravity(plant),
+        sim.step(Q_D),
+        20.0,
+        injection="torque",
+        disturbance_sigma=sim.paper_disturbance(plant, Q_D, "torque"),
+        seed=11,
+    )
     d = np.asarray(r.disturbance)
     n = d.shape[0]
     sd = d.std(axis=0)
@@ -76,8 +104,9 @@ def test_uncertain_scenario_is_heavier_and_more_damped():
     model, plant = sim.scenario("uncertain")
     q = np.array([0.4, 0.9])
     assert plant.mass_matrix(q)[1, 1] > model.mass_matrix(q)[1, 1]
-    np.testing.assert_allclose(plant.gravity(q)[1] - model.gravity(q)[1], 2.0 * 9.81 * 0.26 * np.sin(q.sum()),
-                               rtol=1e-12)
+    np.testing.assert_allclose(
+        plant.gravity(q)[1] - model.gravity(q)[1], 2.0 * 9.81 * 0.26 * np.sin(q.sum()), rtol=1e-12
+    )
     qd = np.array([1.0, -2.0])
     np.testing.assert_allclose(plant.friction(qd), 1.2 * model.friction(qd), rtol=1e-12)
     assert np.all(model.friction(qd) != 0)

@@ -1,22 +1,29 @@
 """Band-limited white noise and the PCG64 source, checked against numpy / scipy and the definition."""
+
 from __future__ import annotations
 
 import numpy as np
 import pytest
-from scipy import signal
-
 from fuzzyarm import _core, sim
+from scipy import signal
 
 N = 100_000
 
 
-@pytest.mark.parametrize("seed,stream,substream", [(0, 0, 0), (42, 3, 1), (2**64 - 1, 2**62, 2**63 + 5), (7, 0, 9)])
+@pytest.mark.parametrize(
+    "seed,stream,substream", [(0, 0, 0), (42, 3, 1), (2**64 - 1, 2**62, 2**63 + 5), (7, 0, 9)]
+)
 def test_pcg64_matches_numpy(seed, stream, substream):
     """Our PCG64 (XSL-RR 128/64) equals numpy's PCG64 loaded with the same (state, inc)."""
     state, inc = _core.sim.pcg64_state(seed, stream, substream)
     assert inc % 2 == 1 and inc >> 1 == (stream << 64) | substream
     bg = np.random.PCG64()
-    bg.state = {"bit_generator": "PCG64", "state": {"state": state, "inc": inc}, "has_uint32": 0, "uinteger": 0}
+    bg.state = {
+        "bit_generator": "PCG64",
+        "state": {"state": state, "inc": inc},
+        "has_uint32": 0,
+        "uinteger": 0,
+    }
     np.testing.assert_array_equal(_core.sim.pcg64_raw(seed, stream, substream, 1000), bg.random_raw(1000))
 
 
@@ -26,6 +33,7 @@ def test_standard_normal_distribution():
     assert abs(z.var(ddof=1) - 1) < 4 * np.sqrt(2 / N)
     # Kolmogorov-Smirnov against the normal CDF (scipy as oracle), alpha = 1e-4.
     from scipy import stats
+
     assert stats.kstest(z, "norm").pvalue > 1e-4
     np.testing.assert_array_equal(z, _core.sim.standard_normal(5, 0, 0, N))
 
@@ -46,7 +54,7 @@ def test_flat_spectrum_up_to_nyquist_and_level_is_power():
     x = _core.sim.noise_samples(N, tn, power=np.array([power]), seed=11)[:, 0]
     f, pxx = signal.welch(x, fs=1 / tn, nperseg=256)
     band = pxx[1:-1]  # drop DC and Nyquist bins (half weight in one-sided PSD)
-    lower, upper = band[: len(band) // 2], band[len(band) // 2:]
+    lower, upper = band[: len(band) // 2], band[len(band) // 2 :]
     # ~780 averaged half-overlapping segments: the half-band means have ~1 % relative error.
     assert lower.mean() / upper.mean() == pytest.approx(1.0, abs=0.05)
     assert band.mean() == pytest.approx(2 * power, rel=0.05)

@@ -1,13 +1,13 @@
 """fuzzyarm.stats against SciPy (an independent implementation of the t distribution)."""
+
 from __future__ import annotations
 
 import math
 
 import numpy as np
 import pytest
-from scipy import stats as sps
-
 from fuzzyarm import stats
+from scipy import stats as sps
 
 
 @pytest.mark.parametrize("df", [1, 2, 3, 5, 9, 19, 30, 179, 1000])
@@ -21,7 +21,12 @@ def test_mean_interval_matches_scipy():
     x = rng.normal(2.0, 0.5, 20)
     ci = stats.mean_interval(x)
     low, high = sps.t.interval(0.95, len(x) - 1, loc=x.mean(), scale=sps.sem(x))
-    assert (ci.value, ci.low, ci.high, ci.n) == (pytest.approx(x.mean()), pytest.approx(low), pytest.approx(high), 20)
+    assert (ci.value, ci.low, ci.high, ci.n) == (
+        pytest.approx(x.mean()),
+        pytest.approx(low),
+        pytest.approx(high),
+        20,
+    )
 
 
 def test_ratio_interval_is_the_geometric_mean_of_paired_ratios():

@@ -2,6 +2,7 @@
 controller-tuning cost, executors (Dask LocalCluster), the CLI and the shipped gains.
 
 Budgets are small (2 cores): the whole file runs in well under 3 minutes."""
+
 from __future__ import annotations
 
 import json
@@ -10,7 +11,6 @@ from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import pytest
-
 from fuzzyarm import control, sim, tuning
 
 # ----------------------------------------------------------------------------- test functions
@@ -30,7 +30,7 @@ def rosenbrock(X):  # minimum 0 at (1, ..., 1)
 
 def rastrigin(X):  # minimum 0 at 0; local minima near every integer point
     X = np.atleast_2d(X)
-    return 10.0 * X.shape[1] + np.sum(X ** 2 - 10.0 * np.cos(2.0 * np.pi * X), axis=1)
+    return 10.0 * X.shape[1] + np.sum(X**2 - 10.0 * np.cos(2.0 * np.pi * X), axis=1)
 
 
 def box(d, half=5.12):
@@ -42,7 +42,7 @@ def box(d, half=5.12):
 
 def test_constriction_value_and_paper_sign():
     phi = 4.1
-    expected = 2.0 / abs(2.0 - phi - math.sqrt(phi ** 2 - 4.0 * phi))
+    expected = 2.0 / abs(2.0 - phi - math.sqrt(phi**2 - 4.0 * phi))
     assert tuning.constriction(2.05, 2.05) == pytest.approx(0.7298437881, abs=1e-10)
     assert tuning.constriction(2.05, 2.05) == pytest.approx(expected, rel=1e-15)
     # eq. 21 as printed (no absolute value) is negative for every phi > 4
@@ -107,14 +107,17 @@ def test_gradient_descent_smooth(d):
 
 def test_gradient_descent_projects_onto_bounds():
     # the unconstrained optimum SHIFT[:2] = (1.234, -2.5) lies outside [0, 1]^2: KKT point (1, 0)
-    res = tuning.gradient_descent(sphere, (np.zeros(2), np.ones(2)), x0=np.array([0.2, 0.9]), max_iterations=200)
+    res = tuning.gradient_descent(
+        sphere, (np.zeros(2), np.ones(2)), x0=np.array([0.2, 0.9]), max_iterations=200
+    )
     assert np.allclose(res.x, [1.0, 0.0], atol=1e-9)
-    assert res.cost == pytest.approx(0.234 ** 2 + 2.5 ** 2, rel=1e-9)
+    assert res.cost == pytest.approx(0.234**2 + 2.5**2, rel=1e-9)
 
 
 def test_gradient_descent_budget_cap():
-    res = tuning.gradient_descent(rosenbrock, box(3), x0=np.full(3, -1.2), max_iterations=10 ** 6,
-                                  max_evaluations=500)
+    res = tuning.gradient_descent(
+        rosenbrock, box(3), x0=np.full(3, -1.2), max_iterations=10**6, max_evaluations=500
+    )
     assert res.evaluations <= 500
 
 
@@ -166,7 +169,9 @@ def test_bounds_are_respected(mode):
     lo, hi = np.array([-1.0, -1.0, 0.0]), np.array([1.0, 1.0, 0.5])
     for seed in range(3):
         rec = Recorder(lambda X, k: np.sum((X - np.array([10.0, -10.0, 0.25])) ** 2, axis=1))
-        res = tuning.pso(rec, (lo, hi), swarm=10, iterations=400, seed=seed, bounds_mode=mode, velocity_fraction=1.0)
+        res = tuning.pso(
+            rec, (lo, hi), swarm=10, iterations=400, seed=seed, bounds_mode=mode, velocity_fraction=1.0
+        )
         pts = np.vstack(rec.calls)
         assert np.all(pts >= lo) and np.all(pts <= hi)
         assert np.allclose(res.x[:2], [1.0, -1.0], atol=1e-6)
@@ -252,7 +257,8 @@ def test_cost_matches_its_definition():
     sigma = sim.paper_disturbance(plant, q, "torque", 0.4)
     runs = [sim.simulate(plant, ctl, sim.step(q), 1.5)] + [
         sim.simulate(plant, ctl, sim.step(q), 1.5, injection="torque", disturbance_sigma=sigma, seed=s)
-        for s in (1, 2)]
+        for s in (1, 2)
+    ]
 
     def per_run(r):
         sat = np.any(np.asarray(r.saturated_mask), axis=1).mean() if np.ndim(r.saturated_mask) == 2 else 0.0
@@ -264,9 +270,14 @@ def test_cost_matches_its_definition():
 
 def test_divergence_is_penalised():
     # Kv at its floor with huge Kp and no filter damping: an unstable loop must cost >= the penalty
-    p = tuning.pelican_problem(TARGETS[1:], ("certain",), duration=1.0,
-                               free=[tuning.Param("Kp", 1.0, 1e7, log=True), tuning.Param("Kv", 0.0, 1.0)],
-                               fixed={"tuning_mode": "off", "theta": 0.0}, divergence_limit=50.0)
+    p = tuning.pelican_problem(
+        TARGETS[1:],
+        ("certain",),
+        duration=1.0,
+        free=[tuning.Param("Kp", 1.0, 1e7, log=True), tuning.Param("Kv", 0.0, 1.0)],
+        fixed={"tuning_mode": "off", "theta": 0.0},
+        divergence_limit=50.0,
+    )
     good, bad = p.cost_function()(np.array([[2.0, 0.5], [7.0, 0.0]]))
     assert good < 10 and bad >= 1e3
 
@@ -304,17 +315,39 @@ def test_dask_local_cluster_equals_serial(tmp_path):
     distributed = pytest.importorskip("distributed")
     p = small_problem(scenarios=("certain", "disturbed"), targets=TARGETS[:1], duration=1.0)
     serial = tuning.tune(p, seed=4, swarm=6, iterations=2)
-    with distributed.LocalCluster(n_workers=2, processes=True, threads_per_worker=1,
-                                  dashboard_address=None) as cluster, distributed.Client(cluster) as client:
-        remote = tuning.tune(p, seed=4, swarm=6, iterations=2, executor=client.get_executor(), chunks=4, threads=1)
+    with (
+        distributed.LocalCluster(
+            n_workers=2, processes=True, threads_per_worker=1, dashboard_address=None
+        ) as cluster,
+        distributed.Client(cluster) as client,
+    ):
+        remote = tuning.tune(
+            p, seed=4, swarm=6, iterations=2, executor=client.get_executor(), chunks=4, threads=1
+        )
         from fuzzyarm import cli
 
-        argv = ["tune", "--scenario", "certain", "--target", "pi/10,pi/30", "--duration", "0.5", "--swarm", "4",
-                "--iterations", "1", "--quiet"]
+        argv = [
+            "tune",
+            "--scenario",
+            "certain",
+            "--target",
+            "pi/10,pi/30",
+            "--duration",
+            "0.5",
+            "--swarm",
+            "4",
+            "--iterations",
+            "1",
+            "--quiet",
+        ]
         assert cli.main(argv + ["--dask", cluster.scheduler_address, "--out", str(tmp_path / "d.json")]) == 0
     assert cli.main(argv + ["--out", str(tmp_path / "s.json")]) == 0
     d, s = (json.loads((tmp_path / n).read_text()) for n in ("d.json", "s.json"))
-    assert d["params"] == s["params"] and d["cost"] == s["cost"] and d["budget"]["dask"] == cluster.scheduler_address
+    assert (
+        d["params"] == s["params"]
+        and d["cost"] == s["cost"]
+        and d["budget"]["dask"] == cluster.scheduler_address
+    )
     assert np.array_equal(serial.x, remote.x)
     assert serial.cost == remote.cost and serial.history == remote.history
     assert serial.simulations == remote.simulations
@@ -336,8 +369,12 @@ def test_pso_no_worse_than_pyswarms_same_budget():
         assert f.evaluations == swarm * gens
         g = p.cost_function()
         np.random.seed(seed)
-        opt = ps.single.GlobalBestPSO(n_particles=swarm, dimensions=len(lo),
-                                      options={"c1": chi * 2.05, "c2": chi * 2.05, "w": chi}, bounds=(lo, hi))
+        opt = ps.single.GlobalBestPSO(
+            n_particles=swarm,
+            dimensions=len(lo),
+            options={"c1": chi * 2.05, "c2": chi * 2.05, "w": chi},
+            bounds=(lo, hi),
+        )
         cost, _ = opt.optimize(g, iters=gens, verbose=False)
         assert g.evaluations == swarm * gens
         theirs.append(cost)
@@ -351,9 +388,29 @@ def test_cli_tune_writes_a_usable_spec(tmp_path, capsys):
     from fuzzyarm import cli
 
     out = tmp_path / "g.json"
-    rc = cli.main(["tune", "--method", "gdo", "--scenario", "certain", "--scenario", "disturbed",
-                   "--target", "pi/10,pi/30", "--seeds", "1", "--duration", "1.0", "--swarm", "4",
-                   "--iterations", "1", "--out", str(out)])
+    rc = cli.main(
+        [
+            "tune",
+            "--method",
+            "gdo",
+            "--scenario",
+            "certain",
+            "--scenario",
+            "disturbed",
+            "--target",
+            "pi/10,pi/30",
+            "--seeds",
+            "1",
+            "--duration",
+            "1.0",
+            "--swarm",
+            "4",
+            "--iterations",
+            "1",
+            "--out",
+            str(out),
+        ]
+    )
     assert rc == 0
     err = capsys.readouterr().err
     assert "gradient descent optimization" in err and "sim/s" in err and "best cost" in err
@@ -382,15 +439,19 @@ def test_shipped_gains():
     control.from_spec(doc, sim.scenario("certain")[0])
     problem = tuning.TuningProblem.from_dict(doc["problem"])
     assert {tuple(c.q_target) for c in problem.cases} == set(TARGETS)
-    assert {(c.plant, c.injection) for c in problem.cases} == {("certain", "none"), ("uncertain", "none"),
-                                                                ("certain", "torque")}
+    assert {(c.plant, c.injection) for c in problem.cases} == {
+        ("certain", "none"),
+        ("uncertain", "none"),
+        ("certain", "torque"),
+    }
     # same cost up to rounding (a rebuilt C++ core may change the last bits; same build: bit for bit)
     assert problem.evaluate_params([doc["params"]])[0] == pytest.approx(doc["cost"], rel=1e-9)
     assert doc["cost"] < problem.evaluate_params([problem.base_params()])[0]
     with pytest.raises(ValueError, match="not a gains file"):
         bad = dict(doc)
         del bad["params"]
-        import tempfile, pathlib
+        import pathlib
+        import tempfile
 
         path = pathlib.Path(tempfile.mkdtemp()) / "bad.json"
         path.write_text(json.dumps(bad))

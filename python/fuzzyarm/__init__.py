@@ -5,6 +5,7 @@ this package adds construction helpers, file formats, tuning, plotting and the
 command line. Submodules (``fuzzyarm.models``, ``fuzzyarm.fuzzy``, ``fuzzyarm.control``,
 ``fuzzyarm.sim``, ``fuzzyarm.tuning``) are imported on first use.
 """
+
 from __future__ import annotations
 
 import importlib
@@ -12,8 +13,23 @@ import importlib
 from . import _core
 
 __version__ = _core.__version__
-_SUBMODULES = ("models", "fuzzy", "control", "sim", "metrics", "tuning", "gains", "stats", "experiment", "claims", "report",
-               "reproduce", "plotting", "mujoco", "cli")
+_SUBMODULES = (
+    "models",
+    "fuzzy",
+    "control",
+    "sim",
+    "metrics",
+    "tuning",
+    "gains",
+    "stats",
+    "experiment",
+    "claims",
+    "report",
+    "reproduce",
+    "plotting",
+    "mujoco",
+    "cli",
+)
 
 
 def __getattr__(name: str):

@@ -1,4 +1,5 @@
 """The ``fuzzyarm`` command line (``fuzzyarm --help``)."""
+
 from __future__ import annotations
 
 import argparse
@@ -67,4 +68,3 @@ def main(argv: list[str] | None = None) -> int:
 
 if __name__ == "__main__":
     sys.exit(main())
-

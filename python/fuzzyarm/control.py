@@ -25,6 +25,7 @@ a Params object (used whole) or keyword parameters (over the arm's defaults);
 (``pid``...) is its class's ``name`` attribute; :class:`fuzzyarm.spec.ControllerSpec` pairs it
 with parameters and a label.
 """
+
 from __future__ import annotations
 
 from typing import Any, Callable
@@ -37,9 +38,23 @@ from .spec import ControllerSpec
 _cc = _core.control
 
 __all__ = [
-    "PID", "PDGravity", "ComputedTorque", "ModifiedPDGravity", "FuzzyPDGravity",
-    "CONTROLLERS", "make", "to_spec", "from_spec", "params_class", "default_params", "ControllerSpec",
-    "DISCRETIZATIONS", "RULE_BASES", "INERTIA_ESTIMATES", "TUNING_MODES", "boundary_derivative_coefficients",
+    "PID",
+    "PDGravity",
+    "ComputedTorque",
+    "ModifiedPDGravity",
+    "FuzzyPDGravity",
+    "CONTROLLERS",
+    "make",
+    "to_spec",
+    "from_spec",
+    "params_class",
+    "default_params",
+    "ControllerSpec",
+    "DISCRETIZATIONS",
+    "RULE_BASES",
+    "INERTIA_ESTIMATES",
+    "TUNING_MODES",
+    "boundary_derivative_coefficients",
     "boundary_derivative_response",
 ]
 

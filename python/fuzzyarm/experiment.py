@@ -7,20 +7,21 @@
 * the runs: one C++ batch per chunk of cases, reduced to one row of metrics per run;
 * summaries over seeds and the paired ratios the claims are made of (:mod:`fuzzyarm.stats`).
 """
+
 from __future__ import annotations
 
 import dataclasses
 import json
 import math
 import os
+from collections.abc import Iterable, Sequence
 from pathlib import Path
-from typing import Callable, Iterable, Optional, Sequence
+from typing import Callable
 
 import numpy as np
 
 from . import gains, metrics, sim, stats
 from .spec import ControllerSpec
-
 
 # --------------------------------------------------------------------------- what is compared
 
@@ -42,8 +43,11 @@ CONTROLLERS = TUNED + (RETUNED,) + tuple(ABLATIONS) + (UNTUNED,)
 # --------------------------------------------------------------------------- the cases
 
 STEPS = {"small": (math.pi / 10, math.pi / 30), "large": (math.pi / 2, math.pi / 4)}
-HELD_OUT_STEPS = {"h1": (math.pi / 4, math.pi / 6), "h2": (-math.pi / 6, math.pi / 3),
-                  "h3": (math.pi / 3, -math.pi / 4)}
+HELD_OUT_STEPS = {
+    "h1": (math.pi / 4, math.pi / 6),
+    "h2": (-math.pi / 6, math.pi / 3),
+    "h3": (math.pi / 3, -math.pi / 4),
+}
 PAPER_PLANTS = ("certain", "uncertain")
 HELD_OUT_PLANTS = ("certain", "payload 1 kg", "payload 3 kg")
 DURATION = 3.0
@@ -65,17 +69,25 @@ class Case:
     step: str
     plant: str
     disturbance: str  # none | torque | reference
-    reading: str      # amplitude | power ("-" without disturbance)
+    reading: str  # amplitude | power ("-" without disturbance)
     Tn: float
-    seed: Optional[int]
+    seed: int | None
     controller: str
     effort_weight: float = 0.0
 
     @property
     def condition(self) -> tuple:
         """Everything but the seed: the runs a mean over seeds is taken over."""
-        return (self.group, self.step, self.plant, self.disturbance, self.reading, self.Tn, self.controller,
-                self.effort_weight)
+        return (
+            self.group,
+            self.step,
+            self.plant,
+            self.disturbance,
+            self.reading,
+            self.Tn,
+            self.controller,
+            self.effort_weight,
+        )
 
 
 def q_target(step: str) -> tuple:
@@ -90,8 +102,11 @@ def _disturbed(group, step, plant, controller, seeds, injection, reading="amplit
     return [Case(group, step, plant, injection, reading, Tn, s, controller, w) for s in seeds]
 
 
-def build_cases(seeds: int = SEEDS, groups: Sequence[str] = ("paper", "held-out", "readings", "pareto"),
-                controllers: Sequence[str] = CONTROLLERS) -> list:
+def build_cases(
+    seeds: int = SEEDS,
+    groups: Sequence[str] = ("paper", "held-out", "readings", "pareto"),
+    controllers: Sequence[str] = CONTROLLERS,
+) -> list:
     cases = []
     ss = _seeds(seeds)
     for c in controllers:
@@ -117,8 +132,9 @@ def build_cases(seeds: int = SEEDS, groups: Sequence[str] = ("paper", "held-out"
                 for step in HELD_OUT_STEPS:
                     for plant in HELD_OUT_PLANTS:
                         cases.append(Case("pareto", step, plant, "none", "-", DEFAULT_TN, None, c, w))
-                    cases += _disturbed("pareto", step, "certain", c, _seeds(min(seeds, PARETO_SEEDS)), "torque",
-                                        w=w)
+                    cases += _disturbed(
+                        "pareto", step, "certain", c, _seeds(min(seeds, PARETO_SEEDS)), "torque", w=w
+                    )
     return cases
 
 
@@ -128,12 +144,17 @@ def plants() -> dict:
     ``payload 1 kg`` / ``payload 3 kg`` only the mass (held out)."""
     model, certain = sim.scenario("certain")
     _, uncertain = sim.scenario("uncertain")
-    return {"certain": (model, certain), "uncertain": (model, uncertain),
-            "payload 1 kg": (model, model.with_tip_payload(1.0)), "payload 3 kg": (model, model.with_tip_payload(3.0))}
+    return {
+        "certain": (model, certain),
+        "uncertain": (model, uncertain),
+        "payload 1 kg": (model, model.with_tip_payload(1.0)),
+        "payload 3 kg": (model, model.with_tip_payload(3.0)),
+    }
 
 
-def disturbance_sigma(plant, q_target, injection: str, reading: str, Tn: float,
-                      fraction: float = DISTURBANCE_FRACTION) -> np.ndarray:
+def disturbance_sigma(
+    plant, q_target, injection: str, reading: str, Tn: float, fraction: float = DISTURBANCE_FRACTION
+) -> np.ndarray:
     """sigma of the band-limited white noise for one reading of the paper's "40 %":
     ``amplitude``: sigma = fraction U; ``power``: Simulink noise power P = fraction U^2, whose
     samples have variance P / Tn, so sigma = U sqrt(fraction / Tn). U as in
@@ -147,6 +168,7 @@ def disturbance_sigma(plant, q_target, injection: str, reading: str, Tn: float,
 
 
 # --------------------------------------------------------------------------- gains
+
 
 def load_gains(sources: Sequence[str | os.PathLike] = ()) -> dict:
     """{(label, effort weight): spec}: the shipped gains, replaced by those in ``sources``
@@ -176,8 +198,10 @@ def load_gains(sources: Sequence[str | os.PathLike] = ()) -> dict:
         if isinstance(doc, dict) and isinstance(doc.get("controllers"), dict):
             for label, spec in doc["controllers"].items():
                 if label not in CONTROLLERS or label in ABLATIONS or label == UNTUNED:
-                    raise ValueError(f"--gains {path}: unknown controller label {label!r}; "
-                                     f"known: {', '.join([*TUNED, RETUNED])}")
+                    raise ValueError(
+                        f"--gains {path}: unknown controller label {label!r}; "
+                        f"known: {', '.join([*TUNED, RETUNED])}"
+                    )
                 checked = gains.tuning.parse_gains(json.dumps(spec), f"{path}: {label}")
                 table[(label, float(spec.get("problem", {}).get("effort_weight", 0.0)))] = checked
             continue
@@ -185,8 +209,10 @@ def load_gains(sources: Sequence[str | os.PathLike] = ()) -> dict:
         table[(_label_of(spec, path), float(spec.get("problem", {}).get("effort_weight", 0.0)))] = spec
     missing = [gains.file_name(label, w) for label, w in gains.entries() if (label, w) not in table]
     if missing:
-        raise FileNotFoundError(f"no gains for {len(missing)} controllers ({', '.join(missing[:3])}, ...); "
-                                "make them with `fuzzyarm tune-all` and pass the folder with --gains")
+        raise FileNotFoundError(
+            f"no gains for {len(missing)} controllers ({', '.join(missing[:3])}, ...); "
+            "make them with `fuzzyarm tune-all` and pass the folder with --gains"
+        )
     return table
 
 
@@ -212,8 +238,9 @@ def _label_of(spec: dict, path) -> str:
 UNTUNED_SPEC = ControllerSpec("fuzzy-pd-gravity", {"rule_base": "7"}, UNTUNED)
 
 
-def controller_spec(label: str, table: dict, effort_weight: float = 0.0,
-                    defaults: bool = False) -> ControllerSpec:
+def controller_spec(
+    label: str, table: dict, effort_weight: float = 0.0, defaults: bool = False
+) -> ControllerSpec:
     """The spec (controller, parameters, ``label``) of a label of :data:`CONTROLLERS`: its tuned
     gains from ``table`` (or, with ``defaults``, only its fixed parameters over the documented
     defaults); an ablation is the proposed controller's spec with one part changed."""
@@ -236,6 +263,7 @@ def controller_params(label: str, table: dict, effort_weight: float = 0.0, defau
 
 # --------------------------------------------------------------------------- running
 
+
 def _jobs(cases: Sequence[Case], table: dict, defaults: bool) -> list:
     arms = plants()
     built: dict = {}
@@ -246,11 +274,23 @@ def _jobs(cases: Sequence[Case], table: dict, defaults: bool) -> list:
         if key not in built:
             built[key] = controller_spec(case.controller, table, case.effort_weight, defaults).build(model)
         q_d = q_target(case.step)
-        sigma = 0.0 if case.disturbance == "none" else disturbance_sigma(plant, q_d, case.disturbance, case.reading,
-                                                                          case.Tn)
-        jobs.append(sim.Job(plant, built[key], sim.step(q_d), DURATION, injection=case.disturbance,
-                            disturbance_sigma=sigma, disturbance_Tn=case.Tn,
-                            seed=0 if case.seed is None else case.seed))
+        sigma = (
+            0.0
+            if case.disturbance == "none"
+            else disturbance_sigma(plant, q_d, case.disturbance, case.reading, case.Tn)
+        )
+        jobs.append(
+            sim.Job(
+                plant,
+                built[key],
+                sim.step(q_d),
+                DURATION,
+                injection=case.disturbance,
+                disturbance_sigma=sigma,
+                disturbance_Tn=case.Tn,
+                seed=0 if case.seed is None else case.seed,
+            )
+        )
     return jobs
 
 
@@ -270,8 +310,21 @@ def run_row(case: Case, result, tau_max: np.ndarray) -> dict:
     amp = np.abs(np.asarray(q_target(case.step)))
     itae_j = np.asarray(result.itae, dtype=float)
     row = dataclasses.asdict(case)
-    row.update({k: float(m[k]) for k in ("rise_time", "overshoot_pct", "settling_time", "steady_state_error", "itae",
-                                          "peak_torque", "rms_torque", "torque_total_variation")})
+    row.update(
+        {
+            k: float(m[k])
+            for k in (
+                "rise_time",
+                "overshoot_pct",
+                "settling_time",
+                "steady_state_error",
+                "itae",
+                "peak_torque",
+                "rms_torque",
+                "torque_total_variation",
+            )
+        }
+    )
     row["fluctuation"] = float(np.sqrt(np.sum(np.var(e, axis=0))))
     row["itae_per_unit"] = float(np.sum(itae_j / amp))
     row["effort"] = _effort(result, tau_max)
@@ -280,7 +333,7 @@ def run_row(case: Case, result, tau_max: np.ndarray) -> dict:
     return row
 
 
-def fuzzy_diagnostics(case: Case, result) -> Optional[dict]:
+def fuzzy_diagnostics(case: Case, result) -> dict | None:
     """eq. 29 along one run: per joint, RMS of tau_fuzzy and of the plant's true B + C, the
     RMS of their difference, the relative error (difference / RMS(B + C)), their correlation,
     and the share of B + C in the applied torque (RMS(B + C) / RMS(tau))."""
@@ -294,9 +347,16 @@ def fuzzy_diagnostics(case: Case, result) -> Optional[dict]:
     for j in range(tf.shape[1]):
         a, b = tf[:, j], bc[:, j]
         corr = float(np.corrcoef(a, b)[0, 1]) if a.std() > 0 and b.std() > 0 else float("nan")
-        out.update({f"rms_fuzzy_{j + 1}": rms(a), f"rms_bc_{j + 1}": rms(b), f"rms_diff_{j + 1}": rms(a - b),
-                    f"relative_error_{j + 1}": rms(a - b) / rms(b) if rms(b) > 0 else float("inf"),
-                    f"correlation_{j + 1}": corr, f"bc_share_{j + 1}": rms(b) / rms(tau[:, j]) if rms(tau[:, j]) else 0.0})
+        out.update(
+            {
+                f"rms_fuzzy_{j + 1}": rms(a),
+                f"rms_bc_{j + 1}": rms(b),
+                f"rms_diff_{j + 1}": rms(a - b),
+                f"relative_error_{j + 1}": rms(a - b) / rms(b) if rms(b) > 0 else float("inf"),
+                f"correlation_{j + 1}": corr,
+                f"bc_share_{j + 1}": rms(b) / rms(tau[:, j]) if rms(tau[:, j]) else 0.0,
+            }
+        )
     return out
 
 
@@ -305,27 +365,49 @@ def _simulate(jobs: Sequence, plant: str) -> list:
         return sim.simulate_batch(jobs)
     from . import mujoco as fmj
 
-    return [fmj.simulate_mujoco(j.plant, j.controller, j.reference, j.duration, Ts=j.Ts, substeps=j.substeps,
-                                injection=j.injection, disturbance_sigma=j.disturbance_sigma,
-                                disturbance_Tn=j.disturbance_Tn, seed=j.seed) for j in jobs]
+    return [
+        fmj.simulate_mujoco(
+            j.plant,
+            j.controller,
+            j.reference,
+            j.duration,
+            Ts=j.Ts,
+            substeps=j.substeps,
+            injection=j.injection,
+            disturbance_sigma=j.disturbance_sigma,
+            disturbance_Tn=j.disturbance_Tn,
+            seed=j.seed,
+        )
+        for j in jobs
+    ]
 
 
 FIGURE_CONTROLLERS = TUNED + (UNTUNED,)
 
 
 def _keep_for_figures(case: Case) -> bool:
-    return (case.group == "paper" and case.controller in FIGURE_CONTROLLERS and case.seed in (None, SEED_BASE)
-            and case.reading in ("-", "amplitude"))
+    return (
+        case.group == "paper"
+        and case.controller in FIGURE_CONTROLLERS
+        and case.seed in (None, SEED_BASE)
+        and case.reading in ("-", "amplitude")
+    )
 
 
-def simulate_cases(cases: Sequence[Case], table: dict, defaults: bool = False, plant: str = "ours",
-                   chunk: int = 512, progress: Callable[[str], None] = lambda m: None) -> tuple:
+def simulate_cases(
+    cases: Sequence[Case],
+    table: dict,
+    defaults: bool = False,
+    plant: str = "ours",
+    chunk: int = 512,
+    progress: Callable[[str], None] = lambda m: None,
+) -> tuple:
     """Runs ``cases`` in chunks (so memory stays bounded); returns (rows, diagnostics, kept
     results for the figures)."""
     tau_max = np.asarray(plants()["certain"][0].torque_limits, dtype=float)
     rows, diags, kept = [], [], {}
     for start in range(0, len(cases), chunk):
-        part = cases[start:start + chunk]
+        part = cases[start : start + chunk]
         results = _simulate(_jobs(part, table, defaults), plant)
         for case, result in zip(part, results):
             rows.append(run_row(case, result, tau_max))
@@ -341,9 +423,20 @@ def simulate_cases(cases: Sequence[Case], table: dict, defaults: bool = False, p
 
 # --------------------------------------------------------------------------- summaries
 
-SUMMARY_METRICS = ("itae", "itae_per_unit", "fluctuation", "rise_time", "settling_time", "overshoot_pct",
-                   "steady_state_error", "peak_torque", "rms_torque", "torque_total_variation", "effort",
-                   "saturated_pct")
+SUMMARY_METRICS = (
+    "itae",
+    "itae_per_unit",
+    "fluctuation",
+    "rise_time",
+    "settling_time",
+    "overshoot_pct",
+    "steady_state_error",
+    "peak_torque",
+    "rms_torque",
+    "torque_total_variation",
+    "effort",
+    "saturated_pct",
+)
 
 
 def mean_of_runs(values: Sequence[float]) -> float:
@@ -382,8 +475,16 @@ def select_rows(rows: Iterable[dict], **match) -> list:
 
 def paired_ratio(rows: Sequence[dict], a: str, b: str, metric: str, **match) -> stats.Interval:
     """Geometric-mean ratio a/b of ``metric`` over the runs both share (same case and seed)."""
-    key = lambda r: (r["group"], r["step"], r["plant"], r["disturbance"], r["reading"], r["Tn"], r["seed"],  # noqa: E731
-                     r["effort_weight"])
+    key = lambda r: (
+        r["group"],
+        r["step"],
+        r["plant"],
+        r["disturbance"],
+        r["reading"],
+        r["Tn"],
+        r["seed"],  # noqa: E731
+        r["effort_weight"],
+    )
     ra = {key(r): r[metric] for r in select_rows(rows, controller=a, **match)}
     rb = {key(r): r[metric] for r in select_rows(rows, controller=b, **match)}
     common = sorted(set(ra) & set(rb), key=str)
@@ -399,6 +500,11 @@ def pareto_points(rows: Sequence[dict]) -> dict:
         for w in gains.EFFORT_WEIGHTS:
             rs = select_rows(rows, group="pareto", controller=c, effort_weight=w)
             if rs:
-                out.setdefault(c, []).append((w, mean_of_runs([r["effort"] for r in rs]),
-                                              mean_of_runs([r["itae_per_unit"] for r in rs])))
+                out.setdefault(c, []).append(
+                    (
+                        w,
+                        mean_of_runs([r["effort"] for r in rs]),
+                        mean_of_runs([r["itae_per_unit"] for r in rs]),
+                    )
+                )
     return out

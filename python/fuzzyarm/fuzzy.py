@@ -10,6 +10,7 @@ The engine is C++ (``fuzzyarm._core.fuzzy``); this module adds file helpers.
 >>> y = fs.evaluate([0.3])                      # shape (num_outputs,)
 >>> Y = fs.evaluate_batch(np.zeros((10, 1)))   # shape (10, num_outputs), looped in C++
 """
+
 from __future__ import annotations
 
 import os
@@ -21,8 +22,15 @@ System = _fz.System
 pd_rule_base = _fz.pd_rule_base
 single_input_rule_base = _fz.single_input_rule_base
 
-PRESETS = ("max-min", "sum-min", "max-bounded-product", "max-drastic-product", "max-bounded-sum",
-           "max-algebraic-sum", "min-max")
+PRESETS = (
+    "max-min",
+    "sum-min",
+    "max-bounded-product",
+    "max-drastic-product",
+    "max-bounded-sum",
+    "max-algebraic-sum",
+    "min-max",
+)
 DEFUZZIFIERS = ("cog", "coa", "bisector", "mom", "som", "lom", "wtaver", "wtsum")
 INTEGRATIONS = ("matlab", "midpoint", "exact")
 INPUT_POLICIES = ("clamp", "evaluate")
@@ -36,8 +44,10 @@ def load_fis(path: str | os.PathLike) -> System:
     try:
         text = Path(path).read_bytes().decode("utf-8")
     except UnicodeDecodeError as exc:
-        raise ValueError(f"{path}: not a text .fis file (byte {exc.object[exc.start]:#04x} at offset {exc.start} "
-                         "is not UTF-8)") from None
+        raise ValueError(
+            f"{path}: not a text .fis file (byte {exc.object[exc.start]:#04x} at offset {exc.start} "
+            "is not UTF-8)"
+        ) from None
     try:
         return System.from_fis(text)
     except ValueError as exc:
@@ -49,7 +59,9 @@ def save_fis(system: System, path: str | os.PathLike) -> None:
     Path(path).write_text(system.to_fis())
 
 
-def to_header(system: System, path: str | os.PathLike, scalar: str = "double", name: str | None = None) -> None:
+def to_header(
+    system: System, path: str | os.PathLike, scalar: str = "double", name: str | None = None
+) -> None:
     """Write a C++ header with the compiled tables as constexpr arrays and a constexpr
     ``fuzzyarm_generated::<name>::view`` (a ``SystemView``) for heap-free firmware.
     scalar: "double", "float" or "fixed" (Q16.16)."""
@@ -57,5 +69,15 @@ def to_header(system: System, path: str | os.PathLike, scalar: str = "double", n
     Path(path).write_text(system.header_source(ident, scalar))
 
 
-__all__ = ["System", "pd_rule_base", "single_input_rule_base", "load_fis", "save_fis", "to_header",
-           "PRESETS", "DEFUZZIFIERS", "INTEGRATIONS", "INPUT_POLICIES"]
+__all__ = [
+    "System",
+    "pd_rule_base",
+    "single_input_rule_base",
+    "load_fis",
+    "save_fis",
+    "to_header",
+    "PRESETS",
+    "DEFUZZIFIERS",
+    "INTEGRATIONS",
+    "INPUT_POLICIES",
+]

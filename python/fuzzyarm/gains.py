@@ -15,18 +15,31 @@ for everyone, the points of the Pareto plot). The retuned ablation "proposed wit
 is tuned at ``w = 0`` only. Every file is a ``fuzzyarm tune`` output and holds the exact
 command that wrote it (``command``), which reproduces it bit for bit on the same build.
 """
+
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from importlib import resources
 from pathlib import Path
-from typing import Callable, Iterable, Optional
+from typing import Callable
 
 from . import tuning
 from .spec import ControllerSpec
 
-__all__ = ["TUNED", "ABLATION_RETUNED", "EFFORT_WEIGHTS", "BUDGET", "file_name", "tune_command", "load",
-           "load_all", "load_spec", "tune_all", "DATA_DIR"]
+__all__ = [
+    "TUNED",
+    "ABLATION_RETUNED",
+    "EFFORT_WEIGHTS",
+    "BUDGET",
+    "file_name",
+    "tune_command",
+    "load",
+    "load_all",
+    "load_spec",
+    "tune_all",
+    "DATA_DIR",
+]
 
 # label -> (controller name, fixed parameters)
 TUNED = {
@@ -38,14 +51,22 @@ TUNED = {
     "Fuzzy MPD+G (49)": ("fuzzy-pd-gravity", {"rule_base": "49"}),
 }
 # The proposed controller without its fuzzy term, tuned on its own (at w = 0).
-ABLATION_RETUNED = {"Fuzzy MPD+G (7), theta = 0, retuned": ("fuzzy-pd-gravity", {"rule_base": "7", "theta": 0})}
+ABLATION_RETUNED = {
+    "Fuzzy MPD+G (7), theta = 0, retuned": ("fuzzy-pd-gravity", {"rule_base": "7", "theta": 0})
+}
 EFFORT_WEIGHTS = (0.0, 0.03, 0.1, 0.3, 1.0)
 BUDGET = {"method": "pso", "seed": 0, "swarm": 20, "iterations": 30}
 DATA_DIR = "gains"  # inside the package's data folder
 
-_KEYS = {"PID": "pid", "PD+G": "pd-gravity", "CTC": "computed-torque", "MPD+G": "modified-pd-gravity",
-         "Fuzzy MPD+G (7)": "fuzzy-pd-gravity-7", "Fuzzy MPD+G (49)": "fuzzy-pd-gravity-49",
-         "Fuzzy MPD+G (7), theta = 0, retuned": "fuzzy-pd-gravity-7-theta0"}
+_KEYS = {
+    "PID": "pid",
+    "PD+G": "pd-gravity",
+    "CTC": "computed-torque",
+    "MPD+G": "modified-pd-gravity",
+    "Fuzzy MPD+G (7)": "fuzzy-pd-gravity-7",
+    "Fuzzy MPD+G (49)": "fuzzy-pd-gravity-49",
+    "Fuzzy MPD+G (7), theta = 0, retuned": "fuzzy-pd-gravity-7-theta0",
+}
 
 
 def _entry(label: str) -> tuple:
@@ -75,21 +96,38 @@ def tune_command(label: str, effort_weight: float, out: str | Path) -> list:
         argv += ["--scenario", scenario]
     for target in ((math.pi / 10, math.pi / 30), (math.pi / 2, math.pi / 4)):
         argv += ["--target", ",".join(repr(v) for v in target)]
-    argv += ["--seeds", "1,2", "--duration", "2", "--effort-weight", f"{effort_weight:g}",
-             "--method", BUDGET["method"], "--seed", str(BUDGET["seed"]), "--swarm", str(BUDGET["swarm"]),
-             "--iterations", str(BUDGET["iterations"]), "--out", str(out)]
+    argv += [
+        "--seeds",
+        "1,2",
+        "--duration",
+        "2",
+        "--effort-weight",
+        f"{effort_weight:g}",
+        "--method",
+        BUDGET["method"],
+        "--seed",
+        str(BUDGET["seed"]),
+        "--swarm",
+        str(BUDGET["swarm"]),
+        "--iterations",
+        str(BUDGET["iterations"]),
+        "--out",
+        str(out),
+    ]
     return argv
 
 
-def _path(label: str, effort_weight: float, folder: Optional[Path]):
+def _path(label: str, effort_weight: float, folder: Path | None):
     name = file_name(label, effort_weight)
     if folder is None:
-        return resources.files("fuzzyarm").joinpath("data", DATA_DIR, name), f"fuzzyarm/data/{DATA_DIR}/{name}"
+        return resources.files("fuzzyarm").joinpath(
+            "data", DATA_DIR, name
+        ), f"fuzzyarm/data/{DATA_DIR}/{name}"
     path = Path(folder) / name
     return path, str(path)
 
 
-def load(label: str, effort_weight: float = 0.0, folder: Optional[str | Path] = None) -> dict:
+def load(label: str, effort_weight: float = 0.0, folder: str | Path | None = None) -> dict:
     """The gains spec of one controller (``{"controller", "params", "cost", ...}``): shipped in
     the package, or from ``folder`` (a ``fuzzyarm tune-all --out`` folder)."""
     path, where = _path(label, effort_weight, None if folder is None else Path(folder))
@@ -100,7 +138,7 @@ def load(label: str, effort_weight: float = 0.0, folder: Optional[str | Path] = 
     return tuning.parse_gains(text, where)
 
 
-def load_spec(label: str, effort_weight: float = 0.0, folder: Optional[str | Path] = None) -> ControllerSpec:
+def load_spec(label: str, effort_weight: float = 0.0, folder: str | Path | None = None) -> ControllerSpec:
     """:func:`load` as a :class:`~fuzzyarm.spec.ControllerSpec` labelled ``label`` (the rest of
     the file in its ``extra``)."""
     return ControllerSpec.from_dict(load(label, effort_weight, folder), label)
@@ -112,13 +150,17 @@ def entries(weights: Iterable[float] = EFFORT_WEIGHTS) -> list:
     return out + [(label, 0.0) for label in ABLATION_RETUNED]
 
 
-def load_all(folder: Optional[str | Path] = None) -> dict:
+def load_all(folder: str | Path | None = None) -> dict:
     """{(label, effort_weight): spec} for every entry."""
     return {(label, w): load(label, w, folder) for label, w in entries()}
 
 
-def tune_all(out_dir: str | Path, only: Optional[Iterable[str]] = None, weights: Iterable[float] = EFFORT_WEIGHTS,
-             progress: Callable[[str], None] = lambda msg: None) -> list:
+def tune_all(
+    out_dir: str | Path,
+    only: Iterable[str] | None = None,
+    weights: Iterable[float] = EFFORT_WEIGHTS,
+    progress: Callable[[str], None] = lambda msg: None,
+) -> list:
     """Runs ``fuzzyarm tune`` for every entry (or the labels in ``only``); returns the files."""
     from . import cli
 

@@ -22,18 +22,30 @@ Overall: max of rise/settling time, overshoot, steady-state error, peak torque; 
 ISE, ITAE, torque total variation; root-sum-square of the RMS values; max |A|. Joints with
 A = 0 are left out of the amplitude-relative overall values.
 """
+
 from __future__ import annotations
 
-from typing import Any, Optional
+from typing import Any
 
 import numpy as np
 
 from . import _core
 
 METRIC_NAMES = (
-    "step_amplitude", "rise_time", "overshoot_pct", "settling_time", "steady_state_error",
-    "final_rms_error", "iae", "ise", "itae", "rms_error", "post_settle_rms_error",
-    "peak_torque", "rms_torque", "torque_total_variation",
+    "step_amplitude",
+    "rise_time",
+    "overshoot_pct",
+    "settling_time",
+    "steady_state_error",
+    "final_rms_error",
+    "iae",
+    "ise",
+    "itae",
+    "rms_error",
+    "post_settle_rms_error",
+    "peak_torque",
+    "rms_torque",
+    "torque_total_variation",
 )
 
 
@@ -46,9 +58,16 @@ def _as_2d(name: str, a: Any, n: int) -> np.ndarray:
     return arr
 
 
-def step_metrics(t: Any, q: Any, q_ref: Any, tau: Optional[Any] = None, settle_band: float = 0.02,
-                 final_window: float = 0.10, rise_low: float = 0.10,
-                 rise_high: float = 0.90) -> dict[str, Any]:
+def step_metrics(
+    t: Any,
+    q: Any,
+    q_ref: Any,
+    tau: Any | None = None,
+    settle_band: float = 0.02,
+    final_window: float = 0.10,
+    rise_low: float = 0.10,
+    rise_high: float = 0.90,
+) -> dict[str, Any]:
     """Metrics of a sampled step response, per joint and overall.
 
     Shapes: ``t`` (n,) strictly increasing; ``q`` (n, dof) (or (n,) for one joint);

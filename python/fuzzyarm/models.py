@@ -21,6 +21,7 @@ for the closed form, ``two_link_parameters``.
 
 Bad input raises ``ValueError`` naming the field and its value.
 """
+
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
@@ -35,8 +36,19 @@ Arm = Union[Arm2, Arm6]
 _ARMS = {2: Arm2, 6: Arm6}
 
 __all__ = [
-    "Arm", "Arm2", "Arm6", "DHParameters", "JointFriction", "JointType", "LinkInertia", "TwoLinkParameters",
-    "pelican", "pelican_chain", "two_link", "puma560", "serial_chain",
+    "Arm",
+    "Arm2",
+    "Arm6",
+    "DHParameters",
+    "JointFriction",
+    "JointType",
+    "LinkInertia",
+    "TwoLinkParameters",
+    "pelican",
+    "pelican_chain",
+    "two_link",
+    "puma560",
+    "serial_chain",
 ]
 
 
@@ -61,16 +73,37 @@ def pelican_chain() -> Arm2:
     return _core.pelican_chain()
 
 
-def two_link(m1: float, m2: float, l1: float, l2: float, lc1: float, lc2: float, I1: float, I2: float,
-             g: float = 9.81, torque_limits: Sequence[float] = (150.0, 15.0),
-             friction: Sequence[JointFriction] | None = None) -> Arm2:
+def two_link(
+    m1: float,
+    m2: float,
+    l1: float,
+    l2: float,
+    lc1: float,
+    lc2: float,
+    I1: float,
+    I2: float,
+    g: float = 9.81,
+    torque_limits: Sequence[float] = (150.0, 15.0),
+    friction: Sequence[JointFriction] | None = None,
+) -> Arm2:
     """A closed-form planar two-link arm in the convention of Kelly et al. (2005), eq. 2.
 
     Masses in kg, lengths in m (lc_i: joint i to centre of mass of link i), I_i in kg m^2 about
     the centre of mass, g in m/s^2 along base +x, torque limits in N m.
     """
-    params = TwoLinkParameters(float(m1), float(m2), float(l1), float(l2), float(lc1), float(lc2), float(I1),
-                               float(I2), float(g), np.asarray(torque_limits, dtype=float), friction)
+    params = TwoLinkParameters(
+        float(m1),
+        float(m2),
+        float(l1),
+        float(l2),
+        float(lc1),
+        float(lc2),
+        float(I1),
+        float(I2),
+        float(g),
+        np.asarray(torque_limits, dtype=float),
+        friction,
+    )
     return Arm2.two_link(params)
 
 
@@ -117,7 +150,9 @@ def _dh_row_unchecked(row: Any, i: int) -> DHParameters:
     if isinstance(row, Sequence) and len(row) in (4, 5):
         kind = _joint_type(row[4], where) if len(row) == 5 else JointType.Revolute
         return DHParameters(float(row[0]), float(row[1]), float(row[2]), float(row[3]), kind)
-    raise ValueError(f"{where} must be a DHParameters, a mapping or (theta_offset, d, a, alpha[, type]); got {row!r}")
+    raise ValueError(
+        f"{where} must be a DHParameters, a mapping or (theta_offset, d, a, alpha[, type]); got {row!r}"
+    )
 
 
 def _link(link: Any, i: int) -> LinkInertia:
@@ -141,8 +176,13 @@ def _friction(entry: Any, i: int) -> JointFriction:
     raise ValueError(f"friction[{i}] must be a JointFriction or a mapping; got {entry!r}")
 
 
-def serial_chain(dh_rows: Sequence[Any], links: Sequence[Any], gravity: Sequence[float],
-                 torque_limits: Sequence[float], friction: Sequence[Any] | None = None) -> Arm:
+def serial_chain(
+    dh_rows: Sequence[Any],
+    links: Sequence[Any],
+    gravity: Sequence[float],
+    torque_limits: Sequence[float],
+    friction: Sequence[Any] | None = None,
+) -> Arm:
     """A general standard-DH arm (eqs. 5-10) evaluated by recursive Newton-Euler and the
     composite-rigid-body algorithm.
 
@@ -160,5 +200,6 @@ def serial_chain(dh_rows: Sequence[Any], links: Sequence[Any], gravity: Sequence
     rows = [_dh_row(r, i) for i, r in enumerate(dh_rows)]
     inertias = [_link(link, i) for i, link in enumerate(links)]
     fr = None if friction is None else [_friction(f, i) for i, f in enumerate(friction)]
-    return _ARMS[n].serial_chain(rows, inertias, np.asarray(gravity, dtype=float),
-                                 np.asarray(torque_limits, dtype=float), fr)
+    return _ARMS[n].serial_chain(
+        rows, inertias, np.asarray(gravity, dtype=float), np.asarray(torque_limits, dtype=float), fr
+    )

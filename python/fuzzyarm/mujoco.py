@@ -31,11 +31,13 @@ Model conventions (all exact, no approximation):
 Import note: this module is ``fuzzyarm.mujoco``; ``import mujoco`` below is an absolute import
 (Python 3), so it loads the MuJoCo package, not this file.
 """
+
 from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Any, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 import mujoco
 import numpy as np
@@ -76,9 +78,12 @@ def _check_friction(arm) -> list[float]:
             raise ValueError(
                 f"joint_friction[{i}].coulomb is {f.coulomb}: our Coulomb term coulomb * tanh(qd / "
                 f"{f.velocity_scale}) has no MuJoCo equivalent (frictionloss is a dry-friction "
-                f"constraint); build the MuJoCo plant from an arm without Coulomb friction")
+                f"constraint); build the MuJoCo plant from an arm without Coulomb friction"
+            )
         if not (math.isfinite(f.viscous) and f.viscous >= 0.0):
-            raise ValueError(f"joint_friction[{i}].viscous is {f.viscous}; MuJoCo damping must be finite and >= 0")
+            raise ValueError(
+                f"joint_friction[{i}].viscous is {f.viscous}; MuJoCo damping must be finite and >= 0"
+            )
         damping.append(float(f.viscous))
     return damping
 
@@ -90,14 +95,17 @@ def _check_inertia(inertia: np.ndarray, i: int) -> None:
         raise ValueError(
             f"links[{i}].inertia has principal moments {w.tolist()}: MuJoCo needs positive moments with "
             f"A + B >= C, and this link can rotate about more than one axis, so the tensor cannot be "
-            f"replaced without changing the dynamics")
+            f"replaced without changing the dynamics"
+        )
 
 
 def _geom(frm: Sequence[float], to: Sequence[float]) -> str:
     if np.allclose(frm, to):
         return ""
-    return (f'<geom type="capsule" fromto="{_vec_str(frm)} {_vec_str(to)}" size="0.015" '
-            f'contype="0" conaffinity="0" mass="0" rgba="0.4 0.5 0.8 1"/>')
+    return (
+        f'<geom type="capsule" fromto="{_vec_str(frm)} {_vec_str(to)}" size="0.015" '
+        f'contype="0" conaffinity="0" mass="0" rgba="0.4 0.5 0.8 1"/>'
+    )
 
 
 def _closed_form_bodies(arm, damping: list[float]) -> tuple[list[str], list[str], np.ndarray]:
@@ -105,7 +113,9 @@ def _closed_form_bodies(arm, damping: list[float]) -> tuple[list[str], list[str]
     for name in ("m1", "m2", "I1", "I2"):
         v = getattr(p, name)
         if not (math.isfinite(v) and v > 0.0):
-            raise ValueError(f"two_link_parameters.{name} is {v}; a MuJoCo body needs positive mass and inertia")
+            raise ValueError(
+                f"two_link_parameters.{name} is {v}; a MuJoCo body needs positive mass and inertia"
+            )
     links = [(p.m1, p.l1, p.lc1, p.I1), (p.m2, p.l2, p.lc2, p.I2)]
     opens, closes = [], []
     for i, (m, length, lc, inertia) in enumerate(links):
@@ -115,7 +125,8 @@ def _closed_form_bodies(arm, damping: list[float]) -> tuple[list[str], list[str]
             f'<joint name="joint{i + 1}" type="hinge" axis="0 0 1" pos="0 0 0" damping="{_f(damping[i])}" '
             f'armature="0"/>'
             f'<inertial pos="{_f(lc)} 0 0" mass="{_f(m)}" diaginertia="{_f(inertia)} {_f(inertia)} {_f(inertia)}"/>'
-            + _geom((0, 0, 0), (length, 0, 0)))
+            + _geom((0, 0, 0), (length, 0, 0))
+        )
         closes.append("</body>")
     opens[-1] += f'<site name="tip" pos="{_f(p.l2)} 0 0"/>'
     return opens, closes, np.array([p.g, 0.0, 0.0])
@@ -147,7 +158,8 @@ def _chain_bodies(arm, damping: list[float]) -> tuple[list[str], list[str], np.n
         # Revolute axes parallel at q = 0 stay parallel in every configuration (rotations about
         # parallel axes keep them parallel), and then the link only ever spins about that axis.
         single_axis = bool(axes_world) and all(
-            np.linalg.norm(np.cross(axes_world[0], a)) < 1e-12 for a in axes_world)
+            np.linalg.norm(np.cross(axes_world[0], a)) < 1e-12 for a in axes_world
+        )
         try:
             _check_inertia(inertia, i)
         except ValueError:
@@ -156,8 +168,10 @@ def _chain_bodies(arm, damping: list[float]) -> tuple[list[str], list[str], np.n
             n = R_body.T @ axes_world[0]
             izz = float(n @ inertia @ n)
             if not izz > 0.0:
-                raise ValueError(f"links[{i}] has zero moment of inertia about its rotation axis ({izz}); "
-                                 f"MuJoCo needs a positive inertia on every moving body") from None
+                raise ValueError(
+                    f"links[{i}] has zero moment of inertia about its rotation axis ({izz}); "
+                    f"MuJoCo needs a positive inertia on every moving body"
+                ) from None
             inertia = izz * np.eye(3)
         if not (math.isfinite(link.mass) and link.mass >= 0.0):
             raise ValueError(f"links[{i}].mass is {link.mass}")
@@ -168,11 +182,15 @@ def _chain_bodies(arm, damping: list[float]) -> tuple[list[str], list[str], np.n
             f'<joint name="joint{i + 1}" type="{kind}" axis="0 0 1" pos="0 0 0" damping="{_f(damping[i])}" '
             f'armature="0"/>'
             f'<inertial pos="{_vec_str(com)}" mass="{_f(link.mass)}" fullinertia="{_vec_str(full)}"/>'
-            + _geom((0, 0, 0), (0, 0, row.d)) + _geom((0, 0, row.d), (row.a, 0, row.d)))
+            + _geom((0, 0, 0), (0, 0, row.d))
+            + _geom((0, 0, row.d), (row.a, 0, row.d))
+        )
         closes.append("</body>")
     last = rows[-1]
-    opens[-1] += (f'<site name="tip" pos="{_vec_str([last.a, 0.0, last.d])}" '
-                  f'quat="{_vec_str(_quat_xz(last.alpha, 0.0))}"/>')
+    opens[-1] += (
+        f'<site name="tip" pos="{_vec_str([last.a, 0.0, last.d])}" '
+        f'quat="{_vec_str(_quat_xz(last.alpha, 0.0))}"/>'
+    )
     return opens, closes, np.asarray(arm.gravity_vector, dtype=float)
 
 
@@ -204,13 +222,14 @@ def mjcf(arm, timestep: float = 1e-4, name: str = "fuzzyarm") -> str:
         f'  <compiler angle="radian" inertiafromgeom="false" balanceinertia="false" autolimits="true"/>\n'
         f'  <option integrator="RK4" timestep="{_f(timestep)}" gravity="{_vec_str(gravity)}">\n'
         f'    <flag contact="disable" constraint="disable" gravity="enable"/>\n'
-        f'  </option>\n'
-        f'  <worldbody>\n    ' + "".join(opens) + "".join(reversed(closes)) + '\n  </worldbody>\n'
-        f'  <actuator>{motors}</actuator>\n'
-        f'</mujoco>\n')
+        f"  </option>\n"
+        f"  <worldbody>\n    " + "".join(opens) + "".join(reversed(closes)) + "\n  </worldbody>\n"
+        f"  <actuator>{motors}</actuator>\n"
+        f"</mujoco>\n"
+    )
 
 
-def build_model(arm, timestep: float = 1e-4) -> "mujoco.MjModel":
+def build_model(arm, timestep: float = 1e-4) -> mujoco.MjModel:
     """``mujoco.MjModel`` compiled from :func:`mjcf`; MuJoCo's own compile errors become
     ``ValueError``."""
     xml = mjcf(arm, timestep)
@@ -270,10 +289,23 @@ def _trapz(t: np.ndarray, y: np.ndarray) -> np.ndarray:
     return np.sum(0.5 * dt * (y[:-1] + y[1:]), axis=0)
 
 
-def run_mujoco(arm, controller, reference, duration: float = 3.0, Ts: float = 1e-3, substeps: int = 10,
-               q0: Any = None, qd0: Any = None, injection: str = "none", disturbance_sigma: Any = 0.0,
-               disturbance_Tn: float = 1e-3, measurement_sigma_q: Any = 0.0, measurement_sigma_qd: Any = 0.0,
-               seed: int = 0, divergence_limit: float = 1e3) -> MujocoResult:
+def run_mujoco(
+    arm,
+    controller,
+    reference,
+    duration: float = 3.0,
+    Ts: float = 1e-3,
+    substeps: int = 10,
+    q0: Any = None,
+    qd0: Any = None,
+    injection: str = "none",
+    disturbance_sigma: Any = 0.0,
+    disturbance_Tn: float = 1e-3,
+    measurement_sigma_q: Any = 0.0,
+    measurement_sigma_qd: Any = 0.0,
+    seed: int = 0,
+    divergence_limit: float = 1e3,
+) -> MujocoResult:
     """One closed-loop run of our C++ ``controller`` against MuJoCo's model of ``arm``.
 
     The same loop as :func:`fuzzyarm.sim.simulate`: at t_k = k Ts the controller sees the
@@ -308,8 +340,11 @@ def run_mujoco(arm, controller, reference, duration: float = 3.0, Ts: float = 1e
     sig_d = _vec(disturbance_sigma, n, "disturbance_sigma")
     sig_q = _vec(measurement_sigma_q, n, "measurement_sigma_q")
     sig_qd = _vec(measurement_sigma_qd, n, "measurement_sigma_qd")
-    for name, s in (("disturbance_sigma", sig_d), ("measurement_sigma_q", sig_q),
-                    ("measurement_sigma_qd", sig_qd)):
+    for name, s in (
+        ("disturbance_sigma", sig_d),
+        ("measurement_sigma_q", sig_q),
+        ("measurement_sigma_qd", sig_qd),
+    ):
         if np.any(s < 0):
             raise ValueError(f"{name} must be >= 0, got {s.tolist()}")
     q = np.zeros(n) if q0 is None else _vec(q0, n, "q0")
@@ -342,7 +377,9 @@ def run_mujoco(arm, controller, reference, duration: float = 3.0, Ts: float = 1e
 
     ctl = controller.copy()
     ctl.reset(q, qd)
-    rec = {k: np.zeros((steps, n)) for k in ("q", "qd", "q_ref", "qd_ref", "qdd_ref", "torque", "disturbance")}
+    rec = {
+        k: np.zeros((steps, n)) for k in ("q", "qd", "q_ref", "qd_ref", "qdd_ref", "torque", "disturbance")
+    }
     sat = np.zeros(steps, dtype=np.uint32)
     fault = np.zeros(steps, dtype=bool)
     no_rule = np.zeros(steps, dtype=np.int32)
@@ -378,17 +415,28 @@ def run_mujoco(arm, controller, reference, duration: float = 3.0, Ts: float = 1e
     span = t_rec[-1] - t_rec[0] if samples > 1 else 0.0
     final_q, final_qd = data.qpos.copy(), data.qvel.copy()
     with np.errstate(invalid="ignore", divide="ignore"):
-        rms_torque = np.sqrt(_trapz(t_rec, tau_rec ** 2) / span)
+        rms_torque = np.sqrt(_trapz(t_rec, tau_rec**2) / span)
     return MujocoResult(
-        t=t_rec, **rec, saturated_mask=sat[:samples], fault=fault[:samples], fuzzy_no_rule=no_rule[:samples],
-        samples=samples, diverged=diverged, final_q=final_q, final_qd=final_qd,
+        t=t_rec,
+        **rec,
+        saturated_mask=sat[:samples],
+        fault=fault[:samples],
+        fuzzy_no_rule=no_rule[:samples],
+        samples=samples,
+        diverged=diverged,
+        final_q=final_q,
+        final_qd=final_qd,
         final_error=np.asarray(reference.at(samples * Ts)[0], dtype=float) - final_q,
-        iae=_trapz(t_rec, err), ise=_trapz(t_rec, err ** 2), itae=_trapz(t_rec, (t_rec - t_rec[0])[:, None] * err),
+        iae=_trapz(t_rec, err),
+        ise=_trapz(t_rec, err**2),
+        itae=_trapz(t_rec, (t_rec - t_rec[0])[:, None] * err),
         peak_torque=np.max(np.abs(tau_rec), axis=0),
         rms_torque=rms_torque,
         torque_total_variation=np.sum(np.abs(np.diff(tau_rec, axis=0)), axis=0),
-        saturated_samples=int(np.count_nonzero(sat[:samples])), fault_samples=int(np.count_nonzero(fault[:samples])),
-        xml=xml)
+        saturated_samples=int(np.count_nonzero(sat[:samples])),
+        fault_samples=int(np.count_nonzero(fault[:samples])),
+        xml=xml,
+    )
 
 
 def simulate_mujoco(plant, controller, reference, duration: float = 3.0, **options) -> MujocoResult:

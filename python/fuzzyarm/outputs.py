@@ -10,6 +10,7 @@
   list of files with their sizes and SHA-256. A folder without a manifest, or whose files do not
   match it, is an incomplete run.
 """
+
 from __future__ import annotations
 
 import contextlib
@@ -19,11 +20,19 @@ import json
 import os
 import subprocess
 import tempfile
+from collections.abc import Iterable, Iterator, Mapping
 from pathlib import Path
-from typing import Iterable, Iterator, Mapping
 
-__all__ = ["OutputError", "check_writable", "atomic_path", "write_atomic", "write_manifest", "verify_manifest",
-           "current_commit", "MANIFEST_VERSION"]
+__all__ = [
+    "OutputError",
+    "check_writable",
+    "atomic_path",
+    "write_atomic",
+    "write_manifest",
+    "verify_manifest",
+    "current_commit",
+    "MANIFEST_VERSION",
+]
 
 MANIFEST_VERSION = 1
 
@@ -67,7 +76,9 @@ def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
     ``path`` (atomically, replacing an old file), on an exception (KeyboardInterrupt too) it is
     removed and ``path`` keeps its old content."""
     target = Path(path)
-    fd, tmp_name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent if str(target.parent) else ".")
+    fd, tmp_name = tempfile.mkstemp(
+        prefix=f".{target.name}.", suffix=".tmp", dir=target.parent if str(target.parent) else "."
+    )
     os.close(fd)
     tmp = Path(tmp_name)
     try:
@@ -95,7 +106,9 @@ def current_commit(folder: str | os.PathLike | None = None) -> str | None:
     """The git commit of ``folder`` (default: this package's source tree), or None if unknown."""
     where = Path(folder) if folder is not None else Path(__file__).resolve().parent
     try:
-        out = subprocess.run(["git", "rev-parse", "HEAD"], cwd=where, capture_output=True, text=True, timeout=10)
+        out = subprocess.run(
+            ["git", "rev-parse", "HEAD"], cwd=where, capture_output=True, text=True, timeout=10
+        )
     except (OSError, subprocess.SubprocessError):
         return None
     commit = out.stdout.strip()
@@ -110,8 +123,14 @@ def _sha256(path: Path) -> str:
     return h.hexdigest()
 
 
-def write_manifest(folder: str | os.PathLike, files: Iterable[str | os.PathLike], arguments: Mapping | list,
-                   name: str = "manifest.json", commit: str | None = None, command: str | None = None) -> Path:
+def write_manifest(
+    folder: str | os.PathLike,
+    files: Iterable[str | os.PathLike],
+    arguments: Mapping | list,
+    name: str = "manifest.json",
+    commit: str | None = None,
+    command: str | None = None,
+) -> Path:
     """Writes ``folder/name`` (atomically), the last file of a run: format version, time, commit
     (``commit`` or :func:`current_commit`), command, arguments and each file's size and SHA-256.
     Every file must exist: a manifest is only written for a complete set."""

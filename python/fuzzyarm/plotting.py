@@ -4,10 +4,12 @@ Every controller keeps its own colour and line style, so a line lying under anot
 visible (the proposed controller is drawn thick and solid, the baselines dashed or dotted).
 Each PNG is written to a temporary name and renamed when complete.
 """
+
 from __future__ import annotations
 
+from collections.abc import Mapping
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 
@@ -92,14 +94,22 @@ def pareto_figure(out: Path, points: Mapping[str, list], proposed: str) -> Path:
         y = [p[2] for p in pts]
         st = _style(label)
         ax.plot(x, y, marker="o", ms=4, label=label, **st)
-        ax.annotate(f"w={pts[0][0]:g}", (x[0], y[0]), fontsize=7, color=st["color"], xytext=(3, 3),
-                    textcoords="offset points")
+        ax.annotate(
+            f"w={pts[0][0]:g}",
+            (x[0], y[0]),
+            fontsize=7,
+            color=st["color"],
+            xytext=(3, 3),
+            textcoords="offset points",
+        )
     ax.set_xlabel("effort: sum over joints of RMS torque / torque limit")
     ax.set_ylabel("ITAE per unit step (mean over held-out cases)")
     ax.set_yscale("log")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
-    ax.set_title(f"Every controller tuned under effort weights {', '.join(f'{p[0]:g}' for p in next(iter(points.values())))}")
+    ax.set_title(
+        f"Every controller tuned under effort weights {', '.join(f'{p[0]:g}' for p in next(iter(points.values())))}"
+    )
     fig.tight_layout()
     path = save(fig, out / "pareto.png")
     plt.close(fig)
@@ -108,8 +118,15 @@ def pareto_figure(out: Path, points: Mapping[str, list], proposed: str) -> Path:
 
 def fuzzy_term_figure(out: Path, by_case: Mapping, proposed: str) -> Path | None:
     """tau_fuzzy of the proposed controller against the plant's true B + C (eq. 29), large step."""
-    found = [(c, r) for c, r in by_case.items() if c.controller == proposed and c.step == "large"
-             and c.plant == "certain" and c.disturbance == "none" and hasattr(r, "fuzzy_torque")]
+    found = [
+        (c, r)
+        for c, r in by_case.items()
+        if c.controller == proposed
+        and c.step == "large"
+        and c.plant == "certain"
+        and c.disturbance == "none"
+        and hasattr(r, "fuzzy_torque")
+    ]
     if not found:
         return None
     _, r = found[0]
@@ -118,8 +135,14 @@ def fuzzy_term_figure(out: Path, by_case: Mapping, proposed: str) -> Path | None
     t = np.asarray(r.t)
     for j, ax in enumerate(axes):
         ax.plot(t, np.asarray(r.fuzzy_torque)[:, j], color="tab:blue", lw=1.8, label="tau_fuzzy (eq. 26)")
-        ax.plot(t, np.asarray(r.coriolis_centrifugal)[:, j], color="tab:red", lw=1.4, linestyle="--",
-                label="true B + C of the plant")
+        ax.plot(
+            t,
+            np.asarray(r.coriolis_centrifugal)[:, j],
+            color="tab:red",
+            lw=1.4,
+            linestyle="--",
+            label="true B + C of the plant",
+        )
         ax.set_ylabel(f"joint {j + 1} [N m]")
         ax.grid(True, alpha=0.3)
     axes[0].legend(fontsize=8)
@@ -132,22 +155,54 @@ def fuzzy_term_figure(out: Path, by_case: Mapping, proposed: str) -> Path | None
     return path
 
 
-def reproduce_figures(out: Path, by_case: Mapping[Any, Any], steps: Mapping[str, tuple], proposed: str,
-                      pareto: Mapping[str, list] | None = None) -> list:
+def reproduce_figures(
+    out: Path,
+    by_case: Mapping[Any, Any],
+    steps: Mapping[str, tuple],
+    proposed: str,
+    pareto: Mapping[str, list] | None = None,
+) -> list:
     """fig2_tracking.png, fig3_disturbance.png, torques.png, uncertain.png, pareto.png and
     fuzzy_term.png."""
     files = [
-        _figure(out, "fig2_tracking.png", by_case, [(f"step {s}", (s, "certain", "none")) for s in steps], "q",
-                "Figure 2: every controller tuned alike (certain plant, no disturbance)"),
-        _figure(out, "fig3_disturbance.png", by_case,
-                [("40 % torque disturbance (ours)", ("small", "certain", "torque")),
-                 ("40 % reference disturbance (paper)", ("small", "certain", "reference"))], "q",
-                "Figure 3: 40 % band-limited white noise, one draw (seed 1000), tuned controllers"),
-        _figure(out, "torques.png", by_case, [("no disturbance", ("small", "certain", "none")),
-                                              ("40 % torque disturbance", ("small", "certain", "torque"))],
-                "torque", "Control torques, small step, certain plant"),
-        _figure(out, "uncertain.png", by_case, [(f"step {s}, uncertain", (s, "uncertain", "none")) for s in steps],
-                "q", "Uncertain plant (+2 kg payload, +20 % friction), no disturbance"),
+        _figure(
+            out,
+            "fig2_tracking.png",
+            by_case,
+            [(f"step {s}", (s, "certain", "none")) for s in steps],
+            "q",
+            "Figure 2: every controller tuned alike (certain plant, no disturbance)",
+        ),
+        _figure(
+            out,
+            "fig3_disturbance.png",
+            by_case,
+            [
+                ("40 % torque disturbance (ours)", ("small", "certain", "torque")),
+                ("40 % reference disturbance (paper)", ("small", "certain", "reference")),
+            ],
+            "q",
+            "Figure 3: 40 % band-limited white noise, one draw (seed 1000), tuned controllers",
+        ),
+        _figure(
+            out,
+            "torques.png",
+            by_case,
+            [
+                ("no disturbance", ("small", "certain", "none")),
+                ("40 % torque disturbance", ("small", "certain", "torque")),
+            ],
+            "torque",
+            "Control torques, small step, certain plant",
+        ),
+        _figure(
+            out,
+            "uncertain.png",
+            by_case,
+            [(f"step {s}, uncertain", (s, "uncertain", "none")) for s in steps],
+            "q",
+            "Uncertain plant (+2 kg payload, +20 % friction), no disturbance",
+        ),
     ]
     if pareto:
         files.append(pareto_figure(out, pareto, proposed))

@@ -19,25 +19,42 @@ controller, so comparisons are paired; intervals are 95 % Student-t intervals ov
 (and cases). ``claims.md`` states each claim of the paper with its verdict, computed from the
 run (:func:`claims`). Seeds are fixed: two runs give identical files.
 """
+
 from __future__ import annotations
 
 import os
 import time
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Callable, Optional, Sequence
+from typing import Callable
 
 from . import experiment, outputs, report
 from .claims import claims
-from .experiment import DURATION, PROPOSED, SEED_BASE, SEEDS, STEPS, build_cases, load_gains, simulate_cases, summarize
-
+from .experiment import (
+    DURATION,
+    PROPOSED,
+    SEED_BASE,
+    SEEDS,
+    STEPS,
+    build_cases,
+    load_gains,
+    simulate_cases,
+    summarize,
+)
 
 MANIFEST = "manifest.json"  # written last: a folder without it is an interrupted run
 PLANTS = ("ours", "mujoco")  # the plant's integrator: our C++ RK4, or MuJoCo stepped from Python
 
 
-def run(out_dir: str | os.PathLike = "fuzzyarm-results", gains_sources: Sequence = (), plant: str = "ours",
-        plots: bool = True, seeds: int = SEEDS, defaults: bool = False,
-        progress: Optional[Callable[[str], None]] = None) -> dict:
+def run(
+    out_dir: str | os.PathLike = "fuzzyarm-results",
+    gains_sources: Sequence = (),
+    plant: str = "ours",
+    plots: bool = True,
+    seeds: int = SEEDS,
+    defaults: bool = False,
+    progress: Callable[[str], None] | None = None,
+) -> dict:
     """Runs the whole experiment; returns {"rows", "summary", "diagnostics", "claims", "files"}."""
     progress = progress or (lambda msg: None)
     if plant not in PLANTS:
@@ -53,18 +70,27 @@ def run(out_dir: str | os.PathLike = "fuzzyarm-results", gains_sources: Sequence
     (out / MANIFEST).unlink(missing_ok=True)
     groups = ("paper", "held-out", "readings", "pareto") if plant == "ours" else ("paper", "held-out")
     cases = build_cases(int(seeds), groups)
-    progress(f"simulating {len(cases)} closed-loop runs ({DURATION:g} s each), {seeds} noise draws per disturbed case")
+    progress(
+        f"simulating {len(cases)} closed-loop runs ({DURATION:g} s each), {seeds} noise draws per disturbed case"
+    )
     rows, diags, kept = simulate_cases(cases, table, defaults, plant, progress=progress)
     summary = summarize(rows)
     items = claims(rows, diags, table)
-    header = ("# fuzzyarm reproduce: results\n\n"
-              f"Pelican arm, steps from home, {DURATION:g} s at 1 kHz (RK4, 10 substeps), plant: {plant}; "
-              f"{seeds} noise draws (seeds {SEED_BASE}-{SEED_BASE + seeds - 1}) per disturbed case, the same for every "
-              f"controller. Gains: {'documented defaults (untuned)' if defaults else 'tuned alike (fuzzyarm.gains)'}"
-              + (f", replaced from {', '.join(map(str, gains_sources))}" if gains_sources else "") + ".")
-    files = [outputs.write_atomic(out / "runs.csv", report.csv_text(rows, report.RUN_COLUMNS)),
-             outputs.write_atomic(out / "results.csv", report.csv_text(summary, report.SUMMARY_COLUMNS)),
-             outputs.write_atomic(out / "results.md", report.results_markdown(summary, rows, diags, table, header))]
+    header = (
+        "# fuzzyarm reproduce: results\n\n"
+        f"Pelican arm, steps from home, {DURATION:g} s at 1 kHz (RK4, 10 substeps), plant: {plant}; "
+        f"{seeds} noise draws (seeds {SEED_BASE}-{SEED_BASE + seeds - 1}) per disturbed case, the same for every "
+        f"controller. Gains: {'documented defaults (untuned)' if defaults else 'tuned alike (fuzzyarm.gains)'}"
+        + (f", replaced from {', '.join(map(str, gains_sources))}" if gains_sources else "")
+        + "."
+    )
+    files = [
+        outputs.write_atomic(out / "runs.csv", report.csv_text(rows, report.RUN_COLUMNS)),
+        outputs.write_atomic(out / "results.csv", report.csv_text(summary, report.SUMMARY_COLUMNS)),
+        outputs.write_atomic(
+            out / "results.md", report.results_markdown(summary, rows, diags, table, header)
+        ),
+    ]
     if items:
         headline = report.condition_table(summary, "small", "certain", experiment.CONTROLLERS)
         files.append(outputs.write_atomic(out / "claims.md", report.claims_markdown(items, headline)))
@@ -72,12 +98,29 @@ def run(out_dir: str | os.PathLike = "fuzzyarm-results", gains_sources: Sequence
         from . import plotting
 
         progress("plotting")
-        files += plotting.reproduce_figures(out, kept, STEPS, PROPOSED, experiment.pareto_points(rows) if plant == "ours" else {})
-    arguments = {"gains": [str(g) for g in gains_sources], "plant": plant, "plots": plots, "seeds": seeds,
-                 "default_gains": defaults}
-    files.append(outputs.write_manifest(out, [Path(f).absolute() for f in files], arguments, name=MANIFEST,
-                                        command="fuzzyarm reproduce"))
+        files += plotting.reproduce_figures(
+            out, kept, STEPS, PROPOSED, experiment.pareto_points(rows) if plant == "ours" else {}
+        )
+    arguments = {
+        "gains": [str(g) for g in gains_sources],
+        "plant": plant,
+        "plots": plots,
+        "seeds": seeds,
+        "default_gains": defaults,
+    }
+    files.append(
+        outputs.write_manifest(
+            out, [Path(f).absolute() for f in files], arguments, name=MANIFEST, command="fuzzyarm reproduce"
+        )
+    )
     elapsed = time.perf_counter() - t0
     progress(f"done in {elapsed:.1f} s")
-    return {"rows": rows, "summary": summary, "diagnostics": diags, "claims": items, "files": files,
-            "seconds": elapsed, "cases": cases}
+    return {
+        "rows": rows,
+        "summary": summary,
+        "diagnostics": diags,
+        "claims": items,
+        "files": files,
+        "seconds": elapsed,
+        "cases": cases,
+    }

@@ -18,12 +18,14 @@ Options have one path: :class:`Job`'s keywords become one C++ ``SimulationOption
 ``to_dict``) in :attr:`Job.options`, converted once by the bindings' field table; the
 simulation takes that object as it is. :data:`INJECTIONS` are the C++ names.
 """
+
 from __future__ import annotations
 
 import dataclasses
 import os
+from collections.abc import Iterable, Sequence
 from pathlib import Path
-from typing import Any, Iterable, Optional, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -32,9 +34,21 @@ from . import _core
 _cs = _core.simulator
 
 __all__ = [
-    "step", "quintic", "sinusoid", "simulate", "simulate_batch", "scenario", "SCENARIOS",
-    "paper_disturbance", "NOMINAL_VISCOUS_FRICTION", "write_csv", "Job", "INJECTIONS", "options_class",
-    "sample_reference", "band_limited_noise",
+    "step",
+    "quintic",
+    "sinusoid",
+    "simulate",
+    "simulate_batch",
+    "scenario",
+    "SCENARIOS",
+    "paper_disturbance",
+    "NOMINAL_VISCOUS_FRICTION",
+    "write_csv",
+    "Job",
+    "INJECTIONS",
+    "options_class",
+    "sample_reference",
+    "band_limited_noise",
 ]
 
 INJECTIONS: tuple = tuple(_cs.INJECTIONS)  # where a disturbance enters, as C++ names them
@@ -85,12 +99,19 @@ def sinusoid(offset, amplitude, frequency, phase=0.0):
     """offset + amplitude sin(2 pi frequency t + phase), per joint."""
     off = np.asarray(offset, dtype=float)
     n = off.shape[0]
-    return getattr(_cs, f"Reference{n}").sinusoid(off, _vec(amplitude, n, "amplitude"),
-                                                  _vec(frequency, n, "frequency"), _vec(phase, n, "phase"))
+    return getattr(_cs, f"Reference{n}").sinusoid(
+        off, _vec(amplitude, n, "amplitude"), _vec(frequency, n, "frequency"), _vec(phase, n, "phase")
+    )
 
 
-def band_limited_noise(t: Any, sample_time: float, sigma: Optional[Any] = None,
-                       power: Optional[Any] = None, seed: int = 0, stream: int = 0) -> np.ndarray:
+def band_limited_noise(
+    t: Any,
+    sample_time: float,
+    sigma: Any | None = None,
+    power: Any | None = None,
+    seed: int = 0,
+    stream: int = 0,
+) -> np.ndarray:
     """Band-limited white noise at times ``t`` (n,), shape (n, dof) (C++ ``BandLimitedWhiteNoise``).
 
     Give ``sigma`` (dof,) (the project's 40 % rule: ``sigma = 0.40 * U``) or Simulink's noise
@@ -108,8 +129,11 @@ def sample_reference(kind: str, t: Any, **params: Any) -> tuple[np.ndarray, np.n
     sampled at the times ``t`` (n,): the same formulas (``sim/reference.hpp``) as the reference
     objects :func:`step`, :func:`quintic` and :func:`sinusoid` that the simulator follows."""
     t_arr = np.ascontiguousarray(t, dtype=np.float64)
-    funcs = {"step": _core.sim.step_reference, "quintic": _core.sim.quintic_reference,
-             "sinusoid": _core.sim.sinusoid_reference}
+    funcs = {
+        "step": _core.sim.step_reference,
+        "quintic": _core.sim.quintic_reference,
+        "sinusoid": _core.sim.sinusoid_reference,
+    }
     if kind not in funcs:
         raise ValueError(f"reference kind is {kind!r}; expected one of {sorted(funcs)}")
     return funcs[kind](t_arr, **params)
@@ -127,21 +151,29 @@ def scenario(name: str, model=None):
 
     if model is None:
         model = models.pelican().with_friction(
-            [models.JointFriction(viscous=b) for b in NOMINAL_VISCOUS_FRICTION])
+            [models.JointFriction(viscous=b) for b in NOMINAL_VISCOUS_FRICTION]
+        )
     if name == "certain":
         return model, model
     if name == "uncertain":
         plant = model.with_tip_payload(UNCERTAIN_PAYLOAD_KG)
-        plant = plant.with_friction([
-            models.JointFriction(viscous=UNCERTAIN_FRICTION_FACTOR * f.viscous,
-                                 coulomb=UNCERTAIN_FRICTION_FACTOR * f.coulomb, velocity_scale=f.velocity_scale)
-            for f in model.joint_friction])
+        plant = plant.with_friction(
+            [
+                models.JointFriction(
+                    viscous=UNCERTAIN_FRICTION_FACTOR * f.viscous,
+                    coulomb=UNCERTAIN_FRICTION_FACTOR * f.coulomb,
+                    velocity_scale=f.velocity_scale,
+                )
+                for f in model.joint_friction
+            ]
+        )
         return model, plant
     raise ValueError(f"unknown scenario {name!r}; choose one of {', '.join(SCENARIOS)}")
 
 
-def paper_disturbance(plant, q_target, injection: str = "torque", fraction: float = 0.40,
-                      q_home=None) -> np.ndarray:
+def paper_disturbance(
+    plant, q_target, injection: str = "torque", fraction: float = 0.40, q_home=None
+) -> np.ndarray:
     """sigma_i = fraction * U_i: the paper's "40 % of the input signal" (see module doc)."""
     if not (np.isfinite(fraction) and fraction >= 0):
         raise ValueError(f"fraction must be finite and >= 0, got {fraction}")
@@ -231,11 +263,21 @@ def write_csv(result, path: str | os.PathLike) -> Path:
     path = Path(path)
     q = np.asarray(result.q)
     n = q.shape[1]
-    cols = [np.asarray(result.t)[:, None], q, np.asarray(result.qd), np.asarray(result.q_ref),
-            np.asarray(result.torque), np.asarray(result.disturbance),
-            np.asarray(result.saturated_mask)[:, None], np.asarray(result.fault)[:, None],
-            np.asarray(result.fuzzy_no_rule)[:, None]]
-    header = ["t"] + [f"{name}{i + 1}" for name in ("q", "qd", "q_ref", "torque", "disturbance")
-                      for i in range(n)] + ["saturated_mask", "fault", "fuzzy_no_rule"]
+    cols = [
+        np.asarray(result.t)[:, None],
+        q,
+        np.asarray(result.qd),
+        np.asarray(result.q_ref),
+        np.asarray(result.torque),
+        np.asarray(result.disturbance),
+        np.asarray(result.saturated_mask)[:, None],
+        np.asarray(result.fault)[:, None],
+        np.asarray(result.fuzzy_no_rule)[:, None],
+    ]
+    header = (
+        ["t"]
+        + [f"{name}{i + 1}" for name in ("q", "qd", "q_ref", "torque", "disturbance") for i in range(n)]
+        + ["saturated_mask", "fault", "fuzzy_no_rule"]
+    )
     np.savetxt(path, np.hstack(cols), delimiter=",", header=",".join(header), comments="", fmt="%.10g")
     return path

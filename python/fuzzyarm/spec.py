@@ -14,10 +14,11 @@ One type for every layer that names a controller: :mod:`fuzzyarm.control` (``to_
   kept in order so that ``ControllerSpec.from_dict(doc).to_dict() == doc`` key for key and a
   gains file written back is byte-identical.
 """
+
 from __future__ import annotations
 
 import dataclasses
-from typing import Any, Optional
+from typing import Any
 
 __all__ = ["ControllerSpec"]
 
@@ -26,31 +27,35 @@ __all__ = ["ControllerSpec"]
 class ControllerSpec:
     controller: str
     params: dict = dataclasses.field(default_factory=dict)
-    label: Optional[str] = None
+    label: str | None = None
     extra: dict = dataclasses.field(default_factory=dict, compare=False, repr=False)
 
     def __post_init__(self):
         if not isinstance(self.controller, str):
             raise TypeError(f"controller spec 'controller' must be a name, got {self.controller!r}")
         if not isinstance(self.params, dict) or not all(isinstance(k, str) for k in self.params):
-            raise TypeError("controller spec 'params' must be a dict of named values, "
-                            f"got {type(self.params).__name__}")
+            raise TypeError(
+                f"controller spec 'params' must be a dict of named values, got {type(self.params).__name__}"
+            )
         if self.label is not None and not isinstance(self.label, str):
             raise TypeError(f"controller spec 'label' must be a string, got {self.label!r}")
         object.__setattr__(self, "params", dict(self.params))  # the caller's dict stays the caller's
         object.__setattr__(self, "extra", dict(self.extra))
 
     @staticmethod
-    def from_dict(doc: Any, label: Optional[str] = None) -> "ControllerSpec":
+    def from_dict(doc: Any, label: str | None = None) -> ControllerSpec:
         """From ``{"controller": name, "params": {...}, ...}`` (a gains file's JSON form). A doc
         that is not a dict, lacks ``controller`` or has ``params`` that are not a dict of named
         values is a ValueError / TypeError naming what is wrong (never a KeyError)."""
         if not isinstance(doc, dict):
-            raise TypeError("a controller spec is a dict {'controller': name, 'params': {...}}, "
-                            f"got {type(doc).__name__}")
+            raise TypeError(
+                "a controller spec is a dict {'controller': name, 'params': {...}}, "
+                f"got {type(doc).__name__}"
+            )
         if "controller" not in doc:
-            raise ValueError("controller spec has no 'controller' key (the controller's name); "
-                             f"keys: {sorted(doc)}")
+            raise ValueError(
+                f"controller spec has no 'controller' key (the controller's name); keys: {sorted(doc)}"
+            )
         extra = {k: v for k, v in doc.items() if k not in ("controller", "params", "label")}
         return ControllerSpec(doc["controller"], doc.get("params", {}), doc.get("label", label), extra)
 
@@ -62,11 +67,11 @@ class ControllerSpec:
             out["label"] = self.label
         return out
 
-    def with_params(self, **changes) -> "ControllerSpec":
+    def with_params(self, **changes) -> ControllerSpec:
         """The same spec with some parameters replaced (an ablation of a tuned controller)."""
         return dataclasses.replace(self, params={**self.params, **changes})
 
-    def with_label(self, label: Optional[str]) -> "ControllerSpec":
+    def with_label(self, label: str | None) -> ControllerSpec:
         return dataclasses.replace(self, label=label)
 
     def parameters(self, arm):
@@ -84,7 +89,7 @@ class ControllerSpec:
         return control.make(self.controller, arm, **self.params)
 
     @staticmethod
-    def of(controller, label: Optional[str] = None) -> "ControllerSpec":
+    def of(controller, label: str | None = None) -> ControllerSpec:
         """The spec of a built controller: its class's ``name`` and all its parameters."""
         name = getattr(type(controller), "name", None)
         if not isinstance(name, str):

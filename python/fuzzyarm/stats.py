@@ -10,11 +10,12 @@
 * :func:`verdict`: "holds" when the whole interval is on the claimed side of 1, "fails"
   when it is wholly on the other side, else "inconclusive".
 """
+
 from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Sequence
+from collections.abc import Sequence
 
 __all__ = ["t_quantile", "Interval", "mean_interval", "ratio_interval", "verdict"]
 
@@ -28,7 +29,10 @@ def _betacf(a: float, b: float, x: float) -> float:
     h = d
     for m in range(1, 500):
         m2 = 2 * m
-        for num in (m * (b - m) * x / ((qam + m2) * (a + m2)), -(a + m) * (qab + m) * x / ((a + m2) * (qap + m2))):
+        for num in (
+            m * (b - m) * x / ((qam + m2) * (a + m2)),
+            -(a + m) * (qab + m) * x / ((a + m2) * (qap + m2)),
+        ):
             d = 1.0 + num * d
             d = 1.0 / (d if abs(d) > tiny else tiny)
             c = 1.0 + num / c
@@ -111,7 +115,9 @@ def mean_interval(x: Sequence[float], level: float = 0.95) -> Interval:
 def ratio_interval(a: Sequence[float], b: Sequence[float], level: float = 0.95) -> Interval:
     """Geometric mean of the paired ratios a_k / b_k with its interval (see module doc)."""
     if len(a) != len(b) or not len(a):
-        raise ValueError(f"ratio_interval needs two samples of equal, nonzero length, got {len(a)} and {len(b)}")
+        raise ValueError(
+            f"ratio_interval needs two samples of equal, nonzero length, got {len(a)} and {len(b)}"
+        )
     logs = []
     for k, (x, y) in enumerate(zip(a, b)):
         if not (x > 0 and y > 0 and math.isfinite(x) and math.isfinite(y)):
@@ -122,7 +128,7 @@ def ratio_interval(a: Sequence[float], b: Sequence[float], level: float = 0.95) 
 
 
 def verdict(ratio: Interval, lower_is_claimed: bool = True) -> str:
-    """"holds" / "fails" / "inconclusive" for a claim that the ratio is below 1 (or above 1)."""
+    """ "holds" / "fails" / "inconclusive" for a claim that the ratio is below 1 (or above 1)."""
     below, above = ratio.high < 1.0, ratio.low > 1.0
     if lower_is_claimed:
         return "holds" if below else "fails" if above else "inconclusive"

@@ -68,6 +68,7 @@ simulation depends only on its own job and each candidate's cost is reduced in a
 order (``math.fsum``), so the costs, and hence the optimization, are bit for bit the same
 whatever the chunking or the executor.
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -75,19 +76,35 @@ import json
 import math
 import os
 import time
+from collections.abc import Sequence
 from concurrent.futures import Executor
 from importlib import resources
 from pathlib import Path
-from typing import Any, Callable, Optional, Sequence
+from typing import Any, Callable
 
 import numpy as np
 
 from .spec import ControllerSpec
 
 __all__ = [
-    "constriction", "paper_constriction", "OptimizeResult", "pso", "gradient_descent",
-    "Param", "Case", "TuningProblem", "BatchCost", "default_free_params", "bounds_hit", "pelican_problem",
-    "tune", "load_gains", "parse_gains", "save_gains", "GAINS_FILE", "evaluate_spec",
+    "constriction",
+    "paper_constriction",
+    "OptimizeResult",
+    "pso",
+    "gradient_descent",
+    "Param",
+    "Case",
+    "TuningProblem",
+    "BatchCost",
+    "default_free_params",
+    "bounds_hit",
+    "pelican_problem",
+    "tune",
+    "load_gains",
+    "parse_gains",
+    "save_gains",
+    "GAINS_FILE",
+    "evaluate_spec",
 ]
 
 GAINS_FILE = "gains/fuzzy-pd-gravity-7_w0.json"  # see fuzzyarm.gains
@@ -131,18 +148,27 @@ class OptimizeResult:
     simulations: int
     method: str
     wall_time: float = 0.0
-    params: Optional[dict] = None
+    params: dict | None = None
 
     def to_dict(self) -> dict:
-        return {"x": [float(v) for v in self.x], "cost": float(self.cost), "history": [float(h) for h in self.history],
-                "evaluations": int(self.evaluations), "simulations": int(self.simulations), "method": self.method,
-                "wall_time_s": float(self.wall_time), "params": self.params}
+        return {
+            "x": [float(v) for v in self.x],
+            "cost": float(self.cost),
+            "history": [float(h) for h in self.history],
+            "evaluations": int(self.evaluations),
+            "simulations": int(self.simulations),
+            "method": self.method,
+            "wall_time_s": float(self.wall_time),
+            "params": self.params,
+        }
 
 
 def _check_bounds(bounds) -> tuple[np.ndarray, np.ndarray]:
     lo, hi = (np.asarray(b, dtype=float) for b in bounds)
     if lo.ndim != 1 or lo.shape != hi.shape or lo.size == 0:
-        raise ValueError(f"bounds must be (lower, upper) of equal shape (d,), got shapes {lo.shape} and {hi.shape}")
+        raise ValueError(
+            f"bounds must be (lower, upper) of equal shape (d,), got shapes {lo.shape} and {hi.shape}"
+        )
     for i, (a, b) in enumerate(zip(lo, hi)):
         if not (math.isfinite(a) and math.isfinite(b) and a < b):
             raise ValueError(f"bounds of dimension {i} must be finite with lower < upper, got [{a}, {b}]")
@@ -169,10 +195,19 @@ def _reflect(x: np.ndarray, v: np.ndarray, lo: np.ndarray, hi: np.ndarray):
     return lo + np.clip(u_new, 0.0, 1.0) * span, v
 
 
-def pso(f: Callable[[np.ndarray], Any], bounds, swarm: int = 20, iterations: int = 50, seed: int = 0,
-        c1: float = 2.05, c2: float = 2.05, velocity_fraction: float = 0.5, bounds_mode: str = "reflect",
-        init: Optional[np.ndarray] = None, callback: Optional[Callable[[int, float, int], None]] = None
-        ) -> OptimizeResult:
+def pso(
+    f: Callable[[np.ndarray], Any],
+    bounds,
+    swarm: int = 20,
+    iterations: int = 50,
+    seed: int = 0,
+    c1: float = 2.05,
+    c2: float = 2.05,
+    velocity_fraction: float = 0.5,
+    bounds_mode: str = "reflect",
+    init: np.ndarray | None = None,
+    callback: Callable[[int, float, int], None] | None = None,
+) -> OptimizeResult:
     """Constricted global-best particle swarm (module doc), minimizing the batched ``f``.
 
     ``bounds = (lower, upper)``, each shape (d,). ``init``: optional (k, d) positions, k <=
@@ -239,16 +274,33 @@ def pso(f: Callable[[np.ndarray], Any], bounds, swarm: int = 20, iterations: int
 def _result(f, x, cost, history, evaluations, method, t_start) -> OptimizeResult:
     per = int(getattr(f, "simulations_per_candidate", 1))
     params = f.decode(x) if isinstance(f, BatchCost) else None
-    return OptimizeResult(x=np.asarray(x, dtype=float), cost=cost, history=history, evaluations=evaluations,
-                          simulations=evaluations * per, method=method, wall_time=time.perf_counter() - t_start,
-                          params=params)
+    return OptimizeResult(
+        x=np.asarray(x, dtype=float),
+        cost=cost,
+        history=history,
+        evaluations=evaluations,
+        simulations=evaluations * per,
+        method=method,
+        wall_time=time.perf_counter() - t_start,
+        params=params,
+    )
 
 
-def gradient_descent(f: Callable[[np.ndarray], Any], bounds, x0=None, max_iterations: int = 100,
-                     fd_step: float = 1e-6, initial_step: float = 0.1, backtrack: float = 0.5,
-                     trial_steps: int = 8, armijo: float = 1e-4, gtol: float = 1e-10,
-                     min_step: float = 1e-12, max_evaluations: Optional[int] = None,
-                     callback: Optional[Callable[[int, float, int], None]] = None) -> OptimizeResult:
+def gradient_descent(
+    f: Callable[[np.ndarray], Any],
+    bounds,
+    x0=None,
+    max_iterations: int = 100,
+    fd_step: float = 1e-6,
+    initial_step: float = 0.1,
+    backtrack: float = 0.5,
+    trial_steps: int = 8,
+    armijo: float = 1e-4,
+    gtol: float = 1e-10,
+    min_step: float = 1e-12,
+    max_evaluations: int | None = None,
+    callback: Callable[[int, float, int], None] | None = None,
+) -> OptimizeResult:
     """Projected gradient descent with central differences and batched Armijo backtracking
     (module doc). Coordinates are normalized to the unit box, so ``fd_step``,
     ``initial_step``, ``min_step`` are fractions of each dimension's range; ``x0`` defaults to
@@ -305,7 +357,9 @@ def gradient_descent(f: Callable[[np.ndarray], Any], bounds, x0=None, max_iterat
             # a side diverged: fall back to the finite one-sided difference
             fwd = (fp[:d] - fx) / np.where(plus > u, plus - u, np.inf)
             bwd = (fx - fp[d:]) / np.where(minus < u, u - minus, np.inf)
-            g = np.where(np.isfinite(fp[:d]) & np.isfinite(fp[d:]), g, np.where(np.isfinite(fp[:d]), fwd, bwd))
+            g = np.where(
+                np.isfinite(fp[:d]) & np.isfinite(fp[d:]), g, np.where(np.isfinite(fp[:d]), fwd, bwd)
+            )
             g = np.where(np.isfinite(g), g, 0.0)
         pg = u - np.clip(u - g, 0.0, 1.0)  # projected gradient (unit step)
         if float(np.linalg.norm(pg)) < gtol:
@@ -353,13 +407,17 @@ class Param:
     lower: float
     upper: float
     log: bool = False
-    joint: Optional[int] = None
+    joint: int | None = None
 
     def __post_init__(self):
         if not (math.isfinite(self.lower) and math.isfinite(self.upper) and self.lower < self.upper):
-            raise ValueError(f"bounds of {self.label} must be finite with lower < upper, got [{self.lower}, {self.upper}]")
+            raise ValueError(
+                f"bounds of {self.label} must be finite with lower < upper, got [{self.lower}, {self.upper}]"
+            )
         if self.log and self.lower <= 0:
-            raise ValueError(f"{self.label} is searched on a log scale: its lower bound must be > 0, got {self.lower}")
+            raise ValueError(
+                f"{self.label} is searched on a log scale: its lower bound must be > 0, got {self.lower}"
+            )
         if self.joint is not None and self.joint < 0:
             raise ValueError(f"joint of {self.name} must be >= 0 or None, got {self.joint}")
 
@@ -371,7 +429,7 @@ class Param:
         return math.log10(value) if self.log else float(value)
 
     def from_search(self, x: float) -> float:
-        return 10.0 ** x if self.log else float(x)
+        return 10.0**x if self.log else float(x)
 
     @property
     def search_bounds(self) -> tuple[float, float]:
@@ -410,7 +468,7 @@ class Case:
         return self.seeds if self.injection != "none" else self.seeds[:1]
 
     @staticmethod
-    def parse(name: str, q_target, seeds=(0,), fraction: float = 0.40) -> "Case":
+    def parse(name: str, q_target, seeds=(0,), fraction: float = 0.40) -> Case:
         """``certain``, ``uncertain``, ``disturbed`` (= ``certain+torque``), or
         ``<plant>+<injection>`` such as ``uncertain+torque``, ``certain+reference``."""
         from . import sim
@@ -418,12 +476,14 @@ class Case:
         aliases = {"disturbed": "certain+torque"}
         plant, _, inj = aliases.get(name, name).partition("+")
         if plant not in sim.SCENARIOS or inj not in ("", *sim.INJECTIONS):
-            raise ValueError(f"unknown scenario {name!r}; choose certain, uncertain, disturbed (= certain+torque) "
-                             "or <certain|uncertain>+<torque|reference>")
+            raise ValueError(
+                f"unknown scenario {name!r}; choose certain, uncertain, disturbed (= certain+torque) "
+                "or <certain|uncertain>+<torque|reference>"
+            )
         return Case(plant, tuple(q_target), inj or "none", fraction, tuple(seeds))
 
 
-def default_free_params(controller: str, rule_base: str = "7", fixed: Optional[dict] = None) -> list:
+def default_free_params(controller: str, rule_base: str = "7", fixed: dict | None = None) -> list:
     """The default free set and bounds of each controller, wide enough not to bind.
 
     Every gain is searched on a log scale over four to five decades around its textbook
@@ -439,21 +499,32 @@ def default_free_params(controller: str, rule_base: str = "7", fixed: Optional[d
     either. :func:`bounds_hit` says which bound an optimum reached."""
     fixed = dict(fixed or {})
     if controller == "fuzzy-pd-gravity":
-        scales = ([Param("lambda", 0.1, 1000.0, log=True), Param("S_scale", 0.01, 100.0, log=True)]
-                  if str(rule_base) == "7" else
-                  [Param("E", 0.005, 5.0, log=True), Param("dE", 0.05, 500.0, log=True)])
+        scales = (
+            [Param("lambda", 0.1, 1000.0, log=True), Param("S_scale", 0.01, 100.0, log=True)]
+            if str(rule_base) == "7"
+            else [Param("E", 0.005, 5.0, log=True), Param("dE", 0.05, 500.0, log=True)]
+        )
         theta = fixed.get("theta")
         no_fuzzy = theta is not None and not np.any(np.asarray(theta, dtype=float))
-        out = [Param("Kp", 1.0, 1e5, log=True), Param("Kv", 0.1, 1e4, log=True), Param("K", 0.0, 100.0),
-               Param("gamma", 0.0, 5.0), Param("theta", 0.0, 150.0, joint=0), Param("theta", 0.0, 15.0, joint=1),
-               *([] if no_fuzzy else scales), Param("A", 200.0, 2e5, log=True)]
+        out = [
+            Param("Kp", 1.0, 1e5, log=True),
+            Param("Kv", 0.1, 1e4, log=True),
+            Param("K", 0.0, 100.0),
+            Param("gamma", 0.0, 5.0),
+            Param("theta", 0.0, 150.0, joint=0),
+            Param("theta", 0.0, 15.0, joint=1),
+            *([] if no_fuzzy else scales),
+            Param("A", 200.0, 2e5, log=True),
+        ]
     elif controller == "computed-torque":
         out = [Param("Kp", 1.0, 1e5, log=True), Param("Kv", 0.1, 1e4, log=True)]
     elif controller in ("pd-gravity", "modified-pd-gravity", "pid"):
         out = []
         for j, scale in enumerate((1.0, 0.1)):
-            out += [Param("Kp", 1.0 * scale, 1e4 * scale, log=True, joint=j),
-                    Param("Kv", 0.1 * scale, 1e3 * scale, log=True, joint=j)]
+            out += [
+                Param("Kp", 1.0 * scale, 1e4 * scale, log=True, joint=j),
+                Param("Kv", 0.1 * scale, 1e3 * scale, log=True, joint=j),
+            ]
         if controller == "pid":
             out += [Param("Ki", 1e-2, 1e4, log=True, joint=0), Param("Ki", 1e-3, 1e3, log=True, joint=1)]
         if controller == "modified-pd-gravity":
@@ -497,7 +568,9 @@ class TuningProblem:
         from . import control
 
         if self.controller not in control.CONTROLLERS:
-            raise ValueError(f"unknown controller {self.controller!r}; choose one of {', '.join(control.CONTROLLERS)}")
+            raise ValueError(
+                f"unknown controller {self.controller!r}; choose one of {', '.join(control.CONTROLLERS)}"
+            )
         self.free = [p if isinstance(p, Param) else Param(**p) for p in self.free]
         self.cases = [c if isinstance(c, Case) else Case(**c) for c in self.cases]
         if not self.free:
@@ -508,19 +581,28 @@ class TuningProblem:
         dup = {l for l in labels if labels.count(l) > 1}
         if dup:
             raise ValueError(f"free parameters listed twice: {sorted(dup)}")
-        for name, val in (("duration", self.duration), ("Ts", self.Ts), ("divergence_limit", self.divergence_limit)):
+        for name, val in (
+            ("duration", self.duration),
+            ("Ts", self.Ts),
+            ("divergence_limit", self.divergence_limit),
+        ):
             if not (math.isfinite(val) and val > 0):
                 raise ValueError(f"{name} must be finite and > 0, got {val}")
-        for name, val in (("effort_weight", self.effort_weight), ("saturation_weight", self.saturation_weight),
-                          ("divergence_penalty", self.divergence_penalty)):
+        for name, val in (
+            ("effort_weight", self.effort_weight),
+            ("saturation_weight", self.saturation_weight),
+            ("divergence_penalty", self.divergence_penalty),
+        ):
             if not (math.isfinite(val) and val >= 0):
                 raise ValueError(f"{name} must be finite and >= 0, got {val}")
         arm, _ = _arms(self.cases[0].plant)
         known = _defaults(self.controller, arm, self.fixed, validate=True)
         for p in self.free:
             if p.name not in known:
-                raise ValueError(f"free parameter {p.name!r} is not a parameter of {self.controller}; "
-                                 f"known: {', '.join(known)}")
+                raise ValueError(
+                    f"free parameter {p.name!r} is not a parameter of {self.controller}; "
+                    f"known: {', '.join(known)}"
+                )
             vec = isinstance(known[p.name], list)
             if p.joint is not None and (not vec or p.joint >= len(known[p.name])):
                 raise ValueError(f"{p.label}: {p.name} of {self.controller} has no joint {p.joint}")
@@ -536,7 +618,7 @@ class TuningProblem:
         return d
 
     @staticmethod
-    def from_dict(d: dict) -> "TuningProblem":
+    def from_dict(d: dict) -> TuningProblem:
         return TuningProblem(**d)
 
     # --- parameter vector
@@ -584,8 +666,9 @@ class TuningProblem:
     def simulations_per_candidate(self) -> int:
         return sum(len(c.run_seeds) for c in self.cases)
 
-    def cost_function(self, executor: Optional[Executor] = None, chunks: Optional[int] = None,
-                      threads: int = 0) -> "BatchCost":
+    def cost_function(
+        self, executor: Executor | None = None, chunks: int | None = None, threads: int = 0
+    ) -> BatchCost:
         return BatchCost(self, executor=executor, chunks=chunks, threads=threads)
 
     def evaluate_params(self, params_list: Sequence[dict], threads: int = 0) -> list:
@@ -621,12 +704,29 @@ def _jobs_for(problem: TuningProblem, params: dict) -> list:
         model, plant = _arms(case.plant)
         ctl = spec.build(model)
         ref = sim.step(case.q_target)
-        sigma = sim.paper_disturbance(plant, case.q_target, "torque" if case.injection == "none" else case.injection,
-                                      case.fraction) if case.injection != "none" else 0.0
+        sigma = (
+            sim.paper_disturbance(
+                plant, case.q_target, "torque" if case.injection == "none" else case.injection, case.fraction
+            )
+            if case.injection != "none"
+            else 0.0
+        )
         for seed in case.run_seeds:
-            jobs.append(sim.Job(plant, ctl, ref, problem.duration, Ts=problem.Ts, substeps=problem.substeps,
-                                injection=case.injection, disturbance_sigma=sigma, seed=seed, record=False,
-                                divergence_limit=problem.divergence_limit))
+            jobs.append(
+                sim.Job(
+                    plant,
+                    ctl,
+                    ref,
+                    problem.duration,
+                    Ts=problem.Ts,
+                    substeps=problem.substeps,
+                    injection=case.injection,
+                    disturbance_sigma=sigma,
+                    seed=seed,
+                    record=False,
+                    divergence_limit=problem.divergence_limit,
+                )
+            )
     return jobs
 
 
@@ -651,7 +751,7 @@ def _costs_of(problem: TuningProblem, params_list: list, threads: int) -> list:
     from . import sim
 
     jobs, owners = [], []
-    for k, params in enumerate(params_list):
+    for params in params_list:
         js = _jobs_for(problem, params)
         jobs += js
         owners.append(len(js))
@@ -660,11 +760,13 @@ def _costs_of(problem: TuningProblem, params_list: list, threads: int) -> list:
     tau_max = {c.plant: np.asarray(_arms(c.plant)[0].torque_limits, dtype=float) for c in problem.cases}
     costs, i = [], 0
     for n in owners:
-        vals = [_job_cost(problem, case, r, tau_max[case.plant]) for case, r in zip(per_case, results[i:i + n])]
+        vals = [
+            _job_cost(problem, case, r, tau_max[case.plant]) for case, r in zip(per_case, results[i : i + n])
+        ]
         means, j = [], 0
         for case in problem.cases:  # each case weighs the same, whatever its number of seeds
             k = len(case.run_seeds)
-            means.append(math.fsum(vals[j:j + k]) / k)
+            means.append(math.fsum(vals[j : j + k]) / k)
             j += k
         costs.append(math.fsum(means) / len(means))
         i += n
@@ -683,8 +785,13 @@ class BatchCost:
     plain data per call (default: 2 x os.cpu_count(), at most n), results in order.
     Counts ``evaluations`` and ``simulations``."""
 
-    def __init__(self, problem: TuningProblem, executor: Optional[Executor] = None, chunks: Optional[int] = None,
-                 threads: int = 0):
+    def __init__(
+        self,
+        problem: TuningProblem,
+        executor: Executor | None = None,
+        chunks: int | None = None,
+        threads: int = 0,
+    ):
         if chunks is not None and int(chunks) < 1:
             raise ValueError(f"chunks must be >= 1, got {chunks}")
         self.problem = problem
@@ -705,24 +812,35 @@ class BatchCost:
     def __call__(self, X) -> np.ndarray:
         X = np.atleast_2d(np.asarray(X, dtype=float))
         if X.shape[1] != len(self.problem.free):
-            raise ValueError(f"X has shape {X.shape}; expected (n, {len(self.problem.free)}) for {self.problem.labels}")
+            raise ValueError(
+                f"X has shape {X.shape}; expected (n, {len(self.problem.free)}) for {self.problem.labels}"
+            )
         self.evaluations += X.shape[0]
         if self.executor is None:
             return np.array(_costs_of(self.problem, [self.problem.decode(x) for x in X], self.threads))
         n = X.shape[0]
         k = min(n, int(self.chunks or 2 * (os.cpu_count() or 1)))
         parts = np.array_split(np.arange(n), k)
-        futures = [self.executor.submit(_evaluate_chunk, self._dict, X[idx], self.threads) for idx in parts if idx.size]
+        futures = [
+            self.executor.submit(_evaluate_chunk, self._dict, X[idx], self.threads)
+            for idx in parts
+            if idx.size
+        ]
         out = []
         for fut in futures:
             out += list(fut.result())
         return np.array(out, dtype=float)
 
 
-def pelican_problem(targets: Sequence[Sequence[float]] = ((math.pi / 10, math.pi / 30), (math.pi / 2, math.pi / 4)),
-                    scenarios: Sequence[str] = ("certain", "uncertain", "disturbed"), seeds: Sequence[int] = (1, 2),
-                    controller: str = "fuzzy-pd-gravity", fixed: Optional[dict] = None, free: Optional[list] = None,
-                    **options) -> TuningProblem:
+def pelican_problem(
+    targets: Sequence[Sequence[float]] = ((math.pi / 10, math.pi / 30), (math.pi / 2, math.pi / 4)),
+    scenarios: Sequence[str] = ("certain", "uncertain", "disturbed"),
+    seeds: Sequence[int] = (1, 2),
+    controller: str = "fuzzy-pd-gravity",
+    fixed: dict | None = None,
+    free: list | None = None,
+    **options,
+) -> TuningProblem:
     """The shipped tuning problem: steps to each target on each scenario (``disturbed`` =
     certain plant with the paper's 40 % torque disturbance), ``seeds`` for the noisy ones."""
     fixed = dict(fixed or {})
@@ -732,9 +850,20 @@ def pelican_problem(targets: Sequence[Sequence[float]] = ((math.pi / 10, math.pi
     return TuningProblem(controller, free, cases, fixed, **options)
 
 
-def tune(problem: TuningProblem, method: str = "pso", seed: int = 0, swarm: int = 16, iterations: int = 20,
-         polish: int = 0, include_defaults: bool = True, executor: Optional[Executor] = None,
-         chunks: Optional[int] = None, threads: int = 0, callback=None, **options) -> OptimizeResult:
+def tune(
+    problem: TuningProblem,
+    method: str = "pso",
+    seed: int = 0,
+    swarm: int = 16,
+    iterations: int = 20,
+    polish: int = 0,
+    include_defaults: bool = True,
+    executor: Executor | None = None,
+    chunks: int | None = None,
+    threads: int = 0,
+    callback=None,
+    **options,
+) -> OptimizeResult:
     """Tunes ``problem``: ``method`` ``pso`` (alias ``gdo``: the paper's name) or ``gradient``.
     PSO starts one particle at the current (default + fixed) parameters when
     ``include_defaults``; ``polish`` > 0 runs that many gradient iterations from the PSO best.
@@ -747,25 +876,50 @@ def tune(problem: TuningProblem, method: str = "pso", seed: int = 0, swarm: int 
     t0 = time.perf_counter()
     x_def = problem.encode(problem.base_params())
     if method == "pso":
-        res = pso(f, problem.bounds, swarm=swarm, iterations=iterations, seed=seed,
-                  init=x_def[None, :] if include_defaults else None, callback=callback, **options)
+        res = pso(
+            f,
+            problem.bounds,
+            swarm=swarm,
+            iterations=iterations,
+            seed=seed,
+            init=x_def[None, :] if include_defaults else None,
+            callback=callback,
+            **options,
+        )
     else:
-        res = gradient_descent(f, problem.bounds, x0=x_def, max_iterations=iterations, fd_step=1e-3,
-                               initial_step=0.05, callback=callback, **options)
+        res = gradient_descent(
+            f,
+            problem.bounds,
+            x0=x_def,
+            max_iterations=iterations,
+            fd_step=1e-3,
+            initial_step=0.05,
+            callback=callback,
+            **options,
+        )
     if polish and method == "pso":
-        g = gradient_descent(f, problem.bounds, x0=res.x, max_iterations=polish, fd_step=1e-3, initial_step=0.05)
+        g = gradient_descent(
+            f, problem.bounds, x0=res.x, max_iterations=polish, fd_step=1e-3, initial_step=0.05
+        )
         hist = res.history + g.history[1:]
         if g.cost < res.cost:
             res = dataclasses.replace(res, x=g.x, cost=g.cost)
         res = dataclasses.replace(res, history=hist, method="pso+gradient")
-    res = dataclasses.replace(res, evaluations=f.evaluations, simulations=f.simulations,
-                              wall_time=time.perf_counter() - t0, params=problem.decode(res.x))
+    res = dataclasses.replace(
+        res,
+        evaluations=f.evaluations,
+        simulations=f.simulations,
+        wall_time=time.perf_counter() - t0,
+        params=problem.decode(res.x),
+    )
     return res
 
 
 def evaluate_spec(problem: TuningProblem, spec_or_params: dict, threads: int = 0) -> float:
     """The cost of one parameter dict (or ``{"controller", "params"}`` spec) on ``problem``."""
-    params = spec_or_params.get("params", spec_or_params) if "controller" in spec_or_params else spec_or_params
+    params = (
+        spec_or_params.get("params", spec_or_params) if "controller" in spec_or_params else spec_or_params
+    )
     full = problem.base_params()
     full.update(params)
     return problem.evaluate_params([full], threads)[0]
@@ -783,8 +937,12 @@ def save_gains(path, problem: TuningProblem, result: OptimizeResult, command: st
         "tuned": {lab: float(p.from_search(x)) for lab, p, x in zip(problem.labels, problem.free, result.x)},
         "bounds_hit": bounds_hit(problem.free, result.x),
         "cost": float(result.cost),
-        "budget": dict(budget, evaluations=int(result.evaluations), simulations=int(result.simulations),
-                       wall_time_s=round(float(result.wall_time), 3)),
+        "budget": dict(
+            budget,
+            evaluations=int(result.evaluations),
+            simulations=int(result.simulations),
+            wall_time_s=round(float(result.wall_time), 3),
+        ),
         "history": [float(h) for h in result.history],
         "problem": problem.to_dict(),
         "command": command,

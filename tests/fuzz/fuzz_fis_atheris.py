@@ -3,6 +3,7 @@ calls): every input gives a System or ValueError, never another exception or a c
 
     python tests/fuzz/fuzz_fis_atheris.py -max_total_time=60 -timeout=10 tests/fuzz/corpus/fis
 """
+
 import sys
 
 import atheris

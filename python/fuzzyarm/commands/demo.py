@@ -1,4 +1,5 @@
 """``fuzzyarm demo``: the Pelican's M, N, G at a fixed state (a first check of an install)."""
+
 from __future__ import annotations
 
 import argparse
@@ -28,5 +29,7 @@ def run(args: argparse.Namespace) -> int:
 
 
 def register(commands) -> None:
-    p = commands.add_parser("demo", help="print the Pelican's M, N, G at a fixed state", description=run.__doc__)
+    p = commands.add_parser(
+        "demo", help="print the Pelican's M, N, G at a fixed state", description=run.__doc__
+    )
     p.set_defaults(handler=run)

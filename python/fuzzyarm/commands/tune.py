@@ -11,6 +11,7 @@ wrote it, written by ``fuzzyarm tune-all``)::
 "gradient descent optimization" although it uses no gradient; ``--method gradient`` is a real
 projected gradient descent (central differences, Armijo backtracking).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -29,7 +30,9 @@ def _floats(text: str) -> tuple:
     try:
         vals = tuple(eval_number(t) for t in text.split(","))
     except ValueError:
-        raise argparse.ArgumentTypeError(f"expected comma-separated numbers (pi allowed, e.g. pi/10), got {text!r}")
+        raise argparse.ArgumentTypeError(
+            f"expected comma-separated numbers (pi allowed, e.g. pi/10), got {text!r}"
+        ) from None
     return vals
 
 
@@ -53,15 +56,34 @@ def canonical_command(args: argparse.Namespace) -> str:
         parts += ["--scenario", s]
     for t in args.target or [(math.pi / 10, math.pi / 30), (math.pi / 2, math.pi / 4)]:
         parts += ["--target", ",".join(repr(float(v)) for v in t)]
-    parts += ["--seeds", ",".join(str(s) for s in args.seeds), "--fraction", repr(args.fraction),
-              "--duration", repr(args.duration)]
+    parts += [
+        "--seeds",
+        ",".join(str(s) for s in args.seeds),
+        "--fraction",
+        repr(args.fraction),
+        "--duration",
+        repr(args.duration),
+    ]
     if args.rule_base is not None:
         parts += ["--rule-base", args.rule_base]
     for name, value in args.fix or []:
         parts += ["--fix", f"{name}={value}"]
-    parts += ["--effort-weight", repr(args.effort_weight), "--saturation-weight", repr(args.saturation_weight),
-              "--method", args.method, "--seed", str(args.seed), "--swarm", str(args.swarm),
-              "--iterations", str(args.iterations), "--polish", str(args.polish)]
+    parts += [
+        "--effort-weight",
+        repr(args.effort_weight),
+        "--saturation-weight",
+        repr(args.saturation_weight),
+        "--method",
+        args.method,
+        "--seed",
+        str(args.seed),
+        "--swarm",
+        str(args.swarm),
+        "--iterations",
+        str(args.iterations),
+        "--polish",
+        str(args.polish),
+    ]
     if args.no_defaults:
         parts.append("--no-defaults")
     if args.dask:
@@ -89,7 +111,7 @@ def _ints(text: str) -> tuple:
     try:
         return tuple(int(t) for t in text.split(","))
     except ValueError:
-        raise argparse.ArgumentTypeError(f"expected comma-separated integers, got {text!r}")
+        raise argparse.ArgumentTypeError(f"expected comma-separated integers, got {text!r}") from None
 
 
 def _seeds(text: str) -> tuple:
@@ -101,14 +123,16 @@ def _seeds(text: str) -> tuple:
 
 def _count(minimum: int):
     """An argparse type: an integer >= minimum."""
+
     def parse(text: str) -> int:
         try:
             value = int(text)
         except ValueError:
-            raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}")
+            raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
         if value < minimum:
             raise argparse.ArgumentTypeError(f"must be >= {minimum}, got {value}")
         return value
+
     parse.__name__ = f"integer >= {minimum}"
     return parse
 
@@ -117,47 +141,100 @@ def _positive(text: str) -> float:
     try:
         value = float(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}")
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
     if not (math.isfinite(value) and value > 0):
         raise argparse.ArgumentTypeError(f"must be positive and finite, got {text!r}")
     return value
+
 
 # The Pelican has two joints: each --target is one value per joint.
 PELICAN_JOINTS = 2
 
 
 def register(commands) -> None:
-    p = commands.add_parser("tune", help="tune controller gains by particle swarm / gradient descent",
-                            description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--controller", default="fuzzy-pd-gravity", choices=tuple(control.CONTROLLERS),
-                   help="controller: %(choices)s (default fuzzy-pd-gravity)")
-    p.add_argument("--scenario", action="append", default=None,
-                   help="certain, uncertain, disturbed (= certain+torque) or <plant>+<torque|reference>; "
-                        "repeatable (default: certain, uncertain, disturbed)")
-    p.add_argument("--target", action="append", type=_floats, default=None,
-                   help="step target q_d, comma-separated rad (pi/10 allowed); repeatable "
-                        "(default: pi/10,pi/30 and pi/2,pi/4)")
-    p.add_argument("--seeds", type=_seeds, default=(1, 2), help="noise seeds of the disturbed scenarios (default 1,2)")
-    p.add_argument("--fraction", type=float, default=0.40, help="disturbance sigma / input signal (default 0.40)")
+    p = commands.add_parser(
+        "tune",
+        help="tune controller gains by particle swarm / gradient descent",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument(
+        "--controller",
+        default="fuzzy-pd-gravity",
+        choices=tuple(control.CONTROLLERS),
+        help="controller: %(choices)s (default fuzzy-pd-gravity)",
+    )
+    p.add_argument(
+        "--scenario",
+        action="append",
+        default=None,
+        help="certain, uncertain, disturbed (= certain+torque) or <plant>+<torque|reference>; "
+        "repeatable (default: certain, uncertain, disturbed)",
+    )
+    p.add_argument(
+        "--target",
+        action="append",
+        type=_floats,
+        default=None,
+        help="step target q_d, comma-separated rad (pi/10 allowed); repeatable "
+        "(default: pi/10,pi/30 and pi/2,pi/4)",
+    )
+    p.add_argument(
+        "--seeds", type=_seeds, default=(1, 2), help="noise seeds of the disturbed scenarios (default 1,2)"
+    )
+    p.add_argument(
+        "--fraction", type=float, default=0.40, help="disturbance sigma / input signal (default 0.40)"
+    )
     p.add_argument("--duration", type=_positive, default=2.0, help="simulated seconds per run (default 2)")
-    p.add_argument("--rule-base", choices=_core.control.RULE_BASES, default=None,
-                   help="fuzzy-pd-gravity rule base (default 7)")
-    p.add_argument("--fix", action="append", type=_fixed_param, default=None, metavar="NAME=VALUE",
-                   help="hold a controller parameter fixed (not tuned), e.g. theta=0; repeatable")
-    p.add_argument("--effort-weight", type=float, default=0.0, help="weight of sum rms_torque/tau_max (default 0)")
-    p.add_argument("--saturation-weight", type=float, default=10.0,
-                   help="penalty per unit fraction of saturated samples (default 10)")
-    p.add_argument("--method", choices=METHODS, default="pso",
-                   help="pso (alias gdo, the paper's name for it) or gradient (projected, Armijo)")
+    p.add_argument(
+        "--rule-base",
+        choices=_core.control.RULE_BASES,
+        default=None,
+        help="fuzzy-pd-gravity rule base (default 7)",
+    )
+    p.add_argument(
+        "--fix",
+        action="append",
+        type=_fixed_param,
+        default=None,
+        metavar="NAME=VALUE",
+        help="hold a controller parameter fixed (not tuned), e.g. theta=0; repeatable",
+    )
+    p.add_argument(
+        "--effort-weight", type=float, default=0.0, help="weight of sum rms_torque/tau_max (default 0)"
+    )
+    p.add_argument(
+        "--saturation-weight",
+        type=float,
+        default=10.0,
+        help="penalty per unit fraction of saturated samples (default 10)",
+    )
+    p.add_argument(
+        "--method",
+        choices=METHODS,
+        default="pso",
+        help="pso (alias gdo, the paper's name for it) or gradient (projected, Armijo)",
+    )
     p.add_argument("--seed", type=_count(0), default=0, help="optimizer seed (default 0)")
     p.add_argument("--swarm", type=_count(1), default=16, help="particles (default 16)")
-    p.add_argument("--iterations", type=_count(0), default=20, help="generations / gradient iterations (default 20)")
+    p.add_argument(
+        "--iterations", type=_count(0), default=20, help="generations / gradient iterations (default 20)"
+    )
     p.add_argument("--polish", type=_count(0), default=0, help="gradient iterations after PSO (default 0)")
     p.add_argument("--no-defaults", action="store_true", help="do not start a particle at the default gains")
     p.add_argument("--threads", type=_count(0), default=0, help="C++ threads per batch (0: all cores)")
-    p.add_argument("--dask", metavar="ADDRESS", default=None,
-                   help="distribute the batches over a Dask cluster (e.g. tcp://scheduler:8786)")
-    p.add_argument("--chunks", type=_count(1), default=None, help="tasks per generation with --dask (default: 2 per worker)")
+    p.add_argument(
+        "--dask",
+        metavar="ADDRESS",
+        default=None,
+        help="distribute the batches over a Dask cluster (e.g. tcp://scheduler:8786)",
+    )
+    p.add_argument(
+        "--chunks",
+        type=_count(1),
+        default=None,
+        help="tasks per generation with --dask (default: 2 per worker)",
+    )
     p.add_argument("--out", default="gains.json", help="output JSON (default gains.json)")
     p.add_argument("--quiet", action="store_true", help="no progress line")
     p.set_defaults(handler=run)
@@ -168,8 +245,10 @@ def run(args: argparse.Namespace) -> int:
 
     for t in args.target or []:
         if len(t) != PELICAN_JOINTS:
-            raise UsageError(f"--target needs {PELICAN_JOINTS} values (one per Pelican joint), got "
-                             f"{len(t)}: {','.join(repr(v) for v in t)}")
+            raise UsageError(
+                f"--target needs {PELICAN_JOINTS} values (one per Pelican joint), got "
+                f"{len(t)}: {','.join(repr(v) for v in t)}"
+            )
     try:  # before the work: a bad --out must not cost a whole tuning run
         outputs.check_writable(args.out)
     except outputs.OutputError as exc:
@@ -184,14 +263,24 @@ def run(args: argparse.Namespace) -> int:
     targets = args.target or [(math.pi / 10, math.pi / 30), (math.pi / 2, math.pi / 4)]
     scenarios = args.scenario or ["certain", "uncertain", "disturbed"]
     try:
-        problem = tuning.pelican_problem(targets, scenarios, args.seeds, controller=args.controller, fixed=fixed,
-                                         duration=args.duration, effort_weight=args.effort_weight,
-                                         saturation_weight=args.saturation_weight)
+        problem = tuning.pelican_problem(
+            targets,
+            scenarios,
+            args.seeds,
+            controller=args.controller,
+            fixed=fixed,
+            duration=args.duration,
+            effort_weight=args.effort_weight,
+            saturation_weight=args.saturation_weight,
+        )
     except ValueError as exc:
         raise UsageError(str(exc)) from None
     if args.method == "gdo":
-        print("note: --method gdo is the paper's name ('gradient descent optimization') for what is a "
-              "particle swarm (eqs. 19-23); running pso", file=sys.stderr)
+        print(
+            "note: --method gdo is the paper's name ('gradient descent optimization') for what is a "
+            "particle swarm (eqs. 19-23); running pso",
+            file=sys.stderr,
+        )
     client = executor = None
     chunks = args.chunks
     if args.dask:
@@ -210,21 +299,44 @@ def run(args: argparse.Namespace) -> int:
             return
         dt = time.perf_counter() - t0
         rate = evaluations * per / dt if dt > 0 else float("nan")
-        print(f"\r[{gen:>4}/{total}] best cost {best:.6g}  {evaluations * per} simulations  {rate:.0f} sim/s",
-              end="", file=sys.stderr, flush=True)
+        print(
+            f"\r[{gen:>4}/{total}] best cost {best:.6g}  {evaluations * per} simulations  {rate:.0f} sim/s",
+            end="",
+            file=sys.stderr,
+            flush=True,
+        )
 
     try:
-        res = tuning.tune(problem, method=args.method, seed=args.seed, swarm=args.swarm, iterations=args.iterations,
-                          polish=args.polish, include_defaults=not args.no_defaults, executor=executor,
-                          chunks=chunks, threads=args.threads, callback=progress)
+        res = tuning.tune(
+            problem,
+            method=args.method,
+            seed=args.seed,
+            swarm=args.swarm,
+            iterations=args.iterations,
+            polish=args.polish,
+            include_defaults=not args.no_defaults,
+            executor=executor,
+            chunks=chunks,
+            threads=args.threads,
+            callback=progress,
+        )
     finally:
         if client is not None:
             client.close()
     if not args.quiet:
         print(file=sys.stderr)
-    budget = {"method": args.method, "seed": args.seed, "swarm": args.swarm, "iterations": args.iterations,
-              "polish": args.polish, "simulations_per_candidate": per, "dask": args.dask}
+    budget = {
+        "method": args.method,
+        "seed": args.seed,
+        "swarm": args.swarm,
+        "iterations": args.iterations,
+        "polish": args.polish,
+        "simulations_per_candidate": per,
+        "dask": args.dask,
+    }
     with outputs.atomic_path(args.out) as tmp:  # an interrupted save never leaves a truncated gains file
         tuning.save_gains(tmp, problem, res, command, dict(budget, command_canonical=canonical))
-    print(f"best cost {res.cost:.6g} after {res.simulations} simulations in {res.wall_time:.1f} s -> {args.out}")
+    print(
+        f"best cost {res.cost:.6g} after {res.simulations} simulations in {res.wall_time:.1f} s -> {args.out}"
+    )
     return 0
