@@ -367,7 +367,7 @@ void implied_trapezoid(const TermTable<S>& t, S w, bool clip, S lo, S hi, Centro
 // sort: the fastest mode for the built-in systems. Returns 1 (y set), 0 (no area) or -1 (a
 // negated consequent, which is not a trapezoid).
 template <class S>
-int center_of_sums(const SystemView<S>& v, int o, const std::int16_t* fired, const S* fw, int nf,
+inline int center_of_sums(const SystemView<S>& v, int o, const std::int16_t* fired, const S* fw, int nf,
                    S* y) noexcept {
   const VariableTable<S>& out = v.outputs[o];
   const bool clip = v.implication == Implication::min;
@@ -387,7 +387,7 @@ int center_of_sums(const SystemView<S>& v, int o, const std::int16_t* fired, con
 // per elementary interval either linear rule outputs combined analytically, or dense
 // Gauss-Legendre when curved. Writes *y and returns true, or false if the set is empty.
 template <class S, class Imp, class Agg>
-bool exact_output(const SystemView<S>& v, Imp, Agg, int o, const Piece<S>* pc, int np, S* y) noexcept {
+inline bool exact_output(const SystemView<S>& v, Imp, Agg, int o, const Piece<S>* pc, int np, S* y) noexcept {
   const VariableTable<S>& out = v.outputs[o];
   const S lo = out.min;
   const S hi = out.max;

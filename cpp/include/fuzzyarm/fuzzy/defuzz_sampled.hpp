@@ -18,7 +18,8 @@ namespace fuzzyarm::fuzzy::detail {
 // Output o of view v from the rule outputs pc[0..np): writes *y and returns true, or returns
 // false if the aggregated set is empty.
 template <class S, class Imp, class Agg>
-bool sampled_output(const SystemView<S>& v, Imp, Agg, int o, const Piece<S>* pc, int np, S* y) noexcept {
+inline bool sampled_output(const SystemView<S>& v, Imp, Agg, int o, const Piece<S>* pc, int np,
+                           S* y) noexcept {
   using Wd = typename Arith<S>::Wide;
   const int N = v.resolution;
   int i0 = N;

@@ -8,6 +8,10 @@
 // spec.hpp (about 32 kB for double at the default limits; lower FUZZYARM_FUZZY_MAX_RULES /
 // _MAX_BREAKPOINTS for small stacks).
 // Include view.hpp, not this file: it defines SystemView and includes this file first.
+// The engine's functions are declared `inline`, as they were when they were SystemView members:
+// GCC's inliner gives declared-inline functions larger limits, and without them fuzzify and
+// rule_strengths went out of line (exact COG measured 6-15% slower). For the same reason the
+// operator dispatch of the rule strengths stays in evaluate_masks' body.
 #pragma once
 
 #include <cstddef>
@@ -35,14 +39,14 @@ struct EvalReport {
 
 // Whether inputs outside their range are clamped (fixed point always saturates to the range).
 template <class S>
-bool clamps_inputs(const SystemView<S>& v) noexcept {
+inline bool clamps_inputs(const SystemView<S>& v) noexcept {
   return !Arith<S>::kFloating || v.input_policy == InputPolicy::clamp;
 }
 
 // Membership of an input term at x (x inside the term's support). The piecewise-linear terms use
 // the reciprocals compiled into the table (no division); curved ones are floating point only.
 template <class S>
-S fuzzify(const TermTable<S>& t, S x) noexcept {
+inline S fuzzify(const TermTable<S>& t, S x) noexcept {
   const S* p = t.p;
   if (t.kind == static_cast<std::uint8_t>(Mf::trimf)) {
     if (x == p[1]) return Arith<S>::one();
@@ -66,8 +70,8 @@ namespace detail {
 // Rule strengths of the candidate rules (bit r of cand: rule r may fire) under AND norm A and
 // OR norm O; writes the rules that fire and their strengths, returns how many fired.
 template <class A, class O, class S>
-int rule_strengths(const SystemView<S>& v, const std::uint64_t* cand, int W, const S* mu, std::int16_t* fired,
-                   S* fw) noexcept {
+inline int rule_strengths(const SystemView<S>& v, const std::uint64_t* cand, int W, const S* mu,
+                          std::int16_t* fired, S* fw) noexcept {
   int nf = 0;
   for (int k = 0; k < W; ++k) {
     std::uint64_t bits = cand[k];
@@ -118,24 +122,10 @@ template <class S>
   return nf;
 }
 
-// MATLAB's operators inline; the other norms behind one call (keeps the evaluation loop small).
-template <class S>
-int rule_strengths_dispatch(const SystemView<S>& v, const std::uint64_t* cand, int W, const S* mu,
-                            std::int16_t* fired, S* fw) noexcept {
-  if (v.and_op == AndOp::min) {
-    if (v.or_op == OrOp::max) return rule_strengths<TMin<S>, AMax<S>>(v, cand, W, mu, fired, fw);
-    if (v.or_op == OrOp::probor) return rule_strengths<TMin<S>, AProbor<S>>(v, cand, W, mu, fired, fw);
-  } else if (v.and_op == AndOp::prod) {
-    if (v.or_op == OrOp::max) return rule_strengths<TProd<S>, AMax<S>>(v, cand, W, mu, fired, fw);
-    if (v.or_op == OrOp::probor) return rule_strengths<TProd<S>, AProbor<S>>(v, cand, W, mu, fired, fw);
-  }
-  return rule_strengths_any(v, cand, W, mu, fired, fw);
-}
-
 // Sugeno output o: weighted average (or weighted sum) of the constant / linear consequents.
 template <class S>
-bool sugeno_output(const SystemView<S>& v, int o, const std::int16_t* fired, const S* fw, int nf, const S* in,
-                   S* y) noexcept {
+inline bool sugeno_output(const SystemView<S>& v, int o, const std::int16_t* fired, const S* fw, int nf,
+                          const S* in, S* y) noexcept {
   using W = typename Arith<S>::Wide;
   W num = W(0);
   W den = W(0);
@@ -170,7 +160,7 @@ bool sugeno_output(const SystemView<S>& v, int o, const std::int16_t* fired, con
 }
 
 template <class S, class Imp, class Agg>
-bool exact_if_floating(const SystemView<S>& v, Imp imp, Agg ag, int o, const Piece<S>* pc, int np,
+inline bool exact_if_floating(const SystemView<S>& v, Imp imp, Agg ag, int o, const Piece<S>* pc, int np,
                        S* y) noexcept {
   if constexpr (Arith<S>::kFloating) {
     return exact_output(v, imp, ag, o, pc, np, y);
@@ -216,7 +206,7 @@ template <class S>
 
 // Mamdani output o: the rule outputs as pieces, then the aggregated set defuzzified.
 template <class S>
-bool mamdani_output(const SystemView<S>& v, int o, const std::int16_t* fired, const S* fw, int nf,
+inline bool mamdani_output(const SystemView<S>& v, int o, const std::int16_t* fired, const S* fw, int nf,
                     S* y) noexcept {
   const VariableTable<S>& out = v.outputs[o];
   if constexpr (Arith<S>::kFloating) {
@@ -275,7 +265,7 @@ bool mamdani_output(const SystemView<S>& v, int o, const std::int16_t* fired, co
 
 // One evaluation with rule masks of kWords 64-bit words (0: v.mask_words, known at run time).
 template <int kWords, class S>
-EvalReport evaluate_masks(const SystemView<S>& v, const S* in, S* out) noexcept {
+inline EvalReport evaluate_masks(const SystemView<S>& v, const S* in, S* out) noexcept {
   EvalReport rep;
   S mu[kMaxInputTerms];
   std::uint64_t cand[(kMaxRules + 63) / 64];
@@ -315,7 +305,19 @@ EvalReport evaluate_masks(const SystemView<S>& v, const S* in, S* out) noexcept 
   // 2. Rule strengths, only for rules that can fire.
   std::int16_t fired[kMaxRules];
   S fw[kMaxRules];
-  const int nf = rule_strengths_dispatch(v, cand, W, mu, fired, fw);
+  int nf;
+  // MATLAB's operators inline, in this loop; the other norms behind one call (keeps it small).
+  if (v.and_op == AndOp::min && v.or_op == OrOp::max) {
+    nf = rule_strengths<TMin<S>, AMax<S>>(v, cand, W, mu, fired, fw);
+  } else if (v.and_op == AndOp::min && v.or_op == OrOp::probor) {
+    nf = rule_strengths<TMin<S>, AProbor<S>>(v, cand, W, mu, fired, fw);
+  } else if (v.and_op == AndOp::prod && v.or_op == OrOp::max) {
+    nf = rule_strengths<TProd<S>, AMax<S>>(v, cand, W, mu, fired, fw);
+  } else if (v.and_op == AndOp::prod && v.or_op == OrOp::probor) {
+    nf = rule_strengths<TProd<S>, AProbor<S>>(v, cand, W, mu, fired, fw);
+  } else {
+    nf = rule_strengths_any(v, cand, W, mu, fired, fw);
+  }
   rep.rules_fired = nf;
   // 3. Per output: implication, aggregation, defuzzification.
   for (int o = 0; o < v.n_out; ++o) {
@@ -348,7 +350,7 @@ EvalReport evaluate_masks(const SystemView<S>& v, const S* in, S* out) noexcept 
 // weighted average / sum as is (the range is informational). Outputs whose rules do not fire take
 // their default value and are counted in outputs_without_rule. Never NaN for finite tables.
 template <class S>
-EvalReport evaluate(const SystemView<S>& v, const S* in, S* out) noexcept {
+inline EvalReport evaluate(const SystemView<S>& v, const S* in, S* out) noexcept {
   // Up to 64 rules (the usual case) the rule masks are one word: a compile-time W lets the
   // compiler drop the mask loops (no memset/memcpy calls). Builds limited to 64 rules (firmware)
   // get that one instantiation only.
