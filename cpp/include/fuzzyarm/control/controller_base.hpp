@@ -1,13 +1,21 @@
-// The update() skeleton every controller shares (CRTP, no virtual call per step):
-// reject bad samples, compute a candidate torque and candidate internal state, and commit
-// that state only when the torque is finite, so a bad sample never enters a filter,
-// integrator or tuning state.
+// What every controller shares, written once (CRTP, no virtual call per step):
+// - the update() skeleton: reject bad samples, compute a candidate torque and candidate
+//   internal state, and commit that state only when the torque is finite, so a bad sample never
+//   enters a filter, integrator or tuning state;
+// - the arm model and the parameters it was built with, their accessors, and the default
+//   factory create(model, params): Derived::validate, then Derived::configure_internal, then
+//   the safety stage.
+// A controller defines its Params, its law compute() and its validate(); see docs/DESIGN.md,
+// "Controllers (issue 16)".
 #pragma once
 
 #include <Eigen/Core>
 #include <cmath>
+#include <type_traits>
+#include <utility>
 
 #include "../core/result.hpp"
+#include "../model/arm.hpp"
 #include "safety.hpp"
 #include "types.hpp"
 
@@ -30,13 +38,34 @@ Eigen::Matrix<S, N, 1> kelly_derivative_gains() noexcept {
   return kv;
 }
 
-template <class Derived, int N, class S>
+// Kp and Kv, the gains of every PD law: finite and >= 0 (messages name them).
+template <int N, class S, class Params>
+Status check_pd_gains(const Params& p) noexcept {
+  if (Status s = check_gain<N, S>(p.Kp, "Kp"); !s) return s;
+  return check_gain<N, S>(p.Kv, "Kv");
+}
+
+// The Model of a controller that needs no arm model (PID): only torque limits.
+struct NoModel {};
+
+// Derived: the controller; Params: its parameters (with a `settings` member of type
+// ControllerSettings<N, S>); Model: the arm model it computes with, or NoModel.
+template <class Derived, int N, class S, class ParamsT, class ModelT = Arm<N, S>>
 class ControllerBase {
  public:
   using Vector = Eigen::Matrix<S, N, 1>;
   using Matrix = Eigen::Matrix<S, N, N>;
   using State = ArmState<N, S>;
   using Reference = JointReference<N, S>;
+  using Params = ParamsT;
+  using Model = ModelT;
+
+  // The default factory: Derived::validate(model, params) (a static hook returning Status),
+  // then Derived::configure_internal(params) (builds filters or tuners; may fail), then the
+  // safety stage from the model's torque limits and params.settings. The first error wins.
+  static Result<Derived> create(const Model& model, const Params& p) noexcept {
+    return make(model, model.torque_limits(), p);
+  }
 
   // One control step. noexcept, allocation-free, never returns a non-finite torque.
   Vector update(const State& x, const Reference& r) noexcept {
@@ -52,23 +81,60 @@ class ControllerBase {
     return safety_.accept(raw, status_);
   }
 
-  // Clears every internal state and the latched fault. The state argument is the arm's
-  // state at the restart; filters take their previous error from the first update, so a
-  // step in the reference does not kick.
-  void reset(const State& x = State{}) noexcept {
-    (void)x;
+  // Clears every internal state and the latched fault, and forgets the arm: the first update
+  // after it is checked against the absolute plausibility bounds only. Filters take their
+  // previous error from the first update, so a step in the reference does not kick.
+  void reset() noexcept {
     safety_.reset();
     status_ = ControlStatus{};
     primed_ = false;
     self().reset_internal();
   }
 
+  // The same, where the arm is known to be at x (the restart state): x becomes the last accepted
+  // measurement, so the first update is also checked for a step against x (a glitch on the very
+  // first sample is rejected, as on any other). An x that is not finite or beyond the absolute
+  // bounds is not remembered (it would reject every later sample): then as reset().
+  // The filters and integrators cannot use x (their state is the error, which needs the
+  // reference): they start as after reset().
+  void reset(const State& x) noexcept {
+    reset();
+    ControlStatus ignored;
+    if (all_finite<N, S>(x.q) && all_finite<N, S>(x.qd) && safety_.plausible(x, ignored)) safety_.remember(x);
+  }
+
   const ControlStatus& status() const noexcept { return status_; }
   double sample_time() const noexcept { return Ts_; }
   const Vector& torque_limits() const noexcept { return safety_.limits(); }
   const PlausibilityBounds<N, S>& plausibility_bounds() const noexcept { return safety_.plausibility_bounds(); }
+  const Params& params() const noexcept { return params_; }
+  const Model& model() const noexcept {
+    static_assert(!std::is_same<Model, NoModel>::value, "this controller holds no arm model");
+    return model_;
+  }
 
  protected:
+  ControllerBase() = default;
+  ControllerBase(const Model& model, const Params& p) : model_(model), params_(p) {}
+
+  // create() for any torque limits; extra arguments go to Derived's constructor after
+  // (model, params), e.g. FuzzyPDGravity's fuzzy system.
+  template <class... Extra>
+  static Result<Derived> make(const Model& model, const Vector& torque_limits, const Params& p,
+                              const Extra&... extra) noexcept {
+    if (Status s = Derived::validate(model, p); !s) return s.error();
+    Derived c(model, p, extra...);
+    if (Status s = c.configure_internal(p); !s) return s.error();
+    if (Status s = c.configure_base(torque_limits, p.settings); !s) return s.error();
+    return c;
+  }
+
+  // Hooks with nothing to do; a controller with its own state hides them.
+  struct Pending {};  // the candidate state of one update: nothing
+  Status configure_internal(const Params&) noexcept { return Status::success(); }
+  void commit(const Pending&) noexcept {}
+  void reset_internal() noexcept {}
+
   Status configure_base(const Vector& torque_limits, const ControllerSettings<N, S>& settings) noexcept {
     if (!(settings.Ts > 0) || !std::isfinite(settings.Ts))
       return Error::make("sample time Ts must be positive and finite, got ", settings.Ts);
@@ -85,6 +151,8 @@ class ControllerBase {
   ControlStatus status_;
   double Ts_ = 1e-3;
   bool primed_ = false;  // false until the first accepted sample after reset
+  Model model_;
+  Params params_;
 };
 
 }  // namespace fuzzyarm

@@ -54,20 +54,19 @@ struct FuzzyPDGravityParams {
 // non-owning fuzzy::SystemView<S> of a generated header, for heap-free firmware (use the
 // create(model, params, system) overload with it).
 template <int N, class S = double, class FuzzySystem = fuzzy::System<S>>
-class FuzzyPDGravity : public ControllerBase<FuzzyPDGravity<N, S, FuzzySystem>, N, S> {
-  using Base = ControllerBase<FuzzyPDGravity<N, S, FuzzySystem>, N, S>;
+class FuzzyPDGravity
+    : public ControllerBase<FuzzyPDGravity<N, S, FuzzySystem>, N, S, FuzzyPDGravityParams<N, S>> {
+  using Base = ControllerBase<FuzzyPDGravity<N, S, FuzzySystem>, N, S, FuzzyPDGravityParams<N, S>>;
   friend Base;
 
  public:
   using typename Base::Matrix;
+  using typename Base::Model;
+  using typename Base::Params;  // the same parameters for every FuzzySystem type
   using typename Base::Reference;
   using typename Base::State;
   using typename Base::Vector;
-  using Model = Arm<N, S>;
   using System = FuzzySystem;
-
-  // The same parameters for every FuzzySystem type.
-  using Params = FuzzyPDGravityParams<N, S>;
 
   // Documented defaults for an arm: theta_i = 5 % of joint i's torque limit.
   static Params defaults_for(const Model& model) noexcept {
@@ -89,24 +88,9 @@ class FuzzyPDGravity : public ControllerBase<FuzzyPDGravity<N, S, FuzzySystem>, 
   // With any fuzzy system of one output and one input (fed s / S) or two inputs
   // (fed e / E and de_f / dE), e.g. one loaded from a .fis file, or a SystemView (no heap).
   static Result<FuzzyPDGravity> create(const Model& model, const Params& p, const System& system) noexcept {
-    if (Status s = validate(p); !s) return s.error();
-    if (system.num_outputs() != 1)
-      return Error::make("fuzzy system must have 1 output, got ", system.num_outputs());
-    if (system.num_inputs() != 1 && system.num_inputs() != 2)
-      return Error::make("fuzzy system must have 1 input (s) or 2 inputs (e, de), got ", system.num_inputs());
-    auto d = BoundaryDerivative<N, S>::create(p.derivative, p.settings.Ts);
-    if (!d) return d.error();
-    auto t = OnlineGainTuner<N, S>::create(p.tuning, p.settings.Ts);
-    if (!t) return t.error();
-    FuzzyPDGravity c(model, p, system);
-    c.derivative_ = *d;
-    c.tuner_ = *t;
-    if (Status s = c.configure_base(model.torque_limits(), p.settings); !s) return s.error();
-    return c;
+    return Base::make(model, model.torque_limits(), p, system);
   }
 
-  const Params& params() const noexcept { return params_; }
-  const Model& model() const noexcept { return model_; }
   const System& fuzzy_system() const noexcept { return system_; }
   // alpha of eq. 30 used by the last accepted update.
   const Vector& gain_factor() const noexcept { return alpha_; }
@@ -120,20 +104,34 @@ class FuzzyPDGravity : public ControllerBase<FuzzyPDGravity<N, S, FuzzySystem>, 
   };
 
   FuzzyPDGravity(const Model& model, const Params& p, const System& system)
-      : model_(model), params_(p), system_(system) {}
+      : Base(model, p), system_(system) {}
 
-  static Status validate(const Params& p) noexcept {
-    if (Status s = check_gain<N, S>(p.Kp, "Kp"); !s) return s;
-    if (Status s = check_gain<N, S>(p.Kv, "Kv"); !s) return s;
+  static Status validate(const Model&, const Params& p) noexcept {
+    if (Status s = check_pd_gains<N, S>(p); !s) return s;
     if (Status s = check_gain<N, S>(p.theta, "theta"); !s) return s;
     if (Status s = check_gain<N, S>(p.lambda, "lambda"); !s) return s;
     if (Status s = check_gain<N, S>(p.E, "E", false); !s) return s;
     if (Status s = check_gain<N, S>(p.dE, "dE", false); !s) return s;
-    if (Status s = check_gain<N, S>(p.S_scale, "S_scale", false); !s) return s;
+    return check_gain<N, S>(p.S_scale, "S_scale", false);
+  }
+  Status configure_internal(const Params& p) noexcept {
+    if (system_.num_outputs() != 1)
+      return Error::make("fuzzy system must have 1 output, got ", system_.num_outputs());
+    if (system_.num_inputs() != 1 && system_.num_inputs() != 2)
+      return Error::make("fuzzy system must have 1 input (s) or 2 inputs (e, de), got ",
+                         system_.num_inputs());
+    auto d = BoundaryDerivative<N, S>::create(p.derivative, p.settings.Ts);
+    if (!d) return d.error();
+    auto t = OnlineGainTuner<N, S>::create(p.tuning, p.settings.Ts);
+    if (!t) return t.error();
+    derivative_ = *d;
+    tuner_ = *t;
     return Status::success();
   }
 
   Vector compute(const State& x, const Reference& r, Pending& out) noexcept {
+    const Params& p = this->params_;
+    const Model& arm = this->model_;
     out.e = r.q - x.q;
     if (!this->primed_) derivative_.reset(out.e);
     out.de_f = derivative_.peek(out.e);  // eq. 24
@@ -143,11 +141,11 @@ class FuzzyPDGravity : public ControllerBase<FuzzyPDGravity<N, S, FuzzySystem>, 
     // The normalized fuzzy inputs of every joint, chosen once per update (not per joint).
     S inputs[N][2];
     if (system_.num_inputs() == 1) {
-      for (int i = 0; i < N; ++i) inputs[i][0] = (out.de_f[i] + params_.lambda[i] * out.e[i]) / params_.S_scale[i];
+      for (int i = 0; i < N; ++i) inputs[i][0] = (out.de_f[i] + p.lambda[i] * out.e[i]) / p.S_scale[i];
     } else {
       for (int i = 0; i < N; ++i) {
-        inputs[i][0] = out.e[i] / params_.E[i];
-        inputs[i][1] = out.de_f[i] / params_.dE[i];
+        inputs[i][0] = out.e[i] / p.E[i];
+        inputs[i][1] = out.de_f[i] / p.dE[i];
       }
     }
     int no_rule = 0;
@@ -157,14 +155,14 @@ class FuzzyPDGravity : public ControllerBase<FuzzyPDGravity<N, S, FuzzySystem>, 
       S f = S(0);
       const auto report = system_.evaluate(inputs[i], &f);
       no_rule += report.outputs_without_rule > 0 ? 1 : 0;
-      out.tau_fuzzy[i] = params_.theta[i] * f;
+      out.tau_fuzzy[i] = p.theta[i] * f;
     }
     this->status_.fuzzy_no_rule = no_rule;
 
-    const Vector v = r.qdd + out.alpha.cwiseProduct(params_.Kp).cwiseProduct(out.e) +
-                     out.alpha.cwiseProduct(params_.Kv).cwiseProduct(out.de_f);  // eq. 25 inside M^
-    const Vector linear = params_.inertia == InertiaEstimate::Model ? Vector(model_.mass_matrix(x.q) * v) : v;
-    return out.tau_fuzzy + linear + model_.gravity(x.q);  // eq. 26
+    const Vector v = r.qdd + out.alpha.cwiseProduct(p.Kp).cwiseProduct(out.e) +
+                     out.alpha.cwiseProduct(p.Kv).cwiseProduct(out.de_f);  // eq. 25 inside M^
+    const Vector linear = p.inertia == InertiaEstimate::Model ? Vector(arm.mass_matrix(x.q) * v) : v;
+    return out.tau_fuzzy + linear + arm.gravity(x.q);  // eq. 26
   }
 
   void commit(const Pending& p) noexcept {
@@ -179,8 +177,6 @@ class FuzzyPDGravity : public ControllerBase<FuzzyPDGravity<N, S, FuzzySystem>, 
     tau_fuzzy_.setZero();
   }
 
-  Model model_;
-  Params params_;
   System system_;
   BoundaryDerivative<N, S> derivative_;
   OnlineGainTuner<N, S> tuner_;
