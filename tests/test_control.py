@@ -90,6 +90,20 @@ def test_fault_policy_holds_then_latches_then_recovers_on_reset():
         np.testing.assert_array_equal(c.update(q, qd, q_d), good)  # bad samples left no trace
 
 
+def test_reset_with_a_state_checks_the_first_step_against_it_and_without_forgets_the_arm():
+    arm = models.pelican()
+    far, q_d = np.array([2.5, -1.5]), np.array([2.5, -1.4])
+    for c in _all_controllers(arm):
+        c.reset()  # no state: an arm far from zero is accepted (nothing to compare it with)
+        c.update(far, np.zeros(2), q_d)
+        assert not c.status["fault"], type(c).__name__
+        c.reset(q=np.zeros(2))  # at zero: the same sample is a 2.5 rad jump in one period
+        c.update(far, np.zeros(2), q_d)
+        assert c.status["fault"] and "position_step" in c.status["implausible"], type(c).__name__
+        with pytest.raises(ValueError, match="qd was given without q"):
+            c.reset(qd=np.zeros(2))
+
+
 def test_one_bad_sample_leaves_no_trace_in_the_state():
     arm = models.pelican()
     for name in ("pid", "modified-pd-gravity", "fuzzy-pd-gravity"):

@@ -231,12 +231,21 @@ void add_common(py::class_<C>& cls, const Table& table) {
       .def(
           "reset",
           [](C& c, std::optional<V> q, std::optional<V> qd) {
+            if (!q) {
+              // Without a state the controller forgets the arm: claiming q = 0 would make the
+              // plausibility stage reject an arm that is far from zero.
+              if (qd) throw py::value_error("reset: qd was given without q; give q too (or neither)");
+              c.reset();
+              return;
+            }
             ArmState<N> x;
-            x.q = vec_or_zero<N>(q);
+            x.q = *q;
             x.qd = vec_or_zero<N>(qd);
             c.reset(x);
           },
-          py::arg("q") = py::none(), py::arg("qd") = py::none(), "Clears internal states and a latched fault.")
+          py::arg("q") = py::none(), py::arg("qd") = py::none(),
+          "Clears internal states and a latched fault. With q (and qd, default 0) the arm's state at\n"
+          "the restart: the first update is checked for a step against it (max_position_step).")
       .def_property_readonly("status", [](const C& c) { return status_dict(c.status()); },
                              "Status of the last update: saturation, fuzzy no-rule count, fault flags.")
       .def_property_readonly("params", [&table](const C& c) { return table.to_dict(c.params()); },
