@@ -17,8 +17,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
-#include <string>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "fuzzyarm/control/computed_torque.hpp"
@@ -41,7 +41,9 @@ constexpr int kInputs = 4096;  // distinct inputs cycled through (power of two)
 // ---------------------------------------------------------------------------------------------
 // Fuzzy evaluation
 template <class S>
-S to_scalar(double v) { return fz::Arith<S>::from_double(v); }
+S to_scalar(double v) {
+  return fz::Arith<S>::from_double(v);
+}
 
 template <class S>
 void fuzzy_case(benchmark::State& st, const fz::System<S>& sys) {
@@ -66,7 +68,8 @@ int register_fuzzy(const char* scalar_name) {
   int skipped = 0;
   const fz::Defuzz defuzz[] = {fz::Defuzz::cog, fz::Defuzz::coa, fz::Defuzz::bisector,
                                fz::Defuzz::mom, fz::Defuzz::som, fz::Defuzz::lom};
-  const fz::Integration integ[] = {fz::Integration::matlab, fz::Integration::midpoint, fz::Integration::exact};
+  const fz::Integration integ[] = {fz::Integration::matlab, fz::Integration::midpoint,
+                                   fz::Integration::exact};
   for (int rules : {7, 49})
     for (fz::Defuzz d : defuzz)
       for (fz::Integration g : integ) {
@@ -75,10 +78,14 @@ int register_fuzzy(const char* scalar_name) {
         o.integration = g;
         o.resolution = g == fz::Integration::midpoint ? 100 : 101;
         auto sys = rules == 7 ? fz::single_input_rule_base<S>(o) : fz::pd_rule_base<S>(o);
-        if (!sys) { ++skipped; continue; }  // e.g. exact integration in fixed point
+        if (!sys) {
+          ++skipped;
+          continue;
+        }  // e.g. exact integration in fixed point
         const std::string name = std::string("fuzzy/") + std::to_string(rules) + "/" + scalar_name + "/" +
                                  fz::name_of(d) + "/" + fz::name_of(g) + "/N=" + std::to_string(o.resolution);
-        benchmark::RegisterBenchmark(name.c_str(), [s = std::move(*sys)](benchmark::State& st) { fuzzy_case<S>(st, s); });
+        benchmark::RegisterBenchmark(name.c_str(),
+                                     [s = std::move(*sys)](benchmark::State& st) { fuzzy_case<S>(st, s); });
       }
   return skipped;
 }
@@ -119,7 +126,8 @@ void register_controllers(const Arm<N, double>& arm, const char* arm_name) {
   using namespace fuzzyarm;
   auto reg = [&](const char* ctl, auto c) {
     const std::string name = std::string("controller/") + ctl + "/" + arm_name;
-    benchmark::RegisterBenchmark(name.c_str(), [c](benchmark::State& st) { controller_case<decltype(c), N>(st, c); });
+    benchmark::RegisterBenchmark(name.c_str(),
+                                 [c](benchmark::State& st) { controller_case<decltype(c), N>(st, c); });
   };
   // The cycled inputs jump at the wrap (up to 1.2 rad on the Puma's joint 4), beyond the default
   // plausibility step bound: switch that check's bound off (+inf) so every update takes the
@@ -131,7 +139,8 @@ void register_controllers(const Arm<N, double>& arm, const char* arm_name) {
   reg("PID", PID<N>::create(arm, wide(typename PID<N>::Params{})).value());
   reg("PDGravity", PDGravity<N>::create(arm, wide(typename PDGravity<N>::Params{})).value());
   reg("ComputedTorque", ComputedTorque<N>::create(arm, wide(typename ComputedTorque<N>::Params{})).value());
-  reg("ModifiedPDGravity", ModifiedPDGravity<N>::create(arm, wide(typename ModifiedPDGravity<N>::Params{})).value());
+  reg("ModifiedPDGravity",
+      ModifiedPDGravity<N>::create(arm, wide(typename ModifiedPDGravity<N>::Params{})).value());
   auto p = wide(FuzzyPDGravity<N>::defaults_for(arm));
   reg("FuzzyPDGravity7", FuzzyPDGravity<N>::create(arm, p).value());
   p.rule_base = FuzzyRuleBase::FortyNineRules;
@@ -168,7 +177,8 @@ void register_model(const Arm<N, double>& arm, const char* arm_name) {
 template <int N, class C>
 void register_sim(const Arm<N, double>& arm, const char* arm_name, const char* ctl_name, const C& c) {
   for (bool record : {false, true}) {
-    const std::string name = std::string("sim/") + arm_name + "/" + ctl_name + "/rk4x10/record=" + (record ? "1" : "0");
+    const std::string name =
+        std::string("sim/") + arm_name + "/" + ctl_name + "/rk4x10/record=" + (record ? "1" : "0");
     benchmark::RegisterBenchmark(name.c_str(), [arm, c, record](benchmark::State& st) {
       using V = Eigen::Matrix<double, N, 1>;
       V qf;
@@ -223,14 +233,19 @@ void latency(const Arm<N, double>& arm, const char* arm_name, fuzzyarm::FuzzyRul
   const std::uint64_t allocs = fb::allocation_counter().load() - alloc0;
   benchmark::DoNotOptimize(sink);
   std::sort(ns.begin(), ns.end());
-  auto pct = [&](double q) { return ns[std::min<std::size_t>(ns.size() - 1, static_cast<std::size_t>(q * static_cast<double>(ns.size())))]; };
-  std::printf("latency FuzzyPDGravity%s/%s: steps %ld  p50 %lld ns  p99 %lld ns  p99.9 %lld ns  max %lld ns"
-              "  (clock overhead p50 %lld ns, included)\n",
-              rb == FuzzyRuleBase::SevenRules ? "7" : "49", arm_name, steps, static_cast<long long>(pct(0.5)),
-              static_cast<long long>(pct(0.99)), static_cast<long long>(pct(0.999)), static_cast<long long>(ns.back()),
-              static_cast<long long>(oh[oh.size() / 2]));
-  std::printf("allocations FuzzyPDGravity%s/%s: %llu in %ld updates\n", rb == FuzzyRuleBase::SevenRules ? "7" : "49",
-              arm_name, static_cast<unsigned long long>(allocs), steps);
+  auto pct = [&](double q) {
+    return ns[std::min<std::size_t>(ns.size() - 1,
+                                    static_cast<std::size_t>(q * static_cast<double>(ns.size())))];
+  };
+  std::printf(
+      "latency FuzzyPDGravity%s/%s: steps %ld  p50 %lld ns  p99 %lld ns  p99.9 %lld ns  max %lld ns"
+      "  (clock overhead p50 %lld ns, included)\n",
+      rb == FuzzyRuleBase::SevenRules ? "7" : "49", arm_name, steps, static_cast<long long>(pct(0.5)),
+      static_cast<long long>(pct(0.99)), static_cast<long long>(pct(0.999)),
+      static_cast<long long>(ns.back()), static_cast<long long>(oh[oh.size() / 2]));
+  std::printf("allocations FuzzyPDGravity%s/%s: %llu in %ld updates\n",
+              rb == FuzzyRuleBase::SevenRules ? "7" : "49", arm_name, static_cast<unsigned long long>(allocs),
+              steps);
 }
 
 }  // namespace
@@ -242,10 +257,14 @@ int main(int argc, char** argv) {
   args.push_back(argv[0]);
   static char min_time[] = "--benchmark_min_time=0.01";
   for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--smoke") == 0) smoke = true;
-    else if (std::strcmp(argv[i], "--no-latency") == 0) run_latency = false;
-    else if (std::strncmp(argv[i], "--latency-steps=", 16) == 0) latency_steps = std::atol(argv[i] + 16);
-    else args.push_back(argv[i]);
+    if (std::strcmp(argv[i], "--smoke") == 0)
+      smoke = true;
+    else if (std::strcmp(argv[i], "--no-latency") == 0)
+      run_latency = false;
+    else if (std::strncmp(argv[i], "--latency-steps=", 16) == 0)
+      latency_steps = std::atol(argv[i] + 16);
+    else
+      args.push_back(argv[i]);
   }
   if (smoke) {
     args.insert(args.begin() + 1, min_time);
@@ -257,7 +276,8 @@ int main(int argc, char** argv) {
   const auto pelican_chain = fuzzyarm::pelican_chain<double>().value();
   const auto puma = fuzzyarm::puma560<double>().value();
 
-  int skipped = register_fuzzy<double>("double") + register_fuzzy<float>("float") + register_fuzzy<fz::Fixed>("fixed");
+  int skipped =
+      register_fuzzy<double>("double") + register_fuzzy<float>("float") + register_fuzzy<fz::Fixed>("fixed");
   register_controllers(pelican, "pelican");
   register_controllers(puma, "puma560");
   register_model(pelican, "pelican");
@@ -265,11 +285,15 @@ int main(int argc, char** argv) {
   register_model(puma, "puma560");
   {
     using namespace fuzzyarm;
-    register_sim(pelican, "pelican", "FuzzyPDGravity7", FuzzyPDGravity<2>::create(pelican, FuzzyPDGravity<2>::defaults_for(pelican)).value());
-    register_sim(pelican, "pelican", "PDGravity", PDGravity<2>::create(pelican, PDGravity<2>::Params{}).value());
-    register_sim(puma, "puma560", "FuzzyPDGravity7", FuzzyPDGravity<6>::create(puma, FuzzyPDGravity<6>::defaults_for(puma)).value());
+    register_sim(pelican, "pelican", "FuzzyPDGravity7",
+                 FuzzyPDGravity<2>::create(pelican, FuzzyPDGravity<2>::defaults_for(pelican)).value());
+    register_sim(pelican, "pelican", "PDGravity",
+                 PDGravity<2>::create(pelican, PDGravity<2>::Params{}).value());
+    register_sim(puma, "puma560", "FuzzyPDGravity7",
+                 FuzzyPDGravity<6>::create(puma, FuzzyPDGravity<6>::defaults_for(puma)).value());
   }
-  std::printf("fuzzy cases not built (configuration rejected, e.g. exact integration in fixed point): %d\n", skipped);
+  std::printf("fuzzy cases not built (configuration rejected, e.g. exact integration in fixed point): %d\n",
+              skipped);
 
   benchmark::Initialize(&n, args.data());
   if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 1;

@@ -103,14 +103,16 @@ int run(const std::string& file, const char* label, int resolution, long calls, 
   double worst = 0;
   for (long k = 0; k < kInputs; ++k) worst = std::fmax(worst, std::fabs(ours_at(k) - theirs_at(k)));
   const bool agree = worst <= 1e-12;
-  std::printf("peer fuzzylite %s centroid midpoint N=%d: max |diff| %.3g over %d inputs (%s)\n", label, resolution,
-              worst, kInputs, agree ? "agree" : "DISAGREE");
+  std::printf("peer fuzzylite %s centroid midpoint N=%d: max |diff| %.3g over %d inputs (%s)\n", label,
+              resolution, worst, kInputs, agree ? "agree" : "DISAGREE");
   volatile double sink = 0;
   const double t_ours = fb::median_ns_per_call([&](long k) { sink = sink + ours_at(k); }, calls, repeats);
-  const double t_theirs = fb::median_ns_per_call([&](long k) { sink = sink + theirs_at(k); }, calls / 20 + 1, repeats);
-  std::printf("peer fuzzylite %s centroid midpoint N=%d: fuzzyarm %.1f ns/eval, fuzzylite %.1f ns/eval, "
-              "fuzzylite/fuzzyarm %.1fx (thread CPU time, median of %d)\n",
-              label, resolution, t_ours, t_theirs, t_theirs / t_ours, repeats);
+  const double t_theirs =
+      fb::median_ns_per_call([&](long k) { sink = sink + theirs_at(k); }, calls / 20 + 1, repeats);
+  std::printf(
+      "peer fuzzylite %s centroid midpoint N=%d: fuzzyarm %.1f ns/eval, fuzzylite %.1f ns/eval, "
+      "fuzzylite/fuzzyarm %.1fx (thread CPU time, median of %d)\n",
+      label, resolution, t_ours, t_theirs, t_theirs / t_ours, repeats);
   return agree ? 0 : 2;
 }
 
@@ -120,8 +122,10 @@ int main(int argc, char** argv) {
   std::string data = std::string(FUZZYARM_SOURCE_DIR) + "/tests/data";
   bool smoke = false;
   for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--smoke") == 0) smoke = true;
-    else if (std::strncmp(argv[i], "--data=", 7) == 0) data = argv[i] + 7;
+    if (std::strcmp(argv[i], "--smoke") == 0)
+      smoke = true;
+    else if (std::strncmp(argv[i], "--data=", 7) == 0)
+      data = argv[i] + 7;
     else {
       std::fprintf(stderr, "usage: %s [--smoke] [--data=DIR]\n", argv[0]);
       return 1;

@@ -9,10 +9,10 @@
 // Pinocchio is used header-only (its templates are compiled into this executable).
 #include "bench_common.hpp"
 
-#include <pinocchio/multibody.hpp>
 #include <pinocchio/algorithm/aba.hpp>
 #include <pinocchio/algorithm/crba.hpp>
 #include <pinocchio/algorithm/rnea.hpp>
+#include <pinocchio/multibody.hpp>
 
 #include <cmath>
 #include <cstring>
@@ -42,10 +42,9 @@ pin::Model pinocchio_model(const fuzzyarm::Arm<N, double>& arm) {
     rx << 1, 0, 0, 0, ca, -sa, 0, sa, ca;
     const pin::SE3 to_dh(rz * rx, rz * Eigen::Vector3d(row.a, 0, row.d));
     const std::string name = "joint" + std::to_string(i + 1);
-    const pin::JointIndex jid =
-        row.type == fuzzyarm::JointType::Revolute
-            ? model.addJoint(parent, pin::JointModelRZ(), placement, name)
-            : model.addJoint(parent, pin::JointModelPZ(), placement, name);
+    const pin::JointIndex jid = row.type == fuzzyarm::JointType::Revolute
+                                    ? model.addJoint(parent, pin::JointModelRZ(), placement, name)
+                                    : model.addJoint(parent, pin::JointModelPZ(), placement, name);
     const pin::Inertia body(link.mass, link.com, link.inertia);
     model.appendBodyToJoint(jid, to_dh.act(body), pin::SE3::Identity());
     parent = jid;
@@ -84,30 +83,38 @@ bool compare(const fuzzyarm::Arm<N, double>& arm, const char* arm_name, long cal
   auto add = [&](const char* what, auto ours, auto theirs, auto diff) {
     double worst = 0;
     for (int k = 0; k < kStates; ++k) worst = std::fmax(worst, diff(k));
-    const double a = fb::median_ns_per_call([&](long i) { sink = sink + ours(static_cast<int>(i & (kStates - 1))); }, calls, repeats);
-    const double b = fb::median_ns_per_call([&](long i) { sink = sink + theirs(static_cast<int>(i & (kStates - 1))); }, calls, repeats);
+    const double a = fb::median_ns_per_call(
+        [&](long i) { sink = sink + ours(static_cast<int>(i & (kStates - 1))); }, calls, repeats);
+    const double b = fb::median_ns_per_call(
+        [&](long i) { sink = sink + theirs(static_cast<int>(i & (kStates - 1))); }, calls, repeats);
     rows.push_back({what, worst, a, b});
   };
-  add("rnea (inverse dynamics)",
-      [&](int k) { return arm.inverse_dynamics(q[k], qd[k], qdd[k])[0]; },
+  add(
+      "rnea (inverse dynamics)", [&](int k) { return arm.inverse_dynamics(q[k], qd[k], qdd[k])[0]; },
       [&](int k) { return pin::rnea(model, data, q[k], qd[k], qdd[k])[0]; },
-      [&](int k) { return rel(arm.inverse_dynamics(q[k], qd[k], qdd[k]), V(pin::rnea(model, data, q[k], qd[k], qdd[k]))); });
-  add("crba (mass matrix)",
-      [&](int k) { return arm.mass_matrix(q[k])(0, 0); },
+      [&](int k) {
+        return rel(arm.inverse_dynamics(q[k], qd[k], qdd[k]), V(pin::rnea(model, data, q[k], qd[k], qdd[k])));
+      });
+  add(
+      "crba (mass matrix)", [&](int k) { return arm.mass_matrix(q[k])(0, 0); },
       [&](int k) { return pin::crba(model, data, q[k])(0, 0); },
       [&](int k) { return rel(Eigen::MatrixXd(arm.mass_matrix(q[k])), sym(pin::crba(model, data, q[k]))); });
-  add("nle (N(q, qd))",
-      [&](int k) { return arm.nonlinear_effects(q[k], qd[k])[0]; },
+  add(
+      "nle (N(q, qd))", [&](int k) { return arm.nonlinear_effects(q[k], qd[k])[0]; },
       [&](int k) { return pin::nonLinearEffects(model, data, q[k], qd[k])[0]; },
-      [&](int k) { return rel(arm.nonlinear_effects(q[k], qd[k]), V(pin::nonLinearEffects(model, data, q[k], qd[k]))); });
-  add("gravity (G(q))",
-      [&](int k) { return arm.gravity(q[k])[0]; },
+      [&](int k) {
+        return rel(arm.nonlinear_effects(q[k], qd[k]), V(pin::nonLinearEffects(model, data, q[k], qd[k])));
+      });
+  add(
+      "gravity (G(q))", [&](int k) { return arm.gravity(q[k])[0]; },
       [&](int k) { return pin::computeGeneralizedGravity(model, data, q[k])[0]; },
       [&](int k) { return rel(arm.gravity(q[k]), V(pin::computeGeneralizedGravity(model, data, q[k]))); });
-  add("aba (forward dynamics)",
-      [&](int k) { return arm.forward_dynamics(q[k], qd[k], qdd[k])[0]; },
+  add(
+      "aba (forward dynamics)", [&](int k) { return arm.forward_dynamics(q[k], qd[k], qdd[k])[0]; },
       [&](int k) { return pin::aba(model, data, q[k], qd[k], qdd[k])[0]; },
-      [&](int k) { return rel(arm.forward_dynamics(q[k], qd[k], qdd[k]), V(pin::aba(model, data, q[k], qd[k], qdd[k]))); });
+      [&](int k) {
+        return rel(arm.forward_dynamics(q[k], qd[k], qdd[k]), V(pin::aba(model, data, q[k], qd[k], qdd[k])));
+      });
   bool ok = true;
   const char* path = arm.is_closed_form() ? "closed form" : "recursive";
   for (const Row& r : rows) {
@@ -115,8 +122,10 @@ bool compare(const fuzzyarm::Arm<N, double>& arm, const char* arm_name, long cal
     ok = ok && agree;
     std::printf("peer pinocchio %s (%s) %s: max rel diff %.3g over %d states (%s)\n", arm_name, path, r.what,
                 r.worst_rel, kStates, agree ? "agree" : "DISAGREE");
-    std::printf("peer pinocchio %s (%s) %s: fuzzyarm %.1f ns, pinocchio %.1f ns, fuzzyarm/pinocchio %.2fx (thread CPU time, median of %d)\n",
-                arm_name, path, r.what, r.ours_ns, r.theirs_ns, r.ours_ns / r.theirs_ns, repeats);
+    std::printf(
+        "peer pinocchio %s (%s) %s: fuzzyarm %.1f ns, pinocchio %.1f ns, fuzzyarm/pinocchio %.2fx (thread "
+        "CPU time, median of %d)\n",
+        arm_name, path, r.what, r.ours_ns, r.theirs_ns, r.ours_ns / r.theirs_ns, repeats);
   }
   return ok;
 }
@@ -126,7 +135,8 @@ bool compare(const fuzzyarm::Arm<N, double>& arm, const char* arm_name, long cal
 int main(int argc, char** argv) {
   bool smoke = false;
   for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--smoke") == 0) smoke = true;
+    if (std::strcmp(argv[i], "--smoke") == 0)
+      smoke = true;
     else {
       std::fprintf(stderr, "usage: %s [--smoke]\n", argv[0]);
       return 1;

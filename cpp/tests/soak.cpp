@@ -84,8 +84,10 @@ int main(int argc, char** argv) {
       if (k % 2000 >= 1500) max_err_settled = std::max(max_err_settled, (r.q - q).cwiseAbs().maxCoeff());
       if ((k + 1) % kBlock == 0) {
         const double ns = std::chrono::duration<double, std::nano>(block_time).count() / kBlock;
-        if (k < kWindow) first_blocks.push_back(ns);
-        else if (k >= steps - kWindow) last_blocks.push_back(ns);
+        if (k < kWindow)
+          first_blocks.push_back(ns);
+        else if (k >= steps - kWindow)
+          last_blocks.push_back(ns);
         block_time = Clock::duration{};
       }
     }
@@ -99,12 +101,16 @@ int main(int argc, char** argv) {
   const double t_first = median(first_blocks), t_last = median(last_blocks);
   const double drift = t_last / t_first;
   std::printf("soak: %ld control steps (%d RK4 substeps each), wall %.1f s\n", steps, kSubsteps, wall);
-  std::printf("soak: update() median per-step time: first 1e5 steps %.1f ns, last 1e5 steps %.1f ns, ratio %.3f\n",
-              t_first, t_last, drift);
-  std::printf("soak: max |q| %.4f rad, max |qd| %.4f rad/s, max |tau| %.3f N m, max |e| after 1.5 s settling %.4g rad\n",
-              max_q, max_qd, max_tau, max_err_settled);
-  std::printf("soak: non-finite steps %ld, faults %ld, saturated steps %ld, no-rule steps %ld, allocations %zu\n",
-              nonfinite, faults, saturated, no_rule, allocations);
+  std::printf(
+      "soak: update() median per-step time: first 1e5 steps %.1f ns, last 1e5 steps %.1f ns, ratio %.3f\n",
+      t_first, t_last, drift);
+  std::printf(
+      "soak: max |q| %.4f rad, max |qd| %.4f rad/s, max |tau| %.3f N m, max |e| after 1.5 s settling %.4g "
+      "rad\n",
+      max_q, max_qd, max_tau, max_err_settled);
+  std::printf(
+      "soak: non-finite steps %ld, faults %ld, saturated steps %ld, no-rule steps %ld, allocations %zu\n",
+      nonfinite, faults, saturated, no_rule, allocations);
   const bool bounded = max_q < 2.0 && max_qd < 50.0;
   const bool ok = nonfinite == 0 && faults == 0 && allocations == 0 && bounded && drift < 1.5;
   std::printf("soak: %s\n", ok ? "PASS" : "FAIL");

@@ -130,14 +130,24 @@ static_assert(std::is_same<PDGravity<2>::Model, Arm<2>>::value && std::is_same<P
 TEST_CASE("controller base: reset(state) seeds the step check, and clears every history") {
   const auto pel = pelican<double>();
   REQUIRE(pel.ok());
-  SUBCASE("PID") { check_reset(*PID<2>::create(*pel, {})); }
-  SUBCASE("PDGravity") { check_reset(*PDGravity<2>::create(*pel, {})); }
-  SUBCASE("ComputedTorque") { check_reset(*ComputedTorque<2>::create(*pel, {})); }
-  SUBCASE("ModifiedPDGravity") { check_reset(*ModifiedPDGravity<2>::create(*pel, {})); }
+  SUBCASE("PID") {
+    check_reset(*PID<2>::create(*pel, {}));
+  }
+  SUBCASE("PDGravity") {
+    check_reset(*PDGravity<2>::create(*pel, {}));
+  }
+  SUBCASE("ComputedTorque") {
+    check_reset(*ComputedTorque<2>::create(*pel, {}));
+  }
+  SUBCASE("ModifiedPDGravity") {
+    check_reset(*ModifiedPDGravity<2>::create(*pel, {}));
+  }
   SUBCASE("FuzzyPDGravity") {
     check_reset(*FuzzyPDGravity<2>::create(*pel, FuzzyPDGravity<2>::defaults_for(*pel)));
   }
-  SUBCASE("a controller with only the base's hooks") { check_reset(*GravityOnly::create(*pel, {})); }
+  SUBCASE("a controller with only the base's hooks") {
+    check_reset(*GravityOnly::create(*pel, {}));
+  }
 }
 
 TEST_CASE("controller base: create keeps model and params, and validation comes first") {

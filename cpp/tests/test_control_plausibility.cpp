@@ -6,11 +6,11 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <functional>
 #include <fuzzyarm/control/fuzzy_pd_gravity.hpp>
 #include <fuzzyarm/control/modified_pd_gravity.hpp>
 #include <fuzzyarm/control/pid.hpp>
 #include <fuzzyarm/model/models.hpp>
-#include <functional>
 #include <limits>
 
 #include "alloc_counter.hpp"
@@ -40,7 +40,8 @@ JointReference<2> target() {
 // Runs `samples` updates where `corrupt(k, x)` may change the measurement, and the same with
 // NaN wherever it did; checks they agree and returns the checks that fired, OR-ed.
 template <class C>
-std::uint8_t run_against_nan_oracle(C glitched, int samples, const std::function<bool(int, ArmState<2>&)>& corrupt,
+std::uint8_t run_against_nan_oracle(C glitched, int samples,
+                                    const std::function<bool(int, ArmState<2>&)>& corrupt,
                                     int* rejected = nullptr, bool* latched = nullptr) {
   C oracle = glitched;
   glitched.reset(smooth(0));
@@ -69,11 +70,14 @@ template <class C>
 void check_glitches(const C& controller) {
   SUBCASE("a single glitch of 1e10 rad is rejected and leaves no trace") {
     int rejected = 0;
-    const auto fired = run_against_nan_oracle(controller, 3000, [](int k, ArmState<2>& x) {
-      if (k != 1000) return false;
-      x.q[0] = 1e10;
-      return true;
-    }, &rejected);
+    const auto fired = run_against_nan_oracle(
+        controller, 3000,
+        [](int k, ArmState<2>& x) {
+          if (k != 1000) return false;
+          x.q[0] = 1e10;
+          return true;
+        },
+        &rejected);
     CHECK(rejected == 1);
     CHECK((fired & kPositionBound) != 0);
     CHECK((fired & kPositionStep) != 0);
@@ -81,11 +85,14 @@ void check_glitches(const C& controller) {
   SUBCASE("a glitch of 1e300 rad and one within the position bound (a 5 rad jump)") {
     for (double glitch : {1e300, 5.0}) {
       int rejected = 0;
-      const auto fired = run_against_nan_oracle(controller, 2000, [glitch](int k, ArmState<2>& x) {
-        if (k != 700) return false;
-        x.q[0] += glitch;
-        return true;
-      }, &rejected);
+      const auto fired = run_against_nan_oracle(
+          controller, 2000,
+          [glitch](int k, ArmState<2>& x) {
+            if (k != 700) return false;
+            x.q[0] += glitch;
+            return true;
+          },
+          &rejected);
       CHECK(rejected == 1);
       CHECK((fired & kPositionStep) != 0);
       CHECK(((fired & kPositionBound) != 0) == (glitch > 100));
@@ -95,11 +102,14 @@ void check_glitches(const C& controller) {
     for (int length : {5, 12}) {
       int rejected = 0;
       bool latched = false;
-      run_against_nan_oracle(controller, 2000, [length](int k, ArmState<2>& x) {
-        if (k < 900 || k >= 900 + length) return false;
-        x.q[0] = 40.0;  // within the position bound: only the step check catches it
-        return true;
-      }, &rejected, &latched);
+      run_against_nan_oracle(
+          controller, 2000,
+          [length](int k, ArmState<2>& x) {
+            if (k < 900 || k >= 900 + length) return false;
+            x.q[0] = 40.0;  // within the position bound: only the step check catches it
+            return true;
+          },
+          &rejected, &latched);
       if (length < 10) {
         CHECK(rejected == length);
         CHECK(!latched);
@@ -110,11 +120,14 @@ void check_glitches(const C& controller) {
   }
   SUBCASE("a slow drift passes the step check and is caught by the position bound") {
     bool latched = false;
-    const auto fired = run_against_nan_oracle(controller, 4500, [](int k, ArmState<2>& x) {
-      if (k < 1000) return false;
-      x.q[0] += 0.05 * (k - 999);  // 50 rad/s: under the 1 rad step bound even over 10 held samples
-      return std::abs(x.q[0]) > 100;
-    }, nullptr, &latched);
+    const auto fired = run_against_nan_oracle(
+        controller, 4500,
+        [](int k, ArmState<2>& x) {
+          if (k < 1000) return false;
+          x.q[0] += 0.05 * (k - 999);  // 50 rad/s: under the 1 rad step bound even over 10 held samples
+          return std::abs(x.q[0]) > 100;
+        },
+        nullptr, &latched);
     CHECK(fired == kPositionBound);
     CHECK(latched);
   }

@@ -20,7 +20,9 @@ double ref_tri(double x, double a, double b, double c) {
   if (b < x && x < c) return (c - x) / (c - b);
   return 0.0;
 }
-double ref_center(int k) { return (k - 3) / 3.0; }
+double ref_center(int k) {
+  return (k - 3) / 3.0;
+}
 double ref_label_mu(int k, double x) {  // 0-based label k of the seven-triangle partition
   return ref_tri(x, k == 0 ? -1.0 : ref_center(k - 1), ref_center(k), k == 6 ? 1.0 : ref_center(k + 1));
 }
@@ -70,11 +72,13 @@ double ref_pd_dense(double e, double de, int M) {
 }
 // eq. 17, center of sums: the centroid of the sum of the rule outputs.
 double ref_pd_center_of_sums(double e, double de, bool product, int M) {
-  return ref_dense_centroid([&](double x) {
-    double f = 0;
-    ref_pd_rules(e, de, x, [&](double w, double mu) { f += product ? w * mu : std::fmin(w, mu); });
-    return f;
-  }, M);
+  return ref_dense_centroid(
+      [&](double x) {
+        double f = 0;
+        ref_pd_rules(e, de, x, [&](double w, double mu) { f += product ? w * mu : std::fmin(w, mu); });
+        return f;
+      },
+      M);
 }
 struct Lcg {
   unsigned long long s = 12345;
@@ -94,7 +98,9 @@ void check_pd_against(const System<double>& sys, Ref ref) {
     CHECK(std::fabs(out[0] - ref(in[0], in[1])) < 1e-8);
   }
 }
-bool contains(const char* hay, const char* needle) { return std::strstr(hay, needle) != nullptr; }
+bool contains(const char* hay, const char* needle) {
+  return std::strstr(hay, needle) != nullptr;
+}
 }  // namespace
 
 TEST_CASE("fuzzy: pd_rule_base in matlab mode equals MATLAB's discrete centroid (reference here)") {
@@ -129,7 +135,8 @@ TEST_CASE("fuzzy: exact COG (center of sums) in closed form matches dense integr
     if (product) spec.implication = Implication::prod;
     auto sys = compile<double>(spec);
     REQUIRE(sys.ok());
-    check_pd_against(*sys, [&](double e, double de) { return ref_pd_center_of_sums(e, de, product, 400000); });
+    check_pd_against(*sys,
+                     [&](double e, double de) { return ref_pd_center_of_sums(e, de, product, 400000); });
   }
   // A consequent sticking out of the universe: only its part inside [lo, hi] counts. One rule,
   // u = NB clipped at w = mu_up(x) = x, NB = trimf(-2, -1, 0) on [-1, 1]: a plateau w on

@@ -24,7 +24,9 @@ std::string read(const std::string& rel) {
   ss << f.rdbuf();
   return ss.str();
 }
-bool contains(const char* hay, const char* needle) { return std::strstr(hay, needle) != nullptr; }
+bool contains(const char* hay, const char* needle) {
+  return std::strstr(hay, needle) != nullptr;
+}
 
 // Static storage, no heap: the generated view is a constant expression.
 static_assert(fuzzyarm_generated::pd49_double::view.n_rules == 49, "generated table");

@@ -52,6 +52,7 @@ TEST_CASE("fuzzy: the largest accepted ranges evaluate to finite outputs the rep
     }
     const auto f = compile<float>(two_rule_system(bound));
     CHECK(f.ok() == (bound < 1e16));  // float holds up to sqrt(FLT_MAX) * 1e-4 = 1.8e15
-    if (!f.ok()) CHECK(std::string(f.error().message()).find("overflows this scalar type") != std::string::npos);
+    if (!f.ok())
+      CHECK(std::string(f.error().message()).find("overflows this scalar type") != std::string::npos);
   }
 }

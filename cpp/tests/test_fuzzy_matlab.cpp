@@ -14,7 +14,9 @@
 using namespace fuzzyarm::fuzzy;
 
 namespace {
-bool has(const char* hay, const char* needle) { return std::strstr(hay, needle) != nullptr; }
+bool has(const char* hay, const char* needle) {
+  return std::strstr(hay, needle) != nullptr;
+}
 
 // One input x on [0, 1]; lo = trapmf [-2 -1 0 1] (1 left of 0), hi = trimf [0 1 2];
 // z on [0 1]: z1 = 2x - 1 (linear), z2 = 3 (constant).
@@ -82,7 +84,7 @@ TEST_CASE("fuzzy: input_policy clamp vs evaluate, and the report") {
   CHECK((r.inputs_clamped == 0 && r.inputs_out_of_range == 1));
   // x = 1.5: lo = 0, hi = 0.5 -> z2 = 3 (MATLAB evaluates trimf [0 1 2] at 1.5).
   CHECK(eval1(ev, 1.5, &r) == 3.0);
-  CHECK(eval1(clamp, 1.5) == 3.0);  // clamped to 1: hi = 1, lo = 0 -> 3 as well
+  CHECK(eval1(clamp, 1.5) == 3.0);   // clamped to 1: hi = 1, lo = 0 -> 3 as well
   CHECK(eval1(ev, 2.5, &r) == 0.5);  // nothing fires: the middle of the range
   CHECK(r.outputs_without_rule == 1);
   // Fixed point keeps saturating to the range whatever the policy (documented).
@@ -106,11 +108,15 @@ TEST_CASE("fuzzy: input_policy clamp vs evaluate, and the report") {
 TEST_CASE("fuzzy: .fis variants MATLAB and Octave read") {
   const std::string octave =
       "# Octave fuzzy-logic-toolkit spacing, keys in another order\r\n"
-      "[System]\r\nName = \"oct\"\r\nAndMethod = 'einstein_product'\r\nOrMethod = 'hamacher_sum'\r\nImpMethod = 'nilpotent_minimum'\r\n"
-      "AggMethod = 'einstein_sum'\r\nDefuzzMethod = 'centroid'\r\nType = 'mamdani'\r\nNumInputs = 1\r\nNumOutputs = 1\r\nNumRules = 2\r\n\r\n"
-      "[Input1]\r\nMF2 = 'High' : 'trimf', [0 1 2 0]   % padded, old format\r\nMF1 = 'Low' : 'trapmf', [-1 0 0.2 1]\r\n"
+      "[System]\r\nName = \"oct\"\r\nAndMethod = 'einstein_product'\r\nOrMethod = "
+      "'hamacher_sum'\r\nImpMethod = 'nilpotent_minimum'\r\n"
+      "AggMethod = 'einstein_sum'\r\nDefuzzMethod = 'centroid'\r\nType = 'mamdani'\r\nNumInputs = "
+      "1\r\nNumOutputs = 1\r\nNumRules = 2\r\n\r\n"
+      "[Input1]\r\nMF2 = 'High' : 'trimf', [0 1 2 0]   % padded, old format\r\nMF1 = 'Low' : 'trapmf', [-1 0 "
+      "0.2 1]\r\n"
       "NumMFs = 2\r\nRange = [0, 1]\r\nName = 'x'\r\n\r\n"
-      "[Output1]\r\nName='y'\r\nRange=[0 10]\r\nNumMFs=2\r\nMF1='a':'gaussmf',[1.5 2 0 0]\r\nMF2=\"b\" : \"zmf\" , [3 8 0 0]\r\n\r\n"
+      "[Output1]\r\nName='y'\r\nRange=[0 10]\r\nNumMFs=2\r\nMF1='a':'gaussmf',[1.5 2 0 0]\r\nMF2=\"b\" : "
+      "\"zmf\" , [3 8 0 0]\r\n\r\n"
       "[Rules]\r\n1, 1 (1) : 1\r\n2, -2 (0.5) : 1   # comment\r\n";
   auto p = parse_fis(octave);
   if (!p.ok()) MESSAGE(p.error().message());
@@ -136,12 +142,14 @@ TEST_CASE("fuzzy: .fis variants MATLAB and Octave read") {
   bad.replace(bad.find("[0 1 2 0]"), 9, "[0 1 2 5]");
   auto b = parse_fis(bad);
   REQUIRE(!b.ok());
-  CHECK(has(b.error().message(), "line 15: input 'x' MF2 'High' (trimf) has 4 parameters [0 1 2 5], needs 3"));
+  CHECK(
+      has(b.error().message(), "line 15: input 'x' MF2 'High' (trimf) has 4 parameters [0 1 2 5], needs 3"));
   CHECK(has(b.error().message(), "old-format padding"));
   // Missing and duplicated MF numbers.
   std::string dup = octave;
   dup.replace(dup.find("MF1 = 'Low'"), 3, "MF2");
-  CHECK(has(parse_fis(dup).error().message(), "line 16: membership function MF2 appears twice (first on line 15)"));
+  CHECK(has(parse_fis(dup).error().message(),
+            "line 16: membership function MF2 appears twice (first on line 15)"));
   std::string gap = octave;
   gap.replace(gap.find("MF1 = 'Low'"), 3, "MF3");
   CHECK(has(parse_fis(gap).error().message(), "has 2 MF lines but one is MF3"));
@@ -149,16 +157,16 @@ TEST_CASE("fuzzy: .fis variants MATLAB and Octave read") {
 
 TEST_CASE("fuzzy: the Octave / fuzzylite norms, hand-computed") {
   using namespace fuzzyarm::fuzzy::detail;
-  CHECK(TEinstein<double>::op(0.5, 0.5) == doctest::Approx(0.2));           // 0.25 / (2 - 0.75)
-  CHECK(THamacher<double>::op(0.5, 0.5) == doctest::Approx(1.0 / 3.0));     // 0.25 / 0.75
+  CHECK(TEinstein<double>::op(0.5, 0.5) == doctest::Approx(0.2));        // 0.25 / (2 - 0.75)
+  CHECK(THamacher<double>::op(0.5, 0.5) == doctest::Approx(1.0 / 3.0));  // 0.25 / 0.75
   CHECK(THamacher<double>::op(0.0, 0.0) == 0.0);
   CHECK(TNilpotent<double>::op(0.4, 0.7) == 0.4);
   CHECK(TNilpotent<double>::op(0.4, 0.6) == 0.0);  // a + b = 1 is not > 1
   CHECK(TBounded<double>::op(0.4, 0.7) == doctest::Approx(0.1));
   CHECK(TDrastic<double>::op(1.0, 0.3) == 0.3);
   CHECK(TDrastic<double>::op(0.9, 0.3) == 0.0);
-  CHECK(AEinstein<double>::op(0.5, 0.5) == doctest::Approx(0.8));          // 1 / 1.25
-  CHECK(AHamacher<double>::op(0.5, 0.5) == doctest::Approx(2.0 / 3.0));    // 0.5 / 0.75
+  CHECK(AEinstein<double>::op(0.5, 0.5) == doctest::Approx(0.8));        // 1 / 1.25
+  CHECK(AHamacher<double>::op(0.5, 0.5) == doctest::Approx(2.0 / 3.0));  // 0.5 / 0.75
   CHECK(AHamacher<double>::op(1.0, 1.0) == 1.0);
   CHECK(ANilpotent<double>::op(0.3, 0.5) == 0.5);
   CHECK(ANilpotent<double>::op(0.4, 0.6) == 1.0);
@@ -181,12 +189,17 @@ TEST_CASE("fuzzy: the Octave / fuzzylite norms, hand-computed") {
   s.defuzz = Defuzz::wtsum;
   s.rules = {{{1, 2}, {1}, 1.0, false}};  // a(x) AND b(u), z = 1: output = strength
   const double in[2] = {0.25, 0.25};
-  struct Case { AndOp a; OrOp o; double and_v, or_v; };
-  const Case cases[] = {{AndOp::einstein_prod, OrOp::einstein_sum, 0.1875 / (2 - (1 - 0.1875)), 1 / (1 + 0.1875)},
-                        {AndOp::hamacher_prod, OrOp::hamacher_sum, 0.1875 / (1 - 0.1875), (1 - 0.375) / (1 - 0.1875)},
-                        {AndOp::nilpotent_min, OrOp::nilpotent_max, 0.0, 1.0},
-                        {AndOp::bounded_prod, OrOp::bounded_sum, 0.0, 1.0},
-                        {AndOp::drastic_prod, OrOp::drastic_sum, 0.0, 1.0}};
+  struct Case {
+    AndOp a;
+    OrOp o;
+    double and_v, or_v;
+  };
+  const Case cases[] = {
+      {AndOp::einstein_prod, OrOp::einstein_sum, 0.1875 / (2 - (1 - 0.1875)), 1 / (1 + 0.1875)},
+      {AndOp::hamacher_prod, OrOp::hamacher_sum, 0.1875 / (1 - 0.1875), (1 - 0.375) / (1 - 0.1875)},
+      {AndOp::nilpotent_min, OrOp::nilpotent_max, 0.0, 1.0},
+      {AndOp::bounded_prod, OrOp::bounded_sum, 0.0, 1.0},
+      {AndOp::drastic_prod, OrOp::drastic_sum, 0.0, 1.0}};
   for (const Case& c : cases) {
     s.and_op = c.a;
     s.or_op = c.o;
@@ -215,8 +228,10 @@ TEST_CASE("fuzzy: new implications and aggregations integrate exactly as the den
   // Exact mode (breakpoints + quadrature) against midpoint with a very fine grid.
   SystemSpec s = single_input_rule_base_spec();
   s.outputs[0].terms[3] = {"Z", Mf::gaussmf, {0.2, 0.0}};
-  const Implication imps[] = {Implication::einstein_prod, Implication::hamacher_prod, Implication::nilpotent_min};
-  const Aggregation aggs[] = {Aggregation::einstein_sum, Aggregation::hamacher_sum, Aggregation::max, Aggregation::bounded_sum};
+  const Implication imps[] = {Implication::einstein_prod, Implication::hamacher_prod,
+                              Implication::nilpotent_min};
+  const Aggregation aggs[] = {Aggregation::einstein_sum, Aggregation::hamacher_sum, Aggregation::max,
+                              Aggregation::bounded_sum};
   for (Implication im : imps)
     for (Aggregation ag : aggs) {
       s.implication = im;

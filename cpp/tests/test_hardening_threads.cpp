@@ -3,6 +3,7 @@
 // CI also runs this file under ThreadSanitizer (tests/test_hardening.py).
 #include <doctest/doctest.h>
 
+#include <atomic>
 #include <fuzzyarm/control/computed_torque.hpp>
 #include <fuzzyarm/control/fuzzy_pd_gravity.hpp>
 #include <fuzzyarm/control/modified_pd_gravity.hpp>
@@ -11,7 +12,6 @@
 #include <fuzzyarm/model/integrator.hpp>
 #include <fuzzyarm/model/models.hpp>
 #include <fuzzyarm/sim/simulator.hpp>
-#include <atomic>
 #include <memory>
 #include <thread>
 #include <variant>
@@ -22,7 +22,8 @@ using namespace fuzzyarm::sim;
 
 namespace {
 using V2 = Eigen::Vector2d;
-using Variant = std::variant<PID<2>, PDGravity<2>, ComputedTorque<2>, ModifiedPDGravity<2>, FuzzyPDGravity<2>>;
+using Variant =
+    std::variant<PID<2>, PDGravity<2>, ComputedTorque<2>, ModifiedPDGravity<2>, FuzzyPDGravity<2>>;
 
 std::vector<SimulationJob<2, Variant>> jobs_of_every_kind() {
   const auto model = pelican<double>();

@@ -59,7 +59,7 @@ S adversarial(Rng& g) noexcept {
     return sign * (h > static_cast<double>(L::max()) ? L::max() : static_cast<S>(h));
   }
   if (u < 0.28) return sign * L::denorm_min() * static_cast<S>(1 + g.next() % 1000);  // denormal
-  if (u < 0.31) return sign * L::min();                                             // smallest normal
+  if (u < 0.31) return sign * L::min();                                               // smallest normal
   if (u < 0.34) return sign * S(0);
   if (u < 0.45) return sign * static_cast<S>(g.uniform() * 1e6);
   return static_cast<S>((g.uniform() - 0.5) * 20.0);  // ordinary
@@ -67,7 +67,8 @@ S adversarial(Rng& g) noexcept {
 
 template <int N, class S>
 void fill(Eigen::Matrix<S, N, 1>& v, Rng& g, bool ordinary, double ordinary_span = 6.0) noexcept {
-  for (int i = 0; i < N; ++i) v[i] = ordinary ? static_cast<S>((g.uniform() - 0.5) * ordinary_span) : adversarial<S>(g);
+  for (int i = 0; i < N; ++i)
+    v[i] = ordinary ? static_cast<S>((g.uniform() - 0.5) * ordinary_span) : adversarial<S>(g);
 }
 
 template <int N, class S>
@@ -105,8 +106,8 @@ long hammer(C& c, long n, std::uint64_t seed, int max_hold) {
     fill<N, S>(r.q, g, all_ordinary || (!all_adversarial && g.chance(0.7)));
     fill<N, S>(r.qd, g, all_ordinary || (!all_adversarial && g.chance(0.8)));
     fill<N, S>(r.qdd, g, all_ordinary || (!all_adversarial && g.chance(0.8)));
-    const bool input_finite = finite<N, S>(x.q) && finite<N, S>(x.qd) && finite<N, S>(r.q) && finite<N, S>(r.qd) &&
-                              finite<N, S>(r.qdd);
+    const bool input_finite = finite<N, S>(x.q) && finite<N, S>(x.qd) && finite<N, S>(r.q) &&
+                              finite<N, S>(r.qd) && finite<N, S>(r.qdd);
     const Vec tau = c.update(x, r);
     const ControlStatus& st = c.status();
     bool ok = finite<N, S>(tau);
@@ -124,7 +125,8 @@ long hammer(C& c, long n, std::uint64_t seed, int max_hold) {
     }
     if (!ok && ++failures <= 5) {
       FAIL_CHECK("sample " << k << ": tau = " << tau.transpose() << " fault " << st.fault << " latched "
-                           << st.fault_latched << " bad " << st.consecutive_bad_samples << " (expected " << bad << ")");
+                           << st.fault_latched << " bad " << st.consecutive_bad_samples << " (expected "
+                           << bad << ")");
     }
     if (latched && g.chance(0.05)) {  // only reset() leaves the latched state
       c.reset();
@@ -256,7 +258,8 @@ TEST_CASE("hardening: adversarial parameters are rejected at create() or give fi
     ++created;
     hammer(*c, 300, 1000 + trial, p.settings.max_hold_cycles);
   }
-  MESSAGE("adversarial parameter sets: " << created << " created, " << rejected << " rejected with a message");
+  MESSAGE("adversarial parameter sets: " << created << " created, " << rejected
+                                         << " rejected with a message");
   CHECK(created > 0);
   CHECK(rejected > 0);
 }

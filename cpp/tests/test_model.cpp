@@ -19,7 +19,9 @@ Eigen::Matrix<double, N, 1> random_vector(std::mt19937& rng, double lo, double h
   for (int i = 0; i < N; ++i) v[i] = u(rng);
   return v;
 }
-bool contains(const Error& e, const char* text) { return std::strstr(e.message(), text) != nullptr; }
+bool contains(const Error& e, const char* text) {
+  return std::strstr(e.message(), text) != nullptr;
+}
 
 template <class Derived>
 double rel(const Eigen::MatrixBase<Derived>& a, const Eigen::MatrixBase<Derived>& b) {
@@ -86,14 +88,16 @@ TEST_CASE("eq. 2 split: B[qd qd] + C[qd^2] reproduces the Coriolis/centrifugal v
     int c = 0;
     for (int j = 0; j < 6; ++j)
       for (int l = j + 1; l < 6; ++l) pairs[c++] = qd[j] * qd[l];
-    const Eigen::Matrix<double, 6, 1> h = puma->coriolis_matrix(q) * pairs + puma->centrifugal_matrix(q) * qd.cwiseAbs2();
+    const Eigen::Matrix<double, 6, 1> h =
+        puma->coriolis_matrix(q) * pairs + puma->centrifugal_matrix(q) * qd.cwiseAbs2();
     CHECK(rel(h, puma->coriolis_centrifugal(q, qd)) < 1e-12);
     // A joint's own velocity never produces a centrifugal torque on itself: C_jj = 0.
     CHECK(puma->centrifugal_matrix(q).diagonal().cwiseAbs().maxCoeff() < 1e-12);
   }
 }
 
-// Christoffel matrix from central differences of M: C_kj = sum_i 1/2 (dM_kj/dq_i + dM_ki/dq_j - dM_ij/dq_k) qd_i
+// Christoffel matrix from central differences of M: C_kj = sum_i 1/2 (dM_kj/dq_i + dM_ki/dq_j - dM_ij/dq_k)
+// qd_i
 template <int N>
 void check_passivity(const Arm<N>& arm, unsigned seed) {
   using V = Eigen::Matrix<double, N, 1>;
@@ -137,14 +141,16 @@ TEST_CASE("free motion conserves energy: RK4 at 1 ms over 10 s") {
     const auto p = pelican_parameters();
     // Potential by hand: gravity along +x, so U = -g (m1 lc1 cos q1 + m2 (l1 cos q1 + lc2 cos(q1 + q2))).
     auto energy = [&](const Eigen::Vector2d& q, const Eigen::Vector2d& qd) {
-      const double u = -p.g * (p.m1 * p.lc1 * std::cos(q[0]) + p.m2 * (p.l1 * std::cos(q[0]) + p.lc2 * std::cos(q[0] + q[1])));
+      const double u = -p.g * (p.m1 * p.lc1 * std::cos(q[0]) +
+                               p.m2 * (p.l1 * std::cos(q[0]) + p.lc2 * std::cos(q[0] + q[1])));
       return 0.5 * qd.dot(arm->mass_matrix(q) * qd) + u;
     };
     Eigen::Vector2d q(1.2, -0.7), qd(0.5, 2.0);
     const Eigen::Vector2d zero = Eigen::Vector2d::Zero();
     const double rest = energy(zero, zero);  // hanging at rest: the minimum
     const double e0 = energy(q, qd);
-    CHECK(arm->potential_energy(q) == doctest::Approx(e0 - 0.5 * qd.dot(arm->mass_matrix(q) * qd)).epsilon(1e-12));
+    CHECK(arm->potential_energy(q) ==
+          doctest::Approx(e0 - 0.5 * qd.dot(arm->mass_matrix(q) * qd)).epsilon(1e-12));
     double worst = 0;
     for (int k = 0; k < 10000; ++k) {
       rk4_step(*arm, q, qd, zero, 1e-3);
@@ -184,7 +190,8 @@ TEST_CASE("forward_dynamics inverts inverse_dynamics, with friction too") {
     const Eigen::Vector2d tau = random_vector<2>(rng, -100, 100);
     const Eigen::Vector2d by_parts = pel->mass_matrix(q).ldlt().solve(tau - pel->nonlinear_effects(q, qd));
     CHECK(rel(pel->forward_dynamics(q, qd, tau), by_parts) < 1e-13);
-    const auto q6 = random_vector<6>(rng, -3, 3), qd6 = random_vector<6>(rng, -3, 3), qdd6 = random_vector<6>(rng, -10, 10);
+    const auto q6 = random_vector<6>(rng, -3, 3), qd6 = random_vector<6>(rng, -3, 3),
+               qdd6 = random_vector<6>(rng, -10, 10);
     CHECK(rel(puma->forward_dynamics(q6, qd6, puma->inverse_dynamics(q6, qd6, qdd6)), qdd6) < 1e-9);
     // inverse dynamics = M qdd + N, eq. 1
     CHECK(rel(Eigen::Matrix<double, 6, 1>(puma->mass_matrix(q6) * qdd6 + puma->nonlinear_effects(q6, qd6)),
@@ -199,12 +206,15 @@ TEST_CASE("forward_dynamics inverts inverse_dynamics, with friction too") {
 TEST_CASE("Pelican forward kinematics against hand-computed positions") {
   auto arm = pelican();
   const double l = 0.26;
-  struct Case { double q1, q2, x, y; };
-  const Case cases[] = {{0, 0, 2 * l, 0},                 // hanging straight down (+x)
-                        {M_PI / 2, 0, 0, 2 * l},          // horizontal
-                        {M_PI / 2, -M_PI / 2, l, l},      // elbow bent back down
-                        {M_PI, 0, -2 * l, 0},             // straight up
-                        {0.3, 0.4, l * std::cos(0.3) + l * std::cos(0.7), l * std::sin(0.3) + l * std::sin(0.7)}};
+  struct Case {
+    double q1, q2, x, y;
+  };
+  const Case cases[] = {
+      {0, 0, 2 * l, 0},             // hanging straight down (+x)
+      {M_PI / 2, 0, 0, 2 * l},      // horizontal
+      {M_PI / 2, -M_PI / 2, l, l},  // elbow bent back down
+      {M_PI, 0, -2 * l, 0},         // straight up
+      {0.3, 0.4, l * std::cos(0.3) + l * std::cos(0.7), l * std::sin(0.3) + l * std::sin(0.7)}};
   for (const Case& c : cases) {
     const Eigen::Matrix4d t = arm->end_effector_pose(Eigen::Vector2d(c.q1, c.q2));
     CHECK(t(0, 3) == doctest::Approx(c.x).epsilon(1e-12));
@@ -278,17 +288,20 @@ TEST_CASE("variations keep the closed form closed and agree with the chain") {
   CHECK(pp.m2 == doctest::Approx(2.0458 + 0.7));
   CHECK(pp.lc2 == doctest::Approx((2.0458 * 0.0229 + 0.7 * 0.26) / (2.0458 + 0.7)));
   for (int k = 0; k < 100; ++k) {
-    const Eigen::Vector2d q = random_vector<2>(rng, -3, 3), qd = random_vector<2>(rng, -3, 3), qdd = random_vector<2>(rng, -9, 9);
+    const Eigen::Vector2d q = random_vector<2>(rng, -3, 3), qd = random_vector<2>(rng, -3, 3),
+                          qdd = random_vector<2>(rng, -9, 9);
     CHECK(rel(p1->inverse_dynamics(q, qd, qdd), p2->inverse_dynamics(q, qd, qdd)) < 1e-10);
     CHECK(rel(s1->inverse_dynamics(q, qd, qdd), s2->inverse_dynamics(q, qd, qdd)) < 1e-10);
-    CHECK(rel(s1->inverse_dynamics(q, qd, qdd), Eigen::Vector2d(1.3 * closed->inverse_dynamics(q, qd, qdd))) < 1e-12);
+    CHECK(rel(s1->inverse_dynamics(q, qd, qdd), Eigen::Vector2d(1.3 * closed->inverse_dynamics(q, qd, qdd))) <
+          1e-12);
     // A payload at the tip weighs m g at the tip: extra gravity torque = J_v^T (-m g).
     const Eigen::Vector2d extra = p1->gravity(q) - closed->gravity(q);
     const Eigen::Matrix<double, 6, 2> j = closed->jacobian(q);
     const Eigen::Vector2d expect = j.topRows<3>().transpose() * (-0.7 * closed->gravity_vector());
     CHECK(rel(extra, expect) < 1e-10);
   }
-  CHECK(p1->mass_matrix(Eigen::Vector2d(0.1, 0.2))(1, 1) > closed->mass_matrix(Eigen::Vector2d(0.1, 0.2))(1, 1));
+  CHECK(p1->mass_matrix(Eigen::Vector2d(0.1, 0.2))(1, 1) >
+        closed->mass_matrix(Eigen::Vector2d(0.1, 0.2))(1, 1));
   auto puma_heavy = puma560()->with_tip_payload(2.0);
   REQUIRE(puma_heavy.ok());
   CHECK(puma_heavy->link(5).mass == doctest::Approx(2.09));
@@ -329,17 +342,23 @@ TEST_CASE("validation names the bad field and value") {
   CHECK(contains(Arm<2>::serial_chain(dh, links, g, lim).error(), "link 2 mass is -2.5"));
   links[1].mass = 1e300;
   CHECK(contains(Arm<2>::serial_chain(dh, links, g, lim).error(), "the mass of link 2 is 1e300"));
-  CHECK(contains(Arm<2, float>::serial_chain(chain->cast<float>().dh(), [&] {
-                   auto lf = chain->cast<float>().links();
-                   lf[0].mass = 1e20f;
-                   return lf;
-                 }(), g.cast<float>(), lim.cast<float>()).error(), "the mass of link 1 is 1"));
+  CHECK(contains(Arm<2, float>::serial_chain(
+                     chain->cast<float>().dh(),
+                     [&] {
+                       auto lf = chain->cast<float>().links();
+                       lf[0].mass = 1e20f;
+                       return lf;
+                     }(),
+                     g.cast<float>(), lim.cast<float>())
+                     .error(),
+                 "the mass of link 1 is 1"));
   links = chain->links();
   links[0].inertia(0, 1) = 0.01;
   CHECK(contains(Arm<2>::serial_chain(dh, links, g, lim).error(), "link 1 inertia is not symmetric"));
   links = chain->links();
   links[0].inertia(2, 2) = -0.1;
-  CHECK(contains(Arm<2>::serial_chain(dh, links, g, lim).error(), "link 1 inertia is not positive semidefinite"));
+  CHECK(contains(Arm<2>::serial_chain(dh, links, g, lim).error(),
+                 "link 1 inertia is not positive semidefinite"));
   links = chain->links();
   links[1].com[2] = std::nan("");
   CHECK(contains(Arm<2>::serial_chain(dh, links, g, lim).error(), "link 2 com[2] is nan"));
@@ -347,8 +366,10 @@ TEST_CASE("validation names the bad field and value") {
   dh[0].alpha = std::nan("");
   CHECK(contains(Arm<2>::serial_chain(dh, links, g, lim).error(), "dh row 1 alpha is nan"));
   dh = chain->dh();
-  CHECK(contains(Arm<2>::serial_chain(dh, links, Eigen::Vector3d(0, std::nan(""), 0), lim).error(), "gravity[1] is nan"));
-  CHECK(contains(Arm<2>::serial_chain(dh, links, g, Eigen::Vector2d(-1, 5)).error(), "torque limit of joint 1 is -1"));
+  CHECK(contains(Arm<2>::serial_chain(dh, links, Eigen::Vector3d(0, std::nan(""), 0), lim).error(),
+                 "gravity[1] is nan"));
+  CHECK(contains(Arm<2>::serial_chain(dh, links, g, Eigen::Vector2d(-1, 5)).error(),
+                 "torque limit of joint 1 is -1"));
   std::array<JointFriction<double>, 2> fr{};
   fr[1].viscous = -0.1;
   CHECK(contains(chain->with_friction(fr).error(), "joint 2: viscous is -0.1"));
@@ -399,10 +420,13 @@ TEST_CASE("float instantiation agrees with double within float tolerance") {
   REQUIRE(puma_f2.ok());
   std::mt19937 rng(12);
   for (int k = 0; k < 50; ++k) {
-    const Eigen::Vector2d q = random_vector<2>(rng, -3, 3), qd = random_vector<2>(rng, -3, 3), tau = random_vector<2>(rng, -5, 5);
+    const Eigen::Vector2d q = random_vector<2>(rng, -3, 3), qd = random_vector<2>(rng, -3, 3),
+                          tau = random_vector<2>(rng, -5, 5);
     const Eigen::Vector2f qf = q.cast<float>(), qdf = qd.cast<float>(), tauf = tau.cast<float>();
-    CHECK(rel(Eigen::Vector2d(pf->forward_dynamics(qf, qdf, tauf).cast<double>()), pd->forward_dynamics(q, qd, tau)) < 1e-4);
-    CHECK(rel(Eigen::Vector2d(cast.nonlinear_effects(qf, qdf).cast<double>()), pd->nonlinear_effects(q, qd)) < 1e-4);
+    CHECK(rel(Eigen::Vector2d(pf->forward_dynamics(qf, qdf, tauf).cast<double>()),
+              pd->forward_dynamics(q, qd, tau)) < 1e-4);
+    CHECK(rel(Eigen::Vector2d(cast.nonlinear_effects(qf, qdf).cast<double>()), pd->nonlinear_effects(q, qd)) <
+          1e-4);
     const auto q6 = random_vector<6>(rng, -3, 3), qd6 = random_vector<6>(rng, -3, 3);
     const Eigen::Matrix<float, 6, 1> q6f = q6.cast<float>(), qd6f = qd6.cast<float>();
     const Eigen::Matrix<double, 6, 1> nd = puma560()->nonlinear_effects(q6, qd6);

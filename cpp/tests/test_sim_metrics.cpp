@@ -25,7 +25,7 @@ struct FirstOrder {
       const double tk = k * dt;
       t.push_back(tk);
       q.push_back(1.0 - std::exp(-tk / tau));
-      q.push_back(0.5 - std::exp(-tk / (2 * tau))) ;  // from -0.5 up to 0.5
+      q.push_back(0.5 - std::exp(-tk / (2 * tau)));  // from -0.5 up to 0.5
       qref.push_back(1.0);
       qref.push_back(0.5);
       trq.push_back(3.0 * std::exp(-tk / tau));
@@ -79,8 +79,8 @@ TEST_CASE("edge cases: zero amplitude -> NaN, never reaching 90 % or settling ->
   for (int k = 0; k <= 1000; ++k) {
     const double tk = k * 1e-2;
     t.push_back(tk);
-    q.push_back(0.0);                                   // joint 0: at the reference, A = 0
-    q.push_back(0.5 * (1 - std::exp(-tk)));             // joint 1: stalls at 50 %
+    q.push_back(0.0);                                              // joint 0: at the reference, A = 0
+    q.push_back(0.5 * (1 - std::exp(-tk)));                        // joint 1: stalls at 50 %
     q.push_back(1.0 + 0.2 * std::cos(2 * 3.14159265358979 * tk));  // joint 2: never settles
     qref.insert(qref.end(), {0.0, 1.0, 1.0});
   }
@@ -136,8 +136,10 @@ TEST_CASE("Eigen convenience with a broadcast reference row") {
   FirstOrder f;
   const Eigen::Index n = Eigen::Index(f.t.size());
   Eigen::VectorXd t = Eigen::Map<const Eigen::VectorXd>(f.t.data(), n);
-  Eigen::MatrixXd q = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor>>(f.q.data(), n, 2);
-  Eigen::MatrixXd tau = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor>>(f.trq.data(), n, 2);
+  Eigen::MatrixXd q =
+      Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor>>(f.q.data(), n, 2);
+  Eigen::MatrixXd tau =
+      Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor>>(f.trq.data(), n, 2);
   Eigen::MatrixXd ref(1, 2);
   ref << 1.0, 0.5;
   auto r = fuzzyarm::sim::step_metrics<2, double>(t, q, ref, tau);
@@ -161,7 +163,8 @@ TEST_CASE("metrics validation names the bad value; batch is allocation-free") {
   s = compute_step_metrics(f.view(), StepMetricsOptions{}, j, &all);
   REQUIRE_FALSE(s.ok());
   CHECK(std::strcmp(s.error().message(),
-                    "t[5] = 0.0004 is not greater than t[4] = 0.0004; times must be strictly increasing") == 0);
+                    "t[5] = 0.0004 is not greater than t[4] = 0.0004; times must be strictly increasing") ==
+        0);
   f.t[5] = 5e-4;
   f.q[7] = std::nan("");
   s = compute_step_metrics(f.view(), StepMetricsOptions{}, j, &all);

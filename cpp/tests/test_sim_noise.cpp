@@ -108,7 +108,7 @@ TEST_CASE("uniform and normal moments match their definitions within 4 standard 
   const Moments mz = moments(z);
   CHECK(std::abs(mz.mean) < 4.0 / std::sqrt(n));
   CHECK(std::abs(mz.var - 1.0) < 4.0 * std::sqrt(2.0 / n));
-  CHECK(std::abs(m3 / n) < 4.0 * std::sqrt(15.0 / n));         // skewness 0, Var(z^3) = 15
+  CHECK(std::abs(m3 / n) < 4.0 * std::sqrt(15.0 / n));        // skewness 0, Var(z^3) = 15
   CHECK(std::abs(m4 / n - 3.0) < 4.0 * std::sqrt(96.0 / n));  // kurtosis 3, Var(z^4) = 105 - 9
   // Tail mass beyond 2 sigma: 2 (1 - Phi(2)) = 0.0455003.
   int tail = 0;
@@ -215,15 +215,18 @@ TEST_CASE("noise validation names the bad value") {
   CHECK(std::strcmp(bad_tn.error().message(), "noise sample time Tn is 0; it must be finite and > 0") == 0);
   auto bad_sigma = BandLimitedWhiteNoise<2>::from_sigma(0.1, Eigen::Vector2d(1, -0.5), 1);
   REQUIRE_FALSE(bad_sigma.ok());
-  CHECK(std::strcmp(bad_sigma.error().message(), "noise sigma of channel 1 is -0.5; it must be finite and >= 0") == 0);
+  CHECK(std::strcmp(bad_sigma.error().message(),
+                    "noise sigma of channel 1 is -0.5; it must be finite and >= 0") == 0);
   auto bad_power = BandLimitedWhiteNoise<2>::from_power(0.1, Eigen::Vector2d(std::nan(""), 1), 1);
   REQUIRE_FALSE(bad_power.ok());
-  CHECK(std::strcmp(bad_power.error().message(), "noise power of channel 0 is nan; it must be finite and >= 0") == 0);
+  CHECK(std::strcmp(bad_power.error().message(),
+                    "noise power of channel 0 is nan; it must be finite and >= 0") == 0);
   CHECK_FALSE(BandLimitedWhiteNoise<1>::from_sigma(INFINITY, Eigen::Matrix<double, 1, 1>(1.0), 1).ok());
 }
 
 TEST_CASE("noise per-sample calls are allocation-free, float works") {
-  auto made = BandLimitedWhiteNoise<6, float>::from_sigma(0.01, Eigen::Matrix<double, 6, 1>::Constant(0.4), 1, 9);
+  auto made =
+      BandLimitedWhiteNoise<6, float>::from_sigma(0.01, Eigen::Matrix<double, 6, 1>::Constant(0.4), 1, 9);
   REQUIRE(made.ok());
   auto noise = *made;
   float acc = 0;

@@ -90,17 +90,21 @@ TEST_CASE("reference validation names the bad value") {
   auto bad_q = StepReference<2>::make(Eigen::Vector2d(0, std::nan("")), Eigen::Vector2d::Ones());
   REQUIRE_FALSE(bad_q.ok());
   CHECK(std::strcmp(bad_q.error().message(), "step start q0 of joint 1 is nan; it must be finite") == 0);
-  auto bad_f = SinusoidReference<2>::make(Eigen::Vector2d::Zero(), Eigen::Vector2d::Ones(), Eigen::Vector2d(1, -2));
+  auto bad_f =
+      SinusoidReference<2>::make(Eigen::Vector2d::Zero(), Eigen::Vector2d::Ones(), Eigen::Vector2d(1, -2));
   REQUIRE_FALSE(bad_f.ok());
   CHECK(std::strcmp(bad_f.error().message(),
                     "sinusoid frequency of joint 1 is -2 Hz; it must be finite and >= 0") == 0);
 }
 
 TEST_CASE("reference evaluation is allocation-free, float works") {
-  auto q = QuinticReference<6, float>::make(Eigen::Matrix<float, 6, 1>::Zero(), Eigen::Matrix<float, 6, 1>::Ones(), 1.0f);
-  auto s = SinusoidReference<6, float>::make(Eigen::Matrix<float, 6, 1>::Zero(), Eigen::Matrix<float, 6, 1>::Ones(),
+  auto q = QuinticReference<6, float>::make(Eigen::Matrix<float, 6, 1>::Zero(),
+                                            Eigen::Matrix<float, 6, 1>::Ones(), 1.0f);
+  auto s = SinusoidReference<6, float>::make(Eigen::Matrix<float, 6, 1>::Zero(),
+                                             Eigen::Matrix<float, 6, 1>::Ones(),
                                              Eigen::Matrix<float, 6, 1>::Ones());
-  auto st = StepReference<6, float>::make(Eigen::Matrix<float, 6, 1>::Zero(), Eigen::Matrix<float, 6, 1>::Ones());
+  auto st =
+      StepReference<6, float>::make(Eigen::Matrix<float, 6, 1>::Zero(), Eigen::Matrix<float, 6, 1>::Ones());
   REQUIRE(q.ok());
   REQUIRE(s.ok());
   REQUIRE(st.ok());

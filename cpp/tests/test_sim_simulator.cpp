@@ -13,7 +13,9 @@ using namespace fuzzyarm::sim;
 using V2 = Eigen::Vector2d;
 
 namespace {
-AnyReference<2> step_to(const V2& q_d) { return *StepReference<2>::make(V2::Zero(), q_d); }
+AnyReference<2> step_to(const V2& q_d) {
+  return *StepReference<2>::make(V2::Zero(), q_d);
+}
 }  // namespace
 
 TEST_CASE("simulate: PD + gravity step on the exact Pelican settles") {
@@ -64,7 +66,7 @@ TEST_CASE("simulate records the fuzzy torque and the plant's true B + C (eq. 29)
   REQUIRE(a.ok());
   REQUIRE(b.ok());
   CHECK(a->fuzzy_torque.rows() == 500);
-  CHECK(a->fuzzy_torque.cwiseAbs().maxCoeff() > 0);  // the fuzzy term acts during the step
+  CHECK(a->fuzzy_torque.cwiseAbs().maxCoeff() > 0);   // the fuzzy term acts during the step
   CHECK(b->fuzzy_torque.cwiseAbs().maxCoeff() == 0);  // PD + gravity has none
   for (int k : {0, 100, 499}) {
     const V2 q = a->q.row(k).transpose(), qd = a->qd.row(k).transpose();
@@ -86,7 +88,8 @@ TEST_CASE("simulate_batch on 2 threads equals serial runs bit for bit") {
     o.injection = DisturbanceInjection::Torque;
     o.disturbance_sigma = V2(3.0, 0.5);
     o.seed = static_cast<std::uint64_t>(i);
-    Variant v = i % 2 ? Variant(*ComputedTorque<2>::create(*arm, {})) : Variant(*PDGravity<2>::create(*arm, {}));
+    Variant v =
+        i % 2 ? Variant(*ComputedTorque<2>::create(*arm, {})) : Variant(*PDGravity<2>::create(*arm, {}));
     jobs.push_back({v, *plant, step_to(V2(0.5, 0.2)), o});
   }
   const auto parallel = simulate_batch<2, Variant>(jobs, 2);
@@ -155,7 +158,8 @@ TEST_CASE("simulate: contracts and bounds (issue 15), each with an error that sa
   // Memory a recorded run needs, known before it starts.
   SimulationOptions<2> big;
   big.duration = 1e5;
-  // t and 9 tables of N = 2 doubles (state, reference, torque, disturbance, fuzzy torque, B + C), 3 status columns
+  // t and 9 tables of N = 2 doubles (state, reference, torque, disturbance, fuzzy torque, B + C), 3 status
+  // columns
   CHECK(recorded_bytes(big) == doctest::Approx(1e8 * (8 * 19 + 4 + 1 + 4)));
   big.record = false;
   CHECK(recorded_bytes(big) == 0);

@@ -71,10 +71,19 @@ void run_fuzzy() {
     const Fixed in7[1] = {Fixed::from_raw(s)};
     const auto r7 = eval7(in7, &y7);
     out.str("fz49");
-    out.i32(k); out.i32(e); out.i32(de); out.i32(y49.raw); out.i32(r49.rules_fired); out.i32(r49.inputs_clamped);
+    out.i32(k);
+    out.i32(e);
+    out.i32(de);
+    out.i32(y49.raw);
+    out.i32(r49.rules_fired);
+    out.i32(r49.inputs_clamped);
     out.end();
     out.str("fz7");
-    out.i32(k); out.i32(s); out.i32(y7.raw); out.i32(r7.rules_fired); out.i32(r7.inputs_clamped);
+    out.i32(k);
+    out.i32(s);
+    out.i32(y7.raw);
+    out.i32(r7.rules_fired);
+    out.i32(r7.inputs_clamped);
     out.end();
   }
   Fixed y{};
@@ -102,9 +111,19 @@ __attribute__((noinline)) Vec control_step(Controller& c, const fuzzyarm::ArmSta
 
 int run_controller() {
   auto arm = fuzzyarm::pelican<float>();
-  if (!arm) { out.str("error model "); out.str(arm.error().message()); out.end(); return 1; }
+  if (!arm) {
+    out.str("error model ");
+    out.str(arm.error().message());
+    out.end();
+    return 1;
+  }
   auto c = Controller::create(*arm, Controller::defaults_for(*arm), fuzzyarm_generated::pd7_float::view);
-  if (!c) { out.str("error controller "); out.str(c.error().message()); out.end(); return 1; }
+  if (!c) {
+    out.str("error controller ");
+    out.str(c.error().message());
+    out.end();
+    return 1;
+  }
   fuzzyarm::ArmState<2, float> x;
   fuzzyarm::JointReference<2, float> r;
   r.q = Vec(fw::kQ1Target, fw::kQ2Target);
@@ -123,10 +142,14 @@ int run_controller() {
     if (k % fw::kControlPrintEvery == 0 || k == fw::kControlSteps - 1) {
       out.str("ctl");
       out.i32(k);
-      out.hex32(bits(tau[0])); out.hex32(bits(tau[1]));
-      out.hex32(bits(q[0])); out.hex32(bits(q[1]));
-      out.hex32(bits(qd[0])); out.hex32(bits(qd[1]));
-      out.hex32(bits(c->fuzzy_torque()[0])); out.hex32(bits(c->fuzzy_torque()[1]));
+      out.hex32(bits(tau[0]));
+      out.hex32(bits(tau[1]));
+      out.hex32(bits(q[0]));
+      out.hex32(bits(q[1]));
+      out.hex32(bits(qd[0]));
+      out.hex32(bits(qd[1]));
+      out.hex32(bits(c->fuzzy_torque()[0]));
+      out.hex32(bits(c->fuzzy_torque()[1]));
       out.i32(c->status().fault ? 1 : 0);
       out.end();
     }

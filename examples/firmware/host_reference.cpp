@@ -62,10 +62,19 @@ int main(int argc, char** argv) {
     const Fixed in7[1] = {Fixed::from_raw(s)};
     const auto r7 = pd7->evaluate(in7, &y7);
     out.str("fz49");
-    out.i32(k); out.i32(e); out.i32(de); out.i32(y49.raw); out.i32(r49.rules_fired); out.i32(r49.inputs_clamped);
+    out.i32(k);
+    out.i32(e);
+    out.i32(de);
+    out.i32(y49.raw);
+    out.i32(r49.rules_fired);
+    out.i32(r49.inputs_clamped);
     out.end();
     out.str("fz7");
-    out.i32(k); out.i32(s); out.i32(y7.raw); out.i32(r7.rules_fired); out.i32(r7.inputs_clamped);
+    out.i32(k);
+    out.i32(s);
+    out.i32(y7.raw);
+    out.i32(r7.rules_fired);
+    out.i32(r7.inputs_clamped);
     out.end();
   }
   using Vec = Eigen::Vector2f;
@@ -87,10 +96,14 @@ int main(int argc, char** argv) {
     if (k % fw::kControlPrintEvery == 0 || k == fw::kControlSteps - 1) {
       out.str("ctl");
       out.i32(k);
-      out.hex32(bits(tau[0])); out.hex32(bits(tau[1]));
-      out.hex32(bits(q[0])); out.hex32(bits(q[1]));
-      out.hex32(bits(qd[0])); out.hex32(bits(qd[1]));
-      out.hex32(bits(c->fuzzy_torque()[0])); out.hex32(bits(c->fuzzy_torque()[1]));
+      out.hex32(bits(tau[0]));
+      out.hex32(bits(tau[1]));
+      out.hex32(bits(q[0]));
+      out.hex32(bits(q[1]));
+      out.hex32(bits(qd[0]));
+      out.hex32(bits(qd[1]));
+      out.hex32(bits(c->fuzzy_torque()[0]));
+      out.hex32(bits(c->fuzzy_torque()[1]));
       out.i32(c->status().fault ? 1 : 0);
       out.end();
     }

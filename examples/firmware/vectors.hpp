@@ -56,7 +56,10 @@ struct Printer {
     char b[12];
     int n = 0;
     std::uint32_t u = v < 0 ? 0u - static_cast<std::uint32_t>(v) : static_cast<std::uint32_t>(v);
-    do { b[n++] = static_cast<char>('0' + u % 10); u /= 10; } while (u);
+    do {
+      b[n++] = static_cast<char>('0' + u % 10);
+      u /= 10;
+    } while (u);
     char o[13];
     int m = 0;
     o[m++] = ' ';

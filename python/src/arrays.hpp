@@ -33,7 +33,8 @@ inline std::vector<double> per_joint(const Array& a, const char* name, py::ssize
 }
 
 inline py::ssize_t dof_of(const Array& a, const char* name) {
-  if (a.ndim() != 1) throw py::value_error(std::string(name) + " has shape " + shape_of(a) + "; expected (dof,)");
+  if (a.ndim() != 1)
+    throw py::value_error(std::string(name) + " has shape " + shape_of(a) + "; expected (dof,)");
   if (a.shape(0) < 1) throw py::value_error(std::string(name) + " is empty; need at least one joint");
   return a.shape(0);
 }

@@ -38,33 +38,39 @@ const EnumTable<TuningMode>& tuning_modes() {
 template <int N, class Params>
 void add_settings(FieldTable<Params>& t) {
   t.template scalar<double>("Ts", [](Params& p) -> auto& { return p.settings.Ts; }, "sample time [s]");
-  t.template scalar<int>("max_hold_cycles", [](Params& p) -> auto& { return p.settings.max_hold_cycles; },
-                         "bad samples in a row before zero torque and a latched fault");
+  t.template scalar<int>(
+      "max_hold_cycles", [](Params& p) -> auto& { return p.settings.max_hold_cycles; },
+      "bad samples in a row before zero torque and a latched fault");
   // The plausibility stage (control/safety.hpp): a finite sample beyond these is a bad sample.
-  t.template vector<N, double>("max_position", [](Params& p) -> auto& { return p.settings.plausibility.position; },
-                               "plausible |q| [rad] (inf: no check)");
-  t.template vector<N, double>("max_velocity", [](Params& p) -> auto& { return p.settings.plausibility.velocity; },
-                               "plausible |qd| [rad/s] (inf: no check)");
-  t.template vector<N, double>("max_position_step",
-                               [](Params& p) -> auto& { return p.settings.plausibility.position_step; },
-                               "plausible |q change| per sample [rad] (< 0: max_velocity * Ts)");
-  t.template vector<N, double>("max_velocity_step",
-                               [](Params& p) -> auto& { return p.settings.plausibility.velocity_step; },
-                               "plausible |qd change| per sample [rad/s]");
+  t.template vector<N, double>(
+      "max_position", [](Params& p) -> auto& { return p.settings.plausibility.position; },
+      "plausible |q| [rad] (inf: no check)");
+  t.template vector<N, double>(
+      "max_velocity", [](Params& p) -> auto& { return p.settings.plausibility.velocity; },
+      "plausible |qd| [rad/s] (inf: no check)");
+  t.template vector<N, double>(
+      "max_position_step", [](Params& p) -> auto& { return p.settings.plausibility.position_step; },
+      "plausible |q change| per sample [rad] (< 0: max_velocity * Ts)");
+  t.template vector<N, double>(
+      "max_velocity_step", [](Params& p) -> auto& { return p.settings.plausibility.velocity_step; },
+      "plausible |qd change| per sample [rad/s]");
 }
 
 template <int N, class Params>
 void add_derivative(FieldTable<Params>& t) {
-  t.template vector<N, double>("A", [](Params& p) -> auto& { return p.derivative.A; },
-                               "boundary derivative A of eq. 24 (pole at A/100 rad/s)");
-  t.template vector<N, double>("Kf", [](Params& p) -> auto& { return p.derivative.Kf; },
-                               "boundary derivative gain K of eq. 24 (Kf = A: unit derivative)");
+  t.template vector<N, double>(
+      "A", [](Params& p) -> auto& { return p.derivative.A; },
+      "boundary derivative A of eq. 24 (pole at A/100 rad/s)");
+  t.template vector<N, double>(
+      "Kf", [](Params& p) -> auto& { return p.derivative.Kf; },
+      "boundary derivative gain K of eq. 24 (Kf = A: unit derivative)");
   t.template choice<Discretization>(
       "derivative_method", [](Params& p) -> auto& { return p.derivative.method; }, discretizations(),
       "discretization of eq. 24");
-  t.template scalar<bool>("derivative_kick", [](Params& p) -> auto& { return p.derivative.kick_on_reset; },
-                          "false: no derivative kick at reset; true: the filter starts from rest and "
-                          "sees the step as Simulink does");
+  t.template scalar<bool>(
+      "derivative_kick", [](Params& p) -> auto& { return p.derivative.kick_on_reset; },
+      "false: no derivative kick at reset; true: the filter starts from rest and "
+      "sees the step as Simulink does");
 }
 
 template <int N, class Params>
@@ -106,29 +112,35 @@ FieldTable<typename FuzzyPDGravity<N>::Params> fuzzy_fields() {
   using P = typename FuzzyPDGravity<N>::Params;
   FieldTable<P> t;
   add_pd<N>(t, "proportional gain inside M^ [1/s^2]", "derivative gain inside M^ [1/s]");
-  t.template vector<N, double>("theta", [](P& p) -> auto& { return p.theta; },
-                               "fuzzy gain updating factor of eqs. 27-29 [N m]");
-  t.template choice<FuzzyRuleBase>("rule_base", [](P& p) -> auto& { return p.rule_base; }, rule_bases(),
-                                   "built-in rule base: 7 rules on s, or 49 rules on (e, de)");
-  t.template vector<N, double>("E", [](P& p) -> auto& { return p.E; }, "error scale of the 49-rule input [rad]");
-  t.template vector<N, double>("dE", [](P& p) -> auto& { return p.dE; },
-                               "error-rate scale of the 49-rule input [rad/s]");
-  t.template vector<N, double>("lambda", [](P& p) -> auto& { return p.lambda; },
-                               "s = de_f + lambda e of the 7-rule input [1/s]");
-  t.template vector<N, double>("S_scale", [](P& p) -> auto& { return p.S_scale; },
-                               "scale of s for the 7-rule input [rad/s]");
-  t.template choice<InertiaEstimate>("inertia", [](P& p) -> auto& { return p.inertia; }, inertia_estimates(),
-                                     "M^ of eq. 26: the model's M(q), or the identity");
+  t.template vector<N, double>(
+      "theta", [](P& p) -> auto& { return p.theta; }, "fuzzy gain updating factor of eqs. 27-29 [N m]");
+  t.template choice<FuzzyRuleBase>(
+      "rule_base", [](P& p) -> auto& { return p.rule_base; }, rule_bases(),
+      "built-in rule base: 7 rules on s, or 49 rules on (e, de)");
+  t.template vector<N, double>(
+      "E", [](P& p) -> auto& { return p.E; }, "error scale of the 49-rule input [rad]");
+  t.template vector<N, double>(
+      "dE", [](P& p) -> auto& { return p.dE; }, "error-rate scale of the 49-rule input [rad/s]");
+  t.template vector<N, double>(
+      "lambda", [](P& p) -> auto& { return p.lambda; }, "s = de_f + lambda e of the 7-rule input [1/s]");
+  t.template vector<N, double>(
+      "S_scale", [](P& p) -> auto& { return p.S_scale; }, "scale of s for the 7-rule input [rad/s]");
+  t.template choice<InertiaEstimate>(
+      "inertia", [](P& p) -> auto& { return p.inertia; }, inertia_estimates(),
+      "M^ of eq. 26: the model's M(q), or the identity");
   add_derivative<N>(t);
-  t.template choice<TuningMode>("tuning_mode", [](P& p) -> auto& { return p.tuning.mode; }, tuning_modes(),
-                                "eq. 30 online tuning: bounded (default), literal, off");
+  t.template choice<TuningMode>(
+      "tuning_mode", [](P& p) -> auto& { return p.tuning.mode; }, tuning_modes(),
+      "eq. 30 online tuning: bounded (default), literal, off");
   t.template vector<N, double>("K", [](P& p) -> auto& { return p.tuning.K; }, "eq. 30's K [1/s]");
-  t.template vector<N, double>("gamma", [](P& p) -> auto& { return p.tuning.gamma; },
-                               "bounded mode: alpha = min(alpha_max, 1 + gamma |s|) [s/rad]");
-  t.template scalar<double>("alpha_max", [](P& p) -> auto& { return p.tuning.alpha_max; },
-                            "bounded mode: largest alpha");
-  t.template vector<N, double>("integral_limit", [](P& p) -> auto& { return p.tuning.integral_limit; },
-                               "bound on the error integral of eq. 30 [rad s]");
+  t.template vector<N, double>(
+      "gamma", [](P& p) -> auto& { return p.tuning.gamma; },
+      "bounded mode: alpha = min(alpha_max, 1 + gamma |s|) [s/rad]");
+  t.template scalar<double>(
+      "alpha_max", [](P& p) -> auto& { return p.tuning.alpha_max; }, "bounded mode: largest alpha");
+  t.template vector<N, double>(
+      "integral_limit", [](P& p) -> auto& { return p.tuning.integral_limit; },
+      "bound on the error integral of eq. 30 [rad s]");
   add_settings<N>(t);
   return t;
 }
@@ -171,7 +183,8 @@ struct IsFuzzy<FuzzyPDGravity<N>> : std::true_type {};
 
 template <int N, class C>
 typename C::Params defaults_for(const Arm<N, double>& arm) {
-  if constexpr (IsFuzzy<C>::value) return C::defaults_for(arm);
+  if constexpr (IsFuzzy<C>::value)
+    return C::defaults_for(arm);
   else {
     (void)arm;
     return typename C::Params{};
@@ -193,11 +206,13 @@ template <int N, class C>
 void bind_params(py::class_<C>& cls, const std::string& name, const FieldTable<typename C::Params>& table) {
   using P = typename C::Params;
   using R = ParamsOf<C>;
-  bind_record<R, P>(cls, "Params", name + ".Params",
-                    "Parameters of " + name + ": Params(**fields) starts from the C++ defaults (Params{}); "
-                    "Params.for_arm(arm, **fields) from the documented defaults for an arm (they differ only "
-                    "for FuzzyPDGravity, whose theta is 5 % of each torque limit).",
-                    table)
+  bind_record<R, P>(
+      cls, "Params", name + ".Params",
+      "Parameters of " + name +
+          ": Params(**fields) starts from the C++ defaults (Params{}); "
+          "Params.for_arm(arm, **fields) from the documented defaults for an arm (they differ only "
+          "for FuzzyPDGravity, whose theta is 5 % of each torque limit).",
+      table)
       .def_static(
           "for_arm",
           [&table](const Arm<N, double>& arm, const py::kwargs& fields) {
@@ -226,7 +241,8 @@ void add_common(py::class_<C>& cls, const Table& table) {
            r.qdd = vec_or_zero<N>(qdd_d);
            return V(c.update(x, r));
          },
-         py::arg("q"), py::arg("qd"), py::arg("q_d"), py::arg("qd_d") = py::none(), py::arg("qdd_d") = py::none(),
+         py::arg("q"), py::arg("qd"), py::arg("q_d"), py::arg("qd_d") = py::none(),
+         py::arg("qdd_d") = py::none(),
          "One control step: torque (N,) for the measured state and the reference; never non-finite.")
       .def(
           "reset",
@@ -246,12 +262,15 @@ void add_common(py::class_<C>& cls, const Table& table) {
           py::arg("q") = py::none(), py::arg("qd") = py::none(),
           "Clears internal states and a latched fault. With q (and qd, default 0) the arm's state at\n"
           "the restart: the first update is checked for a step against it (max_position_step).")
-      .def_property_readonly("status", [](const C& c) { return status_dict(c.status()); },
-                             "Status of the last update: saturation, fuzzy no-rule count, fault flags.")
-      .def_property_readonly("params", [&table](const C& c) { return table.to_dict(c.params()); },
-                             "Parameters as a JSON-serializable dict (accepted back as keyword arguments).")
-      .def_property_readonly("parameters", [](const C& c) { return ParamsOf<C>{c.params()}; },
-                             "Parameters as this class's Params object (a copy).")
+      .def_property_readonly(
+          "status", [](const C& c) { return status_dict(c.status()); },
+          "Status of the last update: saturation, fuzzy no-rule count, fault flags.")
+      .def_property_readonly(
+          "params", [&table](const C& c) { return table.to_dict(c.params()); },
+          "Parameters as a JSON-serializable dict (accepted back as keyword arguments).")
+      .def_property_readonly(
+          "parameters", [](const C& c) { return ParamsOf<C>{c.params()}; },
+          "Parameters as this class's Params object (a copy).")
       .def_property_readonly("torque_limits", [](const C& c) { return V(c.torque_limits()); })
       .def_property_readonly("sample_time", &C::sample_time)
       .def_property_readonly_static("dof", [](py::object) { return N; })
@@ -289,25 +308,26 @@ void bind_dof(py::module_& m) {
   bind_controller<N, PDGravity<N>>(m, "PDGravity" + suffix, "pd-gravity",
                                    "PD + gravity: tau = Kp e + Kv de + G^(q).", pd_table);
 
-  static const auto ct_table = pd_fields<ComputedTorque<N>, N>("proportional gain [1/s^2]", "derivative gain [1/s]");
+  static const auto ct_table =
+      pd_fields<ComputedTorque<N>, N>("proportional gain [1/s^2]", "derivative gain [1/s]");
   bind_controller<N, ComputedTorque<N>>(
       m, "ComputedTorque" + suffix, "computed-torque",
-      "Computed torque (eq. 13): tau = M^(q)(qdd_d + Kv de + Kp e) + N^(q, qd).",
-      ct_table);
+      "Computed torque (eq. 13): tau = M^(q)(qdd_d + Kv de + Kp e) + N^(q, qd).", ct_table);
 
   static const auto mpd_table = modified_fields<N>();
-  bind_controller<N, ModifiedPDGravity<N>>(m, "ModifiedPDGravity" + suffix, "modified-pd-gravity",
-                                           "Modified PD + gravity (eqs. 24-25): tau = Kp e + Kv de_f + G^(q).",
-                                           mpd_table);
+  bind_controller<N, ModifiedPDGravity<N>>(
+      m, "ModifiedPDGravity" + suffix, "modified-pd-gravity",
+      "Modified PD + gravity (eqs. 24-25): tau = Kp e + Kv de_f + G^(q).", mpd_table);
 
   // FuzzyPDGravity: defaults depend on the arm (theta), and any fuzzy system can be plugged in.
   using F = FuzzyPDGravity<N>;
   static const auto fuzzy_table = fuzzy_fields<N>();
-  py::class_<F> cls(m, ("FuzzyPDGravity" + suffix).c_str(),
-                    ("The paper's controller (eq. 26): tau = theta F(.) + M^(q)(qdd_d + Kp_a e + Kv_a de_f) + "
-                     "G^(q), online tuning of eq. 30.\n\nParameters:\n" +
-                     fuzzy_table.describe())
-                        .c_str());
+  py::class_<F> cls(
+      m, ("FuzzyPDGravity" + suffix).c_str(),
+      ("The paper's controller (eq. 26): tau = theta F(.) + M^(q)(qdd_d + Kp_a e + Kv_a de_f) + "
+       "G^(q), online tuning of eq. 30.\n\nParameters:\n" +
+       fuzzy_table.describe())
+          .c_str());
   const std::string name = "FuzzyPDGravity" + suffix;
   cls.def(py::init([name](const Arm<N, double>& arm, py::handle params, py::object system) {
             const auto p = params_from<N, F>(params, fuzzy_table, arm, name);
@@ -317,10 +337,10 @@ void bind_dof(py::module_& m) {
           py::arg("arm"), py::arg("params") = py::dict(), py::arg("fuzzy_system") = py::none());
   cls.attr("name") = "fuzzy-pd-gravity";
   bind_params<N>(cls, name, fuzzy_table);
-  cls.def_property_readonly("gain_factor", [](const F& c) { return V(c.gain_factor()); },
-                            "alpha of eq. 30 in the last update");
-  cls.def_property_readonly("fuzzy_torque", [](const F& c) { return V(c.fuzzy_torque()); },
-                            "tau_fuzzy of the last update [N m]");
+  cls.def_property_readonly(
+      "gain_factor", [](const F& c) { return V(c.gain_factor()); }, "alpha of eq. 30 in the last update");
+  cls.def_property_readonly(
+      "fuzzy_torque", [](const F& c) { return V(c.fuzzy_torque()); }, "tau_fuzzy of the last update [N m]");
   cls.def_property_readonly("fuzzy_system", [](const F& c) { return c.fuzzy_system(); });
   add_common<N>(cls, fuzzy_table);
 }

@@ -27,7 +27,9 @@ E parse_enum(const std::string& s, const char* what) {
 fz::Mf parse_mf(const std::string& s) {
   fz::Mf k;
   if (!fz::mf_from_name(s.c_str(), &k))
-    throw py::value_error("unknown membership function '" + s + "' (trimf, trapmf, gbellmf, gaussmf, gauss2mf, sigmf, smf, zmf, pimf, constant, linear)");
+    throw py::value_error(
+        "unknown membership function '" + s +
+        "' (trimf, trapmf, gbellmf, gaussmf, gauss2mf, sigmf, smf, zmf, pimf, constant, linear)");
   return k;
 }
 
@@ -39,7 +41,11 @@ class PySystem {
  public:
   fz::SystemSpec spec;
 
-  void touch() { d_.reset(); f_.reset(); x_.reset(); }
+  void touch() {
+    d_.reset();
+    f_.reset();
+    x_.reset();
+  }
   std::shared_ptr<const fz::System<double>> shared_d() { return compiled(d_); }
   std::shared_ptr<const fz::System<float>> shared_f() { return compiled(f_); }
   std::shared_ptr<const fz::System<fz::Fixed>> shared_x() { return compiled(x_); }
@@ -77,11 +83,14 @@ void configure(PySystem& s, const std::optional<std::string>& type, const std::o
   if (or_method) s.spec.or_op = parse_enum<fz::OrOp>(*or_method, "or_method");
   if (implication) s.spec.implication = parse_enum<fz::Implication>(*implication, "implication");
   if (aggregation) s.spec.aggregation = parse_enum<fz::Aggregation>(*aggregation, "aggregation");
-  if (defuzz) s.spec.defuzz = parse_enum<fz::Defuzz>(*defuzz, "defuzz");
-  else if (type && s.spec.type == fz::FisType::sugeno && s.spec.defuzz != fz::Defuzz::wtsum) s.spec.defuzz = fz::Defuzz::wtaver;
+  if (defuzz)
+    s.spec.defuzz = parse_enum<fz::Defuzz>(*defuzz, "defuzz");
+  else if (type && s.spec.type == fz::FisType::sugeno && s.spec.defuzz != fz::Defuzz::wtsum)
+    s.spec.defuzz = fz::Defuzz::wtaver;
   if (integration) s.spec.integration = parse_enum<fz::Integration>(*integration, "integration");
   if (resolution) s.spec.resolution = *resolution;
-  if (input_policy) s.spec.input_policy = parse_enum<fz::InputPolicy>(*input_policy, "input_policy (clamp, evaluate)");
+  if (input_policy)
+    s.spec.input_policy = parse_enum<fz::InputPolicy>(*input_policy, "input_policy (clamp, evaluate)");
   s.touch();
 }
 
@@ -89,14 +98,17 @@ void add_terms(PySystem& s, fz::VariableSpec& v, const py::object& terms) {
   if (terms.is_none()) return;
   for (auto item : py::cast<py::dict>(terms)) {
     auto tup = py::cast<py::tuple>(item.second);
-    if (tup.size() != 2) throw py::value_error("term '" + py::cast<std::string>(item.first) + "' must be (kind, params)");
-    v.terms.push_back({py::cast<std::string>(item.first), parse_mf(py::cast<std::string>(tup[0])), py::cast<std::vector<double>>(tup[1])});
+    if (tup.size() != 2)
+      throw py::value_error("term '" + py::cast<std::string>(item.first) + "' must be (kind, params)");
+    v.terms.push_back({py::cast<std::string>(item.first), parse_mf(py::cast<std::string>(tup[0])),
+                       py::cast<std::vector<double>>(tup[1])});
   }
   s.touch();
 }
 
 template <class S>
-py::array_t<double> batch(std::shared_ptr<const fz::System<S>> shared, py::array_t<double, py::array::c_style | py::array::forcecast> X,
+py::array_t<double> batch(std::shared_ptr<const fz::System<S>> shared,
+                          py::array_t<double, py::array::c_style | py::array::forcecast> X,
                           py::array_t<int>* counts) {
   const fz::System<S>& sys = *shared;  // `shared` keeps the tables alive if a builder call swaps them
   if (X.ndim() != 2 || X.shape(1) != sys.num_inputs())
@@ -139,7 +151,9 @@ py::dict report_dict(const fz::EvalReport& r) {
   return d;
 }
 
-py::tuple term_tuple(const fz::TermSpec& t) { return py::make_tuple(t.name, fz::mf_name(t.kind), t.params); }
+py::tuple term_tuple(const fz::TermSpec& t) {
+  return py::make_tuple(t.name, fz::mf_name(t.kind), t.params);
+}
 }  // namespace
 
 void bind_fuzzy(py::module_& m) {
@@ -158,53 +172,90 @@ both ends) | midpoint (N cells) | exact. input_policy: clamp (default for system
 inputs outside their range to it, or evaluate them as given (MATLAB; default of from_fis/
 load_fis); evaluate_report counts them in inputs_out_of_range. Sugeno outputs are not clamped
 to their range (MATLAB: it is informational).)doc")
-      .def(py::init([](const std::string& name, const std::string& type, const std::optional<std::string>& preset,
-                       const std::optional<std::string>& and_method, const std::optional<std::string>& or_method,
-                       const std::optional<std::string>& implication, const std::optional<std::string>& aggregation,
-                       const std::optional<std::string>& defuzz, const std::string& integration, int resolution) {
-             auto s = std::make_unique<PySystem>();
-             s->spec.name = name;
-             configure(*s, type, preset, and_method, or_method, implication, aggregation, defuzz, integration, resolution, std::nullopt);
-             return s;
-           }),
-           py::arg("name") = "fuzzy", py::arg("type") = "mamdani", py::arg("preset") = py::none(),
-           py::arg("and_method") = py::none(), py::arg("or_method") = py::none(), py::arg("implication") = py::none(),
-           py::arg("aggregation") = py::none(), py::arg("defuzz") = py::none(), py::arg("integration") = "matlab",
-           py::arg("resolution") = 101)
+      .def(
+          py::init(
+              [](const std::string& name, const std::string& type, const std::optional<std::string>& preset,
+                 const std::optional<std::string>& and_method, const std::optional<std::string>& or_method,
+                 const std::optional<std::string>& implication, const std::optional<std::string>& aggregation,
+                 const std::optional<std::string>& defuzz, const std::string& integration, int resolution) {
+                auto s = std::make_unique<PySystem>();
+                s->spec.name = name;
+                configure(*s, type, preset, and_method, or_method, implication, aggregation, defuzz,
+                          integration, resolution, std::nullopt);
+                return s;
+              }),
+          py::arg("name") = "fuzzy", py::arg("type") = "mamdani", py::arg("preset") = py::none(),
+          py::arg("and_method") = py::none(), py::arg("or_method") = py::none(),
+          py::arg("implication") = py::none(), py::arg("aggregation") = py::none(),
+          py::arg("defuzz") = py::none(), py::arg("integration") = "matlab", py::arg("resolution") = 101)
       .def("configure", &configure, py::arg("type") = py::none(), py::arg("preset") = py::none(),
-           py::arg("and_method") = py::none(), py::arg("or_method") = py::none(), py::arg("implication") = py::none(),
-           py::arg("aggregation") = py::none(), py::arg("defuzz") = py::none(), py::arg("integration") = py::none(),
+           py::arg("and_method") = py::none(), py::arg("or_method") = py::none(),
+           py::arg("implication") = py::none(), py::arg("aggregation") = py::none(),
+           py::arg("defuzz") = py::none(), py::arg("integration") = py::none(),
            py::arg("resolution") = py::none(), py::arg("input_policy") = py::none(),
            "Change operators / defuzzifier / integration / input policy in place.")
-      .def("add_input", [](PySystem& s, const std::string& name, std::pair<double, double> range, const py::object& terms) {
-             fz::VariableSpec v; v.name = name; v.min = range.first; v.max = range.second;
-             s.spec.inputs.push_back(v);
-             for (auto& r : s.spec.rules) r.antecedent.push_back(0);
-             add_terms(s, s.spec.inputs.back(), terms);
-           }, py::arg("name"), py::arg("range"), py::arg("terms") = py::none(),
-           "Add an input; terms is {name: (kind, [params])}.")
-      .def("add_output", [](PySystem& s, const std::string& name, std::pair<double, double> range, const py::object& terms,
-                            const std::optional<double>& default_value) {
-             fz::VariableSpec v; v.name = name; v.min = range.first; v.max = range.second;
-             if (default_value) v.default_value = *default_value;
-             s.spec.outputs.push_back(v);
-             for (auto& r : s.spec.rules) r.consequent.push_back(0);
-             add_terms(s, s.spec.outputs.back(), terms);
-           }, py::arg("name"), py::arg("range"), py::arg("terms") = py::none(), py::arg("default") = py::none(),
-           "Add an output; default is its value when no rule fires (None: middle of the range).")
-      .def("add_term", [](PySystem& s, const std::string& var, const std::string& name, const std::string& kind, std::vector<double> params) {
-             s.var(var).terms.push_back({name, parse_mf(kind), std::move(params)});
-             s.touch();
-           }, py::arg("variable"), py::arg("name"), py::arg("kind"), py::arg("params"))
-      .def("add_rule", [](PySystem& s, const std::string& text) { unwrap(s.spec.add_rule(text)); s.touch(); }, py::arg("text"),
-           "Add 'if e is NB and de is not PS then u is NM [with 0.5]'.")
-      .def("add_rule_row", [](PySystem& s, std::vector<int> ant, std::vector<int> con, double weight, const std::string& connective) {
-             if (connective != "and" && connective != "or") throw py::value_error("connective must be 'and' or 'or', got '" + connective + "'");
-             s.spec.rules.push_back({std::move(ant), std::move(con), weight, connective == "or"});
-             s.touch();
-           }, py::arg("antecedent"), py::arg("consequent"), py::arg("weight") = 1.0, py::arg("connective") = "and",
-           "Add a MATLAB-style rule row (1-based term indices, negative = NOT, 0 = unused).")
-      .def("validate", [](PySystem& s) { unwrap(fz::validate(s.spec)); s.sys_d(); }, "Raise ValueError if the system is invalid.")
+      .def(
+          "add_input",
+          [](PySystem& s, const std::string& name, std::pair<double, double> range, const py::object& terms) {
+            fz::VariableSpec v;
+            v.name = name;
+            v.min = range.first;
+            v.max = range.second;
+            s.spec.inputs.push_back(v);
+            for (auto& r : s.spec.rules) r.antecedent.push_back(0);
+            add_terms(s, s.spec.inputs.back(), terms);
+          },
+          py::arg("name"), py::arg("range"), py::arg("terms") = py::none(),
+          "Add an input; terms is {name: (kind, [params])}.")
+      .def(
+          "add_output",
+          [](PySystem& s, const std::string& name, std::pair<double, double> range, const py::object& terms,
+             const std::optional<double>& default_value) {
+            fz::VariableSpec v;
+            v.name = name;
+            v.min = range.first;
+            v.max = range.second;
+            if (default_value) v.default_value = *default_value;
+            s.spec.outputs.push_back(v);
+            for (auto& r : s.spec.rules) r.consequent.push_back(0);
+            add_terms(s, s.spec.outputs.back(), terms);
+          },
+          py::arg("name"), py::arg("range"), py::arg("terms") = py::none(), py::arg("default") = py::none(),
+          "Add an output; default is its value when no rule fires (None: middle of the range).")
+      .def(
+          "add_term",
+          [](PySystem& s, const std::string& var, const std::string& name, const std::string& kind,
+             std::vector<double> params) {
+            s.var(var).terms.push_back({name, parse_mf(kind), std::move(params)});
+            s.touch();
+          },
+          py::arg("variable"), py::arg("name"), py::arg("kind"), py::arg("params"))
+      .def(
+          "add_rule",
+          [](PySystem& s, const std::string& text) {
+            unwrap(s.spec.add_rule(text));
+            s.touch();
+          },
+          py::arg("text"), "Add 'if e is NB and de is not PS then u is NM [with 0.5]'.")
+      .def(
+          "add_rule_row",
+          [](PySystem& s, std::vector<int> ant, std::vector<int> con, double weight,
+             const std::string& connective) {
+            if (connective != "and" && connective != "or")
+              throw py::value_error("connective must be 'and' or 'or', got '" + connective + "'");
+            s.spec.rules.push_back({std::move(ant), std::move(con), weight, connective == "or"});
+            s.touch();
+          },
+          py::arg("antecedent"), py::arg("consequent"), py::arg("weight") = 1.0,
+          py::arg("connective") = "and",
+          "Add a MATLAB-style rule row (1-based term indices, negative = NOT, 0 = unused).")
+      .def(
+          "validate",
+          [](PySystem& s) {
+            unwrap(fz::validate(s.spec));
+            s.sys_d();
+          },
+          "Raise ValueError if the system is invalid.")
       .def_property_readonly("name", [](const PySystem& s) { return s.spec.name; })
       .def_property_readonly("type", [](const PySystem& s) { return fz::name_of(s.spec.type); })
       .def_property_readonly("and_method", [](const PySystem& s) { return fz::name_of(s.spec.and_op); })
@@ -214,70 +265,136 @@ to their range (MATLAB: it is informational).)doc")
       .def_property_readonly("defuzz", [](const PySystem& s) { return fz::name_of(s.spec.defuzz); })
       .def_property_readonly("integration", [](const PySystem& s) { return fz::name_of(s.spec.integration); })
       .def_property_readonly("resolution", [](const PySystem& s) { return s.spec.resolution; })
-      .def_property("input_policy", [](const PySystem& s) { return fz::name_of(s.spec.input_policy); },
-           [](PySystem& s, const std::string& p) {
-             s.spec.input_policy = parse_enum<fz::InputPolicy>(p, "input_policy (clamp, evaluate)");
-             s.touch();
-           }, "Inputs outside their range: 'clamp' to it or 'evaluate' as given (MATLAB).")
-      .def_property_readonly("num_inputs", [](const PySystem& s) { return static_cast<int>(s.spec.inputs.size()); })
-      .def_property_readonly("num_outputs", [](const PySystem& s) { return static_cast<int>(s.spec.outputs.size()); })
-      .def_property_readonly("num_rules", [](const PySystem& s) { return static_cast<int>(s.spec.rules.size()); })
-      .def_property_readonly("input_names", [](const PySystem& s) { std::vector<std::string> n; for (auto& v : s.spec.inputs) n.push_back(v.name); return n; })
-      .def_property_readonly("output_names", [](const PySystem& s) { std::vector<std::string> n; for (auto& v : s.spec.outputs) n.push_back(v.name); return n; })
-      .def("range", [](PySystem& s, const std::string& var) { auto& v = s.var(var); return std::make_pair(v.min, v.max); }, py::arg("variable"))
-      .def("terms", [](PySystem& s, const std::string& var) { py::list l; for (auto& t : s.var(var).terms) l.append(term_tuple(t)); return l; },
-           py::arg("variable"), "[(name, kind, params)] of a variable.")
-      .def_property_readonly("rules", [](const PySystem& s) {
-             py::list l;
-             for (auto& r : s.spec.rules) l.append(py::make_tuple(r.antecedent, r.consequent, r.weight, r.use_or ? "or" : "and"));
-             return l;
-           }, "[(antecedent, consequent, weight, connective)] MATLAB-style rows.")
-      .def("evaluate", [](PySystem& s, std::vector<double> x) {
-             const auto& sys = s.sys_d();
-             if (static_cast<int>(x.size()) != sys.num_inputs()) throw py::value_error("need " + std::to_string(sys.num_inputs()) + " inputs, got " + std::to_string(x.size()));
-             py::array_t<double> y(sys.num_outputs());
-             sys.evaluate(x.data(), y.mutable_data());
-             return y;
-           }, py::arg("x"), "Outputs (num_outputs,) for one input vector.")
-      .def("evaluate_report", [](PySystem& s, std::vector<double> x) {
-             const auto& sys = s.sys_d();
-             if (static_cast<int>(x.size()) != sys.num_inputs()) throw py::value_error("need " + std::to_string(sys.num_inputs()) + " inputs, got " + std::to_string(x.size()));
-             py::array_t<double> y(sys.num_outputs());
-             const fz::EvalReport r = sys.evaluate(x.data(), y.mutable_data());
-             return py::make_tuple(y, report_dict(r));
-           }, py::arg("x"), "(outputs, report dict: outputs_without_rule, inputs_clamped, inputs_out_of_range, inputs_invalid, rules_fired).")
-      .def("evaluate_batch", [](PySystem& s, py::array_t<double, py::array::c_style | py::array::forcecast> X, const std::string& scalar, bool return_counts) -> py::object {
-             py::array_t<int> counts;
-             py::array_t<double> Y;
-             if (scalar == "double") Y = batch(s.shared_d(), X, &counts);
-             else if (scalar == "float") Y = batch(s.shared_f(), X, &counts);
-             else if (scalar == "fixed") Y = batch(s.shared_x(), X, &counts);
-             else throw py::value_error("scalar must be 'double', 'float' or 'fixed', got '" + scalar + "'");
-             if (return_counts) return py::make_tuple(Y, counts);
-             return Y;
-           }, py::arg("X"), py::arg("scalar") = "double", py::arg("return_counts") = false,
-           "Outputs (n, num_outputs) for inputs X (n, num_inputs), looped in C++ (GIL released). "
-           "scalar: double | float | fixed (Q16.16). return_counts adds (n,) outputs_without_rule.")
-      .def("to_fis", [](const PySystem& s) { return fz::to_fis(s.spec); }, "MATLAB .fis text.")
-      .def_static("from_fis", [](const std::string& text) {
-             auto s = std::make_unique<PySystem>();
-             s->spec = unwrap(fz::parse_fis(text));
-             return s;
-           }, py::arg("text"))
-      .def("header_source", [](PySystem& s, const std::string& ident, const std::string& scalar) {
-             if (scalar == "double") return fz::header_source(s.sys_d(), ident);
-             if (scalar == "float") return fz::header_source(s.sys_f(), ident);
-             if (scalar == "fixed") return fz::header_source(s.sys_x(), ident);
-             throw py::value_error("scalar must be 'double', 'float' or 'fixed', got '" + scalar + "'");
-           }, py::arg("ident"), py::arg("scalar") = "double", "C++ header with constexpr tables (namespace fuzzyarm_generated::<ident>).")
-      .def("copy", [](const PySystem& s) { auto c = std::make_unique<PySystem>(); c->spec = s.spec; return c; })
+      .def_property(
+          "input_policy", [](const PySystem& s) { return fz::name_of(s.spec.input_policy); },
+          [](PySystem& s, const std::string& p) {
+            s.spec.input_policy = parse_enum<fz::InputPolicy>(p, "input_policy (clamp, evaluate)");
+            s.touch();
+          },
+          "Inputs outside their range: 'clamp' to it or 'evaluate' as given (MATLAB).")
+      .def_property_readonly("num_inputs",
+                             [](const PySystem& s) { return static_cast<int>(s.spec.inputs.size()); })
+      .def_property_readonly("num_outputs",
+                             [](const PySystem& s) { return static_cast<int>(s.spec.outputs.size()); })
+      .def_property_readonly("num_rules",
+                             [](const PySystem& s) { return static_cast<int>(s.spec.rules.size()); })
+      .def_property_readonly("input_names",
+                             [](const PySystem& s) {
+                               std::vector<std::string> n;
+                               for (auto& v : s.spec.inputs) n.push_back(v.name);
+                               return n;
+                             })
+      .def_property_readonly("output_names",
+                             [](const PySystem& s) {
+                               std::vector<std::string> n;
+                               for (auto& v : s.spec.outputs) n.push_back(v.name);
+                               return n;
+                             })
+      .def(
+          "range",
+          [](PySystem& s, const std::string& var) {
+            auto& v = s.var(var);
+            return std::make_pair(v.min, v.max);
+          },
+          py::arg("variable"))
+      .def(
+          "terms",
+          [](PySystem& s, const std::string& var) {
+            py::list l;
+            for (auto& t : s.var(var).terms) l.append(term_tuple(t));
+            return l;
+          },
+          py::arg("variable"), "[(name, kind, params)] of a variable.")
+      .def_property_readonly(
+          "rules",
+          [](const PySystem& s) {
+            py::list l;
+            for (auto& r : s.spec.rules)
+              l.append(py::make_tuple(r.antecedent, r.consequent, r.weight, r.use_or ? "or" : "and"));
+            return l;
+          },
+          "[(antecedent, consequent, weight, connective)] MATLAB-style rows.")
+      .def(
+          "evaluate",
+          [](PySystem& s, std::vector<double> x) {
+            const auto& sys = s.sys_d();
+            if (static_cast<int>(x.size()) != sys.num_inputs())
+              throw py::value_error("need " + std::to_string(sys.num_inputs()) + " inputs, got " +
+                                    std::to_string(x.size()));
+            py::array_t<double> y(sys.num_outputs());
+            sys.evaluate(x.data(), y.mutable_data());
+            return y;
+          },
+          py::arg("x"), "Outputs (num_outputs,) for one input vector.")
+      .def(
+          "evaluate_report",
+          [](PySystem& s, std::vector<double> x) {
+            const auto& sys = s.sys_d();
+            if (static_cast<int>(x.size()) != sys.num_inputs())
+              throw py::value_error("need " + std::to_string(sys.num_inputs()) + " inputs, got " +
+                                    std::to_string(x.size()));
+            py::array_t<double> y(sys.num_outputs());
+            const fz::EvalReport r = sys.evaluate(x.data(), y.mutable_data());
+            return py::make_tuple(y, report_dict(r));
+          },
+          py::arg("x"),
+          "(outputs, report dict: outputs_without_rule, inputs_clamped, inputs_out_of_range, inputs_invalid, "
+          "rules_fired).")
+      .def(
+          "evaluate_batch",
+          [](PySystem& s, py::array_t<double, py::array::c_style | py::array::forcecast> X,
+             const std::string& scalar, bool return_counts) -> py::object {
+            py::array_t<int> counts;
+            py::array_t<double> Y;
+            if (scalar == "double")
+              Y = batch(s.shared_d(), X, &counts);
+            else if (scalar == "float")
+              Y = batch(s.shared_f(), X, &counts);
+            else if (scalar == "fixed")
+              Y = batch(s.shared_x(), X, &counts);
+            else
+              throw py::value_error("scalar must be 'double', 'float' or 'fixed', got '" + scalar + "'");
+            if (return_counts) return py::make_tuple(Y, counts);
+            return Y;
+          },
+          py::arg("X"), py::arg("scalar") = "double", py::arg("return_counts") = false,
+          "Outputs (n, num_outputs) for inputs X (n, num_inputs), looped in C++ (GIL released). "
+          "scalar: double | float | fixed (Q16.16). return_counts adds (n,) outputs_without_rule.")
+      .def(
+          "to_fis", [](const PySystem& s) { return fz::to_fis(s.spec); }, "MATLAB .fis text.")
+      .def_static(
+          "from_fis",
+          [](const std::string& text) {
+            auto s = std::make_unique<PySystem>();
+            s->spec = unwrap(fz::parse_fis(text));
+            return s;
+          },
+          py::arg("text"))
+      .def(
+          "header_source",
+          [](PySystem& s, const std::string& ident, const std::string& scalar) {
+            if (scalar == "double") return fz::header_source(s.sys_d(), ident);
+            if (scalar == "float") return fz::header_source(s.sys_f(), ident);
+            if (scalar == "fixed") return fz::header_source(s.sys_x(), ident);
+            throw py::value_error("scalar must be 'double', 'float' or 'fixed', got '" + scalar + "'");
+          },
+          py::arg("ident"), py::arg("scalar") = "double",
+          "C++ header with constexpr tables (namespace fuzzyarm_generated::<ident>).")
+      .def("copy",
+           [](const PySystem& s) {
+             auto c = std::make_unique<PySystem>();
+             c->spec = s.spec;
+             return c;
+           })
       .def("__repr__", [](const PySystem& s) {
-        return "<fuzzyarm.fuzzy.System '" + s.spec.name + "' " + fz::name_of(s.spec.type) + ": " + std::to_string(s.spec.inputs.size()) +
-               " inputs, " + std::to_string(s.spec.outputs.size()) + " outputs, " + std::to_string(s.spec.rules.size()) + " rules>";
+        return "<fuzzyarm.fuzzy.System '" + s.spec.name + "' " + fz::name_of(s.spec.type) + ": " +
+               std::to_string(s.spec.inputs.size()) + " inputs, " + std::to_string(s.spec.outputs.size()) +
+               " outputs, " + std::to_string(s.spec.rules.size()) + " rules>";
       });
 
   auto builtin = [](fz::SystemSpec (*make)(const fz::BuiltinOptions&)) {
-    return [make](const std::string& preset, const std::string& defuzz, const std::string& integration, int resolution) {
+    return [make](const std::string& preset, const std::string& defuzz, const std::string& integration,
+                  int resolution) {
       fz::BuiltinOptions o;
       o.preset = parse_enum<fz::Preset>(preset, "preset");
       o.defuzz = parse_enum<fz::Defuzz>(defuzz, "defuzz");
@@ -289,8 +406,8 @@ to their range (MATLAB: it is informational).)doc")
       return s;
     };
   };
-  f.def("pd_rule_base", builtin(&fz::pd_rule_base_spec), py::arg("preset") = "max-min", py::arg("defuzz") = "coa",
-        py::arg("integration") = "matlab", py::arg("resolution") = 101,
+  f.def("pd_rule_base", builtin(&fz::pd_rule_base_spec), py::arg("preset") = "max-min",
+        py::arg("defuzz") = "coa", py::arg("integration") = "matlab", py::arg("resolution") = 101,
         "The paper's 49-rule PD system: e, de, u on [-1, 1], seven triangles NB..PB, u = clip(i + j).");
   f.def("single_input_rule_base", builtin(&fz::single_input_rule_base_spec), py::arg("preset") = "max-min",
         py::arg("defuzz") = "coa", py::arg("integration") = "matlab", py::arg("resolution") = 101,

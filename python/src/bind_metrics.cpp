@@ -43,12 +43,13 @@ void bind_sim_metrics(py::module_& sim) {
           throw py::value_error("q has shape " + shape_of(q) + "; expected (" + std::to_string(n) + ", dof)");
         const py::ssize_t dof = q.shape(1);
         const bool row = q_ref.ndim() == 1;
-        if (!((row && q_ref.shape(0) == dof) || (q_ref.ndim() == 2 && q_ref.shape(0) == n && q_ref.shape(1) == dof)))
-          throw py::value_error("q_ref has shape " + shape_of(q_ref) + "; expected (" + std::to_string(n) + ", " +
-                                std::to_string(dof) + ") or (" + std::to_string(dof) + ",)");
+        if (!((row && q_ref.shape(0) == dof) ||
+              (q_ref.ndim() == 2 && q_ref.shape(0) == n && q_ref.shape(1) == dof)))
+          throw py::value_error("q_ref has shape " + shape_of(q_ref) + "; expected (" + std::to_string(n) +
+                                ", " + std::to_string(dof) + ") or (" + std::to_string(dof) + ",)");
         if (tau && (tau->ndim() != 2 || tau->shape(0) != n || tau->shape(1) != dof))
-          throw py::value_error("tau has shape " + shape_of(*tau) + "; expected (" + std::to_string(n) + ", " +
-                                std::to_string(dof) + ")");
+          throw py::value_error("tau has shape " + shape_of(*tau) + "; expected (" + std::to_string(n) +
+                                ", " + std::to_string(dof) + ")");
         fuzzyarm::sim::TrajectoryView<double> v;
         v.t = t.data();
         v.n = std::size_t(n);
@@ -76,14 +77,17 @@ void bind_sim_metrics(py::module_& sim) {
         out["overall"] = to_dict(overall);
         return out;
       },
-      py::arg("t"), py::arg("q"), py::arg("q_ref"), py::arg("tau") = py::none(), py::arg("settle_band") = 0.02,
-      py::arg("final_window") = 0.10, py::arg("rise_low") = 0.10, py::arg("rise_high") = 0.90,
+      py::arg("t"), py::arg("q"), py::arg("q_ref"), py::arg("tau") = py::none(),
+      py::arg("settle_band") = 0.02, py::arg("final_window") = 0.10, py::arg("rise_low") = 0.10,
+      py::arg("rise_high") = 0.90,
       "Step-response metrics (see fuzzyarm/sim/metrics.hpp): t (n,), q (n, dof), q_ref (n, dof)\n"
       "or (dof,), tau (n, dof) or None. Returns {'joints': [dict per joint], 'overall': dict}.");
 }
 
 }  // namespace
 
-void bind_metrics(py::module_& sim) { bind_sim_metrics(sim); }
+void bind_metrics(py::module_& sim) {
+  bind_sim_metrics(sim);
+}
 
 }  // namespace fuzzyarm_py

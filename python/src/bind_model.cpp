@@ -19,7 +19,8 @@ using Mat3 = Eigen::Matrix3d;
 
 std::string shape_of(const py::array& a) {
   std::string s = "(";
-  for (py::ssize_t i = 0; i < a.ndim(); ++i) s += std::to_string(a.shape(i)) + (a.ndim() == 1 || i + 1 < a.ndim() ? "," : "");
+  for (py::ssize_t i = 0; i < a.ndim(); ++i)
+    s += std::to_string(a.shape(i)) + (a.ndim() == 1 || i + 1 < a.ndim() ? "," : "");
   return s + ")";
 }
 
@@ -37,7 +38,8 @@ Eigen::Matrix<double, R, 1> vec(const py::handle& obj, const std::string& name) 
   Eigen::Matrix<double, R, 1> v;
   for (int i = 0; i < R; ++i) {
     v[i] = a.at(i);
-    if (!std::isfinite(v[i])) throw py::value_error(name + "[" + std::to_string(i) + "] is " + std::to_string(v[i]));
+    if (!std::isfinite(v[i]))
+      throw py::value_error(name + "[" + std::to_string(i) + "] is " + std::to_string(v[i]));
   }
   return v;
 }
@@ -65,15 +67,17 @@ void check_invertible(const Arm<N, double>& a, const Eigen::Matrix<double, N, 1>
   if (a.mass_matrix_invertible(q, &ratio)) return;
   std::string at;
   for (int i = 0; i < N; ++i) at += (i ? ", " : "") + std::to_string(q[i]);
-  throw py::value_error(std::string(what) + ": the mass matrix M(q) is singular or ill-conditioned at q = [" + at +
-                        "] (smallest LDLT pivot / largest diagonal entry = " + py::str(py::float_(ratio)).cast<std::string>() +
-                        ", below 1e-10); the acceleration is undefined there");
+  throw py::value_error(
+      std::string(what) + ": the mass matrix M(q) is singular or ill-conditioned at q = [" + at +
+      "] (smallest LDLT pivot / largest diagonal entry = " + py::str(py::float_(ratio)).cast<std::string>() +
+      ", below 1e-10); the acceleration is undefined there");
 }
 
 template <int N>
 std::array<DHParameters<double>, N> dh_rows(const std::vector<DHParameters<double>>& rows) {
   if (rows.size() != static_cast<std::size_t>(N))
-    throw py::value_error("dh_rows has " + std::to_string(rows.size()) + " rows; this arm needs " + std::to_string(N));
+    throw py::value_error("dh_rows has " + std::to_string(rows.size()) + " rows; this arm needs " +
+                          std::to_string(N));
   std::array<DHParameters<double>, N> out;
   for (int i = 0; i < N; ++i) out[i] = rows[i];
   return out;
@@ -81,7 +85,8 @@ std::array<DHParameters<double>, N> dh_rows(const std::vector<DHParameters<doubl
 template <int N>
 std::array<LinkInertia<double>, N> link_rows(const std::vector<LinkInertia<double>>& rows) {
   if (rows.size() != static_cast<std::size_t>(N))
-    throw py::value_error("links has " + std::to_string(rows.size()) + " entries; this arm needs " + std::to_string(N));
+    throw py::value_error("links has " + std::to_string(rows.size()) + " entries; this arm needs " +
+                          std::to_string(N));
   std::array<LinkInertia<double>, N> out;
   for (int i = 0; i < N; ++i) out[i] = rows[i];
   return out;
@@ -92,7 +97,8 @@ std::array<JointFriction<double>, N> friction_rows(const py::object& obj) {
   if (obj.is_none()) return out;
   const auto rows = obj.cast<std::vector<JointFriction<double>>>();
   if (rows.size() != static_cast<std::size_t>(N))
-    throw py::value_error("friction has " + std::to_string(rows.size()) + " entries; this arm needs " + std::to_string(N));
+    throw py::value_error("friction has " + std::to_string(rows.size()) + " entries; this arm needs " +
+                          std::to_string(N));
   for (int i = 0; i < N; ++i) out[i] = rows[i];
   return out;
 }
@@ -102,11 +108,13 @@ void bind_arm(py::module_& m, const char* name) {
   using A = Arm<N, double>;
   using V = typename A::Vector;
   const std::string n = std::to_string(N);
-  py::class_<A> cls(m, name,
-                    ("Immutable " + n + "-joint arm: M(q) qdd + N(q, qd) = tau (eq. 1). Vectors are float arrays of "
-                     "shape (" + n + ",). Make one with serial_chain()" + (N == 2 ? " or two_link()" : "") +
-                     " or fuzzyarm.models.")
-                        .c_str());
+  py::class_<A> cls(
+      m, name,
+      ("Immutable " + n +
+       "-joint arm: M(q) qdd + N(q, qd) = tau (eq. 1). Vectors are float arrays of "
+       "shape (" +
+       n + ",). Make one with serial_chain()" + (N == 2 ? " or two_link()" : "") + " or fuzzyarm.models.")
+          .c_str());
   cls.def_static(
          "serial_chain",
          [](const std::vector<DHParameters<double>>& dh, const std::vector<LinkInertia<double>>& links,
@@ -116,105 +124,144 @@ void bind_arm(py::module_& m, const char* name) {
          },
          py::arg("dh_rows"), py::arg("links"), py::arg("gravity"), py::arg("torque_limits"),
          py::arg("friction") = py::none(),
-         "General standard-DH chain (eqs. 5-10): recursive Newton-Euler for N(q, qd) and tau, composite rigid "
+         "General standard-DH chain (eqs. 5-10): recursive Newton-Euler for N(q, qd) and tau, composite "
+         "rigid "
          "bodies for M(q). gravity: gravitational acceleration in the base frame, shape (3,).")
       .def_property_readonly_static("dof", [](const py::object&) { return N; })
-      .def("mass_matrix", [](const A& a, const py::object& q) { return a.mass_matrix(vec<N>(q, "q")); }, py::arg("q"),
-           "M(q) of eq. 1, shape (N, N), symmetric positive definite.")
-      .def("coriolis_centrifugal",
-           [](const A& a, const py::object& q, const py::object& qd) {
-             return a.coriolis_centrifugal(vec<N>(q, "q"), vec<N>(qd, "qd"));
-           },
-           py::arg("q"), py::arg("qd"), "B(q)[qd qd] + C(q)[qd^2] of eq. 2, shape (N,).")
-      .def("coriolis_matrix", [](const A& a, const py::object& q) { return a.coriolis_matrix(vec<N>(q, "q")); },
-           py::arg("q"), "B(q) of eq. 2, shape (N, N(N-1)/2); columns multiply qd_j qd_k for j < k in row-major order.")
-      .def("centrifugal_matrix", [](const A& a, const py::object& q) { return a.centrifugal_matrix(vec<N>(q, "q")); },
-           py::arg("q"), "C(q) of eq. 2, shape (N, N); column j multiplies qd_j^2.")
-      .def("gravity", [](const A& a, const py::object& q) { return a.gravity(vec<N>(q, "q")); }, py::arg("q"),
-           "G(q) of eq. 2, shape (N,): the torque that holds the arm still.")
-      .def("friction", [](const A& a, const py::object& qd) { return a.friction(vec<N>(qd, "qd")); }, py::arg("qd"),
-           "Joint friction viscous*qd + coulomb*tanh(qd/velocity_scale), shape (N,); zero unless set.")
-      .def("nonlinear_effects",
-           [](const A& a, const py::object& q, const py::object& qd) {
-             return a.nonlinear_effects(vec<N>(q, "q"), vec<N>(qd, "qd"));
-           },
-           py::arg("q"), py::arg("qd"), "N(q, qd) of eq. 1 = B[qd qd] + C[qd^2] + G + friction, shape (N,).")
-      .def("inverse_dynamics",
-           [](const A& a, const py::object& q, const py::object& qd, const py::object& qdd) {
-             return a.inverse_dynamics(vec<N>(q, "q"), vec<N>(qd, "qd"), vec<N>(qdd, "qdd"));
-           },
-           py::arg("q"), py::arg("qd"), py::arg("qdd"), "tau = M(q) qdd + N(q, qd) (eq. 1), shape (N,).")
-      .def("forward_dynamics",
-           [](const A& a, const py::object& q, const py::object& qd, const py::object& tau) {
-             const V qv = vec<N>(q, "q");
-             check_invertible(a, qv, "forward_dynamics");
-             const V qdd = a.forward_dynamics(qv, vec<N>(qd, "qd"), vec<N>(tau, "tau"));
-             if (!qdd.allFinite())
-               throw py::value_error("forward_dynamics: the acceleration is not finite (inputs too large for double)");
-             return qdd;
-           },
-           py::arg("q"), py::arg("qd"), py::arg("tau"),
-           "qdd = M^-1 (tau - N) (eq. 3, LDLT solve), shape (N,). ValueError where M(q) is singular or "
-           "ill-conditioned (smallest LDLT pivot below 1e-10 of M's largest diagonal entry) or qdd is not finite.")
-      .def("kinetic_energy",
-           [](const A& a, const py::object& q, const py::object& qd) {
-             return a.kinetic_energy(vec<N>(q, "q"), vec<N>(qd, "qd"));
-           },
-           py::arg("q"), py::arg("qd"), "1/2 qd^T M(q) qd (J).")
-      .def("potential_energy", [](const A& a, const py::object& q) { return a.potential_energy(vec<N>(q, "q")); },
-           py::arg("q"), "-sum m_i g . c_i(q) (J), zero with every centre of mass at the base origin.")
-      .def("end_effector_pose", [](const A& a, const py::object& q) { return a.end_effector_pose(vec<N>(q, "q")); },
-           py::arg("q"), "T_N^0 of eq. 10: the last DH frame in the base frame, shape (4, 4).")
-      .def("link_poses",
-           [](const A& a, const py::object& q) {
-             std::array<Eigen::Matrix4d, N> poses;
-             a.link_poses(vec<N>(q, "q"), poses);
-             py::array_t<double> out({N, 4, 4});
-             auto w = out.template mutable_unchecked<3>();
-             for (int i = 0; i < N; ++i)
-               for (int r = 0; r < 4; ++r)
-                 for (int c = 0; c < 4; ++c) w(i, r, c) = poses[i](r, c);
-             return out;
-           },
-           py::arg("q"), "T_i^0 for i = 1..N (eq. 10), shape (N, 4, 4).")
-      .def("jacobian", [](const A& a, const py::object& q) { return a.jacobian(vec<N>(q, "q")); }, py::arg("q"),
-           "Geometric Jacobian of the last DH frame in the base frame, shape (6, N): linear rows 0-2, angular 3-5.")
+      .def(
+          "mass_matrix", [](const A& a, const py::object& q) { return a.mass_matrix(vec<N>(q, "q")); },
+          py::arg("q"), "M(q) of eq. 1, shape (N, N), symmetric positive definite.")
+      .def(
+          "coriolis_centrifugal",
+          [](const A& a, const py::object& q, const py::object& qd) {
+            return a.coriolis_centrifugal(vec<N>(q, "q"), vec<N>(qd, "qd"));
+          },
+          py::arg("q"), py::arg("qd"), "B(q)[qd qd] + C(q)[qd^2] of eq. 2, shape (N,).")
+      .def(
+          "coriolis_matrix",
+          [](const A& a, const py::object& q) { return a.coriolis_matrix(vec<N>(q, "q")); }, py::arg("q"),
+          "B(q) of eq. 2, shape (N, N(N-1)/2); columns multiply qd_j qd_k for j < k in row-major order.")
+      .def(
+          "centrifugal_matrix",
+          [](const A& a, const py::object& q) { return a.centrifugal_matrix(vec<N>(q, "q")); }, py::arg("q"),
+          "C(q) of eq. 2, shape (N, N); column j multiplies qd_j^2.")
+      .def(
+          "gravity", [](const A& a, const py::object& q) { return a.gravity(vec<N>(q, "q")); }, py::arg("q"),
+          "G(q) of eq. 2, shape (N,): the torque that holds the arm still.")
+      .def(
+          "friction", [](const A& a, const py::object& qd) { return a.friction(vec<N>(qd, "qd")); },
+          py::arg("qd"),
+          "Joint friction viscous*qd + coulomb*tanh(qd/velocity_scale), shape (N,); zero unless set.")
+      .def(
+          "nonlinear_effects",
+          [](const A& a, const py::object& q, const py::object& qd) {
+            return a.nonlinear_effects(vec<N>(q, "q"), vec<N>(qd, "qd"));
+          },
+          py::arg("q"), py::arg("qd"), "N(q, qd) of eq. 1 = B[qd qd] + C[qd^2] + G + friction, shape (N,).")
+      .def(
+          "inverse_dynamics",
+          [](const A& a, const py::object& q, const py::object& qd, const py::object& qdd) {
+            return a.inverse_dynamics(vec<N>(q, "q"), vec<N>(qd, "qd"), vec<N>(qdd, "qdd"));
+          },
+          py::arg("q"), py::arg("qd"), py::arg("qdd"), "tau = M(q) qdd + N(q, qd) (eq. 1), shape (N,).")
+      .def(
+          "forward_dynamics",
+          [](const A& a, const py::object& q, const py::object& qd, const py::object& tau) {
+            const V qv = vec<N>(q, "q");
+            check_invertible(a, qv, "forward_dynamics");
+            const V qdd = a.forward_dynamics(qv, vec<N>(qd, "qd"), vec<N>(tau, "tau"));
+            if (!qdd.allFinite())
+              throw py::value_error(
+                  "forward_dynamics: the acceleration is not finite (inputs too large for double)");
+            return qdd;
+          },
+          py::arg("q"), py::arg("qd"), py::arg("tau"),
+          "qdd = M^-1 (tau - N) (eq. 3, LDLT solve), shape (N,). ValueError where M(q) is singular or "
+          "ill-conditioned (smallest LDLT pivot below 1e-10 of M's largest diagonal entry) or qdd is not "
+          "finite.")
+      .def(
+          "kinetic_energy",
+          [](const A& a, const py::object& q, const py::object& qd) {
+            return a.kinetic_energy(vec<N>(q, "q"), vec<N>(qd, "qd"));
+          },
+          py::arg("q"), py::arg("qd"), "1/2 qd^T M(q) qd (J).")
+      .def(
+          "potential_energy",
+          [](const A& a, const py::object& q) { return a.potential_energy(vec<N>(q, "q")); }, py::arg("q"),
+          "-sum m_i g . c_i(q) (J), zero with every centre of mass at the base origin.")
+      .def(
+          "end_effector_pose",
+          [](const A& a, const py::object& q) { return a.end_effector_pose(vec<N>(q, "q")); }, py::arg("q"),
+          "T_N^0 of eq. 10: the last DH frame in the base frame, shape (4, 4).")
+      .def(
+          "link_poses",
+          [](const A& a, const py::object& q) {
+            std::array<Eigen::Matrix4d, N> poses;
+            a.link_poses(vec<N>(q, "q"), poses);
+            py::array_t<double> out({N, 4, 4});
+            auto w = out.template mutable_unchecked<3>();
+            for (int i = 0; i < N; ++i)
+              for (int r = 0; r < 4; ++r)
+                for (int c = 0; c < 4; ++c) w(i, r, c) = poses[i](r, c);
+            return out;
+          },
+          py::arg("q"), "T_i^0 for i = 1..N (eq. 10), shape (N, 4, 4).")
+      .def(
+          "jacobian", [](const A& a, const py::object& q) { return a.jacobian(vec<N>(q, "q")); },
+          py::arg("q"),
+          "Geometric Jacobian of the last DH frame in the base frame, shape (6, N): linear rows 0-2, angular "
+          "3-5.")
       .def(
           "rk4_step",
           [](const A& a, const py::object& q, const py::object& qd, const py::object& tau, double dt) {
             V qv = vec<N>(q, "q"), qdv = vec<N>(qd, "qd");
-            if (!std::isfinite(dt) || !(dt > 0)) throw py::value_error("dt is " + std::to_string(dt) + "; must be > 0");
+            if (!std::isfinite(dt) || !(dt > 0))
+              throw py::value_error("dt is " + std::to_string(dt) + "; must be > 0");
             check_invertible(a, qv, "rk4_step");
             rk4_step(a, qv, qdv, vec<N>(tau, "tau"), dt);
             if (!qv.allFinite() || !qdv.allFinite())
-              throw py::value_error("rk4_step: the state after the step is not finite (inputs too large for double; "
-                                    "|tau| up to " + std::to_string(vec<N>(tau, "tau").cwiseAbs().maxCoeff()) + ")");
+              throw py::value_error(
+                  "rk4_step: the state after the step is not finite (inputs too large for double; "
+                  "|tau| up to " +
+                  std::to_string(vec<N>(tau, "tau").cwiseAbs().maxCoeff()) + ")");
             return py::make_tuple(qv, qdv);
           },
           py::arg("q"), py::arg("qd"), py::arg("tau"), py::arg("dt"),
           "One fixed-step RK4 step of eq. 3 under constant tau; returns (q, qd). ValueError where M(q) is "
           "singular or the result is not finite (never a silent NaN).")
-      .def("with_tip_payload", [](const A& a, double mass) { return unwrap(a.with_tip_payload(mass)); },
-           py::arg("mass"), "Copy with a point mass (kg) at the origin of the last DH frame.")
-      .def("with_scaled_inertia", [](const A& a, double s) { return unwrap(a.with_scaled_inertia(s)); },
-           py::arg("mass_scale"), "Copy with every mass and inertia tensor multiplied by mass_scale.")
-      .def("with_friction",
-           [](const A& a, const py::object& friction) { return unwrap(a.with_friction(friction_rows<N>(friction))); },
-           py::arg("friction"), "Copy with the given per-joint JointFriction list.")
+      .def(
+          "with_tip_payload", [](const A& a, double mass) { return unwrap(a.with_tip_payload(mass)); },
+          py::arg("mass"), "Copy with a point mass (kg) at the origin of the last DH frame.")
+      .def(
+          "with_scaled_inertia", [](const A& a, double s) { return unwrap(a.with_scaled_inertia(s)); },
+          py::arg("mass_scale"), "Copy with every mass and inertia tensor multiplied by mass_scale.")
+      .def(
+          "with_friction",
+          [](const A& a, const py::object& friction) {
+            return unwrap(a.with_friction(friction_rows<N>(friction)));
+          },
+          py::arg("friction"), "Copy with the given per-joint JointFriction list.")
       .def_property_readonly("torque_limits", [](const A& a) { return V(a.torque_limits()); })
       .def_property_readonly("is_closed_form", &A::is_closed_form)
-      .def_property_readonly("dh_rows", [](const A& a) { return std::vector<DHParameters<double>>(a.dh().begin(), a.dh().end()); })
-      .def_property_readonly("links", [](const A& a) { return std::vector<LinkInertia<double>>(a.links().begin(), a.links().end()); })
+      .def_property_readonly(
+          "dh_rows",
+          [](const A& a) { return std::vector<DHParameters<double>>(a.dh().begin(), a.dh().end()); })
+      .def_property_readonly(
+          "links",
+          [](const A& a) { return std::vector<LinkInertia<double>>(a.links().begin(), a.links().end()); })
       .def_property_readonly("gravity_vector", [](const A& a) { return Vec3(a.gravity_vector()); })
-      .def_property_readonly("joint_friction", [](const A& a) {
-        return std::vector<JointFriction<double>>(a.joint_friction().begin(), a.joint_friction().end());
-      })
+      .def_property_readonly("joint_friction",
+                             [](const A& a) {
+                               return std::vector<JointFriction<double>>(a.joint_friction().begin(),
+                                                                         a.joint_friction().end());
+                             })
       .def("__repr__", [name](const A& a) {
         return std::string(name) + "(" + (a.is_closed_form() ? "closed form" : "DH chain") + ")";
       });
   if constexpr (N == 2) {
-    cls.def_static("two_link", [](const TwoLinkParameters<double>& p) { return unwrap(A::two_link(p)); },
-                   py::arg("params"), "Closed-form planar two-link arm (eq. 2 written out, Kelly et al. 2005).");
+    cls.def_static(
+        "two_link", [](const TwoLinkParameters<double>& p) { return unwrap(A::two_link(p)); },
+        py::arg("params"), "Closed-form planar two-link arm (eq. 2 written out, Kelly et al. 2005).");
     cls.def_property_readonly("two_link_parameters", [](const A& a) -> py::object {
       if (!a.is_closed_form()) return py::none();
       return py::cast(a.two_link_parameters());
@@ -224,9 +271,12 @@ void bind_arm(py::module_& m, const char* name) {
 }  // namespace
 
 void bind_model(py::module_& m) {
-  py::enum_<JointType>(m, "JointType").value("Revolute", JointType::Revolute).value("Prismatic", JointType::Prismatic);
+  py::enum_<JointType>(m, "JointType")
+      .value("Revolute", JointType::Revolute)
+      .value("Prismatic", JointType::Prismatic);
 
-  py::class_<DHParameters<double>>(m, "DHParameters", "One standard-DH row (eqs. 5-10); q adds to theta or d.")
+  py::class_<DHParameters<double>>(m, "DHParameters",
+                                   "One standard-DH row (eqs. 5-10); q adds to theta or d.")
       .def(py::init([](double theta_offset, double d, double a, double alpha, JointType type) {
              return DHParameters<double>{finite_scalar(theta_offset, "theta_offset"), finite_scalar(d, "d"),
                                          finite_scalar(a, "a"), finite_scalar(alpha, "alpha"), type};
@@ -244,9 +294,10 @@ void bind_model(py::module_& m) {
                (p.type == JointType::Revolute ? ", Revolute)" : ", Prismatic)");
       });
 
-  py::class_<LinkInertia<double>>(m, "LinkInertia",
-                                  "Mass (kg), centre of mass (m, shape (3,)) and inertia about it (kg m^2, shape "
-                                  "(3, 3)), both in the link's own DH frame (Corke's convention).")
+  py::class_<LinkInertia<double>>(
+      m, "LinkInertia",
+      "Mass (kg), centre of mass (m, shape (3,)) and inertia about it (kg m^2, shape "
+      "(3, 3)), both in the link's own DH frame (Corke's convention).")
       .def(py::init([](double mass, const py::object& com, const py::object& inertia) {
              LinkInertia<double> l;
              l.mass = mass;
@@ -259,8 +310,9 @@ void bind_model(py::module_& m) {
       .def_property_readonly("com", [](const LinkInertia<double>& l) { return Vec3(l.com); })
       .def_property_readonly("inertia", [](const LinkInertia<double>& l) { return Mat3(l.inertia); });
 
-  py::class_<JointFriction<double>>(m, "JointFriction",
-                                    "tau_f = viscous*qd + coulomb*tanh(qd/velocity_scale); all >= 0 (velocity_scale > 0).")
+  py::class_<JointFriction<double>>(
+      m, "JointFriction",
+      "tau_f = viscous*qd + coulomb*tanh(qd/velocity_scale); all >= 0 (velocity_scale > 0).")
       .def(py::init([](double viscous, double coulomb, double velocity_scale) {
              return JointFriction<double>{viscous, coulomb, velocity_scale};
            }),
@@ -269,13 +321,22 @@ void bind_model(py::module_& m) {
       .def_readonly("coulomb", &JointFriction<double>::coulomb)
       .def_readonly("velocity_scale", &JointFriction<double>::velocity_scale);
 
-  py::class_<TwoLinkParameters<double>>(m, "TwoLinkParameters",
-                                        "Planar two-link arm of Kelly, Santibanez, Loria (2005): q = 0 hangs down, "
-                                        "gravity g along base +x.")
-      .def(py::init([](double m1, double m2, double l1, double l2, double lc1, double lc2, double I1, double I2, double g,
-                       const py::object& torque_limits, const py::object& friction) {
+  py::class_<TwoLinkParameters<double>>(
+      m, "TwoLinkParameters",
+      "Planar two-link arm of Kelly, Santibanez, Loria (2005): q = 0 hangs down, "
+      "gravity g along base +x.")
+      .def(py::init([](double m1, double m2, double l1, double l2, double lc1, double lc2, double I1,
+                       double I2, double g, const py::object& torque_limits, const py::object& friction) {
              TwoLinkParameters<double> p;
-             p.m1 = m1; p.m2 = m2; p.l1 = l1; p.l2 = l2; p.lc1 = lc1; p.lc2 = lc2; p.I1 = I1; p.I2 = I2; p.g = g;
+             p.m1 = m1;
+             p.m2 = m2;
+             p.l1 = l1;
+             p.l2 = l2;
+             p.lc1 = lc1;
+             p.lc2 = lc2;
+             p.I1 = I1;
+             p.I2 = I2;
+             p.g = g;
              const auto a = as_array(torque_limits, "torque_limits");
              if (a.ndim() != 1 || a.shape(0) != 2)
                throw py::value_error("torque_limits must have shape (2,), got " + shape_of(a));
@@ -283,9 +344,9 @@ void bind_model(py::module_& m) {
              p.friction = friction_rows<2>(friction);
              return p;
            }),
-           py::arg("m1"), py::arg("m2"), py::arg("l1"), py::arg("l2"), py::arg("lc1"), py::arg("lc2"), py::arg("I1"),
-           py::arg("I2"), py::arg("g") = 9.81, py::arg("torque_limits") = std::vector<double>{150.0, 15.0},
-           py::arg("friction") = py::none())
+           py::arg("m1"), py::arg("m2"), py::arg("l1"), py::arg("l2"), py::arg("lc1"), py::arg("lc2"),
+           py::arg("I1"), py::arg("I2"), py::arg("g") = 9.81,
+           py::arg("torque_limits") = std::vector<double>{150.0, 15.0}, py::arg("friction") = py::none())
       .def_readonly("m1", &TwoLinkParameters<double>::m1)
       .def_readonly("m2", &TwoLinkParameters<double>::m2)
       .def_readonly("l1", &TwoLinkParameters<double>::l1)
@@ -295,7 +356,9 @@ void bind_model(py::module_& m) {
       .def_readonly("I1", &TwoLinkParameters<double>::I1)
       .def_readonly("I2", &TwoLinkParameters<double>::I2)
       .def_readonly("g", &TwoLinkParameters<double>::g)
-      .def_property_readonly("torque_limits", [](const TwoLinkParameters<double>& p) { return Eigen::Vector2d(p.torque_limits); })
+      .def_property_readonly(
+          "torque_limits",
+          [](const TwoLinkParameters<double>& p) { return Eigen::Vector2d(p.torque_limits); })
       .def_property_readonly("friction", [](const TwoLinkParameters<double>& p) {
         return std::vector<JointFriction<double>>(p.friction.begin(), p.friction.end());
       });
@@ -303,8 +366,12 @@ void bind_model(py::module_& m) {
   bind_arm<2>(m, "Arm2");
   bind_arm<6>(m, "Arm6");
 
-  m.def("pelican", [] { return unwrap(pelican<double>()); }, "The Pelican, closed form (Kelly et al. 2005, Table 5.1).");
-  m.def("pelican_chain", [] { return unwrap(pelican_chain<double>()); }, "The Pelican through the DH/RNEA/CRBA path.");
+  m.def(
+      "pelican", [] { return unwrap(pelican<double>()); },
+      "The Pelican, closed form (Kelly et al. 2005, Table 5.1).");
+  m.def(
+      "pelican_chain", [] { return unwrap(pelican_chain<double>()); },
+      "The Pelican through the DH/RNEA/CRBA path.");
   m.def("puma560", [] { return unwrap(puma560<double>()); }, "PUMA 560, Corke's mdl_puma560 (standard DH).");
 }
 }  // namespace fuzzyarm_py

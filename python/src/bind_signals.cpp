@@ -68,8 +68,8 @@ std::vector<double> noise_sigma(double sample_time, const std::optional<Array>& 
   std::vector<double> s(a.data(), a.data() + dof);
   if (power) {
     if (!(std::isfinite(sample_time) && sample_time > 0.0))
-      unwrap(fuzzyarm::Status(fuzzyarm::Error::make("noise sample time Tn is ", sample_time,
-                                                    "; it must be finite and > 0")));
+      unwrap(fuzzyarm::Status(
+          fuzzyarm::Error::make("noise sample time Tn is ", sample_time, "; it must be finite and > 0")));
     for (py::ssize_t i = 0; i < dof; ++i) {
       if (!(std::isfinite(s[std::size_t(i)]) && s[std::size_t(i)] >= 0.0))
         unwrap(fuzzyarm::Status(fuzzyarm::Error::make("noise power of channel ", i, " is ", s[std::size_t(i)],
@@ -80,8 +80,9 @@ std::vector<double> noise_sigma(double sample_time, const std::optional<Array>& 
   return s;
 }
 
-std::vector<fuzzyarm::sim::NoiseChannel<double>> make_channels(double sample_time, const std::vector<double>& sigma,
-                                                                std::uint64_t seed, std::uint64_t stream) {
+std::vector<fuzzyarm::sim::NoiseChannel<double>> make_channels(double sample_time,
+                                                               const std::vector<double>& sigma,
+                                                               std::uint64_t seed, std::uint64_t stream) {
   std::vector<fuzzyarm::sim::NoiseChannel<double>> ch;
   for (std::size_t i = 0; i < sigma.size(); ++i)
     ch.push_back(unwrap(fuzzyarm::sim::NoiseChannel<double>::make(sample_time, sigma[i], seed, stream, i)));
@@ -154,9 +155,8 @@ void bind_sim_reference(py::module_& sim) {
         const auto a = per_joint(q0, "q0", dof), b = per_joint(qf, "q_f", dof);
         for (py::ssize_t i = 0; i < dof; ++i)
           unwrap(fuzzyarm::sim::validate_step(int(i), a[std::size_t(i)], b[std::size_t(i)], t0));
-        return eval_reference(t, dof, [&](std::size_t i, double tk) {
-          return fuzzyarm::sim::step_scalar(a[i], b[i], t0, tk);
-        });
+        return eval_reference(
+            t, dof, [&](std::size_t i, double tk) { return fuzzyarm::sim::step_scalar(a[i], b[i], t0, tk); });
       },
       py::arg("t"), py::arg("q0"), py::arg("q_f"), py::arg("t0") = 0.0,
       "Step from q0 to q_f (dof,) at t0: returns (q_d, qd_d, qdd_d), each (n, dof).");

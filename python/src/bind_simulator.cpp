@@ -43,22 +43,28 @@ const FieldTable<SimulationOptions<N>>& options_table() {
           o.substeps = static_cast<int>(std::min<long long>(integer_arg(v, "substeps", 1), kMaxSubsteps + 1));
         },
         "RK4 steps per control period (an integer in [1, 10000])");
-    t.template choice<DisturbanceInjection>("injection", [](O& o) -> auto& { return o.injection; },
-                                            injections(), "where the band-limited disturbance enters");
-    t.template vector<N, double>("disturbance_sigma", [](O& o) -> auto& { return o.disturbance_sigma; },
-                                 "disturbance standard deviation per joint [N m] or [rad]");
-    t.template scalar<double>("disturbance_Tn", [](O& o) -> auto& { return o.disturbance_Tn; },
-                              "disturbance sample (hold) time [s]");
-    t.template vector<N, double>("measurement_sigma_q", [](O& o) -> auto& { return o.measurement_sigma_q; },
-                                 "position measurement noise per joint [rad]");
-    t.template vector<N, double>("measurement_sigma_qd", [](O& o) -> auto& { return o.measurement_sigma_qd; },
-                                 "velocity measurement noise per joint [rad/s]");
+    t.template choice<DisturbanceInjection>(
+        "injection", [](O& o) -> auto& { return o.injection; }, injections(),
+        "where the band-limited disturbance enters");
+    t.template vector<N, double>(
+        "disturbance_sigma", [](O& o) -> auto& { return o.disturbance_sigma; },
+        "disturbance standard deviation per joint [N m] or [rad]");
+    t.template scalar<double>(
+        "disturbance_Tn", [](O& o) -> auto& { return o.disturbance_Tn; },
+        "disturbance sample (hold) time [s]");
+    t.template vector<N, double>(
+        "measurement_sigma_q", [](O& o) -> auto& { return o.measurement_sigma_q; },
+        "position measurement noise per joint [rad]");
+    t.template vector<N, double>(
+        "measurement_sigma_qd", [](O& o) -> auto& { return o.measurement_sigma_qd; },
+        "velocity measurement noise per joint [rad/s]");
     t.custom(
         "seed", [](const O& o) { return py::object(py::int_(o.seed)); },
         [](O& o, py::handle v) { o.seed = static_cast<std::uint64_t>(integer_arg(v, "seed", 0)); },
         "seed of the noise streams (an integer >= 0)");
-    t.template scalar<double>("divergence_limit", [](O& o) -> auto& { return o.divergence_limit; },
-                              "|q| or |qd| beyond this ends the run: diverged");
+    t.template scalar<double>(
+        "divergence_limit", [](O& o) -> auto& { return o.divergence_limit; },
+        "|q| or |qd| beyond this ends the run: diverged");
     t.custom(
         "record", [](const O& o) { return py::object(py::bool_(o.record)); },
         [](O& o, py::handle v) {
@@ -121,7 +127,8 @@ void bind_dof(py::module_& m) {
 
   py::class_<Ref>(m, ("Reference" + suffix).c_str(), "A reference trajectory (q_d, qd_d, qdd_d) of t.")
       .def_static(
-          "step", [](const V& q0, const V& qf) { return Ref{unwrap(StepReference<N>::make(q0, qf)), "step"}; },
+          "step",
+          [](const V& q0, const V& qf) { return Ref{unwrap(StepReference<N>::make(q0, qf)), "step"}; },
           py::arg("q0"), py::arg("q_target"), "Step from q0 to q_target at t = 0.")
       .def_static(
           "quintic",
@@ -180,54 +187,55 @@ void bind_dof(py::module_& m) {
       .def_property_readonly("torque_total_variation",
                              [](const Res& r) { return V(r.integrals.torque_total_variation()); });
 
-  m.def(
-      ("simulate" + suffix).c_str(),
-      [](const Arm<N, double>& plant, py::handle controller, const Ref& reference, py::handle options,
-         py::handle q0, py::handle qd0) {
-        const AnyController<N> c = controller_from<N>(controller);
-        const SimulationOptions<N> o = options_from<N>(options);
-        const V x0 = initial_from<N>(q0, "q0"), v0 = initial_from<N>(qd0, "qd0");
-        unwrap(validate(o));
-        const std::string what = "simulate: recording " + std::to_string(sample_count(o)) + " samples";
-        check_memory(recorded_bytes(o), what);
-        auto run = [&](const SimulationOptions<N>& opts) {
-          return std::visit([&](const auto& ctl) { return simulate(plant, ctl, reference.reference, opts, x0, v0); }, c);
-        };
-        try {
-          if (static_cast<double>(sample_count(o)) * o.substeps < kCancellableWork) {
-            py::gil_scoped_release release;
-            return unwrap(run(o));
+  m.def(("simulate" + suffix).c_str(),
+        [](const Arm<N, double>& plant, py::handle controller, const Ref& reference, py::handle options,
+           py::handle q0, py::handle qd0) {
+          const AnyController<N> c = controller_from<N>(controller);
+          const SimulationOptions<N> o = options_from<N>(options);
+          const V x0 = initial_from<N>(q0, "q0"), v0 = initial_from<N>(qd0, "qd0");
+          unwrap(validate(o));
+          const std::string what = "simulate: recording " + std::to_string(sample_count(o)) + " samples";
+          check_memory(recorded_bytes(o), what);
+          auto run = [&](const SimulationOptions<N>& opts) {
+            return std::visit(
+                [&](const auto& ctl) { return simulate(plant, ctl, reference.reference, opts, x0, v0); }, c);
+          };
+          try {
+            if (static_cast<double>(sample_count(o)) * o.substeps < kCancellableWork) {
+              py::gil_scoped_release release;
+              return unwrap(run(o));
+            }
+            std::atomic<bool> cancel{false};
+            SimulationOptions<N> cancellable = o;
+            cancellable.cancel = &cancel;
+            return unwrap(run_cancellable(cancel, [&] { return run(cancellable); }));
+          } catch (const std::bad_alloc&) {  // the check passed but the allocation failed anyway
+            raise_memory_error(recorded_bytes(o), available_memory_bytes(), what);
           }
-          std::atomic<bool> cancel{false};
-          SimulationOptions<N> cancellable = o;
-          cancellable.cancel = &cancel;
-          return unwrap(run_cancellable(cancel, [&] { return run(cancellable); }));
-        } catch (const std::bad_alloc&) {  // the check passed but the allocation failed anyway
-          raise_memory_error(recorded_bytes(o), available_memory_bytes(), what);
-        }
-      },
-      py::arg("plant"), py::arg("controller"), py::arg("reference"), py::arg("options") = py::dict(),
-      py::arg("q0") = py::none(), py::arg("qd0") = py::none());
+        },
+        py::arg("plant"), py::arg("controller"), py::arg("reference"), py::arg("options") = py::dict(),
+        py::arg("q0") = py::none(), py::arg("qd0") = py::none());
 
   m.def(
       ("simulate_batch" + suffix).c_str(),
       [](const py::list& jobs, py::handle threads_arg) {
-        const auto threads = static_cast<unsigned>(std::min<long long>(integer_arg(threads_arg, "threads", 0), 4096));
+        const auto threads =
+            static_cast<unsigned>(std::min<long long>(integer_arg(threads_arg, "threads", 0), 4096));
         std::vector<SimulationJob<N, AnyController<N>>> batch;
         batch.reserve(jobs.size());
         std::atomic<bool> cancel{false};
         double bytes = 0;
         for (py::handle job : jobs) {  // a sim.Job or any object with these attributes
-          batch.push_back({controller_from<N>(job.attr("controller")),
-                           job.attr("plant").cast<const Arm<N, double>&>(),
-                           job.attr("reference").cast<const Ref&>().reference,
-                           options_from<N>(job.attr("options")), initial_from<N>(job.attr("q0"), "q0"),
-                           initial_from<N>(job.attr("qd0"), "qd0")});
+          batch.push_back(
+              {controller_from<N>(job.attr("controller")), job.attr("plant").cast<const Arm<N, double>&>(),
+               job.attr("reference").cast<const Ref&>().reference, options_from<N>(job.attr("options")),
+               initial_from<N>(job.attr("q0"), "q0"), initial_from<N>(job.attr("qd0"), "qd0")});
           batch.back().options.cancel = &cancel;
           if (validate(batch.back().options)) bytes += recorded_bytes(batch.back().options);
         }
         check_memory(bytes, "simulate_batch: recording " + std::to_string(batch.size()) + " runs");
-        std::vector<Result<Res>> results = run_cancellable(cancel, [&] { return simulate_batch<N, AnyController<N>>(batch, threads); });
+        std::vector<Result<Res>> results =
+            run_cancellable(cancel, [&] { return simulate_batch<N, AnyController<N>>(batch, threads); });
         std::vector<Res> out;
         out.reserve(results.size());
         for (std::size_t i = 0; i < results.size(); ++i) {
@@ -247,13 +255,12 @@ void bind_dof(py::module_& m) {
       "Runs jobs (objects with plant, controller, reference, options, q0, qd0: sim.Job) on a C++ thread pool "
       "(0: all cores).");
 
-  m.def(
-      ("disturbance_scale" + suffix).c_str(),
-      [](const Arm<N, double>& plant, const V& q_home, const V& q_target, const std::string& injection) {
-        return V(disturbance_scale(plant, q_home, q_target, injections().parse(injection, "injection")));
-      },
-      py::arg("plant"), py::arg("q_home"), py::arg("q_target"), py::arg("injection"),
-      "U_i of the paper's 40 % disturbance: |G_i(q_target)| (torque) or |q_target - q_home| (reference).");
+  m.def(("disturbance_scale" + suffix).c_str(),
+        [](const Arm<N, double>& plant, const V& q_home, const V& q_target, const std::string& injection) {
+          return V(disturbance_scale(plant, q_home, q_target, injections().parse(injection, "injection")));
+        },
+        py::arg("plant"), py::arg("q_home"), py::arg("q_target"), py::arg("injection"),
+        "U_i of the paper's 40 % disturbance: |G_i(q_target)| (torque) or |q_target - q_home| (reference).");
 }
 
 }  // namespace

@@ -1,6 +1,9 @@
 #pragma once
 #include <pybind11/pybind11.h>
 
+#include <sys/resource.h>
+#include <unistd.h>
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -13,9 +16,6 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
-#include <sys/resource.h>
-#include <unistd.h>
-#include <algorithm>
 #include <utility>
 
 namespace fuzzyarm_py {
@@ -42,7 +42,8 @@ inline void unwrap(const fuzzyarm::Status& s) {
 // Bytes the system can still give this process: Linux MemAvailable (physical memory
 // elsewhere), and no more than what an address-space limit (ulimit -v) leaves.
 inline double available_memory_bytes() {
-  double available = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGESIZE));
+  double available =
+      static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGESIZE));
   std::ifstream meminfo("/proc/meminfo");
   std::string key;
   double kib = 0;
@@ -57,14 +58,16 @@ inline double available_memory_bytes() {
   if (getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) {
     double pages = 0;
     std::ifstream("/proc/self/statm") >> pages;  // first field: the address space in use
-    available = std::min(available, static_cast<double>(limit.rlim_cur) - pages * static_cast<double>(sysconf(_SC_PAGESIZE)));
+    available = std::min(
+        available, static_cast<double>(limit.rlim_cur) - pages * static_cast<double>(sysconf(_SC_PAGESIZE)));
   }
   return available;
 }
 
 // Raises MemoryError for a run that needs `bytes` and cannot have them, naming both.
 [[noreturn]] inline void raise_memory_error(double bytes, double available, const std::string& what) {
-  const std::string message = what + " needs " + std::to_string(static_cast<long long>(bytes / 1e6)) + " MB but only " +
+  const std::string message = what + " needs " + std::to_string(static_cast<long long>(bytes / 1e6)) +
+                              " MB but only " +
                               std::to_string(static_cast<long long>(std::max(0.0, available) / 1e6)) +
                               " MB are available; shorten the run or pass record=False";
   PyErr_SetString(PyExc_MemoryError, message.c_str());
@@ -87,7 +90,8 @@ inline long long integer_arg(py::handle value, const std::string& name, long lon
   } catch (const py::cast_error&) {
     throw py::value_error(name + " is out of range: " + py::repr(value).cast<std::string>());
   }
-  if (v < min) throw py::value_error(name + " must be >= " + std::to_string(min) + ", got " + std::to_string(v));
+  if (v < min)
+    throw py::value_error(name + " must be >= " + std::to_string(min) + ", got " + std::to_string(v));
   return v;
 }
 

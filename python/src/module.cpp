@@ -10,7 +10,8 @@ PYBIND11_MODULE(_core, m) {
   fuzzyarm_py::bind_model(m);
   fuzzyarm_py::bind_fuzzy(m);
   fuzzyarm_py::bind_control(m);
-  py::module_ sim = m.def_submodule("sim", "Simulation building blocks: random source, noise, references, metrics");
+  py::module_ sim =
+      m.def_submodule("sim", "Simulation building blocks: random source, noise, references, metrics");
   fuzzyarm_py::bind_signals(sim);
   fuzzyarm_py::bind_metrics(sim);
   fuzzyarm_py::bind_simulator(m);

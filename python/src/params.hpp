@@ -91,7 +91,8 @@ struct FieldTable {
   // Per-joint vector: accepts a scalar (every joint) or a sequence of length N.
   template <int N, class S, class Access>
   FieldTable& vector(const std::string& name, Access access, const std::string& doc) {
-    return add({name, doc,
+    return add({name,
+                doc,
                 [access](const Params& p) {
                   py::list out;
                   const auto& v = access(const_cast<Params&>(p));
@@ -106,13 +107,15 @@ struct FieldTable {
 
   template <class T, class Access>
   FieldTable& scalar(const std::string& name, Access access, const std::string& doc) {
-    return add({name, doc, [access](const Params& p) { return py::cast(access(const_cast<Params&>(p))); },
+    return add({name,
+                doc,
+                [access](const Params& p) { return py::cast(access(const_cast<Params&>(p))); },
                 [access, label = label_of(name)](Params& p, py::handle value) {
                   try {
                     access(p) = value.cast<T>();
                   } catch (const py::cast_error&) {
-                    throw py::value_error(label + " has the wrong type: " +
-                                          py::repr(value).cast<std::string>());
+                    throw py::value_error(label +
+                                          " has the wrong type: " + py::repr(value).cast<std::string>());
                   }
                 },
                 {}});
@@ -204,12 +207,13 @@ py::class_<R> bind_record(py::handle scope, const char* name, const std::string&
   cls.def(py::init([&table](const py::kwargs& fields) { return R{table.apply(P{}, fields)}; }),
           "Every field at its default, the given ones (by name) replaced.");
   for (const auto& f : table.fields()) {
-    cls.def_property(
-        f.name.c_str(), py::cpp_function([get = f.get](const R& r) { return get(r.value); }),
-        py::cpp_function([set = f.set](R& r, py::handle value) { set(r.value, value); }), f.doc.c_str());
+    cls.def_property(f.name.c_str(), py::cpp_function([get = f.get](const R& r) { return get(r.value); }),
+                     py::cpp_function([set = f.set](R& r, py::handle value) { set(r.value, value); }),
+                     f.doc.c_str());
   }
-  cls.def("to_dict", [&table](const R& r) { return table.to_dict(r.value); },
-          "The fields as a JSON-serializable dict (vectors as lists, enumerations as names).")
+  cls.def(
+         "to_dict", [&table](const R& r) { return table.to_dict(r.value); },
+         "The fields as a JSON-serializable dict (vectors as lists, enumerations as names).")
       .def_static(
           "from_dict", [&table](const py::dict& d) { return R{table.apply(P{}, d)}; }, py::arg("values"),
           "Inverse of to_dict; missing keys keep their defaults, an unknown key is a ValueError naming it.")

@@ -35,7 +35,8 @@ int main(int argc, char** argv) {
   const int resolution = std::atoi(argv[2]);
   for (std::size_t o = 0; o < engine->numberOfOutputVariables(); ++o) {
     fl::OutputVariable* ov = engine->getOutputVariable(o);
-    if (fl::IntegralDefuzzifier* d = dynamic_cast<fl::IntegralDefuzzifier*>(ov->getDefuzzifier())) d->setResolution(resolution);
+    if (fl::IntegralDefuzzifier* d = dynamic_cast<fl::IntegralDefuzzifier*>(ov->getDefuzzifier()))
+      d->setResolution(resolution);
   }
   std::string line;
   while (std::getline(std::cin, line)) {

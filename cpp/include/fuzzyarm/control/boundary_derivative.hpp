@@ -12,9 +12,12 @@ enum class Discretization { Tustin, BackwardEuler, ZeroOrderHold };
 
 inline const char* to_string(Discretization d) noexcept {
   switch (d) {
-    case Discretization::Tustin: return "tustin";
-    case Discretization::BackwardEuler: return "backward_euler";
-    case Discretization::ZeroOrderHold: return "zoh";
+    case Discretization::Tustin:
+      return "tustin";
+    case Discretization::BackwardEuler:
+      return "backward_euler";
+    case Discretization::ZeroOrderHold:
+      return "zoh";
   }
   return "?";
 }
@@ -29,17 +32,27 @@ struct FirstOrderSection {
 // With Kf = A the low-frequency gain is a true derivative (H(s) ~ s for s << A/100)
 // and the pole sits at A/100 rad/s.
 template <class S>
-FirstOrderSection<S> boundary_derivative_section(double Kf, double A, double Ts, Discretization method) noexcept {
+FirstOrderSection<S> boundary_derivative_section(double Kf, double A, double Ts,
+                                                 Discretization method) noexcept {
   double b0 = 0, b1 = 0, a0 = 1, a1 = 0;
   switch (method) {
     case Discretization::Tustin:  // s = (2/Ts)(z-1)/(z+1)
-      b0 = 2 * Kf; b1 = -2 * Kf; a0 = 200 + A * Ts; a1 = A * Ts - 200;
+      b0 = 2 * Kf;
+      b1 = -2 * Kf;
+      a0 = 200 + A * Ts;
+      a1 = A * Ts - 200;
       break;
     case Discretization::BackwardEuler:  // s = (1 - z^-1)/Ts
-      b0 = Kf; b1 = -Kf; a0 = 100 + A * Ts; a1 = -100;
+      b0 = Kf;
+      b1 = -Kf;
+      a0 = 100 + A * Ts;
+      a1 = -100;
       break;
     case Discretization::ZeroOrderHold:  // (1 - z^-1) Z{H(s)/s}: H(s)/s = (Kf/100) / (s + A/100)
-      b0 = Kf / 100; b1 = -Kf / 100; a0 = 1; a1 = -std::exp(-A / 100 * Ts);
+      b0 = Kf / 100;
+      b1 = -Kf / 100;
+      a0 = 1;
+      a1 = -std::exp(-A / 100 * Ts);
       break;
   }
   return {static_cast<S>(b0 / a0), static_cast<S>(b1 / a0), static_cast<S>(a1 / a0)};
@@ -65,7 +78,8 @@ class BoundaryDerivative {
   BoundaryDerivative() = default;  // zero coefficients until configured by create()
 
   static Result<BoundaryDerivative> create(const Params& p, double Ts) noexcept {
-    if (!(Ts > 0) || !std::isfinite(Ts)) return Error::make("sample time Ts must be positive and finite, got ", Ts);
+    if (!(Ts > 0) || !std::isfinite(Ts))
+      return Error::make("sample time Ts must be positive and finite, got ", Ts);
     for (int i = 0; i < N; ++i) {
       const double A = static_cast<double>(p.A[i]), Kf = static_cast<double>(p.Kf[i]);
       if (!(A > 0) || !std::isfinite(A))
@@ -77,8 +91,10 @@ class BoundaryDerivative {
     f.params_ = p;
     for (int i = 0; i < N; ++i) {
       const auto sec = boundary_derivative_section<S>(static_cast<double>(p.Kf[i]),
-                                                       static_cast<double>(p.A[i]), Ts, p.method);
-      f.b0_[i] = sec.b0; f.b1_[i] = sec.b1; f.a1_[i] = sec.a1;
+                                                      static_cast<double>(p.A[i]), Ts, p.method);
+      f.b0_[i] = sec.b0;
+      f.b1_[i] = sec.b1;
+      f.a1_[i] = sec.a1;
     }
     return f;
   }

@@ -24,8 +24,8 @@ namespace fuzzyarm {
 // Settings every controller has.
 template <int N, class S = double>
 struct ControllerSettings {
-  double Ts = 1e-3;          // sample time [s]
-  int max_hold_cycles = 10;  // bad samples in a row before zero torque and a latched fault
+  double Ts = 1e-3;                         // sample time [s]
+  int max_hold_cycles = 10;                 // bad samples in a row before zero torque and a latched fault
   PlausibilityBounds<N, S> plausibility{};  // a finite measurement beyond these is a bad sample
 };
 
@@ -106,7 +106,9 @@ class ControllerBase {
   const ControlStatus& status() const noexcept { return status_; }
   double sample_time() const noexcept { return Ts_; }
   const Vector& torque_limits() const noexcept { return safety_.limits(); }
-  const PlausibilityBounds<N, S>& plausibility_bounds() const noexcept { return safety_.plausibility_bounds(); }
+  const PlausibilityBounds<N, S>& plausibility_bounds() const noexcept {
+    return safety_.plausibility_bounds();
+  }
   const Params& params() const noexcept { return params_; }
   const Model& model() const noexcept {
     static_assert(!std::is_same<Model, NoModel>::value, "this controller holds no arm model");
@@ -138,7 +140,8 @@ class ControllerBase {
   Status configure_base(const Vector& torque_limits, const ControllerSettings<N, S>& settings) noexcept {
     if (!(settings.Ts > 0) || !std::isfinite(settings.Ts))
       return Error::make("sample time Ts must be positive and finite, got ", settings.Ts);
-    auto safety = SafetyStage<N, S>::create(torque_limits, settings.max_hold_cycles, settings.plausibility, settings.Ts);
+    auto safety = SafetyStage<N, S>::create(torque_limits, settings.max_hold_cycles, settings.plausibility,
+                                            settings.Ts);
     if (!safety) return safety.error();
     safety_ = *safety;
     Ts_ = settings.Ts;

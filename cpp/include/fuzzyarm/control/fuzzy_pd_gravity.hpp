@@ -28,14 +28,14 @@ enum class InertiaEstimate {
 template <int N, class S = double>
 struct FuzzyPDGravityParams {
   using Vector = Eigen::Matrix<S, N, 1>;
-  Vector Kp = Vector::Constant(S(100));  // [1/s^2]
-  Vector Kv = Vector::Constant(S(20));   // [1/s]; critically damped at 10 rad/s with Kp
-  Vector theta = Vector::Constant(S(1)); // [N m]; defaults_for() takes 5 % of each torque limit
+  Vector Kp = Vector::Constant(S(100));   // [1/s^2]
+  Vector Kv = Vector::Constant(S(20));    // [1/s]; critically damped at 10 rad/s with Kp
+  Vector theta = Vector::Constant(S(1));  // [N m]; defaults_for() takes 5 % of each torque limit
   FuzzyRuleBase rule_base = FuzzyRuleBase::SevenRules;
-  Vector E = Vector::Constant(S(0.5));       // error scale [rad] (49 rules)
-  Vector dE = Vector::Constant(S(5));        // error-rate scale [rad/s] (49 rules)
-  Vector lambda = Vector::Constant(S(10));   // s = de_f + lambda e [1/s] (7 rules)
-  Vector S_scale = Vector::Constant(S(5));   // scale of s [rad/s] (7 rules)
+  Vector E = Vector::Constant(S(0.5));      // error scale [rad] (49 rules)
+  Vector dE = Vector::Constant(S(5));       // error-rate scale [rad/s] (49 rules)
+  Vector lambda = Vector::Constant(S(10));  // s = de_f + lambda e [1/s] (7 rules)
+  Vector S_scale = Vector::Constant(S(5));  // scale of s [rad/s] (7 rules)
   InertiaEstimate inertia = InertiaEstimate::Model;
   typename BoundaryDerivative<N, S>::Params derivative{};
   typename OnlineGainTuner<N, S>::Params tuning{};
@@ -79,8 +79,9 @@ class FuzzyPDGravity
   static Result<FuzzyPDGravity> create(const Model& model, const Params& p) noexcept {
     static_assert(std::is_same<FuzzySystem, fuzzy::System<S>>::value,
                   "create(model, params) compiles a fuzzy::System<S>; pass the system for other types");
-    auto system = p.rule_base == FuzzyRuleBase::SevenRules ? fuzzy::single_input_rule_base<S>(fuzzy::BuiltinOptions{})
-                                                           : fuzzy::pd_rule_base<S>(fuzzy::BuiltinOptions{});
+    auto system = p.rule_base == FuzzyRuleBase::SevenRules
+                      ? fuzzy::single_input_rule_base<S>(fuzzy::BuiltinOptions{})
+                      : fuzzy::pd_rule_base<S>(fuzzy::BuiltinOptions{});
     if (!system) return system.error();
     return create(model, p, *system);
   }
@@ -134,7 +135,7 @@ class FuzzyPDGravity
     const Model& arm = this->model_;
     out.e = r.q - x.q;
     if (!this->primed_) derivative_.reset(out.e);
-    out.de_f = derivative_.peek(out.e);  // eq. 24
+    out.de_f = derivative_.peek(out.e);         // eq. 24
     out.tuning = tuner_.peek(out.e, out.de_f);  // eq. 30
     out.alpha = out.tuning.alpha;
 

@@ -51,7 +51,7 @@ class ModifiedPDGravity
     const Params& p = this->params_;
     out.e = r.q - x.q;
     if (!this->primed_) derivative_.reset(out.e);
-    out.de_f = derivative_.peek(out.e);  // eq. 24
+    out.de_f = derivative_.peek(out.e);                                                         // eq. 24
     return p.Kp.cwiseProduct(out.e) + p.Kv.cwiseProduct(out.de_f) + this->model_.gravity(x.q);  // eq. 25
   }
   void commit(const Pending& p) noexcept { derivative_.commit(p.e, p.de_f); }

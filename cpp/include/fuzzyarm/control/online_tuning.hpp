@@ -19,9 +19,12 @@ enum class TuningMode {
 
 inline const char* to_string(TuningMode m) noexcept {
   switch (m) {
-    case TuningMode::Bounded: return "bounded";
-    case TuningMode::Literal: return "literal";
-    case TuningMode::Off: return "off";
+    case TuningMode::Bounded:
+      return "bounded";
+    case TuningMode::Literal:
+      return "literal";
+    case TuningMode::Off:
+      return "off";
   }
   return "?";
 }
@@ -49,12 +52,14 @@ class OnlineGainTuner {
   OnlineGainTuner() = default;
 
   static Result<OnlineGainTuner> create(const Params& p, double Ts) noexcept {
-    if (!(Ts > 0) || !std::isfinite(Ts)) return Error::make("sample time Ts must be positive and finite, got ", Ts);
+    if (!(Ts > 0) || !std::isfinite(Ts))
+      return Error::make("sample time Ts must be positive and finite, got ", Ts);
     for (int i = 0; i < N; ++i) {
       if (!std::isfinite(static_cast<double>(p.K[i])) || p.K[i] < 0)
         return Error::make("tuning K[", i, "] must be finite and >= 0, got ", static_cast<double>(p.K[i]));
       if (!std::isfinite(static_cast<double>(p.gamma[i])) || p.gamma[i] < 0)
-        return Error::make("tuning gamma[", i, "] must be finite and >= 0, got ", static_cast<double>(p.gamma[i]));
+        return Error::make("tuning gamma[", i, "] must be finite and >= 0, got ",
+                           static_cast<double>(p.gamma[i]));
       if (!(p.integral_limit[i] > 0) || !std::isfinite(static_cast<double>(p.integral_limit[i])))
         return Error::make("tuning integral_limit[", i, "] must be positive and finite, got ",
                            static_cast<double>(p.integral_limit[i]));

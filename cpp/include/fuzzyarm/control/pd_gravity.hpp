@@ -11,8 +11,8 @@ namespace fuzzyarm {
 template <int N, class S = double>
 struct PDGravityParams {
   using Vector = Eigen::Matrix<S, N, 1>;
-  Vector Kp = Vector::Constant(S(30));             // [N m/rad]
-  Vector Kv = kelly_derivative_gains<N, S>();      // [N m s/rad]
+  Vector Kp = Vector::Constant(S(30));         // [N m/rad]
+  Vector Kv = kelly_derivative_gains<N, S>();  // [N m s/rad]
   ControllerSettings<N, S> settings{};
 };
 

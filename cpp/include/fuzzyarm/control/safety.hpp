@@ -45,10 +45,10 @@ Status check_gain(const Eigen::Matrix<S, N, 1>& v, const char* name, bool allow_
 template <int N, class S = double>
 struct PlausibilityBounds {
   using Vector = Eigen::Matrix<S, N, 1>;
-  Vector position = Vector::Constant(S(100));       // [rad]
-  Vector velocity = Vector::Constant(S(1000));      // [rad/s]
-  Vector position_step = Vector::Constant(S(-1));   // [rad] per sample; < 0: velocity * Ts
-  Vector velocity_step = Vector::Constant(S(2000)); // [rad/s] per sample
+  Vector position = Vector::Constant(S(100));        // [rad]
+  Vector velocity = Vector::Constant(S(1000));       // [rad/s]
+  Vector position_step = Vector::Constant(S(-1));    // [rad] per sample; < 0: velocity * Ts
+  Vector velocity_step = Vector::Constant(S(2000));  // [rad/s] per sample
 };
 
 template <int N, class S = double>
@@ -70,13 +70,15 @@ class SafetyStage {
     s.max_hold_cycles_ = max_hold_cycles;
     s.bounds_ = bounds;
     for (int i = 0; i < N; ++i) {
-      if (s.bounds_.position_step[i] < S(0)) s.bounds_.position_step[i] = static_cast<S>(bounds.velocity[i] * Ts);
+      if (s.bounds_.position_step[i] < S(0))
+        s.bounds_.position_step[i] = static_cast<S>(bounds.velocity[i] * Ts);
       const S* fields[4] = {&s.bounds_.position[i], &s.bounds_.velocity[i], &s.bounds_.position_step[i],
                             &s.bounds_.velocity_step[i]};
       const char* names[4] = {"max_position", "max_velocity", "max_position_step", "max_velocity_step"};
       for (int f = 0; f < 4; ++f)
         if (!(*fields[f] > S(0)))  // NaN fails too; +inf is allowed (check off)
-          return Error::make(names[f], "[", i, "] must be > 0 (inf: no check), got ", static_cast<double>(*fields[f]));
+          return Error::make(names[f], "[", i, "] must be > 0 (inf: no check), got ",
+                             static_cast<double>(*fields[f]));
     }
     return s;
   }

@@ -23,10 +23,10 @@ struct JointReference {
 
 // Which plausibility check rejected a measurement (bits of ControlStatus::implausible).
 enum PlausibilityCheck : std::uint8_t {
-  kPositionBound = 1,   // |q_i| above its bound
-  kVelocityBound = 2,   // |qd_i| above its bound
-  kPositionStep = 4,    // |q_i - q_i of the last accepted sample| above its bound
-  kVelocityStep = 8,    // the same for qd_i
+  kPositionBound = 1,  // |q_i| above its bound
+  kVelocityBound = 2,  // |qd_i| above its bound
+  kPositionStep = 4,   // |q_i - q_i of the last accepted sample| above its bound
+  kVelocityStep = 8,   // the same for qd_i
 };
 
 // What one update did, besides its torque.

@@ -38,15 +38,15 @@ class Error {
     const char s[2] = {c, '\0'};
     return append(s);
   }
-  template <class Int, std::enable_if_t<std::is_integral_v<Int> && !std::is_same_v<Int, char> &&
-                                            !std::is_same_v<Int, bool>,
-                                        int> = 0>
+  template <class Int,
+            std::enable_if_t<
+                std::is_integral_v<Int> && !std::is_same_v<Int, char> && !std::is_same_v<Int, bool>, int> = 0>
   Error& append(Int v) noexcept {
     char buf[24];
     int n = 0;
     const bool negative = v < 0;
-    unsigned long long u = negative ? 0ULL - static_cast<unsigned long long>(v)
-                                    : static_cast<unsigned long long>(v);
+    unsigned long long u =
+        negative ? 0ULL - static_cast<unsigned long long>(v) : static_cast<unsigned long long>(v);
     do {
       buf[n++] = static_cast<char>('0' + u % 10);
       u /= 10;
@@ -67,13 +67,25 @@ class Error {
     }
     if (v == 0.0) return append('0');
     int exponent = 0;
-    while (v >= 10.0) { v /= 10.0; ++exponent; }
-    while (v < 1.0) { v *= 10.0; --exponent; }
+    while (v >= 10.0) {
+      v /= 10.0;
+      ++exponent;
+    }
+    while (v < 1.0) {
+      v *= 10.0;
+      --exponent;
+    }
     // v in [1, 10): round to 7 significant digits.
     long long digits = static_cast<long long>(v * 1e6 + 0.5);
-    if (digits >= 10000000LL) { digits /= 10; ++exponent; }
+    if (digits >= 10000000LL) {
+      digits /= 10;
+      ++exponent;
+    }
     char mant[8];
-    for (int i = 6; i >= 0; --i) { mant[i] = static_cast<char>('0' + digits % 10); digits /= 10; }
+    for (int i = 6; i >= 0; --i) {
+      mant[i] = static_cast<char>('0' + digits % 10);
+      digits /= 10;
+    }
     int last = 6;
     while (last > 0 && mant[last] == '0') --last;  // strip trailing zeros
     const bool plain = exponent >= -4 && exponent < 7;

@@ -368,7 +368,7 @@ void implied_trapezoid(const TermTable<S>& t, S w, bool clip, S lo, S hi, Centro
 // negated consequent, which is not a trapezoid).
 template <class S>
 inline int center_of_sums(const SystemView<S>& v, int o, const std::int16_t* fired, const S* fw, int nf,
-                   S* y) noexcept {
+                          S* y) noexcept {
   const VariableTable<S>& out = v.outputs[o];
   const bool clip = v.implication == Implication::min;
   CentroidSink<S> c;

@@ -161,7 +161,7 @@ inline bool sugeno_output(const SystemView<S>& v, int o, const std::int16_t* fir
 
 template <class S, class Imp, class Agg>
 inline bool exact_if_floating(const SystemView<S>& v, Imp imp, Agg ag, int o, const Piece<S>* pc, int np,
-                       S* y) noexcept {
+                              S* y) noexcept {
   if constexpr (Arith<S>::kFloating) {
     return exact_output(v, imp, ag, o, pc, np, y);
   } else {
@@ -207,7 +207,7 @@ template <class S>
 // Mamdani output o: the rule outputs as pieces, then the aggregated set defuzzified.
 template <class S>
 inline bool mamdani_output(const SystemView<S>& v, int o, const std::int16_t* fired, const S* fw, int nf,
-                    S* y) noexcept {
+                           S* y) noexcept {
   const VariableTable<S>& out = v.outputs[o];
   if constexpr (Arith<S>::kFloating) {
     const bool trapezoids = v.integration == Integration::exact && out.curved == 0 &&

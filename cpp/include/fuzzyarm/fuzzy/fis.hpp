@@ -45,11 +45,14 @@ inline std::string trim(const std::string& s) {
   while (b > a && (s[b - 1] == ' ' || s[b - 1] == '\t' || s[b - 1] == '\r')) --b;
   return s.substr(a, b - a);
 }
-inline bool is_quote(char c) { return c == '\'' || c == '"'; }
+inline bool is_quote(char c) {
+  return c == '\'' || c == '"';
+}
 // A quoted value; quotes of either kind inside are refused (the writer uses single quotes, and
 // MATLAB has no escape for them).
 inline bool unquote(const std::string& v, std::string* out) {
-  if (v.size() >= 2 && is_quote(v.front()) && v.back() == v.front() && v.find_first_of("'\"", 1) == v.size() - 1) {
+  if (v.size() >= 2 && is_quote(v.front()) && v.back() == v.front() &&
+      v.find_first_of("'\"", 1) == v.size() - 1) {
     *out = v.substr(1, v.size() - 2);
     return true;
   }
@@ -60,9 +63,12 @@ inline std::string strip_comment(const std::string& line) {
   char q = 0;
   for (std::size_t i = 0; i < line.size(); ++i) {
     const char c = line[i];
-    if (q) { if (c == q) q = 0; }
-    else if (is_quote(c)) q = c;
-    else if (c == '%' || c == '#') return trim(line.substr(0, i));
+    if (q) {
+      if (c == q) q = 0;
+    } else if (is_quote(c))
+      q = c;
+    else if (c == '%' || c == '#')
+      return trim(line.substr(0, i));
   }
   return line;
 }
@@ -116,23 +122,39 @@ inline bool parse_int(const std::string& s, int* v) {
 }
 // The names MATLAB writes, else the Octave toolkit's / fuzzylite's.
 inline const char* fis_name(AndOp v) {
-  constexpr const char* n[] = {"min", "prod", "bounded_difference", "drastic_product", "einstein_product", "hamacher_product", "nilpotent_minimum"};
+  constexpr const char* n[] = {"min",
+                               "prod",
+                               "bounded_difference",
+                               "drastic_product",
+                               "einstein_product",
+                               "hamacher_product",
+                               "nilpotent_minimum"};
   return n[static_cast<int>(v)];
 }
 inline const char* fis_name(OrOp v) {
-  constexpr const char* n[] = {"max", "probor", "bounded_sum", "drastic_sum", "einstein_sum", "hamacher_sum", "nilpotent_maximum"};
+  constexpr const char* n[] = {"max",          "probor",       "bounded_sum",      "drastic_sum",
+                               "einstein_sum", "hamacher_sum", "nilpotent_maximum"};
   return n[static_cast<int>(v)];
 }
 inline const char* fis_name(Implication v) {
-  constexpr const char* n[] = {"min", "prod", "bounded_difference", "drastic_product", "kleene_dienes", "einstein_product", "hamacher_product", "nilpotent_minimum"};
+  constexpr const char* n[] = {"min",
+                               "prod",
+                               "bounded_difference",
+                               "drastic_product",
+                               "kleene_dienes",
+                               "einstein_product",
+                               "hamacher_product",
+                               "nilpotent_minimum"};
   return n[static_cast<int>(v)];
 }
 inline const char* fis_name(Aggregation v) {
-  constexpr const char* n[] = {"max", "sum", "bounded_sum", "probor", "drastic_sum", "min", "einstein_sum", "hamacher_sum", "nilpotent_maximum"};
+  constexpr const char* n[] = {"max", "sum",          "bounded_sum",  "probor",           "drastic_sum",
+                               "min", "einstein_sum", "hamacher_sum", "nilpotent_maximum"};
   return n[static_cast<int>(v)];
 }
 inline const char* fis_name(Defuzz v) {
-  constexpr const char* n[] = {"centerofsums", "centroid", "bisector", "mom", "som", "lom", "wtaver", "wtsum"};
+  constexpr const char* n[] = {"centerofsums", "centroid", "bisector", "mom",
+                               "som",          "lom",      "wtaver",   "wtsum"};
   return n[static_cast<int>(v)];
 }
 }  // namespace detail
@@ -143,30 +165,35 @@ inline std::string to_fis(const SystemSpec& s) {
   o += "[System]\nName='" + s.name + "'\nType='" + name_of(s.type) + "'\nVersion=2.0\n";
   o += "NumInputs=" + std::to_string(s.inputs.size()) + "\nNumOutputs=" + std::to_string(s.outputs.size()) +
        "\nNumRules=" + std::to_string(s.rules.size()) + "\n";
-  o += std::string("AndMethod='") + detail::fis_name(s.and_op) + "'\nOrMethod='" + detail::fis_name(s.or_op) + "'\nImpMethod='" +
-       detail::fis_name(s.implication) + "'\nAggMethod='" + detail::fis_name(s.aggregation) + "'\nDefuzzMethod='" +
-       detail::fis_name(s.defuzz) + "'\n";
-  o += std::string("%fuzzyarm Integration='") + name_of(s.integration) + "'\n%fuzzyarm Resolution=" + std::to_string(s.resolution) + "\n";
+  o += std::string("AndMethod='") + detail::fis_name(s.and_op) + "'\nOrMethod='" + detail::fis_name(s.or_op) +
+       "'\nImpMethod='" + detail::fis_name(s.implication) + "'\nAggMethod='" +
+       detail::fis_name(s.aggregation) + "'\nDefuzzMethod='" + detail::fis_name(s.defuzz) + "'\n";
+  o += std::string("%fuzzyarm Integration='") + name_of(s.integration) +
+       "'\n%fuzzyarm Resolution=" + std::to_string(s.resolution) + "\n";
   // A file without this line evaluates out-of-range inputs as given (MATLAB).
   if (s.input_policy == InputPolicy::clamp) o += "%fuzzyarm InputPolicy='clamp'\n";
   for (int io = 0; io < 2; ++io) {
     const auto& vars = io == 0 ? s.inputs : s.outputs;
     for (std::size_t v = 0; v < vars.size(); ++v) {
       const VariableSpec& var = vars[v];
-      o += std::string("\n[") + (io == 0 ? "Input" : "Output") + std::to_string(v + 1) + "]\nName='" + var.name + "'\n";
-      o += "Range=[" + fmt_num(var.min) + " " + fmt_num(var.max) + "]\nNumMFs=" + std::to_string(var.terms.size()) + "\n";
+      o += std::string("\n[") + (io == 0 ? "Input" : "Output") + std::to_string(v + 1) + "]\nName='" +
+           var.name + "'\n";
+      o += "Range=[" + fmt_num(var.min) + " " + fmt_num(var.max) +
+           "]\nNumMFs=" + std::to_string(var.terms.size()) + "\n";
       for (std::size_t t = 0; t < var.terms.size(); ++t) {
         const TermSpec& term = var.terms[t];
         o += "MF" + std::to_string(t + 1) + "='" + term.name + "':'" + mf_name(term.kind) + "',[";
         for (std::size_t k = 0; k < term.params.size(); ++k) o += (k ? " " : "") + fmt_num(term.params[k]);
         o += "]\n";
       }
-      if (io == 1 && !std::isnan(var.default_value)) o += "%fuzzyarm Default=" + fmt_num(var.default_value) + "\n";
+      if (io == 1 && !std::isnan(var.default_value))
+        o += "%fuzzyarm Default=" + fmt_num(var.default_value) + "\n";
     }
   }
   o += "\n[Rules]\n";
   for (const RuleSpec& r : s.rules) {
-    for (std::size_t i = 0; i < r.antecedent.size(); ++i) o += (i ? " " : "") + std::to_string(r.antecedent[i]);
+    for (std::size_t i = 0; i < r.antecedent.size(); ++i)
+      o += (i ? " " : "") + std::to_string(r.antecedent[i]);
     o += ",";
     for (int c : r.consequent) o += " " + std::to_string(c);
     o += " (" + fmt_num(r.weight) + ") : " + (r.use_or ? "2" : "1") + "\n";
@@ -188,9 +215,13 @@ inline Status unpad(const PendingMf& mf, const VariableSpec& var, int n_in, Term
   if (static_cast<int>(t->params.size()) <= np) return Status::success();
   for (std::size_t k = static_cast<std::size_t>(np); k < t->params.size(); ++k)
     if (t->params[k] != 0.0) {
-      Error e = Error::make(mf.io ? "output '" : "input '", var.name.c_str(), "' MF", mf.index, " '", t->name.c_str(), "' (",
-                            mf_name(t->kind), ") has ", static_cast<int>(t->params.size()), " parameters [");
-      for (std::size_t j = 0; j < t->params.size(); ++j) { if (j) e.append(' '); e.append(t->params[j]); }
+      Error e = Error::make(mf.io ? "output '" : "input '", var.name.c_str(), "' MF", mf.index, " '",
+                            t->name.c_str(), "' (", mf_name(t->kind), ") has ",
+                            static_cast<int>(t->params.size()), " parameters [");
+      for (std::size_t j = 0; j < t->params.size(); ++j) {
+        if (j) e.append(' ');
+        e.append(t->params[j]);
+      }
       e.append("], needs ");
       e.append(np);
       e.append(": extra parameters must be 0 (old-format padding)");
@@ -220,22 +251,31 @@ inline Result<SystemSpec> parse_fis(const std::string& text) {
     pos = nl + 1;
     ++line_no;
     bool ext = false;
-    if (line.rfind("%fuzzyarm", 0) == 0) { ext = true; line = detail::trim(line.substr(9)); }
-    else line = detail::strip_comment(line);
+    if (line.rfind("%fuzzyarm", 0) == 0) {
+      ext = true;
+      line = detail::trim(line.substr(9));
+    } else
+      line = detail::strip_comment(line);
     if (line.empty()) continue;
     if (!ext && line.front() == '[' && line.back() == ']') {
       const std::string name = detail::trim(line.substr(1, line.size() - 2));
-      if (name == "System") sec = Sec::system;
+      if (name == "System")
+        sec = Sec::system;
       else if (name == "Rules") {
         sec = Sec::rules;
         if (num_in < 0 || num_out < 0) return err("[Rules] before NumInputs/NumOutputs in [System]");
       } else if (name.rfind("Input", 0) == 0 || name.rfind("Output", 0) == 0) {
         const bool in = name[0] == 'I';
         int k;
-        if (!detail::parse_int(name.substr(in ? 5 : 6), &k)) return err("bad section name [", name.c_str(), "]");
+        if (!detail::parse_int(name.substr(in ? 5 : 6), &k))
+          return err("bad section name [", name.c_str(), "]");
         auto& vars = in ? s.inputs : s.outputs;
-        if (k != static_cast<int>(vars.size()) + 1) return err("section [", name.c_str(), "] out of order (expected ", static_cast<int>(vars.size()) + 1, ")");
-        if (k > (in ? kMaxInputs : kMaxOutputs)) return err("section [", name.c_str(), "]: at most ", in ? kMaxInputs : kMaxOutputs, in ? " inputs" : " outputs");
+        if (k != static_cast<int>(vars.size()) + 1)
+          return err("section [", name.c_str(), "] out of order (expected ",
+                     static_cast<int>(vars.size()) + 1, ")");
+        if (k > (in ? kMaxInputs : kMaxOutputs))
+          return err("section [", name.c_str(), "]: at most ", in ? kMaxInputs : kMaxOutputs,
+                     in ? " inputs" : " outputs");
         vars.emplace_back();
         vars.back().name.clear();
         (in ? num_mfs_in : num_mfs_out).push_back(-1);
@@ -248,8 +288,10 @@ inline Result<SystemSpec> parse_fis(const std::string& text) {
     }
     if (sec == Sec::rules && !ext) {
       // "a1 ... an, c1 ... cm (w) : k"
-      const std::size_t comma = line.find(','), lp = line.find('('), rp = line.find(')'), colon = line.find(':');
-      if (comma == std::string::npos || lp == std::string::npos || rp == std::string::npos || colon == std::string::npos || !(comma < lp && lp < rp && rp < colon))
+      const std::size_t comma = line.find(','), lp = line.find('('), rp = line.find(')'),
+                        colon = line.find(':');
+      if (comma == std::string::npos || lp == std::string::npos || rp == std::string::npos ||
+          colon == std::string::npos || !(comma < lp && lp < rp && rp < colon))
         return err("rule must look like '1 2, 3 (1) : 1', got '", line.c_str(), "'");
       RuleSpec r;
       for (const std::string& w : detail::split_words(line.substr(0, comma))) {
@@ -262,20 +304,33 @@ inline Result<SystemSpec> parse_fis(const std::string& text) {
         if (!detail::parse_int(w, &k)) return err("rule consequent '", w.c_str(), "' is not an integer");
         r.consequent.push_back(k);
       }
-      if (!detail::parse_double(detail::trim(line.substr(lp + 1, rp - lp - 1)), &r.weight)) return err("rule weight '", line.substr(lp + 1, rp - lp - 1).c_str(), "' is not a number");
+      if (!detail::parse_double(detail::trim(line.substr(lp + 1, rp - lp - 1)), &r.weight))
+        return err("rule weight '", line.substr(lp + 1, rp - lp - 1).c_str(), "' is not a number");
       int c;
-      if (!detail::parse_int(line.substr(colon + 1), &c) || (c != 1 && c != 2)) return err("rule connective must be 1 (and) or 2 (or), got '", detail::trim(line.substr(colon + 1)).c_str(), "'");
+      if (!detail::parse_int(line.substr(colon + 1), &c) || (c != 1 && c != 2))
+        return err("rule connective must be 1 (and) or 2 (or), got '",
+                   detail::trim(line.substr(colon + 1)).c_str(), "'");
       r.use_or = c == 2;
-      if (static_cast<int>(r.antecedent.size()) != num_in) return err("rule has ", static_cast<int>(r.antecedent.size()), " antecedent indices, NumInputs is ", num_in);
-      if (static_cast<int>(r.consequent.size()) != num_out) return err("rule has ", static_cast<int>(r.consequent.size()), " consequent indices, NumOutputs is ", num_out);
+      if (static_cast<int>(r.antecedent.size()) != num_in)
+        return err("rule has ", static_cast<int>(r.antecedent.size()), " antecedent indices, NumInputs is ",
+                   num_in);
+      if (static_cast<int>(r.consequent.size()) != num_out)
+        return err("rule has ", static_cast<int>(r.consequent.size()), " consequent indices, NumOutputs is ",
+                   num_out);
       // Term indices are checked at the end (MF lines may follow in any order); bound them here
       // so the int8 rule tables cannot overflow.
-      for (int k : r.antecedent) if (k < -kMaxTerms || k > kMaxTerms) return err("rule input index ", k, " out of range [-", kMaxTerms, ", ", kMaxTerms, "]");
-      for (int k : r.consequent) if (k < -kMaxTerms || k > kMaxTerms) return err("rule output index ", k, " out of range [-", kMaxTerms, ", ", kMaxTerms, "]");
-      if (!std::isfinite(r.weight) || r.weight < 0 || r.weight > 1) return err("rule weight ", r.weight, " not in [0, 1]");
+      for (int k : r.antecedent)
+        if (k < -kMaxTerms || k > kMaxTerms)
+          return err("rule input index ", k, " out of range [-", kMaxTerms, ", ", kMaxTerms, "]");
+      for (int k : r.consequent)
+        if (k < -kMaxTerms || k > kMaxTerms)
+          return err("rule output index ", k, " out of range [-", kMaxTerms, ", ", kMaxTerms, "]");
+      if (!std::isfinite(r.weight) || r.weight < 0 || r.weight > 1)
+        return err("rule weight ", r.weight, " not in [0, 1]");
       s.rules.push_back(r);
       rule_lines.push_back(line_no);
-      if (static_cast<int>(s.rules.size()) > kMaxRules) return err("more than ", kMaxRules, " rules (FUZZYARM_FUZZY_MAX_RULES)");
+      if (static_cast<int>(s.rules.size()) > kMaxRules)
+        return err("more than ", kMaxRules, " rules (FUZZYARM_FUZZY_MAX_RULES)");
       continue;
     }
     const std::size_t eq = line.find('=');
@@ -284,65 +339,111 @@ inline Result<SystemSpec> parse_fis(const std::string& text) {
     std::string str;
     const bool quoted = detail::unquote(val, &str);
     if (sec == Sec::system) {
-      if (key == "Name") { if (!quoted) return err("Name must be quoted"); s.name = str; }
-      else if (key == "Type") { if (!quoted || !parse_name(str.c_str(), &s.type)) return err("unknown Type ", val.c_str(), " (mamdani or sugeno)"); }
-      else if (key == "Version") {}
-      else if (key == "NumInputs") {
-        if (!detail::parse_int(val, &num_in) || num_in < 1) return err("NumInputs '", val.c_str(), "' is not a positive integer");
+      if (key == "Name") {
+        if (!quoted) return err("Name must be quoted");
+        s.name = str;
+      } else if (key == "Type") {
+        if (!quoted || !parse_name(str.c_str(), &s.type))
+          return err("unknown Type ", val.c_str(), " (mamdani or sugeno)");
+      } else if (key == "Version") {
+      } else if (key == "NumInputs") {
+        if (!detail::parse_int(val, &num_in) || num_in < 1)
+          return err("NumInputs '", val.c_str(), "' is not a positive integer");
         // Checked here, before anything is sized by it (a libFuzzer input asked for 35 million inputs).
-        if (num_in > kMaxInputs) return err("NumInputs is ", num_in, "; the engine supports at most ", kMaxInputs, " (FUZZYARM_FUZZY_MAX_INPUTS)");
-      }
-      else if (key == "NumOutputs") {
-        if (!detail::parse_int(val, &num_out) || num_out < 1) return err("NumOutputs '", val.c_str(), "' is not a positive integer");
-        if (num_out > kMaxOutputs) return err("NumOutputs is ", num_out, "; the engine supports at most ", kMaxOutputs, " (FUZZYARM_FUZZY_MAX_OUTPUTS)");
-      }
-      else if (key == "NumRules") { if (!detail::parse_int(val, &num_rules) || num_rules < 0) return err("NumRules '", val.c_str(), "' is not an integer >= 0"); }
-      else if (key == "AndMethod") { if (!quoted || !parse_name(str.c_str(), &s.and_op)) return err("unknown AndMethod ", val.c_str(), " (min, prod, bounded_difference, drastic_product, einstein_product, hamacher_product, nilpotent_minimum)"); }
-      else if (key == "OrMethod") { if (!quoted || !parse_name(str.c_str(), &s.or_op)) return err("unknown OrMethod ", val.c_str(), " (max, probor, bounded_sum, drastic_sum, einstein_sum, hamacher_sum, nilpotent_maximum)"); }
-      else if (key == "ImpMethod") { if (!quoted || !parse_name(str.c_str(), &s.implication)) return err("unknown ImpMethod ", val.c_str()); }
-      else if (key == "AggMethod") { if (!quoted || !parse_name(str.c_str(), &s.aggregation)) return err("unknown AggMethod ", val.c_str()); }
-      else if (key == "DefuzzMethod") { if (!quoted || !parse_name(str.c_str(), &s.defuzz)) return err("unknown DefuzzMethod ", val.c_str()); }
-      else if (key == "Integration") { if (!quoted || !parse_name(str.c_str(), &s.integration)) return err("unknown Integration ", val.c_str(), " (matlab, midpoint, exact)"); }
-      else if (key == "Resolution") { if (!detail::parse_int(val, &s.resolution)) return err("Resolution '", val.c_str(), "' is not an integer"); }
-      else if (key == "InputPolicy" && ext) { if (!quoted || !parse_name(str.c_str(), &s.input_policy)) return err("unknown InputPolicy ", val.c_str(), " (clamp, evaluate)"); }
-      else if (!ext) return err("unknown [System] key '", key.c_str(), "'");
+        if (num_in > kMaxInputs)
+          return err("NumInputs is ", num_in, "; the engine supports at most ", kMaxInputs,
+                     " (FUZZYARM_FUZZY_MAX_INPUTS)");
+      } else if (key == "NumOutputs") {
+        if (!detail::parse_int(val, &num_out) || num_out < 1)
+          return err("NumOutputs '", val.c_str(), "' is not a positive integer");
+        if (num_out > kMaxOutputs)
+          return err("NumOutputs is ", num_out, "; the engine supports at most ", kMaxOutputs,
+                     " (FUZZYARM_FUZZY_MAX_OUTPUTS)");
+      } else if (key == "NumRules") {
+        if (!detail::parse_int(val, &num_rules) || num_rules < 0)
+          return err("NumRules '", val.c_str(), "' is not an integer >= 0");
+      } else if (key == "AndMethod") {
+        if (!quoted || !parse_name(str.c_str(), &s.and_op))
+          return err("unknown AndMethod ", val.c_str(),
+                     " (min, prod, bounded_difference, drastic_product, einstein_product, hamacher_product, "
+                     "nilpotent_minimum)");
+      } else if (key == "OrMethod") {
+        if (!quoted || !parse_name(str.c_str(), &s.or_op))
+          return err(
+              "unknown OrMethod ", val.c_str(),
+              " (max, probor, bounded_sum, drastic_sum, einstein_sum, hamacher_sum, nilpotent_maximum)");
+      } else if (key == "ImpMethod") {
+        if (!quoted || !parse_name(str.c_str(), &s.implication))
+          return err("unknown ImpMethod ", val.c_str());
+      } else if (key == "AggMethod") {
+        if (!quoted || !parse_name(str.c_str(), &s.aggregation))
+          return err("unknown AggMethod ", val.c_str());
+      } else if (key == "DefuzzMethod") {
+        if (!quoted || !parse_name(str.c_str(), &s.defuzz)) return err("unknown DefuzzMethod ", val.c_str());
+      } else if (key == "Integration") {
+        if (!quoted || !parse_name(str.c_str(), &s.integration))
+          return err("unknown Integration ", val.c_str(), " (matlab, midpoint, exact)");
+      } else if (key == "Resolution") {
+        if (!detail::parse_int(val, &s.resolution))
+          return err("Resolution '", val.c_str(), "' is not an integer");
+      } else if (key == "InputPolicy" && ext) {
+        if (!quoted || !parse_name(str.c_str(), &s.input_policy))
+          return err("unknown InputPolicy ", val.c_str(), " (clamp, evaluate)");
+      } else if (!ext)
+        return err("unknown [System] key '", key.c_str(), "'");
     } else if (sec == Sec::input || sec == Sec::output) {
       const bool in = sec == Sec::input;
       VariableSpec& var = (in ? s.inputs : s.outputs)[cur];
       int& nmf = (in ? num_mfs_in : num_mfs_out)[cur];
-      if (key == "Name") { if (!quoted) return err("Name must be quoted"); var.name = str; }
-      else if (key == "Range") {
+      if (key == "Name") {
+        if (!quoted) return err("Name must be quoted");
+        var.name = str;
+      } else if (key == "Range") {
         std::vector<double> r;
-        if (!detail::parse_vector(val, &r) || r.size() != 2) return err("Range must be [min max], got ", val.c_str());
+        if (!detail::parse_vector(val, &r) || r.size() != 2)
+          return err("Range must be [min max], got ", val.c_str());
         var.min = r[0];
         var.max = r[1];
         if (!(var.min < var.max)) return err("Range [", var.min, " ", var.max, "] is empty: need min < max");
       } else if (key == "NumMFs") {
-        if (!detail::parse_int(val, &nmf) || nmf < 0) return err("NumMFs '", val.c_str(), "' is not an integer");
-        if (nmf > kMaxTerms) return err("NumMFs is ", nmf, "; at most ", kMaxTerms, " (FUZZYARM_FUZZY_MAX_TERMS)");
-      }
-      else if (key == "Default" && ext) { if (!detail::parse_double(val, &var.default_value)) return err("Default '", val.c_str(), "' is not a number"); }
-      else if (key.rfind("MF", 0) == 0) {
+        if (!detail::parse_int(val, &nmf) || nmf < 0)
+          return err("NumMFs '", val.c_str(), "' is not an integer");
+        if (nmf > kMaxTerms)
+          return err("NumMFs is ", nmf, "; at most ", kMaxTerms, " (FUZZYARM_FUZZY_MAX_TERMS)");
+      } else if (key == "Default" && ext) {
+        if (!detail::parse_double(val, &var.default_value))
+          return err("Default '", val.c_str(), "' is not a number");
+      } else if (key.rfind("MF", 0) == 0) {
         int k;
-        if (!detail::parse_int(key.substr(2), &k) || k < 1 || k > kMaxTerms) return err("membership function key '", key.c_str(), "' is not MF1 ... MF", kMaxTerms);
+        if (!detail::parse_int(key.substr(2), &k) || k < 1 || k > kMaxTerms)
+          return err("membership function key '", key.c_str(), "' is not MF1 ... MF", kMaxTerms);
         for (const detail::PendingMf& m : mfs)
-          if (m.io == (in ? 0 : 1) && m.var == cur && m.index == k) return err("membership function ", key.c_str(), " appears twice (first on line ", m.line, ")");
+          if (m.io == (in ? 0 : 1) && m.var == cur && m.index == k)
+            return err("membership function ", key.c_str(), " appears twice (first on line ", m.line, ")");
         detail::PendingMf mf{line_no, in ? 0 : 1, cur, k, {}};
         std::string kind, params;
         if (!detail::parse_mf_value(val, &mf.term.name, &kind, &params))
           return err("membership function must look like 'name':'trimf',[a b c], got ", val.c_str());
-        if (!mf_from_name(kind.c_str(), &mf.term.kind)) return err("unknown membership function type '", kind.c_str(), "'");
-        if (!detail::parse_vector(params, &mf.term.params)) return err("parameters of '", mf.term.name.c_str(), "' must be [numbers], got ", params.c_str());
+        if (!mf_from_name(kind.c_str(), &mf.term.kind))
+          return err("unknown membership function type '", kind.c_str(), "'");
+        if (!detail::parse_vector(params, &mf.term.params))
+          return err("parameters of '", mf.term.name.c_str(), "' must be [numbers], got ", params.c_str());
         mfs.push_back(std::move(mf));
-      } else if (!ext) return err("unknown key '", key.c_str(), "'");
+      } else if (!ext)
+        return err("unknown key '", key.c_str(), "'");
     } else {
       return err("key '", key.c_str(), "' outside a section");
     }
   }
   line_no = 0;
-  if (num_in < 0 || num_out < 0) return Error::make("file has no [System] section with NumInputs and NumOutputs");
-  if (static_cast<int>(s.inputs.size()) != num_in) return Error::make("NumInputs is ", num_in, " but the file has ", static_cast<int>(s.inputs.size()), " [Input] sections");
-  if (static_cast<int>(s.outputs.size()) != num_out) return Error::make("NumOutputs is ", num_out, " but the file has ", static_cast<int>(s.outputs.size()), " [Output] sections");
+  if (num_in < 0 || num_out < 0)
+    return Error::make("file has no [System] section with NumInputs and NumOutputs");
+  if (static_cast<int>(s.inputs.size()) != num_in)
+    return Error::make("NumInputs is ", num_in, " but the file has ", static_cast<int>(s.inputs.size()),
+                       " [Input] sections");
+  if (static_cast<int>(s.outputs.size()) != num_out)
+    return Error::make("NumOutputs is ", num_out, " but the file has ", static_cast<int>(s.outputs.size()),
+                       " [Output] sections");
   // Place the MF lines by their number, then check them with the final type and NumInputs.
   for (int io = 0; io < 2; ++io)
     for (std::size_t v = 0; v < (io ? s.outputs : s.inputs).size(); ++v) {
@@ -354,7 +455,8 @@ inline Result<SystemSpec> parse_fis(const std::string& text) {
         if (m.io != io || m.var != static_cast<int>(v)) continue;
         line_no = m.line;
         if (m.index > count)
-          return err(io ? "output '" : "input '", var.name.c_str(), "' has ", count, " MF lines but one is MF", m.index);
+          return err(io ? "output '" : "input '", var.name.c_str(), "' has ", count,
+                     " MF lines but one is MF", m.index);
         TermSpec t = m.term;
         if (Status st = detail::unpad(m, var, num_in, &t); !st) return err(st.error().message());
         SystemSpec probe;
@@ -366,7 +468,8 @@ inline Result<SystemSpec> parse_fis(const std::string& text) {
       line_no = 0;
       const int n = (io ? num_mfs_out : num_mfs_in)[v];
       if (n >= 0 && n != count)
-        return Error::make(io ? "output '" : "input '", var.name.c_str(), "' NumMFs is ", n, " but ", count, " MF lines follow");
+        return Error::make(io ? "output '" : "input '", var.name.c_str(), "' NumMFs is ", n, " but ", count,
+                           " MF lines follow");
     }
   for (std::size_t r = 0; r < s.rules.size(); ++r)
     for (int io = 0; io < 2; ++io) {
@@ -375,12 +478,14 @@ inline Result<SystemSpec> parse_fis(const std::string& text) {
         const int nt = static_cast<int>((io ? s.outputs : s.inputs)[i].terms.size());
         line_no = rule_lines[r];
         if (idx[i] < -nt || idx[i] > nt)
-          return err("rule ", io ? "output " : "input ", static_cast<int>(i + 1), " index ", idx[i], " out of range [-", nt, ", ", nt, "]");
+          return err("rule ", io ? "output " : "input ", static_cast<int>(i + 1), " index ", idx[i],
+                     " out of range [-", nt, ", ", nt, "]");
       }
     }
   line_no = 0;
   if (num_rules >= 0 && num_rules != static_cast<int>(s.rules.size()))
-    return Error::make("NumRules is ", num_rules, " but [Rules] has ", static_cast<int>(s.rules.size()), " rules");
+    return Error::make("NumRules is ", num_rules, " but [Rules] has ", static_cast<int>(s.rules.size()),
+                       " rules");
   if (Status st = validate(s); !st) return st.error();
   return s;
 }

@@ -18,11 +18,15 @@ struct Fixed {
   static constexpr int kFracBits = 16;
   static constexpr std::int64_t kOne = std::int64_t{1} << kFracBits;
 
-  static constexpr Fixed from_raw(std::int32_t r) noexcept { Fixed f; f.raw = r; return f; }
+  static constexpr Fixed from_raw(std::int32_t r) noexcept {
+    Fixed f;
+    f.raw = r;
+    return f;
+  }
   static constexpr Fixed saturate(std::int64_t r) noexcept {
     return from_raw(r > std::numeric_limits<std::int32_t>::max()   ? std::numeric_limits<std::int32_t>::max()
                     : r < std::numeric_limits<std::int32_t>::min() ? std::numeric_limits<std::int32_t>::min()
-                                                                    : static_cast<std::int32_t>(r));
+                                                                   : static_cast<std::int32_t>(r));
   }
   // Configuration time only (uses floating point): round to nearest, saturate.
   static constexpr Fixed from_double(double v) noexcept {
@@ -34,8 +38,12 @@ struct Fixed {
   }
   constexpr double to_double() const noexcept { return static_cast<double>(raw) / static_cast<double>(kOne); }
 
-  friend constexpr Fixed operator+(Fixed a, Fixed b) noexcept { return saturate(std::int64_t{a.raw} + b.raw); }
-  friend constexpr Fixed operator-(Fixed a, Fixed b) noexcept { return saturate(std::int64_t{a.raw} - b.raw); }
+  friend constexpr Fixed operator+(Fixed a, Fixed b) noexcept {
+    return saturate(std::int64_t{a.raw} + b.raw);
+  }
+  friend constexpr Fixed operator-(Fixed a, Fixed b) noexcept {
+    return saturate(std::int64_t{a.raw} - b.raw);
+  }
   friend constexpr Fixed operator-(Fixed a) noexcept { return saturate(-std::int64_t{a.raw}); }
   friend constexpr Fixed operator*(Fixed a, Fixed b) noexcept {
     const std::int64_t p = std::int64_t{a.raw} * b.raw;
@@ -59,10 +67,10 @@ struct Arith {
   static constexpr S one() noexcept { return S(1); }
   static constexpr S from_double(double v) noexcept { return static_cast<S>(v); }
   static constexpr double to_double(S v) noexcept { return static_cast<double>(v); }
-  static constexpr Wide wide(S v) noexcept { return v; }                   // same scale as ratio's denominator
-  static constexpr Wide wide_mul(S a, S b) noexcept { return a * b; }      // same scale as ratio's numerator
+  static constexpr Wide wide(S v) noexcept { return v; }               // same scale as ratio's denominator
+  static constexpr Wide wide_mul(S a, S b) noexcept { return a * b; }  // same scale as ratio's numerator
   static constexpr S ratio(Wide num, Wide den) noexcept { return num / den; }
-  static constexpr S narrow_product(Wide p) noexcept { return p; }         // wide_mul scale back to S
+  static constexpr S narrow_product(Wide p) noexcept { return p; }  // wide_mul scale back to S
   static constexpr Wide wide_int(long long n) noexcept { return static_cast<S>(n); }
   static constexpr S ratio_count(Wide sum, long long n) noexcept { return sum / static_cast<S>(n); }
 };
@@ -75,7 +83,7 @@ struct Arith<Fixed> {
   static constexpr Fixed one() noexcept { return Fixed::from_raw(static_cast<std::int32_t>(Fixed::kOne)); }
   static constexpr Fixed from_double(double v) noexcept { return Fixed::from_double(v); }
   static constexpr double to_double(Fixed v) noexcept { return v.to_double(); }
-  static constexpr Wide wide(Fixed v) noexcept { return v.raw; }                              // Q16.16
+  static constexpr Wide wide(Fixed v) noexcept { return v.raw; }                                     // Q16.16
   static constexpr Wide wide_mul(Fixed a, Fixed b) noexcept { return std::int64_t{a.raw} * b.raw; }  // Q32.32
   // Q32.32 / Q16.16 -> Q16.16, rounded to nearest: the single integer division.
   static constexpr Fixed ratio(Wide num, Wide den) noexcept {
@@ -95,12 +103,19 @@ struct Arith<Fixed> {
     if (n == 0) return zero();
     const bool neg = sum_raw < 0;
     const std::uint64_t s = static_cast<std::uint64_t>(neg ? -sum_raw : sum_raw);
-    const std::int64_t q = static_cast<std::int64_t>((s + static_cast<std::uint64_t>(n) / 2) / static_cast<std::uint64_t>(n));
+    const std::int64_t q =
+        static_cast<std::int64_t>((s + static_cast<std::uint64_t>(n) / 2) / static_cast<std::uint64_t>(n));
     return Fixed::saturate(neg ? -q : q);
   }
 };
 
-template <class S> constexpr S smin(S a, S b) noexcept { return b < a ? b : a; }
-template <class S> constexpr S smax(S a, S b) noexcept { return a < b ? b : a; }
+template <class S>
+constexpr S smin(S a, S b) noexcept {
+  return b < a ? b : a;
+}
+template <class S>
+constexpr S smax(S a, S b) noexcept {
+  return a < b ? b : a;
+}
 
 }  // namespace fuzzyarm::fuzzy

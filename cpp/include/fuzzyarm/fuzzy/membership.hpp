@@ -13,53 +13,89 @@
 
 namespace fuzzyarm::fuzzy {
 
-enum class Mf : std::uint8_t { trimf, trapmf, gbellmf, gaussmf, gauss2mf, sigmf, smf, zmf, pimf, constant, linear };
+enum class Mf : std::uint8_t {
+  trimf,
+  trapmf,
+  gbellmf,
+  gaussmf,
+  gauss2mf,
+  sigmf,
+  smf,
+  zmf,
+  pimf,
+  constant,
+  linear
+};
 constexpr int kMfKinds = 11;
 
 inline const char* mf_name(Mf k) noexcept {
-  constexpr const char* names[kMfKinds] = {"trimf", "trapmf", "gbellmf", "gaussmf", "gauss2mf", "sigmf",
+  constexpr const char* names[kMfKinds] = {"trimf", "trapmf", "gbellmf", "gaussmf",  "gauss2mf", "sigmf",
                                            "smf",   "zmf",    "pimf",    "constant", "linear"};
   const int i = static_cast<int>(k);
   return i >= 0 && i < kMfKinds ? names[i] : "?";
 }
 inline bool mf_from_name(const char* s, Mf* out) noexcept {
   for (int i = 0; i < kMfKinds; ++i)
-    if (std::strcmp(s, mf_name(static_cast<Mf>(i))) == 0) { *out = static_cast<Mf>(i); return true; }
+    if (std::strcmp(s, mf_name(static_cast<Mf>(i))) == 0) {
+      *out = static_cast<Mf>(i);
+      return true;
+    }
   return false;
 }
 // Number of parameters; linear needs n_inputs + 1.
 constexpr int mf_param_count(Mf k, int n_inputs) noexcept {
   switch (k) {
-    case Mf::trimf: return 3;
-    case Mf::trapmf: return 4;
-    case Mf::gbellmf: return 3;
-    case Mf::gaussmf: return 2;
-    case Mf::gauss2mf: return 4;
-    case Mf::sigmf: return 2;
-    case Mf::smf: return 2;
-    case Mf::zmf: return 2;
-    case Mf::pimf: return 4;
-    case Mf::constant: return 1;
-    case Mf::linear: return n_inputs + 1;
+    case Mf::trimf:
+      return 3;
+    case Mf::trapmf:
+      return 4;
+    case Mf::gbellmf:
+      return 3;
+    case Mf::gaussmf:
+      return 2;
+    case Mf::gauss2mf:
+      return 4;
+    case Mf::sigmf:
+      return 2;
+    case Mf::smf:
+      return 2;
+    case Mf::zmf:
+      return 2;
+    case Mf::pimf:
+      return 4;
+    case Mf::constant:
+      return 1;
+    case Mf::linear:
+      return n_inputs + 1;
   }
   return 0;
 }
-constexpr bool mf_piecewise_linear(Mf k) noexcept { return k == Mf::trimf || k == Mf::trapmf; }
+constexpr bool mf_piecewise_linear(Mf k) noexcept {
+  return k == Mf::trimf || k == Mf::trapmf;
+}
 
 namespace detail {
-template <class T> T smf_(T x, T a, T b) {
+template <class T>
+T smf_(T x, T a, T b) {
   if (x <= a) return T(0);
   if (x >= b) return T(1);
   const T m = (a + b) / T(2);
-  if (x <= m) { const T u = (x - a) / (b - a); return T(2) * u * u; }
+  if (x <= m) {
+    const T u = (x - a) / (b - a);
+    return T(2) * u * u;
+  }
   const T u = (x - b) / (b - a);
   return T(1) - T(2) * u * u;
 }
-template <class T> T zmf_(T x, T a, T b) {
+template <class T>
+T zmf_(T x, T a, T b) {
   if (x <= a) return T(1);
   if (x >= b) return T(0);
   const T m = (a + b) / T(2);
-  if (x <= m) { const T u = (x - a) / (b - a); return T(1) - T(2) * u * u; }
+  if (x <= m) {
+    const T u = (x - a) / (b - a);
+    return T(1) - T(2) * u * u;
+  }
   const T u = (x - b) / (b - a);
   return T(2) * u * u;
 }
@@ -69,8 +105,8 @@ template <class T> T zmf_(T x, T a, T b) {
 template <class T>
 T mf_eval(Mf k, const T* p, T x) noexcept {
   using std::exp;
-  using std::pow;
   using std::fabs;
+  using std::pow;
   switch (k) {
     case Mf::trimf: {
       const T a = p[0], b = p[1], c = p[2];
@@ -95,16 +131,27 @@ T mf_eval(Mf k, const T* p, T x) noexcept {
     }
     case Mf::gauss2mf: {
       T y1 = T(1), y2 = T(1);
-      if (x < p[1]) { const T u = (x - p[1]) / p[0]; y1 = exp(-u * u / T(2)); }
-      if (x > p[3]) { const T u = (x - p[3]) / p[2]; y2 = exp(-u * u / T(2)); }
+      if (x < p[1]) {
+        const T u = (x - p[1]) / p[0];
+        y1 = exp(-u * u / T(2));
+      }
+      if (x > p[3]) {
+        const T u = (x - p[3]) / p[2];
+        y2 = exp(-u * u / T(2));
+      }
       return y1 * y2;
     }
-    case Mf::sigmf: return T(1) / (T(1) + exp(-p[0] * (x - p[1])));
-    case Mf::smf: return detail::smf_(x, p[0], p[1]);
-    case Mf::zmf: return detail::zmf_(x, p[0], p[1]);
-    case Mf::pimf: return detail::smf_(x, p[0], p[1]) * detail::zmf_(x, p[2], p[3]);
+    case Mf::sigmf:
+      return T(1) / (T(1) + exp(-p[0] * (x - p[1])));
+    case Mf::smf:
+      return detail::smf_(x, p[0], p[1]);
+    case Mf::zmf:
+      return detail::zmf_(x, p[0], p[1]);
+    case Mf::pimf:
+      return detail::smf_(x, p[0], p[1]) * detail::zmf_(x, p[2], p[3]);
     case Mf::constant:
-    case Mf::linear: return T(0);
+    case Mf::linear:
+      return T(0);
   }
   return T(0);
 }
@@ -116,12 +163,26 @@ void mf_support(Mf k, const T* p, T* lo, T* hi) noexcept {
   *lo = -inf;
   *hi = inf;
   switch (k) {
-    case Mf::trimf: *lo = p[0]; *hi = p[2]; break;
-    case Mf::trapmf: *lo = p[0]; *hi = p[3]; break;
-    case Mf::smf: *lo = p[0]; break;
-    case Mf::zmf: *hi = p[1]; break;
-    case Mf::pimf: *lo = p[0]; *hi = p[3]; break;
-    default: break;
+    case Mf::trimf:
+      *lo = p[0];
+      *hi = p[2];
+      break;
+    case Mf::trapmf:
+      *lo = p[0];
+      *hi = p[3];
+      break;
+    case Mf::smf:
+      *lo = p[0];
+      break;
+    case Mf::zmf:
+      *hi = p[1];
+      break;
+    case Mf::pimf:
+      *lo = p[0];
+      *hi = p[3];
+      break;
+    default:
+      break;
   }
 }
 
@@ -129,19 +190,48 @@ void mf_support(Mf k, const T* p, T* lo, T* hi) noexcept {
 template <class T>
 int mf_breakpoints(Mf k, const T* p, T* out) noexcept {
   switch (k) {
-    case Mf::trimf: out[0] = p[0]; out[1] = p[1]; out[2] = p[2]; return 3;
-    case Mf::trapmf: out[0] = p[0]; out[1] = p[1]; out[2] = p[2]; out[3] = p[3]; return 4;
-    case Mf::gbellmf: out[0] = p[2] - p[0]; out[1] = p[2]; out[2] = p[2] + p[0]; return 3;
-    case Mf::gaussmf: out[0] = p[1]; return 1;
-    case Mf::gauss2mf: out[0] = p[1]; out[1] = p[3]; return 2;
-    case Mf::sigmf: out[0] = p[1]; return 1;
+    case Mf::trimf:
+      out[0] = p[0];
+      out[1] = p[1];
+      out[2] = p[2];
+      return 3;
+    case Mf::trapmf:
+      out[0] = p[0];
+      out[1] = p[1];
+      out[2] = p[2];
+      out[3] = p[3];
+      return 4;
+    case Mf::gbellmf:
+      out[0] = p[2] - p[0];
+      out[1] = p[2];
+      out[2] = p[2] + p[0];
+      return 3;
+    case Mf::gaussmf:
+      out[0] = p[1];
+      return 1;
+    case Mf::gauss2mf:
+      out[0] = p[1];
+      out[1] = p[3];
+      return 2;
+    case Mf::sigmf:
+      out[0] = p[1];
+      return 1;
     case Mf::smf:
-    case Mf::zmf: out[0] = p[0]; out[1] = (p[0] + p[1]) / T(2); out[2] = p[1]; return 3;
+    case Mf::zmf:
+      out[0] = p[0];
+      out[1] = (p[0] + p[1]) / T(2);
+      out[2] = p[1];
+      return 3;
     case Mf::pimf:
-      out[0] = p[0]; out[1] = (p[0] + p[1]) / T(2); out[2] = p[1];
-      out[3] = p[2]; out[4] = (p[2] + p[3]) / T(2); out[5] = p[3];
+      out[0] = p[0];
+      out[1] = (p[0] + p[1]) / T(2);
+      out[2] = p[1];
+      out[3] = p[2];
+      out[4] = (p[2] + p[3]) / T(2);
+      out[5] = p[3];
       return 6;
-    default: return 0;
+    default:
+      return 0;
   }
 }
 
@@ -149,9 +239,9 @@ int mf_breakpoints(Mf k, const T* p, T* out) noexcept {
 // c1 > c2 the product region is not solved (it is smooth; quadrature handles it).
 template <class T>
 int mf_level_crossings(Mf k, const T* p, T L, T* out) noexcept {
-  using std::sqrt;
   using std::log;
   using std::pow;
+  using std::sqrt;
   if (!(L > T(0) && L < T(1))) return 0;
   int n = 0;
   switch (k) {
@@ -165,12 +255,14 @@ int mf_level_crossings(Mf k, const T* p, T L, T* out) noexcept {
       return n;
     case Mf::gbellmf: {
       const T r = pow(T(1) / L - T(1), T(1) / (T(2) * p[1])) * std::fabs(p[0]);
-      out[n++] = p[2] - r; out[n++] = p[2] + r;
+      out[n++] = p[2] - r;
+      out[n++] = p[2] + r;
       return n;
     }
     case Mf::gaussmf: {
       const T r = std::fabs(p[0]) * sqrt(-T(2) * log(L));
-      out[n++] = p[1] - r; out[n++] = p[1] + r;
+      out[n++] = p[1] - r;
+      out[n++] = p[1] + r;
       return n;
     }
     case Mf::gauss2mf: {
@@ -183,16 +275,21 @@ int mf_level_crossings(Mf k, const T* p, T L, T* out) noexcept {
       if (p[0] != T(0)) out[n++] = p[1] - log(T(1) / L - T(1)) / p[0];
       return n;
     case Mf::smf:
-      out[n++] = L <= T(0.5) ? p[0] + (p[1] - p[0]) * sqrt(L / T(2)) : p[1] - (p[1] - p[0]) * sqrt((T(1) - L) / T(2));
+      out[n++] = L <= T(0.5) ? p[0] + (p[1] - p[0]) * sqrt(L / T(2))
+                             : p[1] - (p[1] - p[0]) * sqrt((T(1) - L) / T(2));
       return n;
     case Mf::zmf:
-      out[n++] = L >= T(0.5) ? p[0] + (p[1] - p[0]) * sqrt((T(1) - L) / T(2)) : p[1] - (p[1] - p[0]) * sqrt(L / T(2));
+      out[n++] = L >= T(0.5) ? p[0] + (p[1] - p[0]) * sqrt((T(1) - L) / T(2))
+                             : p[1] - (p[1] - p[0]) * sqrt(L / T(2));
       return n;
     case Mf::pimf:  // each side separately (exact where the other factor is 1)
-      out[n++] = L <= T(0.5) ? p[0] + (p[1] - p[0]) * sqrt(L / T(2)) : p[1] - (p[1] - p[0]) * sqrt((T(1) - L) / T(2));
-      out[n++] = L >= T(0.5) ? p[2] + (p[3] - p[2]) * sqrt((T(1) - L) / T(2)) : p[3] - (p[3] - p[2]) * sqrt(L / T(2));
+      out[n++] = L <= T(0.5) ? p[0] + (p[1] - p[0]) * sqrt(L / T(2))
+                             : p[1] - (p[1] - p[0]) * sqrt((T(1) - L) / T(2));
+      out[n++] = L >= T(0.5) ? p[2] + (p[3] - p[2]) * sqrt((T(1) - L) / T(2))
+                             : p[3] - (p[3] - p[2]) * sqrt(L / T(2));
       return n;
-    default: return 0;
+    default:
+      return 0;
   }
 }
 

@@ -169,26 +169,54 @@ struct ANilpotent {
 template <class S, class F>
 void with_and(AndOp op, F&& f) noexcept {
   switch (op) {
-    case AndOp::min: f(TMin<S>{}); break;
-    case AndOp::prod: f(TProd<S>{}); break;
-    case AndOp::bounded_prod: f(TBounded<S>{}); break;
-    case AndOp::drastic_prod: f(TDrastic<S>{}); break;
-    case AndOp::einstein_prod: f(TEinstein<S>{}); break;
-    case AndOp::hamacher_prod: f(THamacher<S>{}); break;
-    case AndOp::nilpotent_min: f(TNilpotent<S>{}); break;
+    case AndOp::min:
+      f(TMin<S>{});
+      break;
+    case AndOp::prod:
+      f(TProd<S>{});
+      break;
+    case AndOp::bounded_prod:
+      f(TBounded<S>{});
+      break;
+    case AndOp::drastic_prod:
+      f(TDrastic<S>{});
+      break;
+    case AndOp::einstein_prod:
+      f(TEinstein<S>{});
+      break;
+    case AndOp::hamacher_prod:
+      f(THamacher<S>{});
+      break;
+    case AndOp::nilpotent_min:
+      f(TNilpotent<S>{});
+      break;
   }
 }
 
 template <class S, class F>
 void with_or(OrOp op, F&& f) noexcept {
   switch (op) {
-    case OrOp::max: f(AMax<S>{}); break;
-    case OrOp::probor: f(AProbor<S>{}); break;
-    case OrOp::bounded_sum: f(ABoundedSum<S>{}); break;
-    case OrOp::drastic_sum: f(ADrasticSum<S>{}); break;
-    case OrOp::einstein_sum: f(AEinstein<S>{}); break;
-    case OrOp::hamacher_sum: f(AHamacher<S>{}); break;
-    case OrOp::nilpotent_max: f(ANilpotent<S>{}); break;
+    case OrOp::max:
+      f(AMax<S>{});
+      break;
+    case OrOp::probor:
+      f(AProbor<S>{});
+      break;
+    case OrOp::bounded_sum:
+      f(ABoundedSum<S>{});
+      break;
+    case OrOp::drastic_sum:
+      f(ADrasticSum<S>{});
+      break;
+    case OrOp::einstein_sum:
+      f(AEinstein<S>{});
+      break;
+    case OrOp::hamacher_sum:
+      f(AHamacher<S>{});
+      break;
+    case OrOp::nilpotent_max:
+      f(ANilpotent<S>{});
+      break;
   }
 }
 
@@ -196,23 +224,43 @@ void with_or(OrOp op, F&& f) noexcept {
 template <class S, class F>
 void with_implication(Implication im, F&& f) noexcept {
   switch (im) {
-    case Implication::min: f(TMin<S>{}); break;
-    case Implication::prod: f(TProd<S>{}); break;
-    case Implication::bounded_prod: f(TBounded<S>{}); break;
-    case Implication::drastic_prod: f(TDrastic<S>{}); break;
-    case Implication::kleene_dienes: f(TKleeneDienes<S>{}); break;
-    default: break;  // the Octave / fuzzylite norms: with_any_implication
+    case Implication::min:
+      f(TMin<S>{});
+      break;
+    case Implication::prod:
+      f(TProd<S>{});
+      break;
+    case Implication::bounded_prod:
+      f(TBounded<S>{});
+      break;
+    case Implication::drastic_prod:
+      f(TDrastic<S>{});
+      break;
+    case Implication::kleene_dienes:
+      f(TKleeneDienes<S>{});
+      break;
+    default:
+      break;  // the Octave / fuzzylite norms: with_any_implication
   }
 }
 
 template <class S, class F>
 void with_any_implication(Implication im, F&& f) noexcept {
   switch (im) {
-    case Implication::einstein_prod: f(TEinstein<S>{}); break;
-    case Implication::hamacher_prod: f(THamacher<S>{}); break;
-    case Implication::nilpotent_min: f(TNilpotent<S>{}); break;
-    case Implication::kleene_dienes: break;  // only with min aggregation: with_implication
-    default: with_implication<S>(im, f); break;
+    case Implication::einstein_prod:
+      f(TEinstein<S>{});
+      break;
+    case Implication::hamacher_prod:
+      f(THamacher<S>{});
+      break;
+    case Implication::nilpotent_min:
+      f(TNilpotent<S>{});
+      break;
+    case Implication::kleene_dienes:
+      break;  // only with min aggregation: with_implication
+    default:
+      with_implication<S>(im, f);
+      break;
   }
 }
 
@@ -220,24 +268,46 @@ void with_any_implication(Implication im, F&& f) noexcept {
 template <class S, class F>
 void with_aggregation(Aggregation ag, F&& f) noexcept {
   switch (ag) {
-    case Aggregation::max: f(AMax<S>{}); break;
-    case Aggregation::sum: f(ASum<S>{}); break;
-    case Aggregation::bounded_sum: f(ABoundedSum<S>{}); break;
-    case Aggregation::probor: f(AProbor<S>{}); break;
-    case Aggregation::drastic_sum: f(ADrasticSum<S>{}); break;
-    case Aggregation::min: f(AMin<S>{}); break;
-    default: break;  // the Octave / fuzzylite norms: with_any_aggregation
+    case Aggregation::max:
+      f(AMax<S>{});
+      break;
+    case Aggregation::sum:
+      f(ASum<S>{});
+      break;
+    case Aggregation::bounded_sum:
+      f(ABoundedSum<S>{});
+      break;
+    case Aggregation::probor:
+      f(AProbor<S>{});
+      break;
+    case Aggregation::drastic_sum:
+      f(ADrasticSum<S>{});
+      break;
+    case Aggregation::min:
+      f(AMin<S>{});
+      break;
+    default:
+      break;  // the Octave / fuzzylite norms: with_any_aggregation
   }
 }
 
 template <class S, class F>
 void with_any_aggregation(Aggregation ag, F&& f) noexcept {
   switch (ag) {
-    case Aggregation::einstein_sum: f(AEinstein<S>{}); break;
-    case Aggregation::hamacher_sum: f(AHamacher<S>{}); break;
-    case Aggregation::nilpotent_max: f(ANilpotent<S>{}); break;
-    case Aggregation::min: break;  // only with Kleene-Dienes: with_aggregation
-    default: with_aggregation<S>(ag, f); break;
+    case Aggregation::einstein_sum:
+      f(AEinstein<S>{});
+      break;
+    case Aggregation::hamacher_sum:
+      f(AHamacher<S>{});
+      break;
+    case Aggregation::nilpotent_max:
+      f(ANilpotent<S>{});
+      break;
+    case Aggregation::min:
+      break;  // only with Kleene-Dienes: with_aggregation
+    default:
+      with_aggregation<S>(ag, f);
+      break;
   }
 }
 

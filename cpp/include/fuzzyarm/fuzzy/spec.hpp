@@ -67,18 +67,53 @@ enum class FisType : std::uint8_t { mamdani, sugeno };
 // Rule AND: t(a, b): min, algebraic product ab, bounded (Lukasiewicz) max(0, a + b - 1), drastic
 // (b if a = 1, a if b = 1, else 0), Einstein ab / (2 - (a + b - ab)), Hamacher ab / (a + b - ab)
 // (0 at a = b = 0), nilpotent minimum (min(a, b) if a + b > 1, else 0).
-enum class AndOp : std::uint8_t { min, prod, bounded_prod, drastic_prod, einstein_prod, hamacher_prod, nilpotent_min };
+enum class AndOp : std::uint8_t {
+  min,
+  prod,
+  bounded_prod,
+  drastic_prod,
+  einstein_prod,
+  hamacher_prod,
+  nilpotent_min
+};
 // Rule OR: s(a, b): max, algebraic sum a + b - ab (probor), bounded min(1, a + b), drastic (b if
 // a = 0, a if b = 0, else 1), Einstein (a + b) / (1 + ab), Hamacher (a + b - 2ab) / (1 - ab) (1 at
 // ab = 1), nilpotent maximum (max(a, b) if a + b < 1, else 1).
-enum class OrOp : std::uint8_t { max, probor, bounded_sum, drastic_sum, einstein_sum, hamacher_sum, nilpotent_max };
+enum class OrOp : std::uint8_t {
+  max,
+  probor,
+  bounded_sum,
+  drastic_sum,
+  einstein_sum,
+  hamacher_sum,
+  nilpotent_max
+};
 // Implication t(w, mu): the t-norms above, and Kleene-Dienes max(1 - w, mu) (only with min
 // aggregation: the paper's "min-max"). Values are stored in generated headers: append only.
-enum class Implication : std::uint8_t { min, prod, bounded_prod, drastic_prod, kleene_dienes, einstein_prod, hamacher_prod, nilpotent_min };
+enum class Implication : std::uint8_t {
+  min,
+  prod,
+  bounded_prod,
+  drastic_prod,
+  kleene_dienes,
+  einstein_prod,
+  hamacher_prod,
+  nilpotent_min
+};
 // Aggregation s(a, b) over rules: the s-norms above, plain sum (not clipped), and min (only with
 // Kleene-Dienes). max with min implication is eq. 15 (max-min); sum with min is eq. 16 (sum-min).
 // Append only (generated headers store the values).
-enum class Aggregation : std::uint8_t { max, sum, bounded_sum, probor, drastic_sum, min, einstein_sum, hamacher_sum, nilpotent_max };
+enum class Aggregation : std::uint8_t {
+  max,
+  sum,
+  bounded_sum,
+  probor,
+  drastic_sum,
+  min,
+  einstein_sum,
+  hamacher_sum,
+  nilpotent_max
+};
 // Inputs outside their range: clamp to it (the built-in controllers' rule bases; fixed point
 // always clamps, its saturating arithmetic would anyway), or evaluate every membership function
 // at the given value (MATLAB's evalfis and fuzzylite; the default of systems read from a .fis).
@@ -96,26 +131,38 @@ enum class Defuzz : std::uint8_t { cog, coa, bisector, mom, som, lom, wtaver, wt
 enum class Integration : std::uint8_t { matlab, midpoint, exact };
 // The paper's seven aggregation methods (see README table).
 enum class Preset : std::uint8_t {
-  max_min, sum_min, max_bounded_product, max_drastic_product, max_bounded_sum, max_algebraic_sum, min_max
+  max_min,
+  sum_min,
+  max_bounded_product,
+  max_drastic_product,
+  max_bounded_sum,
+  max_algebraic_sum,
+  min_max
 };
 
 inline const char* name_of(AndOp v) noexcept {
-  constexpr const char* n[] = {"min", "prod", "bounded_prod", "drastic_prod", "einstein_prod", "hamacher_prod", "nilpotent_min"};
+  constexpr const char* n[] = {"min",           "prod",          "bounded_prod", "drastic_prod",
+                               "einstein_prod", "hamacher_prod", "nilpotent_min"};
   return n[static_cast<int>(v)];
 }
 inline const char* name_of(OrOp v) noexcept {
-  constexpr const char* n[] = {"max", "probor", "bounded_sum", "drastic_sum", "einstein_sum", "hamacher_sum", "nilpotent_max"};
+  constexpr const char* n[] = {"max",          "probor",       "bounded_sum",  "drastic_sum",
+                               "einstein_sum", "hamacher_sum", "nilpotent_max"};
   return n[static_cast<int>(v)];
 }
 inline const char* name_of(Implication v) noexcept {
-  constexpr const char* n[] = {"min", "prod", "bounded_prod", "drastic_prod", "kleene_dienes", "einstein_prod", "hamacher_prod", "nilpotent_min"};
+  constexpr const char* n[] = {"min",           "prod",          "bounded_prod",  "drastic_prod",
+                               "kleene_dienes", "einstein_prod", "hamacher_prod", "nilpotent_min"};
   return n[static_cast<int>(v)];
 }
 inline const char* name_of(Aggregation v) noexcept {
-  constexpr const char* n[] = {"max", "sum", "bounded_sum", "probor", "drastic_sum", "min", "einstein_sum", "hamacher_sum", "nilpotent_max"};
+  constexpr const char* n[] = {"max", "sum",          "bounded_sum",  "probor",       "drastic_sum",
+                               "min", "einstein_sum", "hamacher_sum", "nilpotent_max"};
   return n[static_cast<int>(v)];
 }
-inline const char* name_of(InputPolicy v) noexcept { return v == InputPolicy::clamp ? "clamp" : "evaluate"; }
+inline const char* name_of(InputPolicy v) noexcept {
+  return v == InputPolicy::clamp ? "clamp" : "evaluate";
+}
 inline const char* name_of(Defuzz v) noexcept {
   constexpr const char* n[] = {"cog", "coa", "bisector", "mom", "som", "lom", "wtaver", "wtsum"};
   return n[static_cast<int>(v)];
@@ -125,14 +172,19 @@ inline const char* name_of(Integration v) noexcept {
   return n[static_cast<int>(v)];
 }
 inline const char* name_of(Preset v) noexcept {
-  constexpr const char* n[] = {"max-min", "sum-min", "max-bounded-product", "max-drastic-product",
-                               "max-bounded-sum", "max-algebraic-sum", "min-max"};
+  constexpr const char* n[] = {
+      "max-min",           "sum-min", "max-bounded-product", "max-drastic-product", "max-bounded-sum",
+      "max-algebraic-sum", "min-max"};
   return n[static_cast<int>(v)];
 }
-inline const char* name_of(FisType v) noexcept { return v == FisType::mamdani ? "mamdani" : "sugeno"; }
+inline const char* name_of(FisType v) noexcept {
+  return v == FisType::mamdani ? "mamdani" : "sugeno";
+}
 
 namespace detail {
-inline bool eq(const char* a, const char* b) noexcept { return std::strcmp(a, b) == 0; }
+inline bool eq(const char* a, const char* b) noexcept {
+  return std::strcmp(a, b) == 0;
+}
 }  // namespace detail
 
 // Parsers accept our names and the MATLAB, Octave and fuzzylite spellings (fuzzylite's .fis names
@@ -145,26 +197,41 @@ struct NormName {
 };
 // Index k of a t-norm means AndOp k; Implication numbering differs (kleene_dienes sits at 4).
 inline int tnorm_index(const char* s) noexcept {
-  static constexpr NormName names[] = {
-      {"min", 0}, {"minimum", 0}, {"Minimum", 0},
-      {"prod", 1}, {"product", 1}, {"algebraic_product", 1}, {"AlgebraicProduct", 1},
-      {"bounded_prod", 2}, {"bounded_product", 2}, {"bounded_difference", 2}, {"lukasiewicz", 2}, {"BoundedDifference", 2},
-      {"drastic_prod", 3}, {"drastic_product", 3}, {"DrasticProduct", 3},
-      {"einstein_prod", 4}, {"einstein_product", 4}, {"EinsteinProduct", 4},
-      {"hamacher_prod", 5}, {"hamacher_product", 5}, {"HamacherProduct", 5},
-      {"nilpotent_min", 6}, {"nilpotent_minimum", 6}, {"NilpotentMinimum", 6}};
+  static constexpr NormName names[] = {{"min", 0},
+                                       {"minimum", 0},
+                                       {"Minimum", 0},
+                                       {"prod", 1},
+                                       {"product", 1},
+                                       {"algebraic_product", 1},
+                                       {"AlgebraicProduct", 1},
+                                       {"bounded_prod", 2},
+                                       {"bounded_product", 2},
+                                       {"bounded_difference", 2},
+                                       {"lukasiewicz", 2},
+                                       {"BoundedDifference", 2},
+                                       {"drastic_prod", 3},
+                                       {"drastic_product", 3},
+                                       {"DrasticProduct", 3},
+                                       {"einstein_prod", 4},
+                                       {"einstein_product", 4},
+                                       {"EinsteinProduct", 4},
+                                       {"hamacher_prod", 5},
+                                       {"hamacher_product", 5},
+                                       {"HamacherProduct", 5},
+                                       {"nilpotent_min", 6},
+                                       {"nilpotent_minimum", 6},
+                                       {"NilpotentMinimum", 6}};
   for (const NormName& n : names)
     if (eq(s, n.name)) return n.t;
   return -1;
 }
 inline int snorm_index(const char* s) noexcept {  // OrOp numbering
   static constexpr NormName names[] = {
-      {"max", 0}, {"maximum", 0}, {"Maximum", 0},
-      {"probor", 1}, {"algebraic_sum", 1}, {"AlgebraicSum", 1},
-      {"bounded_sum", 2}, {"lukasiewicz_sum", 2}, {"BoundedSum", 2},
-      {"drastic_sum", 3}, {"DrasticSum", 3},
-      {"einstein_sum", 4}, {"EinsteinSum", 4},
-      {"hamacher_sum", 5}, {"HamacherSum", 5},
+      {"max", 0},           {"maximum", 0},           {"Maximum", 0},
+      {"probor", 1},        {"algebraic_sum", 1},     {"AlgebraicSum", 1},
+      {"bounded_sum", 2},   {"lukasiewicz_sum", 2},   {"BoundedSum", 2},
+      {"drastic_sum", 3},   {"DrasticSum", 3},        {"einstein_sum", 4},
+      {"EinsteinSum", 4},   {"hamacher_sum", 5},      {"HamacherSum", 5},
       {"nilpotent_max", 6}, {"nilpotent_maximum", 6}, {"NilpotentMaximum", 6}};
   for (const NormName& n : names)
     if (eq(s, n.name)) return n.t;
@@ -185,54 +252,109 @@ inline bool parse_name(const char* s, OrOp* v) noexcept {
   return true;
 }
 inline bool parse_name(const char* s, Implication* v) noexcept {
-  constexpr Implication from_t[] = {Implication::min, Implication::prod, Implication::bounded_prod, Implication::drastic_prod,
-                                    Implication::einstein_prod, Implication::hamacher_prod, Implication::nilpotent_min};
-  if (detail::eq(s, "kleene_dienes")) { *v = Implication::kleene_dienes; return true; }
+  constexpr Implication from_t[] = {Implication::min,           Implication::prod,
+                                    Implication::bounded_prod,  Implication::drastic_prod,
+                                    Implication::einstein_prod, Implication::hamacher_prod,
+                                    Implication::nilpotent_min};
+  if (detail::eq(s, "kleene_dienes")) {
+    *v = Implication::kleene_dienes;
+    return true;
+  }
   const int k = detail::tnorm_index(s);
   if (k < 0) return false;
   *v = from_t[k];
   return true;
 }
 inline bool parse_name(const char* s, Aggregation* v) noexcept {
-  constexpr Aggregation from_s[] = {Aggregation::max, Aggregation::probor, Aggregation::bounded_sum, Aggregation::drastic_sum,
-                                    Aggregation::einstein_sum, Aggregation::hamacher_sum, Aggregation::nilpotent_max};
-  if (detail::eq(s, "sum") || detail::eq(s, "unbounded_sum") || detail::eq(s, "UnboundedSum")) { *v = Aggregation::sum; return true; }
-  if (detail::eq(s, "min") || detail::eq(s, "minimum")) { *v = Aggregation::min; return true; }
+  constexpr Aggregation from_s[] = {Aggregation::max,          Aggregation::probor,
+                                    Aggregation::bounded_sum,  Aggregation::drastic_sum,
+                                    Aggregation::einstein_sum, Aggregation::hamacher_sum,
+                                    Aggregation::nilpotent_max};
+  if (detail::eq(s, "sum") || detail::eq(s, "unbounded_sum") || detail::eq(s, "UnboundedSum")) {
+    *v = Aggregation::sum;
+    return true;
+  }
+  if (detail::eq(s, "min") || detail::eq(s, "minimum")) {
+    *v = Aggregation::min;
+    return true;
+  }
   const int k = detail::snorm_index(s);
   if (k < 0) return false;
   *v = from_s[k];
   return true;
 }
 inline bool parse_name(const char* s, InputPolicy* v) noexcept {
-  if (detail::eq(s, "clamp")) { *v = InputPolicy::clamp; return true; }
-  if (detail::eq(s, "evaluate")) { *v = InputPolicy::evaluate; return true; }
+  if (detail::eq(s, "clamp")) {
+    *v = InputPolicy::clamp;
+    return true;
+  }
+  if (detail::eq(s, "evaluate")) {
+    *v = InputPolicy::evaluate;
+    return true;
+  }
   return false;
 }
 inline bool parse_name(const char* s, Defuzz* v) noexcept {
   using detail::eq;
-  if (eq(s, "cog") || eq(s, "centerofsums") || eq(s, "center_of_sums")) { *v = Defuzz::cog; return true; }
-  if (eq(s, "coa") || eq(s, "centroid")) { *v = Defuzz::coa; return true; }
-  if (eq(s, "bisector")) { *v = Defuzz::bisector; return true; }
-  if (eq(s, "mom")) { *v = Defuzz::mom; return true; }
-  if (eq(s, "som")) { *v = Defuzz::som; return true; }
-  if (eq(s, "lom")) { *v = Defuzz::lom; return true; }
-  if (eq(s, "wtaver")) { *v = Defuzz::wtaver; return true; }
-  if (eq(s, "wtsum")) { *v = Defuzz::wtsum; return true; }
+  if (eq(s, "cog") || eq(s, "centerofsums") || eq(s, "center_of_sums")) {
+    *v = Defuzz::cog;
+    return true;
+  }
+  if (eq(s, "coa") || eq(s, "centroid")) {
+    *v = Defuzz::coa;
+    return true;
+  }
+  if (eq(s, "bisector")) {
+    *v = Defuzz::bisector;
+    return true;
+  }
+  if (eq(s, "mom")) {
+    *v = Defuzz::mom;
+    return true;
+  }
+  if (eq(s, "som")) {
+    *v = Defuzz::som;
+    return true;
+  }
+  if (eq(s, "lom")) {
+    *v = Defuzz::lom;
+    return true;
+  }
+  if (eq(s, "wtaver")) {
+    *v = Defuzz::wtaver;
+    return true;
+  }
+  if (eq(s, "wtsum")) {
+    *v = Defuzz::wtsum;
+    return true;
+  }
   return false;
 }
 inline bool parse_name(const char* s, Integration* v) noexcept {
   for (int i = 0; i < 3; ++i)
-    if (detail::eq(s, name_of(static_cast<Integration>(i)))) { *v = static_cast<Integration>(i); return true; }
+    if (detail::eq(s, name_of(static_cast<Integration>(i)))) {
+      *v = static_cast<Integration>(i);
+      return true;
+    }
   return false;
 }
 inline bool parse_name(const char* s, Preset* v) noexcept {
   for (int i = 0; i < 7; ++i)
-    if (detail::eq(s, name_of(static_cast<Preset>(i)))) { *v = static_cast<Preset>(i); return true; }
+    if (detail::eq(s, name_of(static_cast<Preset>(i)))) {
+      *v = static_cast<Preset>(i);
+      return true;
+    }
   return false;
 }
 inline bool parse_name(const char* s, FisType* v) noexcept {
-  if (detail::eq(s, "mamdani")) { *v = FisType::mamdani; return true; }
-  if (detail::eq(s, "sugeno")) { *v = FisType::sugeno; return true; }
+  if (detail::eq(s, "mamdani")) {
+    *v = FisType::mamdani;
+    return true;
+  }
+  if (detail::eq(s, "sugeno")) {
+    *v = FisType::sugeno;
+    return true;
+  }
   return false;
 }
 
@@ -283,13 +405,34 @@ struct SystemSpec {
 
   void apply(Preset p) noexcept {
     switch (p) {
-      case Preset::max_min: implication = Implication::min; aggregation = Aggregation::max; break;
-      case Preset::sum_min: implication = Implication::min; aggregation = Aggregation::sum; break;
-      case Preset::max_bounded_product: implication = Implication::bounded_prod; aggregation = Aggregation::max; break;
-      case Preset::max_drastic_product: implication = Implication::drastic_prod; aggregation = Aggregation::max; break;
-      case Preset::max_bounded_sum: implication = Implication::min; aggregation = Aggregation::bounded_sum; break;
-      case Preset::max_algebraic_sum: implication = Implication::min; aggregation = Aggregation::probor; break;
-      case Preset::min_max: implication = Implication::kleene_dienes; aggregation = Aggregation::min; break;
+      case Preset::max_min:
+        implication = Implication::min;
+        aggregation = Aggregation::max;
+        break;
+      case Preset::sum_min:
+        implication = Implication::min;
+        aggregation = Aggregation::sum;
+        break;
+      case Preset::max_bounded_product:
+        implication = Implication::bounded_prod;
+        aggregation = Aggregation::max;
+        break;
+      case Preset::max_drastic_product:
+        implication = Implication::drastic_prod;
+        aggregation = Aggregation::max;
+        break;
+      case Preset::max_bounded_sum:
+        implication = Implication::min;
+        aggregation = Aggregation::bounded_sum;
+        break;
+      case Preset::max_algebraic_sum:
+        implication = Implication::min;
+        aggregation = Aggregation::probor;
+        break;
+      case Preset::min_max:
+        implication = Implication::kleene_dienes;
+        aggregation = Aggregation::min;
+        break;
     }
   }
 
@@ -316,7 +459,10 @@ inline std::vector<std::string> split_words(const std::string& s) {
   std::string cur;
   for (char c : s) {
     if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == ',') {
-      if (!cur.empty()) { w.push_back(cur); cur.clear(); }
+      if (!cur.empty()) {
+        w.push_back(cur);
+        cur.clear();
+      }
     } else {
       cur += c;
     }
@@ -348,9 +494,12 @@ inline Status SystemSpec::add_rule(const std::string& text) {
         return Error::make("rule '", text.c_str(), "': 'with' must be followed by one weight at the end");
       break;
     }
-    if (i + 2 >= w.size()) return Error::make("rule '", text.c_str(), "': incomplete clause '", w[i].c_str(), "'");
+    if (i + 2 >= w.size())
+      return Error::make("rule '", text.c_str(), "': incomplete clause '", w[i].c_str(), "'");
     const std::string& var = w[i];
-    if (w[i + 1] != "is") return Error::make("rule '", text.c_str(), "': expected 'is' after '", var.c_str(), "', got '", w[i + 1].c_str(), "'");
+    if (w[i + 1] != "is")
+      return Error::make("rule '", text.c_str(), "': expected 'is' after '", var.c_str(), "', got '",
+                         w[i + 1].c_str(), "'");
     std::size_t t = i + 2;
     bool neg = false;
     if (w[t] == "not") {
@@ -363,15 +512,21 @@ inline Status SystemSpec::add_rule(const std::string& text) {
       const int vi = find_input(var);
       if (vi < 0) return Error::make("rule '", text.c_str(), "': unknown input '", var.c_str(), "'");
       const int ti = inputs[vi].find_term(term);
-      if (ti < 0) return Error::make("rule '", text.c_str(), "': input '", var.c_str(), "' has no term '", term.c_str(), "'");
-      if (r.antecedent[vi] != 0) return Error::make("rule '", text.c_str(), "': input '", var.c_str(), "' appears twice");
+      if (ti < 0)
+        return Error::make("rule '", text.c_str(), "': input '", var.c_str(), "' has no term '", term.c_str(),
+                           "'");
+      if (r.antecedent[vi] != 0)
+        return Error::make("rule '", text.c_str(), "': input '", var.c_str(), "' appears twice");
       r.antecedent[vi] = neg ? -(ti + 1) : ti + 1;
     } else {
       const int vo = find_output(var);
       if (vo < 0) return Error::make("rule '", text.c_str(), "': unknown output '", var.c_str(), "'");
       const int ti = outputs[vo].find_term(term);
-      if (ti < 0) return Error::make("rule '", text.c_str(), "': output '", var.c_str(), "' has no term '", term.c_str(), "'");
-      if (r.consequent[vo] != 0) return Error::make("rule '", text.c_str(), "': output '", var.c_str(), "' appears twice");
+      if (ti < 0)
+        return Error::make("rule '", text.c_str(), "': output '", var.c_str(), "' has no term '",
+                           term.c_str(), "'");
+      if (r.consequent[vo] != 0)
+        return Error::make("rule '", text.c_str(), "': output '", var.c_str(), "' appears twice");
       r.consequent[vo] = neg ? -(ti + 1) : ti + 1;
     }
     i = t + 1;
@@ -404,42 +559,69 @@ inline Status SystemSpec::add_rule(const std::string& text) {
 }
 
 // Checks one term of a variable (kind allowed here, parameter count and order).
-inline Status validate_term(const SystemSpec& s, bool is_output, const VariableSpec& var, const TermSpec& term) {
+inline Status validate_term(const SystemSpec& s, bool is_output, const VariableSpec& var,
+                            const TermSpec& term) {
   const int n_in = static_cast<int>(s.inputs.size());
   const bool sugeno = s.type == FisType::sugeno;
   const int io = is_output ? 1 : 0;
   const char* what = is_output ? "output" : "input";
   const bool consequent_kind = term.kind == Mf::constant || term.kind == Mf::linear;
   if (io == 0 && consequent_kind)
-    return Error::make("input '", var.name.c_str(), "' term '", term.name.c_str(), "' is ", mf_name(term.kind), ": only Sugeno outputs take constant/linear");
+    return Error::make("input '", var.name.c_str(), "' term '", term.name.c_str(), "' is ",
+                       mf_name(term.kind), ": only Sugeno outputs take constant/linear");
   if (io == 1 && sugeno && !consequent_kind)
-    return Error::make("Sugeno output '", var.name.c_str(), "' term '", term.name.c_str(), "' is ", mf_name(term.kind), ": must be constant or linear");
+    return Error::make("Sugeno output '", var.name.c_str(), "' term '", term.name.c_str(), "' is ",
+                       mf_name(term.kind), ": must be constant or linear");
   if (io == 1 && !sugeno && consequent_kind)
-    return Error::make("Mamdani output '", var.name.c_str(), "' term '", term.name.c_str(), "' is ", mf_name(term.kind), ": constant/linear need a Sugeno system");
+    return Error::make("Mamdani output '", var.name.c_str(), "' term '", term.name.c_str(), "' is ",
+                       mf_name(term.kind), ": constant/linear need a Sugeno system");
   const int np = mf_param_count(term.kind, n_in);
   if (static_cast<int>(term.params.size()) != np)
-    return Error::make(what, " '", var.name.c_str(), "' term '", term.name.c_str(), "' (", mf_name(term.kind), ") has ",
-                       static_cast<int>(term.params.size()), " parameters, needs ", np);
+    return Error::make(what, " '", var.name.c_str(), "' term '", term.name.c_str(), "' (", mf_name(term.kind),
+                       ") has ", static_cast<int>(term.params.size()), " parameters, needs ", np);
   for (int k = 0; k < np; ++k)
     if (!std::isfinite(term.params[k]) || std::fabs(term.params[k]) > kMaxMagnitude)
-      return Error::make(what, " '", var.name.c_str(), "' term '", term.name.c_str(), "' parameter ", k + 1, " is ", term.params[k],
-                         ": must be finite with magnitude <= ", kMaxMagnitude);
+      return Error::make(what, " '", var.name.c_str(), "' term '", term.name.c_str(), "' parameter ", k + 1,
+                         " is ", term.params[k], ": must be finite with magnitude <= ", kMaxMagnitude);
   const double* p = term.params.data();
   const char* bad = nullptr;
   switch (term.kind) {
-    case Mf::trimf: if (!(p[0] <= p[1] && p[1] <= p[2] && p[0] < p[2])) bad = "needs a <= b <= c and a < c"; break;
-    case Mf::trapmf: if (!(p[0] <= p[1] && p[1] <= p[2] && p[2] <= p[3] && p[0] < p[3])) bad = "needs a <= b <= c <= d and a < d"; break;
-    case Mf::gbellmf: if (!(p[0] > 0 && p[1] > 0)) bad = "needs width a > 0 and slope b > 0"; break;
-    case Mf::gaussmf: if (!(p[0] > 0)) bad = "needs sigma > 0"; break;
-    case Mf::gauss2mf: if (!(p[0] > 0 && p[2] > 0)) bad = "needs sigma1 > 0 and sigma2 > 0"; break;
-    case Mf::sigmf: if (p[0] == 0) bad = "needs slope a != 0"; break;
-    case Mf::smf: case Mf::zmf: if (!(p[0] < p[1])) bad = "needs a < b"; break;
-    case Mf::pimf: if (!(p[0] < p[1] && p[1] <= p[2] && p[2] < p[3])) bad = "needs a < b <= c < d"; break;
-    default: break;
+    case Mf::trimf:
+      if (!(p[0] <= p[1] && p[1] <= p[2] && p[0] < p[2])) bad = "needs a <= b <= c and a < c";
+      break;
+    case Mf::trapmf:
+      if (!(p[0] <= p[1] && p[1] <= p[2] && p[2] <= p[3] && p[0] < p[3]))
+        bad = "needs a <= b <= c <= d and a < d";
+      break;
+    case Mf::gbellmf:
+      if (!(p[0] > 0 && p[1] > 0)) bad = "needs width a > 0 and slope b > 0";
+      break;
+    case Mf::gaussmf:
+      if (!(p[0] > 0)) bad = "needs sigma > 0";
+      break;
+    case Mf::gauss2mf:
+      if (!(p[0] > 0 && p[2] > 0)) bad = "needs sigma1 > 0 and sigma2 > 0";
+      break;
+    case Mf::sigmf:
+      if (p[0] == 0) bad = "needs slope a != 0";
+      break;
+    case Mf::smf:
+    case Mf::zmf:
+      if (!(p[0] < p[1])) bad = "needs a < b";
+      break;
+    case Mf::pimf:
+      if (!(p[0] < p[1] && p[1] <= p[2] && p[2] < p[3])) bad = "needs a < b <= c < d";
+      break;
+    default:
+      break;
   }
   if (bad) {
-    Error e = Error::make(what, " '", var.name.c_str(), "' term '", term.name.c_str(), "' ", mf_name(term.kind), " [");
-    for (int k = 0; k < np; ++k) { if (k) e.append(' '); e.append(p[k]); }
+    Error e = Error::make(what, " '", var.name.c_str(), "' term '", term.name.c_str(), "' ",
+                          mf_name(term.kind), " [");
+    for (int k = 0; k < np; ++k) {
+      if (k) e.append(' ');
+      e.append(p[k]);
+    }
     e.append("] ");
     e.append(bad);
     return e;
@@ -451,32 +633,47 @@ inline Status validate_term(const SystemSpec& s, bool is_output, const VariableS
 inline Status validate(const SystemSpec& s) {
   const int n_in = static_cast<int>(s.inputs.size());
   const int n_out = static_cast<int>(s.outputs.size());
-  if (n_in < 1 || n_in > kMaxInputs) return Error::make("number of inputs is ", n_in, ", must be in [1, ", kMaxInputs, "]");
-  if (n_out < 1 || n_out > kMaxOutputs) return Error::make("number of outputs is ", n_out, ", must be in [1, ", kMaxOutputs, "]");
+  if (n_in < 1 || n_in > kMaxInputs)
+    return Error::make("number of inputs is ", n_in, ", must be in [1, ", kMaxInputs, "]");
+  if (n_out < 1 || n_out > kMaxOutputs)
+    return Error::make("number of outputs is ", n_out, ", must be in [1, ", kMaxOutputs, "]");
   const int n_rules = static_cast<int>(s.rules.size());
-  if (n_rules < 1 || n_rules > kMaxRules) return Error::make("number of rules is ", n_rules, ", must be in [1, ", kMaxRules, "] (FUZZYARM_FUZZY_MAX_RULES)");
+  if (n_rules < 1 || n_rules > kMaxRules)
+    return Error::make("number of rules is ", n_rules, ", must be in [1, ", kMaxRules,
+                       "] (FUZZYARM_FUZZY_MAX_RULES)");
   if (s.integration != Integration::exact) {
     const int lo = s.integration == Integration::matlab ? 2 : 1;
     if (s.resolution < lo || s.resolution > kMaxResolution)
-      return Error::make("resolution is ", s.resolution, ", must be in [", lo, ", ", kMaxResolution, "] for ", name_of(s.integration), " integration");
+      return Error::make("resolution is ", s.resolution, ", must be in [", lo, ", ", kMaxResolution, "] for ",
+                         name_of(s.integration), " integration");
   }
   const bool sugeno = s.type == FisType::sugeno;
   if (sugeno != (s.defuzz == Defuzz::wtaver || s.defuzz == Defuzz::wtsum))
-    return Error::make("defuzzification '", name_of(s.defuzz), "' does not apply to a ", name_of(s.type), " system");
+    return Error::make("defuzzification '", name_of(s.defuzz), "' does not apply to a ", name_of(s.type),
+                       " system");
   if (!sugeno && ((s.implication == Implication::kleene_dienes) != (s.aggregation == Aggregation::min)))
-    return Error::make("implication '", name_of(s.implication), "' with aggregation '", name_of(s.aggregation),
+    return Error::make("implication '", name_of(s.implication), "' with aggregation '",
+                       name_of(s.aggregation),
                        "': Kleene-Dienes implication goes only with min aggregation (the min-max preset)");
   if (!kAllNorms) {
-    const char* extra = static_cast<int>(s.and_op) > static_cast<int>(AndOp::prod) ? name_of(s.and_op)
-                        : static_cast<int>(s.or_op) > static_cast<int>(OrOp::probor) ? name_of(s.or_op)
-                        : !sugeno && static_cast<int>(s.implication) > static_cast<int>(Implication::kleene_dienes) ? name_of(s.implication)
-                        : !sugeno && static_cast<int>(s.aggregation) > static_cast<int>(Aggregation::min) ? name_of(s.aggregation)
-                        : nullptr;
-    if (extra) return Error::make("norm '", extra, "' is not in this build (FUZZYARM_FUZZY_ALL_NORMS=0, the default when FUZZYARM_FUZZY_MAX_RULES <= 64)");
+    const char* extra =
+        static_cast<int>(s.and_op) > static_cast<int>(AndOp::prod)   ? name_of(s.and_op)
+        : static_cast<int>(s.or_op) > static_cast<int>(OrOp::probor) ? name_of(s.or_op)
+        : !sugeno && static_cast<int>(s.implication) > static_cast<int>(Implication::kleene_dienes)
+            ? name_of(s.implication)
+        : !sugeno && static_cast<int>(s.aggregation) > static_cast<int>(Aggregation::min)
+            ? name_of(s.aggregation)
+            : nullptr;
+    if (extra)
+      return Error::make("norm '", extra,
+                         "' is not in this build (FUZZYARM_FUZZY_ALL_NORMS=0, the default when "
+                         "FUZZYARM_FUZZY_MAX_RULES <= 64)");
   }
-  if (!sugeno && s.integration == Integration::exact && s.defuzz != Defuzz::cog && s.aggregation == Aggregation::nilpotent_max)
-    return Error::make("aggregation 'nilpotent_max' with integration 'exact': its jumps depend on pairs of rule outputs, "
-                       "which the exact integrator does not locate; use matlab or midpoint");
+  if (!sugeno && s.integration == Integration::exact && s.defuzz != Defuzz::cog &&
+      s.aggregation == Aggregation::nilpotent_max)
+    return Error::make(
+        "aggregation 'nilpotent_max' with integration 'exact': its jumps depend on pairs of rule outputs, "
+        "which the exact integrator does not locate; use matlab or midpoint");
   int total_in_terms = 0;
   for (int io = 0; io < 2; ++io) {
     const auto& vars = io == 0 ? s.inputs : s.outputs;
@@ -485,40 +682,52 @@ inline Status validate(const SystemSpec& s) {
       const VariableSpec& var = vars[v];
       if (var.name.empty()) return Error::make(what, " ", static_cast<int>(v + 1), " has an empty name");
       for (std::size_t u = 0; u < v; ++u)
-        if (vars[u].name == var.name) return Error::make(what, " name '", var.name.c_str(), "' is used twice");
+        if (vars[u].name == var.name)
+          return Error::make(what, " name '", var.name.c_str(), "' is used twice");
       if (!std::isfinite(var.min) || !std::isfinite(var.max) || !(var.min < var.max))
-        return Error::make(what, " '", var.name.c_str(), "' has range [", var.min, ", ", var.max, "]: need finite min < max");
+        return Error::make(what, " '", var.name.c_str(), "' has range [", var.min, ", ", var.max,
+                           "]: need finite min < max");
       if (std::fabs(var.min) > kMaxMagnitude || std::fabs(var.max) > kMaxMagnitude)
         return Error::make(what, " '", var.name.c_str(), "' has range [", var.min, ", ", var.max,
                            "]: its arithmetic would overflow; bounds must have magnitude <= ", kMaxMagnitude);
       const int nt = static_cast<int>(var.terms.size());
-      if (nt < 1 || nt > kMaxTerms) return Error::make(what, " '", var.name.c_str(), "' has ", nt, " terms, must be in [1, ", kMaxTerms, "]");
+      if (nt < 1 || nt > kMaxTerms)
+        return Error::make(what, " '", var.name.c_str(), "' has ", nt, " terms, must be in [1, ", kMaxTerms,
+                           "]");
       if (io == 0) total_in_terms += nt;
       if (io == 1 && !std::isnan(var.default_value) && !std::isfinite(var.default_value))
-        return Error::make("output '", var.name.c_str(), "' default value is ", var.default_value, ", must be finite (or NaN for mid-range)");
+        return Error::make("output '", var.name.c_str(), "' default value is ", var.default_value,
+                           ", must be finite (or NaN for mid-range)");
       for (int t = 0; t < nt; ++t) {
         const TermSpec& term = var.terms[t];
-        if (term.name.empty()) return Error::make(what, " '", var.name.c_str(), "' term ", t + 1, " has an empty name");
+        if (term.name.empty())
+          return Error::make(what, " '", var.name.c_str(), "' term ", t + 1, " has an empty name");
         for (int u = 0; u < t; ++u)
           if (var.terms[u].name == term.name)
-            return Error::make(what, " '", var.name.c_str(), "' has term name '", term.name.c_str(), "' twice");
+            return Error::make(what, " '", var.name.c_str(), "' has term name '", term.name.c_str(),
+                               "' twice");
         if (Status st = validate_term(s, io == 1, var, term); !st) return st;
       }
     }
   }
   if (total_in_terms > kMaxInputTerms)
-    return Error::make("inputs have ", total_in_terms, " terms in all, limit is ", kMaxInputTerms, " (FUZZYARM_FUZZY_MAX_INPUT_TERMS)");
+    return Error::make("inputs have ", total_in_terms, " terms in all, limit is ", kMaxInputTerms,
+                       " (FUZZYARM_FUZZY_MAX_INPUT_TERMS)");
   for (int r = 0; r < n_rules; ++r) {
     const RuleSpec& rule = s.rules[r];
     if (static_cast<int>(rule.antecedent.size()) != n_in)
-      return Error::make("rule ", r + 1, " has ", static_cast<int>(rule.antecedent.size()), " antecedent entries, needs ", n_in);
+      return Error::make("rule ", r + 1, " has ", static_cast<int>(rule.antecedent.size()),
+                         " antecedent entries, needs ", n_in);
     if (static_cast<int>(rule.consequent.size()) != n_out)
-      return Error::make("rule ", r + 1, " has ", static_cast<int>(rule.consequent.size()), " consequent entries, needs ", n_out);
+      return Error::make("rule ", r + 1, " has ", static_cast<int>(rule.consequent.size()),
+                         " consequent entries, needs ", n_out);
     bool any = false;
     for (int i = 0; i < n_in; ++i) {
       const int k = rule.antecedent[i];
       const int nt = static_cast<int>(s.inputs[i].terms.size());
-      if (k < -nt || k > nt) return Error::make("rule ", r + 1, " input '", s.inputs[i].name.c_str(), "' term index ", k, " is out of range [-", nt, ", ", nt, "]");
+      if (k < -nt || k > nt)
+        return Error::make("rule ", r + 1, " input '", s.inputs[i].name.c_str(), "' term index ", k,
+                           " is out of range [-", nt, ", ", nt, "]");
       any = any || k != 0;
     }
     if (!any) return Error::make("rule ", r + 1, " has no antecedent (all input indices are 0)");
@@ -526,8 +735,12 @@ inline Status validate(const SystemSpec& s) {
     for (int o = 0; o < n_out; ++o) {
       const int k = rule.consequent[o];
       const int nt = static_cast<int>(s.outputs[o].terms.size());
-      if (k < -nt || k > nt) return Error::make("rule ", r + 1, " output '", s.outputs[o].name.c_str(), "' term index ", k, " is out of range [-", nt, ", ", nt, "]");
-      if (k < 0 && sugeno) return Error::make("rule ", r + 1, " negates Sugeno output '", s.outputs[o].name.c_str(), "' (index ", k, ")");
+      if (k < -nt || k > nt)
+        return Error::make("rule ", r + 1, " output '", s.outputs[o].name.c_str(), "' term index ", k,
+                           " is out of range [-", nt, ", ", nt, "]");
+      if (k < 0 && sugeno)
+        return Error::make("rule ", r + 1, " negates Sugeno output '", s.outputs[o].name.c_str(), "' (index ",
+                           k, ")");
       any = any || k != 0;
     }
     if (!any) return Error::make("rule ", r + 1, " has no consequent (all output indices are 0)");

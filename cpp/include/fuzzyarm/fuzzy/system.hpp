@@ -5,8 +5,8 @@
 #pragma once
 
 #include <cmath>
-#include <limits>
 #include <cstdint>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -34,11 +34,19 @@ class System {
   System(const System& o) : spec_(o.spec_), t_(o.t_), view_(o.view_) { rebind(); }
   System(System&& o) noexcept : spec_(std::move(o.spec_)), t_(std::move(o.t_)), view_(o.view_) { rebind(); }
   System& operator=(const System& o) {
-    if (this != &o) { spec_ = o.spec_; t_ = o.t_; view_ = o.view_; rebind(); }
+    if (this != &o) {
+      spec_ = o.spec_;
+      t_ = o.t_;
+      view_ = o.view_;
+      rebind();
+    }
     return *this;
   }
   System& operator=(System&& o) noexcept {
-    spec_ = std::move(o.spec_); t_ = std::move(o.t_); view_ = o.view_; rebind();
+    spec_ = std::move(o.spec_);
+    t_ = std::move(o.t_);
+    view_ = o.view_;
+    rebind();
     return *this;
   }
 
@@ -54,10 +62,13 @@ class System {
 
   // The same system for another scalar type (recompiled from the spec: configuration time).
   template <class T>
-  Result<System<T>> cast() const { return compile<T>(spec_); }
+  Result<System<T>> cast() const {
+    return compile<T>(spec_);
+  }
 
  private:
-  template <class T> friend Result<System<T>> compile(const SystemSpec& spec);
+  template <class T>
+  friend Result<System<T>> compile(const SystemSpec& spec);
   struct Tables {
     std::vector<VariableTable<S>> inputs, outputs;
     std::vector<TermTable<S>> in_terms, out_terms;
@@ -67,7 +78,10 @@ class System {
     std::vector<std::uint64_t> masks;
   };
   System() = default;
-  template <class V> static const typename V::value_type* ptr(const V& v) noexcept { return v.empty() ? nullptr : v.data(); }
+  template <class V>
+  static const typename V::value_type* ptr(const V& v) noexcept {
+    return v.empty() ? nullptr : v.data();
+  }
   void rebind() noexcept {
     view_.inputs = ptr(t_.inputs);
     view_.outputs = ptr(t_.outputs);
@@ -91,38 +105,52 @@ namespace detail {
 // Fixed point: everything must fit Q16.16 and the int64 centroid sums must not overflow.
 inline Status check_fixed(const SystemSpec& s) {
   constexpr double kLim = 30000.0;
-  const double fmax = (s.aggregation == Aggregation::sum || s.defuzz == Defuzz::cog) ? static_cast<double>(s.rules.size()) : 1.0;
+  const double fmax = (s.aggregation == Aggregation::sum || s.defuzz == Defuzz::cog)
+                          ? static_cast<double>(s.rules.size())
+                          : 1.0;
   if (s.integration == Integration::exact)
     return Error::make("integration 'exact' is not available for fixed point: use 'matlab' or 'midpoint'");
   // Einstein and Hamacher norms divide per sample: not exact in Q16.16, so not offered there.
   auto divides = [](int k) { return k == 4 || k == 5; };
   const bool mamdani = s.type == FisType::mamdani;
-  const char* bad = divides(static_cast<int>(s.and_op)) ? name_of(s.and_op)
-                    : divides(static_cast<int>(s.or_op)) ? name_of(s.or_op)
-                    : (mamdani && (s.implication == Implication::einstein_prod || s.implication == Implication::hamacher_prod)) ? name_of(s.implication)
-                    : (mamdani && (s.aggregation == Aggregation::einstein_sum || s.aggregation == Aggregation::hamacher_sum)) ? name_of(s.aggregation)
-                    : nullptr;
-  if (bad) return Error::make("norm '", bad, "' divides per sample and is not available for fixed point: use double or float");
+  const char* bad =
+      divides(static_cast<int>(s.and_op))  ? name_of(s.and_op)
+      : divides(static_cast<int>(s.or_op)) ? name_of(s.or_op)
+      : (mamdani &&
+         (s.implication == Implication::einstein_prod || s.implication == Implication::hamacher_prod))
+          ? name_of(s.implication)
+      : (mamdani &&
+         (s.aggregation == Aggregation::einstein_sum || s.aggregation == Aggregation::hamacher_sum))
+          ? name_of(s.aggregation)
+          : nullptr;
+  if (bad)
+    return Error::make("norm '", bad,
+                       "' divides per sample and is not available for fixed point: use double or float");
   for (int io = 0; io < 2; ++io) {
     const auto& vars = io == 0 ? s.inputs : s.outputs;
     for (const VariableSpec& v : vars) {
       if (std::fabs(v.min) > kLim || std::fabs(v.max) > kLim)
-        return Error::make("variable '", v.name.c_str(), "' range [", v.min, ", ", v.max, "] exceeds fixed-point limit ", kLim);
+        return Error::make("variable '", v.name.c_str(), "' range [", v.min, ", ", v.max,
+                           "] exceeds fixed-point limit ", kLim);
       const double xmax = std::fmax(std::fabs(v.min), std::fabs(v.max));
       if (io == 1 && s.type == FisType::mamdani && xmax * fmax * s.resolution >= 2147483648.0)
-        return Error::make("output '", v.name.c_str(), "': |range| * resolution * max set height = ", xmax * fmax * s.resolution,
+        return Error::make("output '", v.name.c_str(),
+                           "': |range| * resolution * max set height = ", xmax * fmax * s.resolution,
                            " overflows the fixed-point centroid sums (limit 2^31)");
       for (const TermSpec& t : v.terms) {
         if (io == 0 && !mf_piecewise_linear(t.kind))
           return Error::make("input '", v.name.c_str(), "' term '", t.name.c_str(), "' is ", mf_name(t.kind),
                              ": fixed point supports only trimf/trapmf inputs");
         for (double p : t.params)
-          if (std::fabs(p) > kLim) return Error::make("term '", t.name.c_str(), "' parameter ", p, " exceeds fixed-point limit ", kLim);
+          if (std::fabs(p) > kLim)
+            return Error::make("term '", t.name.c_str(), "' parameter ", p, " exceeds fixed-point limit ",
+                               kLim);
         if (io == 0) {
           const double* p = t.params.data();
           const double e0 = p[1] - p[0], e1 = t.kind == Mf::trimf ? p[2] - p[1] : p[3] - p[2];
           if ((e0 > 0 && e0 < 1.0 / 16384) || (e1 > 0 && e1 < 1.0 / 16384))
-            return Error::make("input '", v.name.c_str(), "' term '", t.name.c_str(), "' has an edge narrower than 1/16384 (fixed point)");
+            return Error::make("input '", v.name.c_str(), "' term '", t.name.c_str(),
+                               "' has an edge narrower than 1/16384 (fixed point)");
         }
       }
     }
@@ -136,10 +164,13 @@ inline Status check_magnitude(const SystemSpec& s, double limit) {
   for (int io = 0; io < 2; ++io)
     for (const VariableSpec& v : io == 0 ? s.inputs : s.outputs) {
       if (std::fabs(v.min) > limit || std::fabs(v.max) > limit)
-        return Error::make("variable '", v.name.c_str(), "' range [", v.min, ", ", v.max, "] overflows this scalar type (limit ", limit, ")");
+        return Error::make("variable '", v.name.c_str(), "' range [", v.min, ", ", v.max,
+                           "] overflows this scalar type (limit ", limit, ")");
       for (const TermSpec& t : v.terms)
         for (double p : t.params)
-          if (std::fabs(p) > limit) return Error::make("term '", t.name.c_str(), "' parameter ", p, " overflows this scalar type (limit ", limit, ")");
+          if (std::fabs(p) > limit)
+            return Error::make("term '", t.name.c_str(), "' parameter ", p,
+                               " overflows this scalar type (limit ", limit, ")");
     }
   return Status::success();
 }
@@ -152,7 +183,9 @@ Result<System<S>> compile(const SystemSpec& spec) {
   if constexpr (!A::kFloating) {
     if (Status st = detail::check_fixed(spec); !st) return st.error();
   } else {
-    if (Status st = detail::check_magnitude(spec, std::sqrt(static_cast<double>(std::numeric_limits<S>::max())) * 1e-4); !st)
+    if (Status st = detail::check_magnitude(
+            spec, std::sqrt(static_cast<double>(std::numeric_limits<S>::max())) * 1e-4);
+        !st)
       return st.error();
   }
   const int n_in = static_cast<int>(spec.inputs.size()), n_out = static_cast<int>(spec.outputs.size());
@@ -161,15 +194,19 @@ Result<System<S>> compile(const SystemSpec& spec) {
   const bool sampled = mamdani && spec.integration != Integration::exact;
   const int N = sampled ? spec.resolution : 0;
   if (mamdani && spec.integration == Integration::exact) {
-    const bool merge = (spec.aggregation == Aggregation::max || spec.aggregation == Aggregation::min) && spec.defuzz != Defuzz::cog;
+    const bool merge = (spec.aggregation == Aggregation::max || spec.aggregation == Aggregation::min) &&
+                       spec.defuzz != Defuzz::cog;
     for (int o = 0; o < n_out; ++o) {
       int pieces = 0;
-      if (merge) pieces = 2 * static_cast<int>(spec.outputs[o].terms.size());
-      else for (const RuleSpec& r : spec.rules) pieces += r.consequent[o] != 0;
+      if (merge)
+        pieces = 2 * static_cast<int>(spec.outputs[o].terms.size());
+      else
+        for (const RuleSpec& r : spec.rules) pieces += r.consequent[o] != 0;
       const int need = 2 + 10 * pieces;
       if (need > kMaxBreakpoints)
         return Error::make("exact integration of output '", spec.outputs[o].name.c_str(), "' may need ", need,
-                           " breakpoints, limit is ", kMaxBreakpoints, " (FUZZYARM_FUZZY_MAX_BREAKPOINTS): use matlab/midpoint or max aggregation");
+                           " breakpoints, limit is ", kMaxBreakpoints,
+                           " (FUZZYARM_FUZZY_MAX_BREAKPOINTS): use matlab/midpoint or max aggregation");
     }
   }
   System<S> sys;
@@ -252,8 +289,10 @@ Result<System<S>> compile(const SystemSpec& spec) {
       for (std::size_t k = 0; k < spec.outputs[o].terms.size(); ++k) {
         const TermSpec& ts = spec.outputs[o].terms[k];
         S* c = &t.coefs[static_cast<std::size_t>(t.outputs[o].first_term + k) * (n_in + 1)];
-        if (ts.kind == Mf::constant) c[n_in] = conv(ts.params[0]);
-        else for (int j = 0; j <= n_in; ++j) c[j] = conv(ts.params[j]);
+        if (ts.kind == Mf::constant)
+          c[n_in] = conv(ts.params[0]);
+        else
+          for (int j = 0; j <= n_in; ++j) c[j] = conv(ts.params[j]);
       }
   }
   const int W = (n_rules + 63) / 64;
@@ -270,8 +309,10 @@ Result<System<S>> compile(const SystemSpec& spec) {
     for (int i = 0; i < n_in; ++i) {
       const std::size_t base = static_cast<std::size_t>(i + t.inputs[i].first_term) * W;
       const int a = rs.antecedent[i];
-      if (always || a == 0) t.masks[base + r / 64] |= bit;
-      else t.masks[base + static_cast<std::size_t>(a) * W + r / 64] |= bit;
+      if (always || a == 0)
+        t.masks[base + r / 64] |= bit;
+      else
+        t.masks[base + static_cast<std::size_t>(a) * W + r / 64] |= bit;
     }
   }
   SystemView<S>& v = sys.view_;
@@ -351,13 +392,21 @@ inline SystemSpec single_input_rule_base_spec(const BuiltinOptions& opt = {}) {
 }
 
 template <class S>
-Result<System<S>> pd_rule_base(const BuiltinOptions& opt) { return compile<S>(pd_rule_base_spec(opt)); }
+Result<System<S>> pd_rule_base(const BuiltinOptions& opt) {
+  return compile<S>(pd_rule_base_spec(opt));
+}
 template <class S>
-Result<System<S>> single_input_rule_base(const BuiltinOptions& opt) { return compile<S>(single_input_rule_base_spec(opt)); }
+Result<System<S>> single_input_rule_base(const BuiltinOptions& opt) {
+  return compile<S>(single_input_rule_base_spec(opt));
+}
 // Default options (max-min, COA, matlab N = 101): always valid for double, float and Fixed.
 template <class S>
-System<S> pd_rule_base() { return std::move(pd_rule_base<S>(BuiltinOptions{}).value()); }
+System<S> pd_rule_base() {
+  return std::move(pd_rule_base<S>(BuiltinOptions{}).value());
+}
 template <class S>
-System<S> single_input_rule_base() { return std::move(single_input_rule_base<S>(BuiltinOptions{}).value()); }
+System<S> single_input_rule_base() {
+  return std::move(single_input_rule_base<S>(BuiltinOptions{}).value());
+}
 
 }  // namespace fuzzyarm::fuzzy

@@ -87,7 +87,8 @@ class Arm {
   // A general standard-DH chain. gravity_in_base is the gravitational acceleration vector in the
   // base frame (e.g. (0, 0, -9.81)).
   static Result<Arm> serial_chain(const DHTable& dh, const Links& links, const Vector3& gravity_in_base,
-                                  const Vector& torque_limits, const Frictions& friction = Frictions{}) noexcept {
+                                  const Vector& torque_limits,
+                                  const Frictions& friction = Frictions{}) noexcept {
     Arm arm(dh, links, gravity_in_base, torque_limits, friction);
     const Status s = arm.validate();
     if (!s) return s.error();
@@ -179,14 +180,22 @@ class Arm {
       links[i].mass = T(links_[i].mass);
       links[i].com = links_[i].com.template cast<T>();
       links[i].inertia = links_[i].inertia.template cast<T>();
-      fr[i] = JointFriction<T>{T(friction_[i].viscous), T(friction_[i].coulomb), T(friction_[i].velocity_scale)};
+      fr[i] =
+          JointFriction<T>{T(friction_[i].viscous), T(friction_[i].coulomb), T(friction_[i].velocity_scale)};
     }
     Arm<N, T> out(dh, links, gravity_.template cast<T>(), torque_limits_.template cast<T>(), fr);
     out.closed_ = closed_;
     const TwoLinkParameters<S>& p = two_link_;
     TwoLinkParameters<T>& c = out.two_link_;
-    c.m1 = T(p.m1); c.m2 = T(p.m2); c.l1 = T(p.l1); c.l2 = T(p.l2);
-    c.lc1 = T(p.lc1); c.lc2 = T(p.lc2); c.I1 = T(p.I1); c.I2 = T(p.I2); c.g = T(p.g);
+    c.m1 = T(p.m1);
+    c.m2 = T(p.m2);
+    c.l1 = T(p.l1);
+    c.l2 = T(p.l2);
+    c.lc1 = T(p.lc1);
+    c.lc2 = T(p.lc2);
+    c.I1 = T(p.I1);
+    c.I2 = T(p.I2);
+    c.g = T(p.g);
     c.torque_limits = p.torque_limits.template cast<T>();
     for (int i = 0; i < 2; ++i)
       c.friction[i] = JointFriction<T>{T(p.friction[i].viscous), T(p.friction[i].coulomb),
@@ -238,7 +247,8 @@ class Arm {
   // tau = M(q) qdd + N(q, qd), eq. 1 (friction included).
   Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd) const noexcept {
     if constexpr (N == 2) {
-      if (closed_) return closed_mass_matrix(q) * qdd + closed_coriolis(q, qd) + closed_gravity(q) + friction(qd);
+      if (closed_)
+        return closed_mass_matrix(q) * qdd + closed_coriolis(q, qd) + closed_gravity(q) + friction(qd);
     }
     return rnea(q, qd, qdd, -gravity_) + friction(qd);
   }
@@ -482,13 +492,18 @@ class Arm {
   // Each term is written once, as scalars from the sines and cosines it needs, so that forward
   // dynamics can share one sin/cos per joint among M, C and G (scalars, not Eigen temporaries:
   // packing them into 2-vectors made forward dynamics 27 ns instead of 14 ns per call here).
-  struct ClosedMass { S m11, m12, m22; };
+  struct ClosedMass {
+    S m11, m12, m22;
+  };
   ClosedMass closed_mass_at(S c2) const noexcept {
     const TwoLinkParameters<S>& p = two_link_;
-    return {p.m1 * p.lc1 * p.lc1 + p.m2 * (p.l1 * p.l1 + p.lc2 * p.lc2 + S(2) * p.l1 * p.lc2 * c2) + p.I1 + p.I2,
-            p.m2 * (p.lc2 * p.lc2 + p.l1 * p.lc2 * c2) + p.I2, p.m2 * p.lc2 * p.lc2 + p.I2};
+    return {
+        p.m1 * p.lc1 * p.lc1 + p.m2 * (p.l1 * p.l1 + p.lc2 * p.lc2 + S(2) * p.l1 * p.lc2 * c2) + p.I1 + p.I2,
+        p.m2 * (p.lc2 * p.lc2 + p.l1 * p.lc2 * c2) + p.I2, p.m2 * p.lc2 * p.lc2 + p.I2};
   }
-  struct JointPair { S j1, j2; };  // a torque per joint
+  struct JointPair {
+    S j1, j2;
+  };  // a torque per joint
   // B(q)[qd qd] + C(q)[qd^2] with h = m2 l1 lc2 sin q2: B = (-2h, 0)^T, C = [[0, -h], [h, 0]].
   JointPair closed_coriolis_at(S s2, const Vector& qd) const noexcept {
     const S h = two_link_.m2 * two_link_.l1 * two_link_.lc2 * s2;
@@ -563,10 +578,11 @@ class Arm {
     const char* names[] = {"m1", "m2", "l1", "l2", "lc1", "lc2", "I1", "I2", "g"};
     const S values[] = {p.m1, p.m2, p.l1, p.l2, p.lc1, p.lc2, p.I1, p.I2, p.g};
     for (int i = 0; i < 9; ++i) {
-      if (!detail::finite(values[i])) return Error::make("two_link: ", names[i], " is ", values[i], "; must be finite");
+      if (!detail::finite(values[i]))
+        return Error::make("two_link: ", names[i], " is ", values[i], "; must be finite");
       if (!(std::abs(static_cast<double>(values[i])) <= kMaxMagnitude))
-        return Error::make("two_link: ", names[i], " is ", values[i], "; its magnitude must be at most ", kMaxMagnitude,
-                           " (larger values overflow the dynamics)");
+        return Error::make("two_link: ", names[i], " is ", values[i], "; its magnitude must be at most ",
+                           kMaxMagnitude, " (larger values overflow the dynamics)");
     }
     if (p.m1 < S(0)) return Error::make("two_link: m1 is ", p.m1, " kg; must be >= 0");
     if (p.m2 < S(0)) return Error::make("two_link: m2 is ", p.m2, " kg; must be >= 0");
@@ -576,9 +592,11 @@ class Arm {
     if (!(p.l2 > S(0))) return Error::make("two_link: l2 is ", p.l2, " m; must be > 0");
     // det M >= (m1 lc1^2 + I1) M22 > 0 for every q iff both factors are positive.
     if (!(p.m1 * p.lc1 * p.lc1 + p.I1 > S(0)))
-      return Error::make("two_link: m1*lc1^2 + I1 is ", p.m1 * p.lc1 * p.lc1 + p.I1, "; must be > 0 (M(q) singular)");
+      return Error::make("two_link: m1*lc1^2 + I1 is ", p.m1 * p.lc1 * p.lc1 + p.I1,
+                         "; must be > 0 (M(q) singular)");
     if (!(p.m2 * p.lc2 * p.lc2 + p.I2 > S(0)))
-      return Error::make("two_link: m2*lc2^2 + I2 is ", p.m2 * p.lc2 * p.lc2 + p.I2, "; must be > 0 (M(q) singular)");
+      return Error::make("two_link: m2*lc2^2 + I2 is ", p.m2 * p.lc2 * p.lc2 + p.I2,
+                         "; must be > 0 (M(q) singular)");
     return Status::success();
   }
 
@@ -586,12 +604,14 @@ class Arm {
     for (int i = 0; i < N; ++i) {
       const DHParameters<S>& r = dh_[i];
       const int k = i + 1;
-      if (!detail::finite(r.theta_offset)) return Error::make("dh row ", k, " theta_offset is ", r.theta_offset);
+      if (!detail::finite(r.theta_offset))
+        return Error::make("dh row ", k, " theta_offset is ", r.theta_offset);
       if (!detail::finite(r.d)) return Error::make("dh row ", k, " d is ", r.d);
       if (!detail::finite(r.a)) return Error::make("dh row ", k, " a is ", r.a);
       if (!detail::finite(r.alpha)) return Error::make("dh row ", k, " alpha is ", r.alpha);
       if (r.type != JointType::Revolute && r.type != JointType::Prismatic)
-        return Error::make("dh row ", k, " type is ", static_cast<int>(r.type), "; must be Revolute or Prismatic");
+        return Error::make("dh row ", k, " type is ", static_cast<int>(r.type),
+                           "; must be Revolute or Prismatic");
     }
     for (int i = 0; i < N; ++i) {
       const LinkInertia<S>& l = links_[i];
@@ -610,26 +630,30 @@ class Arm {
       for (int r = 0; r < 3; ++r)
         for (int c = r + 1; c < 3; ++c)
           if (abs(l.inertia(r, c) - l.inertia(c, r)) > tol)
-            return Error::make("link ", k, " inertia is not symmetric: [", r, "][", c, "] = ", l.inertia(r, c),
-                               " but [", c, "][", r, "] = ", l.inertia(c, r));
+            return Error::make("link ", k, " inertia is not symmetric: [", r, "][", c,
+                               "] = ", l.inertia(r, c), " but [", c, "][", r, "] = ", l.inertia(c, r));
       // Positive semidefinite (not strictly definite): point masses and Corke's PUMA link 1
       // (mass 0, only the joint-axis inertia) are legitimate.
       const Eigen::SelfAdjointEigenSolver<Matrix3> eig(l.inertia, Eigen::EigenvaluesOnly);
       const S lowest = eig.eigenvalues()[0];
       if (lowest < -tol)
-        return Error::make("link ", k, " inertia is not positive semidefinite: smallest eigenvalue ", lowest, " kg m^2");
+        return Error::make("link ", k, " inertia is not positive semidefinite: smallest eigenvalue ", lowest,
+                           " kg m^2");
     }
     for (int c = 0; c < 3; ++c)
       if (!detail::finite(gravity_[c])) return Error::make("gravity[", c, "] is ", gravity_[c]);
     for (int i = 0; i < N; ++i)
       if (!detail::finite(torque_limits_[i]) || !(torque_limits_[i] > S(0)))
-        return Error::make("torque limit of joint ", i + 1, " is ", torque_limits_[i], "; must be finite and > 0");
+        return Error::make("torque limit of joint ", i + 1, " is ", torque_limits_[i],
+                           "; must be finite and > 0");
     for (int i = 0; i < N; ++i) {
       const JointFriction<S>& fr = friction_[i];
       if (!detail::finite(fr.viscous) || fr.viscous < S(0))
-        return Error::make("friction of joint ", i + 1, ": viscous is ", fr.viscous, "; must be finite and >= 0");
+        return Error::make("friction of joint ", i + 1, ": viscous is ", fr.viscous,
+                           "; must be finite and >= 0");
       if (!detail::finite(fr.coulomb) || fr.coulomb < S(0))
-        return Error::make("friction of joint ", i + 1, ": coulomb is ", fr.coulomb, "; must be finite and >= 0");
+        return Error::make("friction of joint ", i + 1, ": coulomb is ", fr.coulomb,
+                           "; must be finite and >= 0");
       if (!detail::finite(fr.velocity_scale) || !(fr.velocity_scale > S(0)))
         return Error::make("friction of joint ", i + 1, ": velocity_scale is ", fr.velocity_scale,
                            "; must be finite and > 0");
@@ -665,7 +689,8 @@ class Arm {
         if (big(v)) return say("a parameter of dh row ", i + 1, v);
       const LinkInertia<S>& l = links_[i];
       if (big(l.mass)) return say("the mass of link ", i + 1, l.mass);
-      if (big(l.com.cwiseAbs().maxCoeff())) return say("a com coordinate of link ", i + 1, l.com.cwiseAbs().maxCoeff());
+      if (big(l.com.cwiseAbs().maxCoeff()))
+        return say("a com coordinate of link ", i + 1, l.com.cwiseAbs().maxCoeff());
       if (big(l.inertia.cwiseAbs().maxCoeff()))
         return say("an inertia element of link ", i + 1, l.inertia.cwiseAbs().maxCoeff());
       if (big(torque_limits_[i])) return say("the torque limit of joint ", i + 1, torque_limits_[i]);

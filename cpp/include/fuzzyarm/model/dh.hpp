@@ -41,9 +41,7 @@ inline Eigen::Matrix<S, 3, 3> dh_rotation(S theta, S alpha) noexcept {
   using std::sin;
   const S ct = cos(theta), st = sin(theta), ca = cos(alpha), sa = sin(alpha);
   Eigen::Matrix<S, 3, 3> r;
-  r << ct, -st * ca, st * sa,
-       st, ct * ca, -ct * sa,
-       S(0), sa, ca;
+  r << ct, -st * ca, st * sa, st, ct * ca, -ct * sa, S(0), sa, ca;
   return r;
 }
 

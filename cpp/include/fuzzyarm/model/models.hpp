@@ -39,8 +39,8 @@ template <class S = double>
 Result<Arm<2, S>> pelican_chain() noexcept {
   const Result<Arm<2, S>> closed = pelican<S>();
   if (!closed) return closed.error();
-  return Arm<2, S>::serial_chain(closed->dh(), closed->links(), closed->gravity_vector(), closed->torque_limits(),
-                                 closed->joint_friction());
+  return Arm<2, S>::serial_chain(closed->dh(), closed->links(), closed->gravity_vector(),
+                                 closed->torque_limits(), closed->joint_friction());
 }
 
 // Unimation PUMA 560, standard DH, as tabulated in P. Corke's Robotics Toolbox for MATLAB,
@@ -66,13 +66,19 @@ Result<Arm<6, S>> puma560() noexcept {
   dh[4] = DHParameters<S>{S(0), S(0), S(0), -pi / S(2), JointType::Revolute};
   dh[5] = DHParameters<S>{S(0), S(0), S(0), S(0), JointType::Revolute};
   const S mass[6] = {S(0), S(17.4), S(4.8), S(0.82), S(0.34), S(0.09)};
-  const S com[6][3] = {{S(0), S(0), S(0)},        {S(-0.3638), S(0.006), S(0.2275)},
-                       {S(-0.0203), S(-0.0141), S(0.070)}, {S(0), S(0.019), S(0)},
-                       {S(0), S(0), S(0)},        {S(0), S(0), S(0.032)}};
+  const S com[6][3] = {{S(0), S(0), S(0)},
+                       {S(-0.3638), S(0.006), S(0.2275)},
+                       {S(-0.0203), S(-0.0141), S(0.070)},
+                       {S(0), S(0.019), S(0)},
+                       {S(0), S(0), S(0)},
+                       {S(0), S(0), S(0.032)}};
   // Principal moments Ixx, Iyy, Izz about the centre of mass (products of inertia are zero).
-  const S inertia[6][3] = {{S(0), S(0.35), S(0)},           {S(0.13), S(0.524), S(0.539)},
-                           {S(0.066), S(0.086), S(0.0125)}, {S(1.8e-3), S(1.3e-3), S(1.8e-3)},
-                           {S(0.3e-3), S(0.4e-3), S(0.3e-3)}, {S(0.15e-3), S(0.15e-3), S(0.04e-3)}};
+  const S inertia[6][3] = {{S(0), S(0.35), S(0)},
+                           {S(0.13), S(0.524), S(0.539)},
+                           {S(0.066), S(0.086), S(0.0125)},
+                           {S(1.8e-3), S(1.3e-3), S(1.8e-3)},
+                           {S(0.3e-3), S(0.4e-3), S(0.3e-3)},
+                           {S(0.15e-3), S(0.15e-3), S(0.04e-3)}};
   typename A::Links links;
   for (int i = 0; i < 6; ++i) {
     links[i].mass = mass[i];

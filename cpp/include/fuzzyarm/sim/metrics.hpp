@@ -148,10 +148,11 @@ Status validate(const TrajectoryView<S>& v) noexcept {
   if (v.dof < 1) return Error::make("need at least 1 joint, got dof = ", v.dof);
   if (!v.t || !v.q.data || !v.q_ref.data) return Error::make("t, q and q_ref must be given");
   for (std::size_t k = 0; k < v.n; ++k) {
-    if (!std::isfinite(double(v.t[k]))) return Error::make("t[", k, "] is ", double(v.t[k]), "; it must be finite");
+    if (!std::isfinite(double(v.t[k])))
+      return Error::make("t[", k, "] is ", double(v.t[k]), "; it must be finite");
     if (k > 0 && !(v.t[k] > v.t[k - 1]))
-      return Error::make("t[", k, "] = ", double(v.t[k]), " is not greater than t[", k - 1, "] = ",
-                         double(v.t[k - 1]), "; times must be strictly increasing");
+      return Error::make("t[", k, "] = ", double(v.t[k]), " is not greater than t[", k - 1,
+                         "] = ", double(v.t[k - 1]), "; times must be strictly increasing");
     for (int j = 0; j < v.dof; ++j) {
       if (!std::isfinite(double(v.q(k, j)))) return Error::make("q[", k, "][", j, "] is ", double(v.q(k, j)));
       if (!std::isfinite(double(v.q_ref(k, j))))
@@ -332,14 +333,16 @@ struct StepMetrics {
 // Convenience for fixed N with Eigen column-major (n x N) matrices; q_ref may be one row.
 template <int N, class S, class Derived1, class Derived2, class Derived3>
 Result<StepMetrics<N, S>> step_metrics(const Eigen::Matrix<S, Eigen::Dynamic, 1>& t,
-                                       const Eigen::MatrixBase<Derived1>& q, const Eigen::MatrixBase<Derived2>& q_ref,
+                                       const Eigen::MatrixBase<Derived1>& q,
+                                       const Eigen::MatrixBase<Derived2>& q_ref,
                                        const Eigen::MatrixBase<Derived3>& tau,
                                        const StepMetricsOptions& o = StepMetricsOptions{}) noexcept {
   const std::size_t n = static_cast<std::size_t>(t.size());
   if (q.rows() != t.size() || q.cols() != N)
     return Error::make("q is ", q.rows(), " x ", q.cols(), "; expected ", t.size(), " x ", N);
   if (!(q_ref.rows() == t.size() || q_ref.rows() == 1) || q_ref.cols() != N)
-    return Error::make("q_ref is ", q_ref.rows(), " x ", q_ref.cols(), "; expected ", t.size(), " x ", N, " or 1 x ", N);
+    return Error::make("q_ref is ", q_ref.rows(), " x ", q_ref.cols(), "; expected ", t.size(), " x ", N,
+                       " or 1 x ", N);
   if (tau.size() != 0 && (tau.rows() != t.size() || tau.cols() != N))
     return Error::make("tau is ", tau.rows(), " x ", tau.cols(), "; expected ", t.size(), " x ", N);
   TrajectoryView<S> v;
@@ -347,7 +350,8 @@ Result<StepMetrics<N, S>> step_metrics(const Eigen::Matrix<S, Eigen::Dynamic, 1>
   v.n = n;
   v.dof = N;
   v.q = {q.derived().data(), q.derived().rowStride(), q.derived().colStride()};
-  v.q_ref = {q_ref.derived().data(), q_ref.rows() == 1 ? 0 : q_ref.derived().rowStride(), q_ref.derived().colStride()};
+  v.q_ref = {q_ref.derived().data(), q_ref.rows() == 1 ? 0 : q_ref.derived().rowStride(),
+             q_ref.derived().colStride()};
   if (tau.size() != 0) v.tau = {tau.derived().data(), tau.derived().rowStride(), tau.derived().colStride()};
   StepMetrics<N, S> out;
   if (auto s = compute_step_metrics(v, o, out.joint, &out.overall); !s) return s.error();

@@ -141,7 +141,8 @@ class Pcg64 {
 // Holds the second variate of each accepted pair; reseed() discards it.
 class NormalSource {
  public:
-  explicit NormalSource(std::uint64_t seed = 0, std::uint64_t stream = 0, std::uint64_t substream = 0) noexcept
+  explicit NormalSource(std::uint64_t seed = 0, std::uint64_t stream = 0,
+                        std::uint64_t substream = 0) noexcept
       : rng_(seed, stream, substream) {}
 
   void reseed(std::uint64_t seed, std::uint64_t stream = 0, std::uint64_t substream = 0) noexcept {

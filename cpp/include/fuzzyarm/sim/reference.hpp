@@ -94,7 +94,8 @@ inline Status validate_sinusoid(int joint, double offset, double amplitude, doub
   if (auto s = detail::check_finite("sinusoid offset", joint, offset); !s) return s;
   if (auto s = detail::check_finite("sinusoid amplitude", joint, amplitude); !s) return s;
   if (!(std::isfinite(frequency) && frequency >= 0.0))
-    return Error::make("sinusoid frequency of joint ", joint, " is ", frequency, " Hz; it must be finite and >= 0");
+    return Error::make("sinusoid frequency of joint ", joint, " is ", frequency,
+                       " Hz; it must be finite and >= 0");
   if (auto s = detail::check_finite("sinusoid phase", joint, phase); !s) return s;
   return Status::success();
 }
@@ -166,7 +167,8 @@ class SinusoidReference {
  public:
   using Vector = Eigen::Matrix<S, N, 1>;
   // frequency in Hz, phase in rad.
-  static Result<SinusoidReference> make(const Vector& offset, const Vector& amplitude, const Vector& frequency,
+  static Result<SinusoidReference> make(const Vector& offset, const Vector& amplitude,
+                                        const Vector& frequency,
                                         const Vector& phase = Vector::Zero()) noexcept {
     for (int i = 0; i < N; ++i)
       if (auto s = validate_sinusoid(i, double(offset[i]), double(amplitude[i]), double(frequency[i]),

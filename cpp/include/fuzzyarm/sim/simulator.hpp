@@ -10,10 +10,10 @@
 #include <cmath>
 #include <cstdint>
 #include <new>
+#include <optional>
 #include <thread>
 #include <type_traits>
 #include <utility>
-#include <optional>
 #include <variant>
 #include <vector>
 
@@ -37,9 +37,12 @@ enum class DisturbanceInjection {
 
 inline const char* to_string(DisturbanceInjection d) noexcept {
   switch (d) {
-    case DisturbanceInjection::None: return "none";
-    case DisturbanceInjection::Torque: return "torque";
-    case DisturbanceInjection::Reference: return "reference";
+    case DisturbanceInjection::None:
+      return "none";
+    case DisturbanceInjection::Torque:
+      return "torque";
+    case DisturbanceInjection::Reference:
+      return "reference";
   }
   return "?";
 }
@@ -51,8 +54,8 @@ struct SimulationOptions {
   double Ts = 1e-3;       // control period [s]
   int substeps = 10;      // RK4 steps per control period
   DisturbanceInjection injection = DisturbanceInjection::None;
-  Vector disturbance_sigma = Vector::Zero();  // [N m] or [rad], per joint
-  double disturbance_Tn = 1e-3;               // noise sample time [s]
+  Vector disturbance_sigma = Vector::Zero();     // [N m] or [rad], per joint
+  double disturbance_Tn = 1e-3;                  // noise sample time [s]
   Vector measurement_sigma_q = Vector::Zero();   // [rad], held for one control period
   Vector measurement_sigma_qd = Vector::Zero();  // [rad/s]
   std::uint64_t seed = 0;
@@ -65,9 +68,9 @@ struct SimulationOptions {
 };
 
 // Bounds that keep a run finite in time and memory; each error says which bound and why.
-inline constexpr int kMaxSubsteps = 10000;         // RK4 steps per control period
-inline constexpr double kMaxSamples = 1e9;         // control samples of one run (record=false)
-inline constexpr long kCancelPollSamples = 4096;   // samples between two reads of `cancel`
+inline constexpr int kMaxSubsteps = 10000;        // RK4 steps per control period
+inline constexpr double kMaxSamples = 1e9;        // control samples of one run (record=false)
+inline constexpr long kCancelPollSamples = 4096;  // samples between two reads of `cancel`
 
 // Control samples a validated run takes: round(duration / Ts).
 template <int N>
@@ -79,7 +82,8 @@ long sample_count(const SimulationOptions<N>& o) noexcept {
 template <int N>
 double recorded_bytes(const SimulationOptions<N>& o) noexcept {
   if (!o.record) return 0.0;
-  constexpr double per_sample = sizeof(double) * (1 + 9.0 * N) + sizeof(std::uint32_t) + sizeof(std::uint8_t) + sizeof(int);
+  constexpr double per_sample =
+      sizeof(double) * (1 + 9.0 * N) + sizeof(std::uint32_t) + sizeof(std::uint8_t) + sizeof(int);
   return per_sample * (o.duration / o.Ts);
 }
 
@@ -89,10 +93,11 @@ Status validate(const SimulationOptions<N>& o) noexcept {
     return Error::make("duration must be positive and finite, got ", o.duration);
   if (!(o.Ts > 0) || !std::isfinite(o.Ts)) return Error::make("Ts must be positive and finite, got ", o.Ts);
   if (o.substeps < 1 || o.substeps > kMaxSubsteps)
-    return Error::make("substeps must be in [1, ", kMaxSubsteps, "] (more gives no accuracy at any sane Ts), got ",
-                       o.substeps);
+    return Error::make("substeps must be in [1, ", kMaxSubsteps,
+                       "] (more gives no accuracy at any sane Ts), got ", o.substeps);
   if (o.duration / o.Ts > kMaxSamples)
-    return Error::make("duration / Ts = ", o.duration / o.Ts, " samples is more than the limit of ", kMaxSamples);
+    return Error::make("duration / Ts = ", o.duration / o.Ts, " samples is more than the limit of ",
+                       kMaxSamples);
   if (sample_count(o) < 1)
     return Error::make("duration ", o.duration, " s is shorter than one control sample (Ts = ", o.Ts, " s)");
   if (!(o.disturbance_Tn > 0) || !std::isfinite(o.disturbance_Tn))
@@ -101,12 +106,14 @@ Status validate(const SimulationOptions<N>& o) noexcept {
     if (!(o.disturbance_sigma[i] >= 0) || !std::isfinite(o.disturbance_sigma[i]))
       return Error::make("disturbance_sigma[", i, "] must be finite and >= 0, got ", o.disturbance_sigma[i]);
     if (!(o.measurement_sigma_q[i] >= 0) || !std::isfinite(o.measurement_sigma_q[i]))
-      return Error::make("measurement_sigma_q[", i, "] must be finite and >= 0, got ", o.measurement_sigma_q[i]);
+      return Error::make("measurement_sigma_q[", i, "] must be finite and >= 0, got ",
+                         o.measurement_sigma_q[i]);
     if (!(o.measurement_sigma_qd[i] >= 0) || !std::isfinite(o.measurement_sigma_qd[i]))
       return Error::make("measurement_sigma_qd[", i, "] must be finite and >= 0, got ",
                          o.measurement_sigma_qd[i]);
   }
-  if (!(o.divergence_limit > 0)) return Error::make("divergence_limit must be positive, got ", o.divergence_limit);
+  if (!(o.divergence_limit > 0))
+    return Error::make("divergence_limit must be positive, got ", o.divergence_limit);
   return Status::success();
 }
 
@@ -142,7 +149,8 @@ struct SimulationResult {
 
 // U_i of the paper's "40 %" for a step to q_d (see DisturbanceInjection).
 template <int N, class S>
-Eigen::Matrix<double, N, 1> disturbance_scale(const Arm<N, S>& plant, const Eigen::Matrix<double, N, 1>& q_home,
+Eigen::Matrix<double, N, 1> disturbance_scale(const Arm<N, S>& plant,
+                                              const Eigen::Matrix<double, N, 1>& q_home,
                                               const Eigen::Matrix<double, N, 1>& q_target,
                                               DisturbanceInjection injection) noexcept {
   if (injection == DisturbanceInjection::Torque)
@@ -163,8 +171,10 @@ struct HasFuzzyTorque<Controller, std::void_t<decltype(std::declval<const Contro
 template <int N>
 void resize_record(SimulationResult<N>& out, long rows, bool keep) {
   auto fit = [&](auto& table, auto... cols) {
-    if (keep) table.conservativeResize(rows, cols...);
-    else table.resize(rows, cols...);
+    if (keep)
+      table.conservativeResize(rows, cols...);
+    else
+      table.resize(rows, cols...);
   };
   fit(out.t);
   for (auto* table : {&out.q, &out.qd, &out.q_ref, &out.qd_ref, &out.qdd_ref, &out.torque, &out.disturbance,
@@ -183,7 +193,8 @@ void run_loop(const Arm<N, S>& plant, Controller& controller, const Reference& r
   using SVector = Eigen::Matrix<S, N, 1>;
   const long steps = sample_count(o);
   // Independent streams: 0 disturbance, 1 position noise, 2 velocity noise.
-  auto disturbance = BandLimitedWhiteNoise<N, double>::from_sigma(o.disturbance_Tn, o.disturbance_sigma, o.seed, 0);
+  auto disturbance =
+      BandLimitedWhiteNoise<N, double>::from_sigma(o.disturbance_Tn, o.disturbance_sigma, o.seed, 0);
   auto noise_q = BandLimitedWhiteNoise<N, double>::from_sigma(o.Ts, o.measurement_sigma_q, o.seed, 1);
   auto noise_qd = BandLimitedWhiteNoise<N, double>::from_sigma(o.Ts, o.measurement_sigma_qd, o.seed, 2);
   const bool measure_noise = o.measurement_sigma_q.any() || o.measurement_sigma_qd.any();
@@ -276,17 +287,19 @@ void allocate_record(const SimulationOptions<N>& o, SimulationResult<N>& out) {
 // The controller's sample time must be the simulation's control period: a controller
 // designed for another Ts (its filters, integrators, tuning law) would run silently wrong.
 template <int N, class S, class Controller>
-Result<SimulationResult<N>> simulate(const Arm<N, S>& plant, const Controller& controller,
-                                     const AnyReference<N>& reference, const SimulationOptions<N>& options,
-                                     const Eigen::Matrix<double, N, 1>& q0 = Eigen::Matrix<double, N, 1>::Zero(),
-                                     const Eigen::Matrix<double, N, 1>& qd0 = Eigen::Matrix<double, N, 1>::Zero()) {
+Result<SimulationResult<N>> simulate(
+    const Arm<N, S>& plant, const Controller& controller, const AnyReference<N>& reference,
+    const SimulationOptions<N>& options,
+    const Eigen::Matrix<double, N, 1>& q0 = Eigen::Matrix<double, N, 1>::Zero(),
+    const Eigen::Matrix<double, N, 1>& qd0 = Eigen::Matrix<double, N, 1>::Zero()) {
   if (Status s = validate(options); !s) return s.error();
   for (int i = 0; i < N; ++i)
     if (!std::isfinite(q0[i]) || !std::isfinite(qd0[i]))
       return Error::make("initial state of joint ", i, " is not finite");
   if (std::abs(controller.sample_time() - options.Ts) > 1e-9 * options.Ts)
-    return Error::make("the controller's Ts = ", controller.sample_time(), " s differs from the simulation's Ts = ",
-                       options.Ts, " s; build the controller with the simulation's control period");
+    return Error::make("the controller's Ts = ", controller.sample_time(),
+                       " s differs from the simulation's Ts = ", options.Ts,
+                       " s; build the controller with the simulation's control period");
   SimulationResult<N> out;
   allocate_record(options, out);
   Controller local = controller;
@@ -308,8 +321,8 @@ struct SimulationJob {
 // Runs every job on `threads` worker threads (0: all cores). Each job depends only on its
 // own inputs and seed, so the results equal a serial run bit for bit.
 template <int N, class ControllerVariant>
-std::vector<Result<SimulationResult<N>>> simulate_batch(const std::vector<SimulationJob<N, ControllerVariant>>& jobs,
-                                                        unsigned threads = 0) {
+std::vector<Result<SimulationResult<N>>> simulate_batch(
+    const std::vector<SimulationJob<N, ControllerVariant>>& jobs, unsigned threads = 0) {
   std::vector<std::optional<Result<SimulationResult<N>>>> slots(jobs.size());
   std::atomic<std::size_t> next{0};
   auto worker = [&]() {
@@ -319,7 +332,9 @@ std::vector<Result<SimulationResult<N>>> simulate_batch(const std::vector<Simula
       try {  // a thread may not let std::bad_alloc escape: it would terminate the process
 #endif
         slots[i].emplace(std::visit(
-            [&](const auto& c) { return simulate(job.plant, c, job.reference, job.options, job.q0, job.qd0); },
+            [&](const auto& c) {
+              return simulate(job.plant, c, job.reference, job.options, job.q0, job.qd0);
+            },
             job.controller));
 #if defined(__cpp_exceptions)
       } catch (const std::bad_alloc&) {
