@@ -13,9 +13,11 @@ option(FUZZYARM_BUILD_BENCH "Build bench/fuzzyarm-bench (Google Benchmark)" OFF)
 option(FUZZYARM_WERROR "Treat warnings as errors (CI)" OFF)
 option(FUZZYARM_TESTS_NO_EXCEPTIONS "Build the C++ tests with -fno-exceptions -fno-rtti, as embedded users do" ON)
 set(FUZZYARM_SANITIZE "" CACHE STRING "Sanitizers for tests, e.g. address,undefined or thread")
-# Link-time optimization of the extension: its link took 40 s of a 90 s build, and the
-# simulations ran within 2 % of the non-LTO build (docs/DESIGN.md, "Build times").
-option(FUZZYARM_LTO "Link-time optimization of the Python extension" OFF)
+# Link-time optimization of the extension. It is also the faster build: every binding file
+# instantiates the same controller and simulator templates, and with LTO they are optimized
+# once, at the link, instead of once per file (cold build 117 s with it, 151 s without;
+# docs/DESIGN.md, "Build times").
+option(FUZZYARM_LTO "Link-time optimization of the Python extension" ON)
 option(FUZZYARM_CCACHE "Compile through ccache when it is installed" ON)
 
 if(FUZZYARM_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
