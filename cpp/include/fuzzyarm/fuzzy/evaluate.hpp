@@ -342,6 +342,24 @@ inline EvalReport evaluate_masks(const SystemView<S>& v, const S* in, S* out) no
   return rep;
 }
 
+// The one entry into the engine, and the only engine function not declared `inline`: one
+// instantiation is about 0.9 MB of code and 45 s of -O3 per scalar type, so a program that
+// evaluates systems in several translation units can compile it once, with an explicit
+// instantiation in one file and `extern template` declarations in the others (the Python
+// extension does: python/src/fuzzy_engine.hpp). C++ ignores `extern template` for inline
+// functions, hence this one is not. Callers use evaluate() below.
+template <class S>
+EvalReport evaluate_engine(const SystemView<S>& v, const S* in, S* out) noexcept {
+  // Up to 64 rules (the usual case) the rule masks are one word: a compile-time W lets the
+  // compiler drop the mask loops (no memset/memcpy calls). Builds limited to 64 rules (firmware)
+  // get that one instantiation only.
+  if constexpr (kMaxRules <= 64) {
+    return evaluate_masks<1>(v, in, out);
+  } else {
+    return v.mask_words == 1 ? evaluate_masks<1>(v, in, out) : evaluate_masks<0>(v, in, out);
+  }
+}
+
 }  // namespace detail
 
 // Evaluates the system at in[0..n_in) into out[0..n_out). Inputs outside their universe are
@@ -351,14 +369,7 @@ inline EvalReport evaluate_masks(const SystemView<S>& v, const S* in, S* out) no
 // their default value and are counted in outputs_without_rule. Never NaN for finite tables.
 template <class S>
 inline EvalReport evaluate(const SystemView<S>& v, const S* in, S* out) noexcept {
-  // Up to 64 rules (the usual case) the rule masks are one word: a compile-time W lets the
-  // compiler drop the mask loops (no memset/memcpy calls). Builds limited to 64 rules (firmware)
-  // get that one instantiation only.
-  if constexpr (kMaxRules <= 64) {
-    return detail::evaluate_masks<1>(v, in, out);
-  } else {
-    return v.mask_words == 1 ? detail::evaluate_masks<1>(v, in, out) : detail::evaluate_masks<0>(v, in, out);
-  }
+  return detail::evaluate_engine(v, in, out);
 }
 
 }  // namespace fuzzyarm::fuzzy
