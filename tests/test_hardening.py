@@ -111,6 +111,7 @@ def test_thread_tests_under_tsan(tmp_path):
             f"-I{ROOT / 'cpp' / 'include'}",
             *eigen_include(),
             str(tests / "main.cpp"),
+            str(tests / "fuzzy_engine_instances.cpp"),
             str(tests / "test_hardening_threads.cpp"),
             str(tests / "test_sim_simulator.cpp"),
             "-o",

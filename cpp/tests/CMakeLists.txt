@@ -3,7 +3,7 @@ find_package(doctest REQUIRED)
 include(${doctest_DIR}/doctest.cmake)
 
 file(GLOB FUZZYARM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-add_executable(fuzzyarm_tests main.cpp alloc_counter.cpp ${FUZZYARM_TEST_SOURCES})
+add_executable(fuzzyarm_tests main.cpp alloc_counter.cpp fuzzy_engine_instances.cpp ${FUZZYARM_TEST_SOURCES})
 target_link_libraries(fuzzyarm_tests PRIVATE fuzzyarm fuzzyarm_warnings doctest::doctest)
 target_compile_definitions(fuzzyarm_tests PRIVATE FUZZYARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(FUZZYARM_TESTS_NO_EXCEPTIONS)

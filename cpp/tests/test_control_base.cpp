@@ -16,6 +16,7 @@
 #include <type_traits>
 
 #include "alloc_counter.hpp"
+#include "engine_once.hpp"
 
 using namespace fuzzyarm;
 using V2 = Eigen::Vector2d;

@@ -7,6 +7,7 @@
 #include <fuzzyarm/model/models.hpp>
 
 #include "alloc_counter.hpp"
+#include "engine_once.hpp"
 
 using namespace fuzzyarm;
 using V2 = Eigen::Vector2d;

@@ -14,6 +14,7 @@
 #include <limits>
 
 #include "alloc_counter.hpp"
+#include "engine_once.hpp"
 
 using namespace fuzzyarm;
 using V2 = Eigen::Vector2d;

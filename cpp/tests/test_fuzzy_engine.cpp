@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "alloc_counter.hpp"
+#include "engine_once.hpp"
 #include "fuzzyarm/fuzzy/system.hpp"
 
 using namespace fuzzyarm::fuzzy;

@@ -14,6 +14,7 @@
 #include "../../tests/data/fuzzy/pd49_double.hpp"
 #include "../../tests/data/fuzzy/pd49_exact_float.hpp"
 #include "../../tests/data/fuzzy/pd49_fixed.hpp"
+#include "engine_once.hpp"
 
 using namespace fuzzyarm::fuzzy;
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fuzzyarm/fuzzy/system.hpp>
 #include <string>
+#include "engine_once.hpp"
 
 using namespace fuzzyarm::fuzzy;
 

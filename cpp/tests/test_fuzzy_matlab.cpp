@@ -7,6 +7,7 @@
 #include <string>
 
 #include "alloc_counter.hpp"
+#include "engine_once.hpp"
 #include "fuzzyarm/fuzzy/fis.hpp"
 #include "fuzzyarm/fuzzy/header_writer.hpp"
 #include "fuzzyarm/fuzzy/system.hpp"

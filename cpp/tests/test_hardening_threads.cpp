@@ -16,6 +16,7 @@
 #include <thread>
 #include <variant>
 #include <vector>
+#include "engine_once.hpp"
 
 using namespace fuzzyarm;
 using namespace fuzzyarm::sim;

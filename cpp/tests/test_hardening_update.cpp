@@ -20,6 +20,7 @@
 #include <string>
 
 #include "alloc_counter.hpp"
+#include "engine_once.hpp"
 
 using namespace fuzzyarm;
 

@@ -7,6 +7,7 @@
 #include <fuzzyarm/model/models.hpp>
 #include <fuzzyarm/sim/simulator.hpp>
 #include <variant>
+#include "engine_once.hpp"
 
 using namespace fuzzyarm;
 using namespace fuzzyarm::sim;
