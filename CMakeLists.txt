@@ -13,11 +13,8 @@ option(FUZZYARM_BUILD_BENCH "Build bench/fuzzyarm-bench (Google Benchmark)" OFF)
 option(FUZZYARM_WERROR "Treat warnings as errors (CI)" OFF)
 option(FUZZYARM_TESTS_NO_EXCEPTIONS "Build the C++ tests with -fno-exceptions -fno-rtti, as embedded users do" ON)
 set(FUZZYARM_SANITIZE "" CACHE STRING "Sanitizers for tests, e.g. address,undefined or thread")
-# Link-time optimization of the extension. It is also the faster build: every binding file
-# instantiates the same controller and simulator templates, and with LTO they are optimized
-# once, at the link, instead of once per file (cold build 117 s with it, 151 s without;
-# docs/DESIGN.md, "Build times").
-option(FUZZYARM_LTO "Link-time optimization of the Python extension" ON)
+# Link-time optimization of the extension (docs/DESIGN.md, "Build, format and the quick loop").
+option(FUZZYARM_LTO "Link-time optimization of the Python extension" OFF)
 option(FUZZYARM_CCACHE "Compile through ccache when it is installed" ON)
 
 if(FUZZYARM_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
@@ -73,11 +70,33 @@ target_compile_options(fuzzyarm_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<
 if(FUZZYARM_BUILD_PYTHON)
   find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
   find_package(pybind11 CONFIG REQUIRED)
+  # Compiled by what the code does (docs/DESIGN.md, "Build, format and the quick loop"):
+  # - python/src/kernels/: the long loops, without pybind11: the fuzzy engine once per scalar
+  #   type (it was instantiated in three binding files, 45 s of -O3 each) and the closed-loop
+  #   simulation once per joint count; at the build type's flags (-O3).
+  # - the binding files whose C++ work per call is small beside pybind11's (controllers,
+  #   simulator and fuzzy-system glue, the module): -Os, as pybind11's OPT_SIZE; their -O3
+  #   build was mostly template instantiation and optimization of glue (bind_control 114 s -> 67 s).
+  # - the numeric binding files (model dynamics, metrics over whole runs, noise): -O3, their
+  #   C++ work per call is not small.
+  # Link order matters: an inline function compiled in several files (Arm dynamics, a
+  # controller's update, pybind11's dispatcher) is kept once, from the first object that has
+  # it, so the -O3 objects come first and their copies are the ones linked.
+  file(GLOB FUZZYARM_KERNEL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/python/src/kernels/*.cpp)
   file(GLOB FUZZYARM_BINDING_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/python/src/*.cpp)
-  # pybind11 adds -flto itself unless CMAKE_INTERPROCEDURAL_OPTIMIZATION is defined; define it
-  # for this one target only, so the tests keep their own flags.
+  set(FUZZYARM_GLUE_SOURCES bind_control.cpp bind_simulator.cpp bind_fuzzy.cpp module.cpp)
+  list(TRANSFORM FUZZYARM_GLUE_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/python/src/)
+  list(REMOVE_ITEM FUZZYARM_BINDING_SOURCES ${FUZZYARM_GLUE_SOURCES})
+  set_source_files_properties(${FUZZYARM_GLUE_SOURCES} PROPERTIES COMPILE_OPTIONS $<$<NOT:$<CONFIG:Debug>>:-Os>)
   set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ${FUZZYARM_LTO})
-  pybind11_add_module(_core MODULE ${FUZZYARM_BINDING_SOURCES})
+  add_library(fuzzyarm_py_kernels OBJECT ${FUZZYARM_KERNEL_SOURCES})
+  set_target_properties(fuzzyarm_py_kernels PROPERTIES POSITION_INDEPENDENT_CODE ON
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  target_link_libraries(fuzzyarm_py_kernels PRIVATE fuzzyarm fuzzyarm_warnings)
+  # pybind11 adds -flto itself unless CMAKE_INTERPROCEDURAL_OPTIMIZATION is defined; define it
+  # for these targets only, so the tests keep their own flags.
+  pybind11_add_module(_core MODULE $<TARGET_OBJECTS:fuzzyarm_py_kernels> ${FUZZYARM_BINDING_SOURCES}
+                      ${FUZZYARM_GLUE_SOURCES})
   unset(CMAKE_INTERPROCEDURAL_OPTIMIZATION)
   target_link_libraries(_core PRIVATE fuzzyarm fuzzyarm_warnings)
   target_compile_definitions(_core PRIVATE FUZZYARM_VERSION="${PROJECT_VERSION}")

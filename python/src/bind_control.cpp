@@ -4,7 +4,7 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
-#include "controllers.hpp"
+#include "kernels/controllers.hpp"
 #include "params.hpp"
 
 namespace fuzzyarm_py {

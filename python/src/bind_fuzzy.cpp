@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "kernels/fuzzy_engine.hpp"
 
 namespace fuzzyarm_py {
 namespace {

@@ -6,7 +6,8 @@
 #include <fuzzyarm/sim/simulator.hpp>
 
 #include "bindings.hpp"
-#include "controllers.hpp"
+#include "kernels/controllers.hpp"
+#include "kernels/sim_kernels.hpp"
 #include "params.hpp"
 
 namespace fuzzyarm_py {
@@ -197,8 +198,7 @@ void bind_dof(py::module_& m) {
           const std::string what = "simulate: recording " + std::to_string(sample_count(o)) + " samples";
           check_memory(recorded_bytes(o), what);
           auto run = [&](const SimulationOptions<N>& opts) {
-            return std::visit(
-                [&](const auto& ctl) { return simulate(plant, ctl, reference.reference, opts, x0, v0); }, c);
+            return simulate_any<N>(plant, c, reference.reference, opts, x0, v0);
           };
           try {
             if (static_cast<double>(sample_count(o)) * o.substeps < kCancellableWork) {
@@ -235,7 +235,7 @@ void bind_dof(py::module_& m) {
         }
         check_memory(bytes, "simulate_batch: recording " + std::to_string(batch.size()) + " runs");
         std::vector<Result<Res>> results =
-            run_cancellable(cancel, [&] { return simulate_batch<N, AnyController<N>>(batch, threads); });
+            run_cancellable(cancel, [&] { return simulate_batch_any<N>(batch, threads); });
         std::vector<Res> out;
         out.reserve(results.size());
         for (std::size_t i = 0; i < results.size(); ++i) {

@@ -1,4 +1,5 @@
-// The controller types the extension binds, and the variant a batch simulation takes.
+// The controller types the extension binds, and the variant a batch simulation takes (their
+// fuzzy engine is compiled once, in fuzzy_engine_*.cpp).
 #pragma once
 
 #include <fuzzyarm/control/computed_torque.hpp>
@@ -7,6 +8,8 @@
 #include <fuzzyarm/control/pd_gravity.hpp>
 #include <fuzzyarm/control/pid.hpp>
 #include <variant>
+
+#include "fuzzy_engine.hpp"
 
 namespace fuzzyarm_py {
 
