@@ -1,0 +1,28 @@
+"""The README's Python example runs as written, and gives what its comments say."""
+
+from __future__ import annotations
+
+import ast
+import math
+import re
+
+import numpy as np
+from conftest import ROOT
+
+
+def python_blocks() -> list[str]:
+    return re.findall(r"```python\n(.*?)```", (ROOT / "README.md").read_text(), flags=re.S)
+
+
+def test_readme_python_example_runs(capsys):
+    blocks = python_blocks()
+    assert blocks, "README has no python example"
+    namespace: dict = {}
+    exec(compile(blocks[0], "README.md", "exec"), namespace)
+    printed = capsys.readouterr().out
+    overall = ast.literal_eval(printed.strip())  # the print: step_metrics(...)["overall"]
+    assert overall["step_amplitude"] == np.pi / 10
+    assert all(math.isfinite(v) for v in overall.values()) and 0 < overall["iae"] < 1, overall
+    res, tau = namespace["res"], namespace["tau"]
+    assert res.samples == 3000 and not res.diverged
+    assert np.asarray(tau).shape == (2,) and np.isfinite(tau).all()  # "one step, numpy (2,)"
