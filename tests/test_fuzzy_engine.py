@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import os
+import subprocess
+
 import numpy as np
 import pytest
 from conftest import ROOT
@@ -316,3 +319,49 @@ def test_to_header_matches_checked_in_headers(tmp_path):
         out = tmp_path / f"{fname}.hpp"
         fuzzy.to_header(fuzzy.pd_rule_base(**kw), out, scalar=scalar, name=fname)
         assert out.read_text() == (ROOT / "tests" / "data" / "fuzzy" / f"{fname}.hpp").read_text()
+
+
+def three_rule_system():
+    fs = fuzzy.System("three", defuzz="centroid")
+    terms = {"N": ("trimf", [-1, -1, 0]), "Z": ("trimf", [-1, 0, 1]), "P": ("trimf", [0, 1, 1])}
+    fs.add_input("e", (-1, 1), terms)
+    fs.add_output("u", (-1, 1), terms)
+    for t in terms:
+        fs.add_rule(f"if e is {t} then u is {t}")
+    return fs
+
+
+@pytest.mark.parametrize(
+    "define, needed",
+    [
+        ("FUZZYARM_FUZZY_MAX_RULES=2", "FUZZYARM_FUZZY_MAX_RULES >= 3"),
+        ("FUZZYARM_FUZZY_MAX_INPUT_TERMS=2", "FUZZYARM_FUZZY_MAX_INPUT_TERMS >= 3"),
+        ("FUZZYARM_FUZZY_MAX_TERMS=2", "FUZZYARM_FUZZY_MAX_TERMS >= 3"),
+    ],
+)
+def test_generated_header_refuses_a_build_with_lower_limits(tmp_path, define, needed):
+    """A header compiled with engine limits below its system's needs is a compile error naming the
+    limit and the value (before, a 3-rule system built with MAX_RULES = 2 wrote past a stack buffer)."""
+    fuzzy.to_header(three_rule_system(), tmp_path / "three.hpp", scalar="double", name="three")
+    src = tmp_path / "use.cpp"
+    src.write_text(
+        '#include "three.hpp"\n'
+        "int main() {\n"
+        "  double in[1] = {0.2}, out[1];\n"
+        "  return fuzzyarm_generated::three::view.evaluate(in, out).rules_fired;\n"
+        "}\n"
+    )
+    cxx = os.environ.get("CXX", "c++")
+    compile_only = [
+        cxx,
+        "-std=c++17",
+        "-fsyntax-only",
+        f"-I{ROOT / 'cpp' / 'include'}",
+        f"-I{tmp_path}",
+        str(src),
+    ]
+    ok = subprocess.run(compile_only, capture_output=True, text=True)
+    assert ok.returncode == 0, ok.stderr[-3000:]
+    refused = subprocess.run([*compile_only, f"-D{define}"], capture_output=True, text=True)
+    assert refused.returncode != 0
+    assert f"fuzzy system three needs {needed}" in refused.stderr, refused.stderr[-3000:]

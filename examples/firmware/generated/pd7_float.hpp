@@ -7,6 +7,11 @@
 namespace fuzzyarm_generated {
 namespace pd7_float {
 using S = float;
+static_assert(fuzzyarm::fuzzy::kMaxInputs >= 1, "fuzzy system pd7_float needs FUZZYARM_FUZZY_MAX_INPUTS >= 1");
+static_assert(fuzzyarm::fuzzy::kMaxOutputs >= 1, "fuzzy system pd7_float needs FUZZYARM_FUZZY_MAX_OUTPUTS >= 1");
+static_assert(fuzzyarm::fuzzy::kMaxTerms >= 7, "fuzzy system pd7_float needs FUZZYARM_FUZZY_MAX_TERMS >= 7");
+static_assert(fuzzyarm::fuzzy::kMaxInputTerms >= 7, "fuzzy system pd7_float needs FUZZYARM_FUZZY_MAX_INPUT_TERMS >= 7");
+static_assert(fuzzyarm::fuzzy::kMaxRules >= 7, "fuzzy system pd7_float needs FUZZYARM_FUZZY_MAX_RULES >= 7");
 inline constexpr fuzzyarm::fuzzy::VariableTable<S> inputs[] = {
   {S(-1), S(1), S(0), 0, 7, 0},
 };

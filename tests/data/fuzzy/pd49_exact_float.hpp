@@ -7,6 +7,11 @@
 namespace fuzzyarm_generated {
 namespace pd49_exact_float {
 using S = float;
+static_assert(fuzzyarm::fuzzy::kMaxInputs >= 2, "fuzzy system pd49_exact_float needs FUZZYARM_FUZZY_MAX_INPUTS >= 2");
+static_assert(fuzzyarm::fuzzy::kMaxOutputs >= 1, "fuzzy system pd49_exact_float needs FUZZYARM_FUZZY_MAX_OUTPUTS >= 1");
+static_assert(fuzzyarm::fuzzy::kMaxTerms >= 7, "fuzzy system pd49_exact_float needs FUZZYARM_FUZZY_MAX_TERMS >= 7");
+static_assert(fuzzyarm::fuzzy::kMaxInputTerms >= 14, "fuzzy system pd49_exact_float needs FUZZYARM_FUZZY_MAX_INPUT_TERMS >= 14");
+static_assert(fuzzyarm::fuzzy::kMaxRules >= 49, "fuzzy system pd49_exact_float needs FUZZYARM_FUZZY_MAX_RULES >= 49");
 inline constexpr fuzzyarm::fuzzy::VariableTable<S> inputs[] = {
   {S(-1), S(1), S(0), 0, 7, 0},
   {S(-1), S(1), S(0), 7, 7, 0},

@@ -4,6 +4,7 @@
 // (17 significant digits for floating point, raw integers for Fixed).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -45,6 +46,28 @@ std::string header_source(const System<S>& sys, const std::string& ident) {
   o += "#pragma once\n#include <cmath>\n#include <cstdint>\n#include <fuzzyarm/fuzzy/view.hpp>\n\n";
   o += "namespace fuzzyarm_generated {\nnamespace " + ident + " {\nusing S = " + detail::scalar_name<S>() +
        ";\n";
+  // The engine's stack buffers are sized by the FUZZYARM_FUZZY_* limits of the build that
+  // includes the header (spec.hpp); with lower limits than this system needs they would
+  // overflow, so the header then fails to compile and names the limit and the value needed.
+  int max_terms = 0, input_terms = 0;
+  for (int i = 0; i < v.n_in; ++i) {
+    max_terms = std::max(max_terms, v.inputs[i].num_terms);
+    input_terms += v.inputs[i].num_terms;
+  }
+  for (int i = 0; i < v.n_out; ++i) max_terms = std::max(max_terms, v.outputs[i].num_terms);
+  auto needs = [&](const char* constant, const char* macro, int value) {
+    const std::string n = std::to_string(value);
+    o += std::string("static_assert(fuzzyarm::fuzzy::") + constant + " >= " + n + ", \"fuzzy system " +
+         ident + " needs " + macro + " >= " + n + "\");\n";
+  };
+  needs("kMaxInputs", "FUZZYARM_FUZZY_MAX_INPUTS", v.n_in);
+  needs("kMaxOutputs", "FUZZYARM_FUZZY_MAX_OUTPUTS", v.n_out);
+  needs("kMaxTerms", "FUZZYARM_FUZZY_MAX_TERMS", max_terms);
+  needs("kMaxInputTerms", "FUZZYARM_FUZZY_MAX_INPUT_TERMS", input_terms);
+  needs("kMaxRules", "FUZZYARM_FUZZY_MAX_RULES", v.n_rules);
+  if (const char* norm = norm_needing_all_norms(sys.spec()))
+    o += std::string("static_assert(fuzzyarm::fuzzy::kAllNorms, \"fuzzy system ") + ident + " uses norm " +
+         norm + ", which needs FUZZYARM_FUZZY_ALL_NORMS=1\");\n";
   auto vars = [&](const char* name, const VariableTable<S>* t, int n) {
     o += std::string("inline constexpr fuzzyarm::fuzzy::VariableTable<S> ") + name + "[] = {\n";
     for (int i = 0; i < n; ++i)

@@ -630,6 +630,19 @@ inline Status validate_term(const SystemSpec& s, bool is_output, const VariableS
 }
 
 // Checks everything compile() relies on. Messages name the bad field and its value.
+// The first operator of s that only FUZZYARM_FUZZY_ALL_NORMS builds have (the Octave / fuzzylite
+// norms), or nullptr when MATLAB's operators suffice.
+inline const char* norm_needing_all_norms(const SystemSpec& s) noexcept {
+  const bool sugeno = s.type == FisType::sugeno;
+  return static_cast<int>(s.and_op) > static_cast<int>(AndOp::prod)   ? name_of(s.and_op)
+         : static_cast<int>(s.or_op) > static_cast<int>(OrOp::probor) ? name_of(s.or_op)
+         : !sugeno && static_cast<int>(s.implication) > static_cast<int>(Implication::kleene_dienes)
+             ? name_of(s.implication)
+         : !sugeno && static_cast<int>(s.aggregation) > static_cast<int>(Aggregation::min)
+             ? name_of(s.aggregation)
+             : nullptr;
+}
+
 inline Status validate(const SystemSpec& s) {
   const int n_in = static_cast<int>(s.inputs.size());
   const int n_out = static_cast<int>(s.outputs.size());
@@ -656,15 +669,7 @@ inline Status validate(const SystemSpec& s) {
                        name_of(s.aggregation),
                        "': Kleene-Dienes implication goes only with min aggregation (the min-max preset)");
   if (!kAllNorms) {
-    const char* extra =
-        static_cast<int>(s.and_op) > static_cast<int>(AndOp::prod)   ? name_of(s.and_op)
-        : static_cast<int>(s.or_op) > static_cast<int>(OrOp::probor) ? name_of(s.or_op)
-        : !sugeno && static_cast<int>(s.implication) > static_cast<int>(Implication::kleene_dienes)
-            ? name_of(s.implication)
-        : !sugeno && static_cast<int>(s.aggregation) > static_cast<int>(Aggregation::min)
-            ? name_of(s.aggregation)
-            : nullptr;
-    if (extra)
+    if (const char* extra = norm_needing_all_norms(s))
       return Error::make("norm '", extra,
                          "' is not in this build (FUZZYARM_FUZZY_ALL_NORMS=0, the default when "
                          "FUZZYARM_FUZZY_MAX_RULES <= 64)");
