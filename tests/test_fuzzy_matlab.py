@@ -99,3 +99,23 @@ def test_padded_vector_errors_name_file_line_and_mf(tmp_path):
         r"needs 3: extra parameters must be 0",
     ):
         fuzzy.load_fis(p)
+
+
+def test_save_fis_writes_numbers_as_matlab_and_a_second_save_changes_nothing(tmp_path):
+    """[0 10], not [0 1e+01]: numbers are the shortest exact form without an exponent where plain
+    digits do it (issue 14, point 4), so a saved, version-controlled file stays as it is."""
+    fs = fuzzy.System("m")
+    fs.add_input("e", (0, 10), {"a": ("trimf", [0, 5, 10]), "b": ("trimf", [0.0001, 100, 123456789])})
+    fs.add_output("u", (-100, 100), {"a": ("trimf", [-100, 0, 1e20]), "b": ("gaussmf", [1e-05, 2.5])})
+    fs.add_rule("if e is a then u is a")
+    fs.add_rule("if e is b then u is b")
+    first = tmp_path / "m.fis"
+    fuzzy.save_fis(fs, first)
+    text = first.read_text()
+    for line in ("Range=[0 10]", "MF1='a':'trimf',[0 5 10]", "MF2='b':'trimf',[0.0001 100 123456789]"):
+        assert line in text, text
+    for line in ("Range=[-100 100]", "MF1='a':'trimf',[-100 0 1e+20]", "MF2='b':'gaussmf',[1e-05 2.5]"):
+        assert line in text, text  # beyond plain digits, the exponent form (MATLAB's num2str)
+    second = tmp_path / "again.fis"
+    fuzzy.save_fis(fuzzy.load_fis(first), second)
+    assert second.read_text() == text

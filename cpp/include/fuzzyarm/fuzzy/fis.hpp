@@ -1,5 +1,6 @@
 // MATLAB .fis text files: parse_fis(text) -> SystemSpec, to_fis(spec) -> text (round trip exact:
-// numbers are written in the shortest form that reads back exactly). Errors carry the line number.
+// numbers are written in the shortest form that reads back exactly, as MATLAB writes them).
+// Errors carry the line number.
 // Operator names: MATLAB's (min, prod, max, probor, sum, centroid, bisector, mom, som, lom,
 // wtaver, wtsum) and, for the others, the Octave toolkit's and fuzzylite's spelling
 // (bounded_difference, drastic_product, einstein_product, hamacher_product, nilpotent_minimum,
@@ -19,6 +20,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -28,15 +30,18 @@
 namespace fuzzyarm::fuzzy {
 
 namespace detail {
+// A number as MATLAB writes it: the shortest form that reads back exactly, without an exponent
+// where plain digits do it (10, not 1e+01; 123456789; 0.0001), so that a file saved again stays
+// as it was. Beyond those magnitudes the exponent form, as MATLAB's num2str (1e-05, 1e+20).
 inline std::string fmt_num(double v) {
+  const double a = std::fabs(v);
+  const bool plain = a == 0.0 || (a >= 1e-4 && a < 1e17);  // %.17g writes these without exponent
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  // Prefer the shortest form that reads back exactly.
-  for (int p = 1; p < 17; ++p) {
-    char s[40];
-    std::snprintf(s, sizeof s, "%.*g", p, v);
-    if (std::strtod(s, nullptr) == v) return s;
+  for (int p = 1; p <= 17; ++p) {
+    std::snprintf(buf, sizeof buf, "%.*g", p, v);
+    if (std::strtod(buf, nullptr) == v && (!plain || !std::strchr(buf, 'e'))) return buf;
   }
+  std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
 }
 inline std::string trim(const std::string& s) {
