@@ -4,7 +4,7 @@
 // compile it once: in one .cpp file, FUZZYARM_FUZZY_INSTANTIATE_ENGINE(double) (one line per
 // scalar type you use: double, float, Fixed); in every file that evaluates systems, or in a
 // header they share, FUZZYARM_FUZZY_EXTERN_ENGINE(double) after including this file. Results
-// are the same, and so is the speed (the extension does this: evaluate_batch +0.6 % instructions).
+// are the same, and so is the speed (measured in the extension: evaluate_batch +0.6 % instructions).
 // Use the same FUZZYARM_FUZZY_* limits in every file, as always.
 #pragma once
 
