@@ -22,8 +22,18 @@ TARGET = (math.pi / 10, math.pi / 30)
 
 def _interrupt(argv: list, after: float, wait_for_line: str | None = None) -> tuple:
     """Starts argv, sends SIGINT ``after`` seconds (after its first line ``wait_for_line``),
-    and returns (returncode, stdout, stderr); 30-60 s bound the wait (liveness, not timing)."""
-    p = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    and returns (returncode, stdout, stderr); 30-60 s bound the wait (liveness, not timing).
+    The child gets SIGINT's default disposition, as a program started from a terminal does: a
+    runner that starts the suite with SIGINT ignored (a shell's background job, nohup-style CI)
+    would pass SIG_IGN down, and Python then installs no KeyboardInterrupt handler at all."""
+    restore = signal.getsignal(signal.SIGINT) == signal.SIG_IGN
+    p = subprocess.Popen(
+        argv,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        preexec_fn=(lambda: signal.signal(signal.SIGINT, signal.SIG_DFL)) if restore else None,
+    )
     try:
         if wait_for_line is not None:
             assert p.stdout.readline().strip() == wait_for_line
