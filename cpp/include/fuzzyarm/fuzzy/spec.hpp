@@ -629,7 +629,6 @@ inline Status validate_term(const SystemSpec& s, bool is_output, const VariableS
   return Status::success();
 }
 
-// Checks everything compile() relies on. Messages name the bad field and its value.
 // The first operator of s that only FUZZYARM_FUZZY_ALL_NORMS builds have (the Octave / fuzzylite
 // norms), or nullptr when MATLAB's operators suffice.
 inline const char* norm_needing_all_norms(const SystemSpec& s) noexcept {
@@ -643,6 +642,7 @@ inline const char* norm_needing_all_norms(const SystemSpec& s) noexcept {
              : nullptr;
 }
 
+// Checks everything compile() relies on. Messages name the bad field and its value.
 inline Status validate(const SystemSpec& s) {
   const int n_in = static_cast<int>(s.inputs.size());
   const int n_out = static_cast<int>(s.outputs.size());
