@@ -6,6 +6,7 @@
 #include "bindings.hpp"
 #include "kernels/controllers.hpp"
 #include "params.hpp"
+#include "py_system.hpp"
 
 namespace fuzzyarm_py {
 namespace {
@@ -332,7 +333,12 @@ void bind_dof(py::module_& m) {
   cls.def(py::init([name](const Arm<N, double>& arm, py::handle params, py::object system) {
             const auto p = params_from<N, F>(params, fuzzy_table, arm, name);
             if (system.is_none()) return unwrap(F::create(arm, p));
-            return unwrap(F::create(arm, p, system.cast<const fuzzy::System<double>&>()));
+            if (!py::isinstance<PySystem>(system))
+              throw py::type_error(
+                  "fuzzy_system must be a fuzzyarm.fuzzy.System (built, or read by "
+                  "fuzzy.load_fis), got " +
+                  std::string(py::str(py::type::of(system).attr("__name__"))));
+            return unwrap(F::create(arm, p, system.cast<PySystem&>().sys_d()));
           }),
           py::arg("arm"), py::arg("params") = py::dict(), py::arg("fuzzy_system") = py::none());
   cls.attr("name") = "fuzzy-pd-gravity";
@@ -341,7 +347,14 @@ void bind_dof(py::module_& m) {
       "gain_factor", [](const F& c) { return V(c.gain_factor()); }, "alpha of eq. 30 in the last update");
   cls.def_property_readonly(
       "fuzzy_torque", [](const F& c) { return V(c.fuzzy_torque()); }, "tau_fuzzy of the last update [N m]");
-  cls.def_property_readonly("fuzzy_system", [](const F& c) { return c.fuzzy_system(); });
+  cls.def_property_readonly(
+      "fuzzy_system",
+      [](const F& c) {
+        auto s = std::make_unique<PySystem>();  // a copy: editing it leaves the controller as it is
+        s->spec = c.fuzzy_system().spec();
+        return s;
+      },
+      "A copy of the fuzzy system the controller evaluates (a fuzzyarm.fuzzy.System).");
   add_common<N>(cls, fuzzy_table);
 }
 

@@ -3,6 +3,9 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
+#include <cmath>
+#include <fuzzyarm/fuzzy/explain.hpp>
 #include <fuzzyarm/fuzzy/fis.hpp>
 #include <fuzzyarm/fuzzy/header_writer.hpp>
 #include <fuzzyarm/fuzzy/system.hpp>
@@ -13,6 +16,7 @@
 
 #include "bindings.hpp"
 #include "kernels/fuzzy_engine.hpp"
+#include "py_system.hpp"
 
 namespace fuzzyarm_py {
 namespace {
@@ -33,45 +37,6 @@ fz::Mf parse_mf(const std::string& s) {
         "' (trimf, trapmf, gbellmf, gaussmf, gauss2mf, sigmf, smf, zmf, pimf, constant, linear)");
   return k;
 }
-
-// A mutable spec with lazily compiled systems for each scalar type. Thread safety: the
-// compiled systems are immutable and shared (copy-on-write). A builder call (under the GIL)
-// drops this holder's pointers; a running evaluate_batch (GIL released) keeps its own
-// shared_ptr, so the tables it reads live until it ends.
-class PySystem {
- public:
-  fz::SystemSpec spec;
-
-  void touch() {
-    d_.reset();
-    f_.reset();
-    x_.reset();
-  }
-  std::shared_ptr<const fz::System<double>> shared_d() { return compiled(d_); }
-  std::shared_ptr<const fz::System<float>> shared_f() { return compiled(f_); }
-  std::shared_ptr<const fz::System<fz::Fixed>> shared_x() { return compiled(x_); }
-  const fz::System<double>& sys_d() { return *shared_d(); }
-  const fz::System<float>& sys_f() { return *shared_f(); }
-  const fz::System<fz::Fixed>& sys_x() { return *shared_x(); }
-
-  fz::VariableSpec& var(const std::string& name) {
-    const int i = spec.find_input(name);
-    if (i >= 0) return spec.inputs[i];
-    const int o = spec.find_output(name);
-    if (o >= 0) return spec.outputs[o];
-    throw py::value_error("no variable named '" + name + "'");
-  }
-
- private:
-  template <class S>
-  std::shared_ptr<const fz::System<S>> compiled(std::shared_ptr<const fz::System<S>>& slot) {
-    if (!slot) slot = std::make_shared<const fz::System<S>>(unwrap(fz::compile<S>(spec)));
-    return slot;
-  }
-  std::shared_ptr<const fz::System<double>> d_;
-  std::shared_ptr<const fz::System<float>> f_;
-  std::shared_ptr<const fz::System<fz::Fixed>> x_;
-};
 
 void configure(PySystem& s, const std::optional<std::string>& type, const std::optional<std::string>& preset,
                const std::optional<std::string>& and_method, const std::optional<std::string>& or_method,
@@ -306,6 +271,73 @@ to their range (MATLAB: it is informational).)doc")
             return l;
           },
           py::arg("variable"), "[(name, kind, params)] of a variable.")
+      .def(
+          "membership",
+          [](PySystem& s, const std::string& var,
+             py::array_t<double, py::array::c_style | py::array::forcecast> x) {
+            const fz::VariableSpec& v = s.var(var);
+            if (x.ndim() > 1)
+              throw py::value_error("x must be a number or a 1-D array, got " + std::to_string(x.ndim()) +
+                                    " dimensions");
+            for (const fz::TermSpec& t : v.terms)
+              if (t.kind == fz::Mf::constant || t.kind == fz::Mf::linear)
+                throw py::value_error("variable '" + var + "' is a Sugeno output: its terms are " +
+                                      fz::mf_name(t.kind) + " consequents, not membership functions");
+            const py::ssize_t n = x.size();
+            const py::ssize_t k = static_cast<py::ssize_t>(v.terms.size());
+            py::array_t<double> mu({n, k});
+            auto m = mu.mutable_unchecked<2>();
+            const double* xs = x.data();
+            for (py::ssize_t i = 0; i < n; ++i)
+              for (py::ssize_t j = 0; j < k; ++j) {
+                const fz::TermSpec& t = v.terms[static_cast<std::size_t>(j)];
+                m(i, j) = std::isnan(xs[i]) ? 0.0 : fz::mf_eval(t.kind, t.params.data(), xs[i]);
+              }
+            return mu;
+          },
+          py::arg("variable"), py::arg("x"),
+          "Degrees (len(x), num_terms) of every term of a variable at the points x (MATLAB evalmf).")
+      .def(
+          "explain",
+          [](PySystem& s, std::vector<double> x, int points) {
+            const auto& sys = s.sys_d();
+            if (static_cast<int>(x.size()) != sys.num_inputs())
+              throw py::value_error("need " + std::to_string(sys.num_inputs()) + " inputs, got " +
+                                    std::to_string(x.size()));
+            const fz::Explanation ex = unwrap(fz::explain(sys, x.data(), points));
+            auto arr = [](const std::vector<double>& v, std::vector<py::ssize_t> shape) {
+              py::array_t<double> a(shape);
+              std::copy(v.begin(), v.end(), a.mutable_data());
+              return a;
+            };
+            const py::ssize_t no = ex.num_outputs, nr = ex.num_rules, P = ex.points;
+            py::list degrees;
+            for (int i = 0; i < ex.num_inputs; ++i) {
+              const auto b = ex.degrees.begin() + ex.first_term[i];
+              const auto e =
+                  i + 1 < ex.num_inputs ? ex.degrees.begin() + ex.first_term[i + 1] : ex.degrees.end();
+              degrees.append(arr(std::vector<double>(b, e), {static_cast<py::ssize_t>(e - b)}));
+            }
+            py::dict d;
+            d["inputs"] = arr(ex.inputs, {static_cast<py::ssize_t>(ex.inputs.size())});
+            d["degrees"] = degrees;
+            d["strengths"] = arr(ex.strengths, {nr});
+            d["outputs"] = arr(ex.outputs, {no});
+            d["report"] = report_dict(ex.report);
+            if (s.spec.type == fz::FisType::mamdani) {
+              d["grid"] = arr(ex.grid, {no, P});
+              d["implied"] = arr(ex.implied, {no, nr, P});
+              d["aggregated"] = arr(ex.aggregated, {no, P});
+            } else {
+              d["rule_values"] = arr(ex.rule_values, {no, nr});
+            }
+            return d;
+          },
+          py::arg("x"), py::arg("points") = 201,
+          "Why the output is what it is (MATLAB ruleview), as a dict: inputs (as used), degrees (per "
+          "input, per term), strengths (per rule, weight included), outputs (evaluate's), report; "
+          "Mamdani: grid (n_out, points), implied (n_out, n_rules, points), aggregated (n_out, points); "
+          "Sugeno: rule_values (n_out, n_rules).")
       .def_property_readonly(
           "rules",
           [](const PySystem& s) {

@@ -173,9 +173,12 @@ inline std::string to_fis(const SystemSpec& s) {
   o += std::string("AndMethod='") + detail::fis_name(s.and_op) + "'\nOrMethod='" + detail::fis_name(s.or_op) +
        "'\nImpMethod='" + detail::fis_name(s.implication) + "'\nAggMethod='" +
        detail::fis_name(s.aggregation) + "'\nDefuzzMethod='" + detail::fis_name(s.defuzz) + "'\n";
-  o += std::string("%fuzzyarm Integration='") + name_of(s.integration) +
-       "'\n%fuzzyarm Resolution=" + std::to_string(s.resolution) + "\n";
-  // A file without this line evaluates out-of-range inputs as given (MATLAB).
+  // Only what differs from MATLAB's evaluation is written, so a MATLAB file read and written
+  // again is unchanged: a file without these lines integrates as MATLAB does (101 points, both
+  // ends) and evaluates out-of-range inputs as given.
+  if (s.integration != Integration::matlab)
+    o += std::string("%fuzzyarm Integration='") + name_of(s.integration) + "'\n";
+  if (s.resolution != 101) o += "%fuzzyarm Resolution=" + std::to_string(s.resolution) + "\n";
   if (s.input_policy == InputPolicy::clamp) o += "%fuzzyarm InputPolicy='clamp'\n";
   for (int io = 0; io < 2; ++io) {
     const auto& vars = io == 0 ? s.inputs : s.outputs;
