@@ -8,7 +8,9 @@ import sys
 from typing import Callable
 
 # One module a subcommand, all of the same shape (fuzzyarm/commands/__init__.py).
-COMMAND_MODULES = tuple(f"fuzzyarm.commands.{name}" for name in ("demo", "reproduce", "tune", "tune_all"))
+COMMAND_MODULES = tuple(
+    f"fuzzyarm.commands.{name}" for name in ("demo", "reproduce", "tune", "tune_all", "fis")
+)
 
 
 class UsageError(ValueError):

@@ -69,8 +69,30 @@ def to_header(
     Path(path).write_text(system.header_source(ident, scalar))
 
 
+def rule_text(system: System, rule: int) -> str:
+    """Rule ``rule`` (0-based) of ``system`` in words, as ``add_rule`` reads it:
+    ``"if e is NB and de is not PS then u is NM [0.5]"`` (the weight only when not 1)."""
+    if not 0 <= rule < system.num_rules:
+        raise ValueError(f"rule index {rule} out of range: the system has {system.num_rules} rules")
+    ant, con, weight, connective = system.rules[rule]
+
+    def clauses(names, indices, joiner):
+        parts = [
+            f"{name} is {'not ' if k < 0 else ''}{system.terms(name)[abs(k) - 1][0]}"
+            for name, k in zip(names, indices)
+            if k != 0
+        ]
+        return f" {joiner} ".join(parts)
+
+    text = (
+        f"if {clauses(system.input_names, ant, connective)} then {clauses(system.output_names, con, 'and')}"
+    )
+    return text + (f" [{weight:g}]" if weight != 1 else "")
+
+
 __all__ = [
     "System",
+    "rule_text",
     "pd_rule_base",
     "single_input_rule_base",
     "load_fis",
