@@ -139,7 +139,7 @@ def FuzzyPDGravity(arm, fuzzy_system=None, **params):
     ``rule_base="7"`` (default, the abstract's 7 rules on s = de_f + lambda e) or ``"49"``
     (the 49-rule PD table on (e/E, de_f/dE)); any 1- or 2-input fuzzy system can be given
     as ``fuzzy_system``. ``tuning_mode``: ``bounded`` (default, alpha = min(alpha_max,
-    1 + gamma |s|)), ``literal`` (alpha = s exactly as eq. 30 prints it; it vanishes at the
+    1 + gamma ``|s|``)), ``literal`` (alpha = s exactly as eq. 30 prints it; it vanishes at the
     target and flips sign with e, so it is not the default), or ``off``.
     theta defaults to 5 % of each joint's torque limit.
     """

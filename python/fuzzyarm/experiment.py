@@ -158,7 +158,7 @@ def disturbance_sigma(
     """sigma of the band-limited white noise for one reading of the paper's "40 %":
     ``amplitude``: sigma = fraction U; ``power``: Simulink noise power P = fraction U^2, whose
     samples have variance P / Tn, so sigma = U sqrt(fraction / Tn). U as in
-    :func:`fuzzyarm.sim.paper_disturbance` (|G(q_d)| at the torque, the step at the reference)."""
+    :func:`fuzzyarm.sim.paper_disturbance` (``|G(q_d)|`` at the torque, the step at the reference)."""
     U = sim.paper_disturbance(plant, q_target, injection, 1.0)
     if reading == "amplitude":
         return fraction * U

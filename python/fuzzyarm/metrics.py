@@ -6,20 +6,20 @@ Definitions (joint j, samples k = 0..n-1, t_0 = t[0] is the step instant, D = t[
 * ``rise_time``: first time y reaches ``rise_high`` minus first time it reaches ``rise_low``
   (10 % / 90 %), linear interpolation between samples; ``inf`` if never reached
 * ``overshoot_pct``: ``100 * max(0, max(y) - 1)``
-* ``settling_time``: last time |e| leaves the band ``settle_band * |A|`` (linear
+* ``settling_time``: last time ``|e|`` leaves the band ``settle_band * |A|`` (linear
   interpolation), measured from t_0; 0 if always inside; ``inf`` if the last sample is outside
-* ``steady_state_error`` / ``final_rms_error``: mean |e| / RMS of e over the samples with
+* ``steady_state_error`` / ``final_rms_error``: mean ``|e|`` / RMS of e over the samples with
   ``t >= t[-1] - final_window * D``
-* ``iae``, ``ise``, ``itae``: trapezoidal integrals of |e|, e^2, (t - t_0)|e|
+* ``iae``, ``ise``, ``itae``: trapezoidal integrals of ``|e|``, e^2, ``(t - t_0)|e|``
 * ``rms_error``: ``sqrt(ise / D)``
 * ``post_settle_rms_error`` (fluctuation index): RMS of e (trapezoidal) over the samples after
   the settling time; NaN if never settled
-* ``peak_torque`` = max |tau|, ``rms_torque`` = sqrt(trapz(tau^2) / D),
-  ``torque_total_variation`` = sum |tau[k+1] - tau[k]| (fluctuation index); NaN without tau
+* ``peak_torque`` = max ``|tau|``, ``rms_torque`` = sqrt(trapz(tau^2) / D),
+  ``torque_total_variation`` = sum ``|tau[k+1] - tau[k]|`` (fluctuation index); NaN without tau
 
 A = 0 makes rise time, overshoot, settling time and post-settle RMS NaN.
 Overall: max of rise/settling time, overshoot, steady-state error, peak torque; sum of IAE,
-ISE, ITAE, torque total variation; root-sum-square of the RMS values; max |A|. Joints with
+ISE, ITAE, torque total variation; root-sum-square of the RMS values; max ``|A|``. Joints with
 A = 0 are left out of the amplitude-relative overall values.
 """
 

@@ -17,7 +17,7 @@ plus ablations of the proposed controller. Four groups of runs, all in one C++ b
 Every disturbed case runs over ``seeds`` noise draws (20), the same draw for every
 controller, so comparisons are paired; intervals are 95 % Student-t intervals over seeds
 (and cases). ``claims.md`` states each claim of the paper with its verdict, computed from the
-run (:func:`claims`). Seeds are fixed: two runs give identical files.
+run (:func:`fuzzyarm.claims.claims`). Seeds are fixed: two runs give identical files.
 """
 
 from __future__ import annotations

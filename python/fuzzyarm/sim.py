@@ -7,7 +7,7 @@ controller's model (see :func:`scenario`).
 Disturbance (Simulink "Band-Limited White Noise" semantics): zero-mean Gaussian samples held
 for ``disturbance_Tn``, variance = noise power / Tn, seeded. The paper's "40 % of the input
 signal" is sigma_i = 0.40 U_i, with two injection points (:func:`paper_disturbance`):
-``torque`` (added to the plant's input torque, U_i = |G_i(q_d)| of the plant, Tn = 1 ms) and
+``torque`` (added to the plant's input torque, U_i = ``|G_i(q_d)|`` of the plant, Tn = 1 ms) and
 ``reference`` (added to the step reference the controller sees, U_i = step amplitude).
 Measurement noise on q and qd is separate (``measurement_sigma_q``, ``measurement_sigma_qd``,
 held for one control period). Random streams: PCG64 seeded by ``seed`` with independent

@@ -114,7 +114,7 @@ GAINS_FILE = "gains/fuzzy-pd-gravity-7_w0.json"  # see fuzzyarm.gains
 
 
 def constriction(c1: float = 2.05, c2: float = 2.05) -> float:
-    """Clerc and Kennedy's chi = 2 / |2 - phi - sqrt(phi^2 - 4 phi)| (eq. 21 with the |.| it
+    """Clerc and Kennedy's ``chi = 2 / |2 - phi - sqrt(phi^2 - 4 phi)|`` (eq. 21 with the ``|.|`` it
     omits), phi = c1 + c2 > 4 (eq. 22)."""
     phi = float(c1) + float(c2)
     if not (math.isfinite(phi) and phi > 4):
