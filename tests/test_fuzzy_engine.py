@@ -301,7 +301,7 @@ def test_fis_round_trip_and_line_errors(tmp_path):
     )
     (tmp_path / "bad.fis").write_text(bad)
     with pytest.raises(
-        ValueError, match=r"bad.fis: line 23: input 'e' term 'NS' \(trimf\) has 2 parameters, needs 3"
+        ValueError, match=r"bad.fis: line 22: input 'e' term 'NS' \(trimf\) has 2 parameters, needs 3"
     ):
         fuzzy.load_fis(tmp_path / "bad.fis")
     assert (

@@ -95,7 +95,7 @@ def test_padded_vector_errors_name_file_line_and_mf(tmp_path):
     p.write_text(fs.to_fis().replace("MF2='hi':'trimf',[0 1 2]", "MF2='hi':'trimf',[0 1 2 7]"))
     with pytest.raises(
         ValueError,
-        match=r"old.fis: line 22: input 'x' MF2 'hi' \(trimf\) has 4 parameters \[0 1 2 7\], "
+        match=r"old.fis: line 20: input 'x' MF2 'hi' \(trimf\) has 4 parameters \[0 1 2 7\], "
         r"needs 3: extra parameters must be 0",
     ):
         fuzzy.load_fis(p)

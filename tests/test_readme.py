@@ -1,4 +1,4 @@
-"""The README's Python example runs as written, and gives what its comments say."""
+"""The README's Python example runs as written, and gives what its comments say; its figures exist."""
 
 from __future__ import annotations
 
@@ -26,3 +26,14 @@ def test_readme_python_example_runs(capsys):
     res, tau = namespace["res"], namespace["tau"]
     assert res.samples == 3000 and not res.diverged
     assert np.asarray(tau).shape == (2,) and np.isfinite(tau).all()  # "one step, numpy (2,)"
+
+
+def test_readme_images_exist_and_are_png():
+    """Every figure the README shows is a committed PNG (written by the command the README names)."""
+    text = (ROOT / "README.md").read_text()
+    images = re.findall(r"!\[[^\]]*\]\(([^)]+)\)", text)
+    assert len(images) >= 7
+    for rel in images:
+        path = ROOT / rel
+        assert path.is_file(), rel
+        assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", rel

@@ -25,6 +25,7 @@ FILES = (
     "uncertain.png",
     "pareto.png",
     "fuzzy_term.png",
+    "fuzzy_surface.png",
 )
 
 

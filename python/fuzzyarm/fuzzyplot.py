@@ -297,28 +297,42 @@ def operating_trajectory(controller, result, joint: int = 0) -> tuple[np.ndarray
 
 
 def controller_surface(
-    controller, joint: int = 0, result: Any = None, e_range=None, de_range=None, points: int = 61, path=None
+    controller, joint=0, result: Any = None, e_range=None, de_range=None, points: int = 61, path=None
 ):
-    """The fuzzy torque surface of :func:`controller_surface_data` as a colour map, with the
-    operating trajectory (e, de_f) of a simulation ``result`` drawn on it when given."""
-    e, de, T = controller_surface_data(controller, joint, e_range, de_range, points)
-    fig = _figure(6.4, 4.8)
-    ax = fig.subplots()
-    vmax = float(np.max(np.abs(T))) or 1.0
-    mesh = ax.pcolormesh(e, de, T, shading="nearest", cmap="RdBu_r", vmin=-vmax, vmax=vmax)
-    ax.contour(e, de, T, levels=11, colors="k", linewidths=0.4)
-    fig.colorbar(mesh, ax=ax, label=f"tau_fuzzy, joint {joint + 1} [N m]")
-    if result is not None:
-        te, tde = operating_trajectory(controller, result, joint)
-        ax.plot(te, tde, color="k", lw=1.4, gid="trajectory", label="operating trajectory")
-        ax.plot(te[:1], tde[:1], "o", color="k", ms=4)
-        ax.legend(fontsize=8, loc="upper right")
-        ax.set_xlim(min(e[0], te.min()), max(e[-1], te.max()))
-        ax.set_ylim(min(de[0], tde.min()), max(de[-1], tde.max()))
-    base = controller.fuzzy_system
-    ax.set_xlabel("e = q_d - q [rad]")
-    ax.set_ylabel("de_f, eq. 24 [rad/s]")
-    ax.set_title(
-        f"Fuzzy term of FuzzyPDGravity ({base.name}, {base.num_rules} rules), joint {joint + 1}", fontsize=10
+    """The fuzzy torque surface of :func:`controller_surface_data` as a colour map, one panel per
+    joint (``joint``: an index or a sequence of them), with the operating trajectory (e, de_f) of
+    a simulation ``result`` drawn on it: one result, or a dict ``{label: result}`` for several."""
+    joints = [int(joint)] if np.ndim(joint) == 0 else [int(j) for j in joint]
+    runs = (
+        {}
+        if result is None
+        else (dict(result) if isinstance(result, dict) else {"operating trajectory": result})
     )
+    fig = _figure(6.4 * len(joints), 4.8)
+    axes = np.atleast_1d(fig.subplots(1, len(joints)))
+    base = controller.fuzzy_system
+    for ax, j in zip(axes, joints):
+        paths = {label: operating_trajectory(controller, run, j) for label, run in runs.items()}
+        er, der = e_range, de_range
+        if paths:  # the surface covers its default ranges and every trajectory
+            e0, d0, _ = controller_surface_data(controller, j, e_range, de_range, 2)  # the default ranges
+            te_all = np.concatenate([p[0] for p in paths.values()] + [e0])
+            td_all = np.concatenate([p[1] for p in paths.values()] + [d0])
+            er = er or (float(te_all.min()), float(te_all.max()))
+            der = der or (float(td_all.min()), float(td_all.max()))
+        e, de, T = controller_surface_data(controller, j, er, der, points)
+        vmax = float(np.max(np.abs(T))) or 1.0
+        mesh = ax.pcolormesh(e, de, T, shading="nearest", cmap="RdBu_r", vmin=-vmax, vmax=vmax)
+        ax.contour(e, de, T, levels=11, colors="k", linewidths=0.4)
+        fig.colorbar(mesh, ax=ax, label=f"tau_fuzzy, joint {j + 1} [N m]")
+        for k, (label, (te, tde)) in enumerate(paths.items()):
+            color = ("k", "tab:olive", "tab:purple", "tab:brown")[k % 4]
+            ax.plot(te, tde, color=color, lw=1.4, gid="trajectory", label=label)
+            ax.plot(te[:1], tde[:1], "o", color=color, ms=4)
+        if paths:
+            ax.legend(fontsize=8, loc="upper right")
+        ax.set_xlabel("e = q_d - q [rad]")
+        ax.set_ylabel("de_f, eq. 24 [rad/s]")
+        ax.set_title(f"joint {j + 1}", fontsize=10)
+    fig.suptitle(f"Fuzzy term of FuzzyPDGravity: {base.name}, {base.num_rules} rules", fontsize=10)
     return _finish(fig, path)

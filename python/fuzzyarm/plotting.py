@@ -155,15 +155,34 @@ def fuzzy_term_figure(out: Path, by_case: Mapping, proposed: str) -> Path | None
     return path
 
 
+def fuzzy_surface_figure(out: Path, by_case: Mapping, proposed: str, controller) -> Path | None:
+    """The fuzzy torque of the tuned proposed controller over (e, de_f), both joints, with the
+    trajectories of its undisturbed steps on the certain plant drawn on it."""
+    runs = {
+        f"step {c.step}": r
+        for c, r in by_case.items()
+        if c.controller == proposed and c.plant == "certain" and c.disturbance == "none"
+    }
+    if not runs:
+        return None
+    from . import fuzzyplot
+
+    fig = fuzzyplot.controller_surface(
+        controller, joint=(0, 1), result=dict(sorted(runs.items())), points=201
+    )
+    return save(fig, out / "fuzzy_surface.png")
+
+
 def reproduce_figures(
     out: Path,
     by_case: Mapping[Any, Any],
     steps: Mapping[str, tuple],
     proposed: str,
     pareto: Mapping[str, list] | None = None,
+    proposed_controller: Any = None,
 ) -> list:
-    """fig2_tracking.png, fig3_disturbance.png, torques.png, uncertain.png, pareto.png and
-    fuzzy_term.png."""
+    """fig2_tracking.png, fig3_disturbance.png, torques.png, uncertain.png, pareto.png,
+    fuzzy_term.png and (given the proposed controller) fuzzy_surface.png."""
     files = [
         _figure(
             out,
@@ -209,4 +228,8 @@ def reproduce_figures(
     fz = fuzzy_term_figure(out, by_case, proposed)
     if fz is not None:
         files.append(fz)
+    if proposed_controller is not None:
+        surface = fuzzy_surface_figure(out, by_case, proposed, proposed_controller)
+        if surface is not None:
+            files.append(surface)
     return files

@@ -98,8 +98,11 @@ def run(
         from . import plotting
 
         progress("plotting")
+        proposed = experiment.controller_spec(PROPOSED, table, 0.0, defaults).build(
+            experiment.plants()["certain"][0]
+        )
         files += plotting.reproduce_figures(
-            out, kept, STEPS, PROPOSED, experiment.pareto_points(rows) if plant == "ours" else {}
+            out, kept, STEPS, PROPOSED, experiment.pareto_points(rows) if plant == "ours" else {}, proposed
         )
     arguments = {
         "gains": [str(g) for g in gains_sources],
