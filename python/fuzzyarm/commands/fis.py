@@ -17,7 +17,7 @@ import math
 import sys
 from pathlib import Path
 
-from ..cli import UsageError
+from ..cli import UsageError, choices_text
 
 BUILTINS = {"builtin:7": "single_input_rule_base", "builtin:49": "pd_rule_base"}
 SCALARS = ("double", "float", "fixed")
@@ -156,17 +156,19 @@ def run_plot(args) -> int:
     if at is None:
         at = [sum(system.range(n)) / 2 for n in system.input_names]
     out = Path(args.out)
-    try:
-        outputs.check_writable(out / "membership.png", make_parents=True)
+    surfaces = (
+        [f"surface_{name}.png" for name in system.output_names] if system.num_outputs > 1 else ["surface.png"]
+    )
+    names = ["membership.png", "ruleview.png", *surfaces]
+    try:  # every file before the first figure
+        for name in names:
+            outputs.check_writable(out / name, make_parents=True)
     except outputs.OutputError as exc:
         raise UsageError(str(exc)) from None
     fuzzyplot.plotmf(system, x=at, path=out / "membership.png")
     fuzzyplot.ruleview(system, at, path=out / "ruleview.png")
-    names = ["membership.png", "ruleview.png"]
-    for o, name in enumerate(system.output_names):
-        file = f"surface_{name}.png" if system.num_outputs > 1 else "surface.png"
+    for o, file in enumerate(surfaces):
         fuzzyplot.gensurf(system, output=o, fixed=at, path=out / file)
-        names.append(file)
     for name in names:
         print(out / name)
     return 0
@@ -199,8 +201,7 @@ def register(commands) -> None:
         description=__doc__,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    sub = p.add_subparsers(dest="fis_command", metavar="{show,eval,plot,header}")
-    p.set_defaults(handler=lambda args: (p.print_help(), 2)[1])
+    sub = p.add_subparsers(dest="fis_command", metavar="{show,eval,plot,header}", required=True)
     file_help = "a .fis file, or builtin:7 / builtin:49 (the paper's rule bases)"
 
     show = sub.add_parser("show", help="inputs, terms, rules in words, operators")
@@ -232,7 +233,12 @@ def register(commands) -> None:
 
     header = sub.add_parser("header", help="C++ header with constexpr tables for firmware")
     header.add_argument("file", metavar="FILE", help=file_help)
-    header.add_argument("--scalar", choices=SCALARS, default="double", help="double, float or fixed (Q16.16)")
+    header.add_argument(
+        "--scalar",
+        choices=SCALARS,
+        default="double",
+        help=f"number type of the tables: {choices_text(SCALARS)} (fixed: Q16.16; default double)",
+    )
     header.add_argument("--out", required=True, metavar="X.hpp", help="header to write")
     header.add_argument("--name", help="C++ namespace fuzzyarm_generated::<name> (default: the file stem)")
     header.set_defaults(handler=run_header)

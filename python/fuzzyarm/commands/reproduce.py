@@ -3,24 +3,60 @@
 from __future__ import annotations
 
 import argparse
+import importlib.util
+import re
+from pathlib import Path
 
 from .. import reproduce
-from ..cli import UsageError, progress_printer
+from ..cli import Progress, UsageError, choices_text, int_at_least
+
+# What reproduce.run (experiment.simulate_cases) reports after each chunk of runs.
+RUNS_DONE = re.compile(r"(\d+)/(\d+) runs")
+
+
+def _check_arguments(args: argparse.Namespace) -> None:
+    """The user errors found in a second, before any simulation."""
+    from .. import experiment, outputs
+
+    if args.default_gains and args.gains:
+        raise UsageError("--default-gains runs the untuned defaults; it takes no --gains")
+    if args.plant == "mujoco" and importlib.util.find_spec("mujoco") is None:
+        raise UsageError("--plant mujoco needs the mujoco package (pip install mujoco)")
+    try:
+        experiment.load_gains(args.gains or ())
+        outputs.check_writable(Path(args.out) / reproduce.MANIFEST, make_parents=True)
+    except (ValueError, OSError) as exc:  # a bad --gains (unreadable too) or --out (outputs.OutputError)
+        raise UsageError(str(exc)) from None
+
+
+def progress_of_runs(bar: Progress):
+    """reproduce.run's progress callback: its "k/n runs" drive ``bar``, other messages are lines."""
+
+    def report(message: str) -> None:
+        counted = RUNS_DONE.fullmatch(message)
+        if counted:
+            bar.update(int(counted[1]), total=int(counted[2]))
+        else:
+            bar.message(message)
+
+    return report
 
 
 def run(args: argparse.Namespace) -> int:
-    try:
-        result = reproduce.run(
-            args.out,
-            gains_sources=args.gains or (),
-            plant=args.plant,
-            plots=not args.no_plots,
-            seeds=args.seeds,
-            defaults=args.default_gains,
-            progress=progress_printer("reproduce"),
-        )
-    except (ValueError, FileNotFoundError) as exc:  # a bad --gains, --seeds or --out (outputs.OutputError)
-        raise UsageError(str(exc)) from None
+    _check_arguments(args)
+    with Progress("reproduce", 0, "runs") as bar:
+        try:
+            result = reproduce.run(
+                args.out,
+                gains_sources=args.gains or (),
+                plant=args.plant,
+                plots=not args.no_plots,
+                seeds=args.seeds,
+                defaults=args.default_gains,
+                progress=progress_of_runs(bar),
+            )
+        except (ValueError, FileNotFoundError) as exc:  # as _check_arguments, if a file changed since
+            raise UsageError(str(exc)) from None
     for it in result["claims"]:
         print(f"- {it['claim']} Verdict: {it['verdict']}.")
     print(f"wrote {', '.join(str(f) for f in result['files'])}")
@@ -51,13 +87,14 @@ def register(commands) -> None:
         "--plant",
         choices=reproduce.PLANTS,
         default="ours",
-        help="plant integrator: ours (C++ RK4) or MuJoCo (stepped from Python: use --seeds 2, minutes)",
+        help=f"plant integrator: {choices_text(reproduce.PLANTS)}; ours is the C++ RK4, mujoco is MuJoCo "
+        "stepped from Python (use --seeds 2: minutes); default ours",
     )
     p.add_argument(
         "--seeds",
-        type=int,
+        type=int_at_least(2),  # intervals need two draws
         default=reproduce.SEEDS,
-        help=f"noise draws per disturbed case (default {reproduce.SEEDS})",
+        help=f"noise draws per disturbed case, at least 2 (default {reproduce.SEEDS})",
     )
     p.add_argument("--no-plots", action="store_true", help="tables only")
     p.set_defaults(handler=run)

@@ -15,15 +15,30 @@ projected gradient descent (central differences, Armijo backtracking).
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import math
 import shlex
 import sys
 import time
 
-from .. import _core, control  # the enumeration names (C++'s); _core is loaded with the package anyway
-from ..cli import UsageError
+from .. import control, sim  # the enumeration names, as C++ spells them
+from ..cli import Progress, UsageError, choices_text, int_at_least
 
 METHODS = ("pso", "gdo", "gradient")
+# Case.parse's names: a plant, "disturbed" (= certain+torque) or <plant>+<injection>
+SCENARIOS = (
+    *sim.SCENARIOS,
+    "disturbed",
+    *(f"{plant}+{inj}" for plant in sim.SCENARIOS for inj in sim.INJECTIONS if inj != "none"),
+)
+# The controller parameters that take a name, for --fix's help
+NAMED_PARAMETERS = {
+    "rule_base": control.RULE_BASES,
+    "derivative_method": control.DISCRETIZATIONS,
+    "tuning_mode": control.TUNING_MODES,
+    "inertia": control.INERTIA_ESTIMATES,
+}
+DEFAULT_FRACTION = 0.40
 
 
 def _floats(text: str) -> tuple:
@@ -46,7 +61,10 @@ def eval_number(token: str) -> float:
     factor = {"": 1.0, "+": 1.0, "-": -1.0}.get(coef)
     if factor is None:
         factor = float(coef)
-    return factor * math.pi / (float(den) if den else 1.0)
+    divisor = float(den) if den else 1.0
+    if divisor == 0:
+        raise ValueError(f"division by zero in {token!r}")
+    return factor * math.pi / divisor
 
 
 def canonical_command(args: argparse.Namespace) -> str:
@@ -121,22 +139,6 @@ def _seeds(text: str) -> tuple:
     return seeds
 
 
-def _count(minimum: int):
-    """An argparse type: an integer >= minimum."""
-
-    def parse(text: str) -> int:
-        try:
-            value = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
-        if value < minimum:
-            raise argparse.ArgumentTypeError(f"must be >= {minimum}, got {value}")
-        return value
-
-    parse.__name__ = f"integer >= {minimum}"
-    return parse
-
-
 def _positive(text: str) -> float:
     try:
         value = float(text)
@@ -144,6 +146,16 @@ def _positive(text: str) -> float:
         raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
     if not (math.isfinite(value) and value > 0):
         raise argparse.ArgumentTypeError(f"must be positive and finite, got {text!r}")
+    return value
+
+
+def _nonnegative(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not (math.isfinite(value) and value >= 0):
+        raise argparse.ArgumentTypeError(f"must be finite and >= 0, got {text!r}")
     return value
 
 
@@ -168,8 +180,9 @@ def register(commands) -> None:
         "--scenario",
         action="append",
         default=None,
-        help="certain, uncertain, disturbed (= certain+torque) or <plant>+<torque|reference>; "
-        "repeatable (default: certain, uncertain, disturbed)",
+        choices=SCENARIOS,
+        metavar="SCENARIO",
+        help="%(choices)s (disturbed = certain+torque); repeatable (default: certain, uncertain, disturbed)",
     )
     p.add_argument(
         "--target",
@@ -183,14 +196,17 @@ def register(commands) -> None:
         "--seeds", type=_seeds, default=(1, 2), help="noise seeds of the disturbed scenarios (default 1,2)"
     )
     p.add_argument(
-        "--fraction", type=float, default=0.40, help="disturbance sigma / input signal (default 0.40)"
+        "--fraction",
+        type=_nonnegative,
+        default=DEFAULT_FRACTION,
+        help=f"disturbance sigma / input signal (default {DEFAULT_FRACTION:.2f})",
     )
     p.add_argument("--duration", type=_positive, default=2.0, help="simulated seconds per run (default 2)")
     p.add_argument(
         "--rule-base",
-        choices=_core.control.RULE_BASES,
+        choices=control.RULE_BASES,
         default=None,
-        help="fuzzy-pd-gravity rule base (default 7)",
+        help="fuzzy-pd-gravity rule base: %(choices)s (default 7)",
     )
     p.add_argument(
         "--fix",
@@ -198,14 +214,15 @@ def register(commands) -> None:
         type=_fixed_param,
         default=None,
         metavar="NAME=VALUE",
-        help="hold a controller parameter fixed (not tuned), e.g. theta=0; repeatable",
+        help="hold a controller parameter fixed (not tuned), e.g. theta=0; repeatable. Named values: "
+        + "; ".join(f"{name} {choices_text(values)}" for name, values in NAMED_PARAMETERS.items()),
     )
     p.add_argument(
-        "--effort-weight", type=float, default=0.0, help="weight of sum rms_torque/tau_max (default 0)"
+        "--effort-weight", type=_nonnegative, default=0.0, help="weight of sum rms_torque/tau_max (default 0)"
     )
     p.add_argument(
         "--saturation-weight",
-        type=float,
+        type=_nonnegative,
         default=10.0,
         help="penalty per unit fraction of saturated samples (default 10)",
     )
@@ -213,16 +230,21 @@ def register(commands) -> None:
         "--method",
         choices=METHODS,
         default="pso",
-        help="pso (alias gdo, the paper's name for it) or gradient (projected, Armijo)",
+        help="%(choices)s: gdo is the paper's name for pso; gradient is projected, with Armijo steps",
     )
-    p.add_argument("--seed", type=_count(0), default=0, help="optimizer seed (default 0)")
-    p.add_argument("--swarm", type=_count(1), default=16, help="particles (default 16)")
+    p.add_argument("--seed", type=int_at_least(0), default=0, help="optimizer seed (default 0)")
+    p.add_argument("--swarm", type=int_at_least(1), default=16, help="particles (default 16)")
     p.add_argument(
-        "--iterations", type=_count(0), default=20, help="generations / gradient iterations (default 20)"
+        "--iterations",
+        type=int_at_least(0),
+        default=20,
+        help="generations / gradient iterations (default 20)",
     )
-    p.add_argument("--polish", type=_count(0), default=0, help="gradient iterations after PSO (default 0)")
+    p.add_argument(
+        "--polish", type=int_at_least(0), default=0, help="gradient iterations after PSO (default 0)"
+    )
     p.add_argument("--no-defaults", action="store_true", help="do not start a particle at the default gains")
-    p.add_argument("--threads", type=_count(0), default=0, help="C++ threads per batch (0: all cores)")
+    p.add_argument("--threads", type=int_at_least(0), default=0, help="C++ threads per batch (0: all cores)")
     p.add_argument(
         "--dask",
         metavar="ADDRESS",
@@ -231,13 +253,24 @@ def register(commands) -> None:
     )
     p.add_argument(
         "--chunks",
-        type=_count(1),
+        type=int_at_least(1),
         default=None,
         help="tasks per generation with --dask (default: 2 per worker)",
     )
     p.add_argument("--out", default="gains.json", help="output JSON (default gains.json)")
     p.add_argument("--quiet", action="store_true", help="no progress line")
     p.set_defaults(handler=run)
+
+
+def _dask_client(address: str):
+    try:
+        from distributed import Client
+    except ImportError:
+        raise UsageError("--dask needs the distributed package (pip install distributed)") from None
+    try:
+        return Client(address)
+    except (OSError, ValueError, TypeError) as exc:  # unreachable (a timeout too) or malformed
+        raise UsageError(f"--dask {address}: {exc}") from None
 
 
 def run(args: argparse.Namespace) -> int:
@@ -249,6 +282,10 @@ def run(args: argparse.Namespace) -> int:
                 f"--target needs {PELICAN_JOINTS} values (one per Pelican joint), got "
                 f"{len(t)}: {','.join(repr(v) for v in t)}"
             )
+    if args.chunks is not None and not args.dask:
+        raise UsageError("--chunks splits the batches over a Dask cluster; it needs --dask")
+    if args.polish and args.method == "gradient":
+        raise UsageError("--polish runs gradient steps after pso; with --method gradient, raise --iterations")
     try:  # before the work: a bad --out must not cost a whole tuning run
         outputs.check_writable(args.out)
     except outputs.OutputError as exc:
@@ -273,6 +310,9 @@ def run(args: argparse.Namespace) -> int:
             effort_weight=args.effort_weight,
             saturation_weight=args.saturation_weight,
         )
+        problem = dataclasses.replace(
+            problem, cases=[dataclasses.replace(c, fraction=args.fraction) for c in problem.cases]
+        )
     except ValueError as exc:
         raise UsageError(str(exc)) from None
     if args.method == "gdo":
@@ -284,27 +324,19 @@ def run(args: argparse.Namespace) -> int:
     client = executor = None
     chunks = args.chunks
     if args.dask:
-        from distributed import Client
-
-        client = Client(args.dask)
+        client = _dask_client(args.dask)
         executor = client.get_executor()
         if chunks is None:
             chunks = max(1, 2 * len(client.scheduler_info().get("workers", {})))
     per = problem.simulations_per_candidate
     t0 = time.perf_counter()
-    total = args.iterations
+    unit = "iterations" if args.method == "gradient" else "generations"
+    bar = Progress("tune", args.iterations, unit, quiet=args.quiet)
 
     def progress(gen: int, best: float, evaluations: int) -> None:
-        if args.quiet:
-            return
         dt = time.perf_counter() - t0
         rate = evaluations * per / dt if dt > 0 else float("nan")
-        print(
-            f"\r[{gen:>4}/{total}] best cost {best:.6g}  {evaluations * per} simulations  {rate:.0f} sim/s",
-            end="",
-            file=sys.stderr,
-            flush=True,
-        )
+        bar.update(gen, f"best cost {best:.6g}, {evaluations * per} simulations, {rate:.0f} sim/s")
 
     try:
         res = tuning.tune(
@@ -321,10 +353,9 @@ def run(args: argparse.Namespace) -> int:
             callback=progress,
         )
     finally:
+        bar.close()  # before an "interrupted" line, which must start a line of its own
         if client is not None:
             client.close()
-    if not args.quiet:
-        print(file=sys.stderr)
     budget = {
         "method": args.method,
         "seed": args.seed,

@@ -2,12 +2,35 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from .. import gains
-from ..cli import progress_printer
+from ..cli import Progress, UsageError, choices_text
+
+LABELS = (*gains.TUNED, *gains.ABLATION_RETUNED)
 
 
 def run(args) -> int:
-    files = gains.tune_all(args.out, only=args.only or None, progress=progress_printer("tune-all"))
+    from .. import outputs
+
+    only = args.only or None
+    # the files gains.tune_all writes, in its order (one progress message each, as it starts one)
+    planned = [(label, w) for label, w in gains.entries() if only is None or label in only]
+    try:  # every file before the first tuning: a bad --out must not cost minutes
+        for label, w in planned:
+            outputs.check_writable(Path(args.out) / gains.file_name(label, w), make_parents=True)
+    except outputs.OutputError as exc:
+        raise UsageError(str(exc)) from None
+    with Progress("tune-all", len(planned), "files") as bar:
+        started = 0
+
+        def progress(message: str) -> None:  # the message names the file it starts
+            nonlocal started
+            bar.update(started, message)
+            started += 1
+
+        files = gains.tune_all(args.out, only=only, progress=progress)
+        bar.update(len(files))
     print(f"wrote {len(files)} gains files to {args.out}")
     return 0
 
@@ -28,7 +51,7 @@ def register(commands) -> None:
         action="append",
         default=None,
         metavar="LABEL",
-        choices=[*gains.TUNED, *gains.ABLATION_RETUNED],
-        help="tune only this controller label (repeatable): %(choices)s",
+        choices=LABELS,
+        help=f"tune only this controller label (repeatable): {choices_text(LABELS)}",
     )
     p.set_defaults(handler=run)
