@@ -153,3 +153,37 @@ def test_sugeno_matches_fuzzylite(oracle, tmp_path):
     err = compare(oracle, tmp_path, fs, 100, X)
     print(f"sugeno wtaver: max relative difference vs fuzzylite {err:.1e}")
     assert err < 1e-9
+
+
+def test_matlab_sigmoid_pairs_and_linear_saturations_match_fuzzylite(oracle, tmp_path):
+    """dsigmf / psigmf (fuzzylite's SigmoidDifference / SigmoidProduct) as inputs and outputs;
+    linsmf / linzmf inputs (fuzzylite's FIS importer has no linsmf/linzmf, so their file is
+    written with the equal trapmf shoulders [a b inf inf] / [-inf -inf a b] clipped to the range)."""
+    fs = fuzzy.System("sigpairs", preset="max-min", defuzz="coa")
+    fs.add_input("a", (0, 10), {"d": ("dsigmf", [3, 2, 2, 7]), "p": ("psigmf", [2, 4, -3, 8])})
+    fs.add_input("b", (-1, 1), {"n": ("trimf", [-1, -1, 0.5]), "q": ("trimf", [-0.5, 1, 1])})
+    fs.add_output("y", (0, 1), {"d": ("dsigmf", [30, 0.2, 30, 0.5]), "p": ("psigmf", [25, 0.5, -20, 0.85])})
+    fs.add_rule("if a is d and b is n then y is d")
+    fs.add_rule("if a is p or b is q then y is p")
+    X = safe_inputs(fs, 300, 8)
+    err = compare(oracle, tmp_path, fs, 200, X)
+    print(f"dsigmf/psigmf: max relative difference vs fuzzylite {err:.1e}")
+    assert err < 1e-9
+
+    lin = fuzzy.System("linsat", preset="max-min", defuzz="coa")
+    lin.add_input("a", (0, 10), {"lo": ("linzmf", [2, 6]), "hi": ("linsmf", [4, 9])})
+    lin.add_output("y", (0, 1), {"s": ("trimf", [0, 0.25, 0.5]), "l": ("trimf", [0.5, 0.75, 1])})
+    lin.add_rule("if a is lo then y is s")
+    lin.add_rule("if a is hi then y is l")
+    same = fuzzy.System("linsat", preset="max-min", defuzz="coa")
+    same.add_input("a", (0, 10), {"lo": ("trapmf", [-1, -1, 2, 6]), "hi": ("trapmf", [4, 9, 11, 11])})
+    same.add_output("y", (0, 1), {"s": ("trimf", [0, 0.25, 0.5]), "l": ("trimf", [0.5, 0.75, 1])})
+    same.add_rule("if a is lo then y is s")
+    same.add_rule("if a is hi then y is l")
+    X = safe_inputs(lin, 300, 9)
+    same.configure(integration="midpoint", resolution=200)
+    path = tmp_path / "linsat.fis"
+    fuzzy.save_fis(same, path)
+    ref = fl_eval(oracle, path, X, 200)
+    lin.configure(integration="midpoint", resolution=200)
+    assert np.max(np.abs(lin.evaluate_batch(X) - ref)) < 1e-12

@@ -369,7 +369,7 @@ def test_fis_header_writes_a_header_that_compiles_and_evaluates_as_the_host(caps
         (["fis", "eval", str(TIPPER), "3"], "fis eval needs 2 values (service, food), got 1"),
         (
             ["fis", "header", str(TIPPER), "--scalar", "fixed", "--out", "{tmp}/t.hpp"],
-            "fixed point supports only trimf/trapmf inputs",
+            "fixed point supports only piecewise-linear inputs",
         ),
         (["fis", "header", str(TIPPER), "--out", "{tmp}/no/such/dir/t.hpp"], "does not exist"),
         (["fis", "header", str(TIPPER), "--out", "{tmp}/t.hpp", "--name", "9lives"], "not a C++ identifier"),

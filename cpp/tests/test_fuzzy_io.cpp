@@ -101,7 +101,7 @@ TEST_CASE("fuzzy: .fis errors give the line and what is wrong") {
   };
   auto r1 = with("MF2='NM':'trimf',[-1 ", "MF2='NM':'trimf',[-0.1 ");
   REQUIRE(!r1.ok());
-  CHECK(contains(r1.error().message(), "line 22: input 'e' term 'NM' trimf [-0.1"));
+  CHECK(contains(r1.error().message(), "line 20: input 'e' term 'NM' trimf [-0.1"));
   auto r2 = with("3, 3 (1) : 1", "3, 9 (1) : 1");
   REQUIRE(!r2.ok());
   CHECK(contains(r2.error().message(), "rule output 1 index 9 out of range"));

@@ -31,10 +31,12 @@ E parse_enum(const std::string& s, const char* what) {
 
 fz::Mf parse_mf(const std::string& s) {
   fz::Mf k;
-  if (!fz::mf_from_name(s.c_str(), &k))
-    throw py::value_error(
-        "unknown membership function '" + s +
-        "' (trimf, trapmf, gbellmf, gaussmf, gauss2mf, sigmf, smf, zmf, pimf, constant, linear)");
+  if (!fz::mf_from_name(s.c_str(), &k)) {
+    std::string known;
+    for (int i = 0; i < fz::kMfKinds; ++i)
+      known += std::string(i ? ", " : "") + fz::mf_name(static_cast<fz::Mf>(i));
+    throw py::value_error("unknown membership function '" + s + "' (" + known + ")");
+  }
   return k;
 }
 

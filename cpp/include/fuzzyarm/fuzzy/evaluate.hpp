@@ -58,6 +58,12 @@ inline S fuzzify(const TermTable<S>& t, S x) noexcept {
     const S fall = x <= p[2] ? Arith<S>::one() : (x < p[3] ? (p[3] - x) * t.inv[1] : Arith<S>::zero());
     return smin(rise, fall);
   }
+  if (t.kind == static_cast<std::uint8_t>(Mf::linsmf)) {  // a = b: inv 0, a crisp step at a
+    return x < p[0] ? Arith<S>::zero() : (x >= p[1] ? Arith<S>::one() : (x - p[0]) * t.inv[0]);
+  }
+  if (t.kind == static_cast<std::uint8_t>(Mf::linzmf)) {
+    return x < p[0] ? Arith<S>::one() : (x >= p[1] ? Arith<S>::zero() : (p[1] - x) * t.inv[0]);
+  }
   if constexpr (Arith<S>::kFloating) {
     return mf_eval(static_cast<Mf>(t.kind), p, x);
   } else {

@@ -612,6 +612,14 @@ inline Status validate_term(const SystemSpec& s, bool is_output, const VariableS
     case Mf::pimf:
       if (!(p[0] < p[1] && p[1] <= p[2] && p[2] < p[3])) bad = "needs a < b <= c < d";
       break;
+    case Mf::dsigmf:
+    case Mf::psigmf:
+      if (p[0] == 0 || p[2] == 0) bad = "needs slopes a1 != 0 and a2 != 0";
+      break;
+    case Mf::linsmf:
+    case Mf::linzmf:
+      if (!(p[0] <= p[1])) bad = "needs a <= b";
+      break;
     default:
       break;
   }

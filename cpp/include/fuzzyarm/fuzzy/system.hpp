@@ -140,14 +140,17 @@ inline Status check_fixed(const SystemSpec& s) {
       for (const TermSpec& t : v.terms) {
         if (io == 0 && !mf_piecewise_linear(t.kind))
           return Error::make("input '", v.name.c_str(), "' term '", t.name.c_str(), "' is ", mf_name(t.kind),
-                             ": fixed point supports only trimf/trapmf inputs");
+                             ": fixed point supports only piecewise-linear inputs (trimf, trapmf, linsmf, "
+                             "linzmf)");
         for (double p : t.params)
           if (std::fabs(p) > kLim)
             return Error::make("term '", t.name.c_str(), "' parameter ", p, " exceeds fixed-point limit ",
                                kLim);
         if (io == 0) {
           const double* p = t.params.data();
-          const double e0 = p[1] - p[0], e1 = t.kind == Mf::trimf ? p[2] - p[1] : p[3] - p[2];
+          const bool two = t.kind == Mf::linsmf || t.kind == Mf::linzmf;  // [a b]: one edge
+          const double e0 = p[1] - p[0];
+          const double e1 = two ? 0.0 : t.kind == Mf::trimf ? p[2] - p[1] : p[3] - p[2];
           if ((e0 > 0 && e0 < 1.0 / 16384) || (e1 > 0 && e1 < 1.0 / 16384))
             return Error::make("input '", v.name.c_str(), "' term '", t.name.c_str(),
                                "' has an edge narrower than 1/16384 (fixed point)");
@@ -237,6 +240,9 @@ Result<System<S>> compile(const SystemSpec& spec) {
         } else if (ts.kind == Mf::trapmf) {
           tt.inv[0] = conv(p[1] > p[0] ? 1.0 / (p[1] - p[0]) : 0.0);
           tt.inv[1] = conv(p[3] > p[2] ? 1.0 / (p[3] - p[2]) : 0.0);
+        } else if (ts.kind == Mf::linsmf || ts.kind == Mf::linzmf) {
+          tt.inv[0] = conv(p[1] > p[0] ? 1.0 / (p[1] - p[0]) : 0.0);
+          tt.inv[1] = A::zero();
         } else {
           tt.inv[0] = tt.inv[1] = A::zero();
         }
@@ -252,7 +258,7 @@ Result<System<S>> compile(const SystemSpec& spec) {
         tt.hi = conv(hi);
         tt.sample_first = 0;
         tt.sample_last = -1;
-        if (io == 1 && !mf_piecewise_linear(ts.kind) && mamdani) vt.curved = 1;
+        if (io == 1 && !mf_trapezoid(ts.kind) && mamdani) vt.curved = 1;
         (io == 0 ? t.in_terms : t.out_terms).push_back(tt);
         ++first;
       }
