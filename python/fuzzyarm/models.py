@@ -19,7 +19,8 @@ eqs. 5-10; joint ``i`` moves about ``z_{i-1}``), ``links`` (mass, centre of mass
 about it in the link's DH frame), ``gravity_vector``, ``torque_limits``, ``joint_friction`` and,
 for the closed form, ``two_link_parameters``.
 
-Bad input raises ``ValueError`` naming the field and its value.
+Bad input raises ``ValueError`` (a bad value or shape) or ``TypeError`` (not a number, not a
+sequence) naming the field and its value.
 """
 
 from __future__ import annotations
@@ -27,13 +28,11 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import Any, Union
 
-import numpy as np
-
-from . import _core
+from . import _checks, _core
 from ._core import Arm2, Arm6, DHParameters, JointFriction, JointType, LinkInertia, TwoLinkParameters
 
 Arm = Union[Arm2, Arm6]
-_ARMS = {2: Arm2, 6: Arm6}
+_ARMS: dict[int, Any] = {2: Arm2, 6: Arm6}
 
 __all__ = [
     "Arm",
@@ -91,18 +90,19 @@ def two_link(
     Masses in kg, lengths in m (lc_i: joint i to centre of mass of link i), I_i in kg m^2 about
     the centre of mass, g in m/s^2 along base +x, torque limits in N m.
     """
+    n = _checks.number
     params = TwoLinkParameters(
-        float(m1),
-        float(m2),
-        float(l1),
-        float(l2),
-        float(lc1),
-        float(lc2),
-        float(I1),
-        float(I2),
-        float(g),
-        np.asarray(torque_limits, dtype=float),
-        friction,
+        n(m1, "m1"),
+        n(m2, "m2"),
+        n(l1, "l1"),
+        n(l2, "l2"),
+        n(lc1, "lc1"),
+        n(lc2, "lc2"),
+        n(I1, "I1"),
+        n(I2, "I2"),
+        n(g, "g"),
+        _checks.floats(torque_limits, "torque_limits"),
+        None if friction is None else _friction_list(friction, 2),
     )
     return Arm2.two_link(params)
 
@@ -145,11 +145,16 @@ def _dh_row_unchecked(row: Any, i: int) -> DHParameters:
         unknown = set(row) - {"theta_offset", "d", "a", "alpha", "type"}
         if unknown:
             raise ValueError(f"{where} has unknown keys {sorted(unknown)}")
-        kw = {k: float(row[k]) for k in ("theta_offset", "d", "a", "alpha") if k in row}
+        kw = {
+            k: _checks.number(row[k], f"{where}['{k}']")
+            for k in ("theta_offset", "d", "a", "alpha")
+            if k in row
+        }
         return DHParameters(**kw, type=_joint_type(row.get("type", JointType.Revolute), where))
     if isinstance(row, Sequence) and len(row) in (4, 5):
         kind = _joint_type(row[4], where) if len(row) == 5 else JointType.Revolute
-        return DHParameters(float(row[0]), float(row[1]), float(row[2]), float(row[3]), kind)
+        theta_offset, d, a, alpha = (_checks.number(row[k], f"{where}[{k}]") for k in range(4))
+        return DHParameters(theta_offset, d, a, alpha, kind)
     raise ValueError(
         f"{where} must be a DHParameters, a mapping or (theta_offset, d, a, alpha[, type]); got {row!r}"
     )
@@ -160,7 +165,9 @@ def _link(link: Any, i: int) -> LinkInertia:
         return link
     if isinstance(link, Mapping):
         try:
-            return LinkInertia(float(link["mass"]), link["com"], link["inertia"])
+            return LinkInertia(
+                _checks.number(link["mass"], f"links[{i}]['mass']"), link["com"], link["inertia"]
+            )
         except KeyError as missing:
             raise ValueError(f"links[{i}] lacks key {missing}") from None
         except ValueError as err:
@@ -172,8 +179,22 @@ def _friction(entry: Any, i: int) -> JointFriction:
     if isinstance(entry, JointFriction):
         return entry
     if isinstance(entry, Mapping):
-        return JointFriction(**{k: float(v) for k, v in entry.items()})
-    raise ValueError(f"friction[{i}] must be a JointFriction or a mapping; got {entry!r}")
+        unknown = set(entry) - {"viscous", "coulomb", "velocity_scale"}
+        if unknown:
+            raise ValueError(f"friction[{i}] has unknown keys {sorted(unknown)}")
+        return JointFriction(**{k: _checks.number(v, f"friction[{i}]['{k}']") for k, v in entry.items()})
+    raise TypeError(f"friction[{i}] must be a JointFriction or a mapping; got {entry!r}")
+
+
+def _friction_list(friction: Any, n: int) -> list[JointFriction]:
+    """One JointFriction (or mapping) per joint; a bare mapping or number is a TypeError."""
+    if isinstance(friction, (Mapping, str, bytes)) or not isinstance(friction, Sequence):
+        raise TypeError(
+            f"friction must be a list of {n} JointFriction (or mappings), one per joint; got {friction!r}"
+        )
+    if len(friction) != n:
+        raise ValueError(f"friction has {len(friction)} entries; this arm needs {n}")
+    return [_friction(f, i) for i, f in enumerate(friction)]
 
 
 def serial_chain(
@@ -192,6 +213,9 @@ def serial_chain(
     gravity: gravitational acceleration in the base frame, shape (3,). torque_limits: shape (N,).
     friction: None or N ``JointFriction``/mappings. Only N = 2 (Arm2) and N = 6 (Arm6) are bound.
     """
+    for arg, name in ((dh_rows, "dh_rows"), (links, "links")):
+        if isinstance(arg, (Mapping, str, bytes)) or not isinstance(arg, Sequence):
+            raise TypeError(f"{name} must be a sequence with one entry per joint, got {type(arg).__name__}")
     n = len(dh_rows)
     if n not in _ARMS:
         raise ValueError(f"dh_rows has {n} rows; only 2 and 6 joints are bound (Arm2, Arm6)")
@@ -199,7 +223,11 @@ def serial_chain(
         raise ValueError(f"links has {len(links)} entries but dh_rows has {n} rows")
     rows = [_dh_row(r, i) for i, r in enumerate(dh_rows)]
     inertias = [_link(link, i) for i, link in enumerate(links)]
-    fr = None if friction is None else [_friction(f, i) for i, f in enumerate(friction)]
+    fr = None if friction is None else _friction_list(friction, n)
     return _ARMS[n].serial_chain(
-        rows, inertias, np.asarray(gravity, dtype=float), np.asarray(torque_limits, dtype=float), fr
+        rows,
+        inertias,
+        _checks.floats(gravity, "gravity"),
+        _checks.floats(torque_limits, "torque_limits"),
+        fr,
     )

@@ -23,13 +23,13 @@ from __future__ import annotations
 
 import dataclasses
 import os
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from . import _core
+from . import _checks, _core
 
 _cs = _core.simulator
 
@@ -62,42 +62,43 @@ UNCERTAIN_FRICTION_FACTOR = 1.2
 SCENARIOS = ("certain", "uncertain")
 
 
-def _dof(arm) -> int:
-    return int(arm.dof)
+def _dof(arm, name: str = "plant") -> int:
+    return _checks.dof_of(arm, name)
 
 
 def _vec(x, n: int, name: str) -> np.ndarray:
-    v = np.broadcast_to(np.asarray(x, dtype=float), (n,)).copy() if np.ndim(x) == 0 else np.asarray(x, float)
-    if v.shape != (n,):
-        raise ValueError(f"{name} needs {n} values, got shape {v.shape}")
-    return v
+    return _checks.vector(x, name, n, scalar=True)
 
 
-def _integer(x, name: str, minimum: int) -> int:
-    """An integer argument (int or numpy integer, not bool or float), at least ``minimum``."""
-    if isinstance(x, (bool, np.bool_)) or not isinstance(x, (int, np.integer)):
-        raise TypeError(f"{name} must be an integer, got {x!r}")
-    if x < minimum:
-        raise ValueError(f"{name} must be >= {minimum}, got {x}")
-    return int(x)
+def _target(q_target: Any, name: str = "q_target") -> np.ndarray:
+    """A joint-space target for 2 or 6 joints (the bound references)."""
+    qf = _checks.vector(q_target, name)
+    if qf.shape[0] not in (2, 6):
+        raise ValueError(f"{name} has {qf.shape[0]} joints; references are bound for 2 and 6 joints")
+    return qf
+
+
+_integer = _checks.integer
 
 
 def step(q_target: Sequence[float], q0: Sequence[float] | None = None):
     """Step from ``q0`` (default home, zeros) to ``q_target`` at t = 0 (the paper's test)."""
-    qf = np.asarray(q_target, dtype=float)
+    qf = _target(q_target)
     n = qf.shape[0]
     return getattr(_cs, f"Reference{n}").step(np.zeros(n) if q0 is None else _vec(q0, n, "q0"), qf)
 
 
 def quintic(q0: Sequence[float], q_target: Sequence[float], duration: float):
     """Quintic point-to-point move with zero velocity and acceleration at both ends."""
-    qf = np.asarray(q_target, dtype=float)
-    return getattr(_cs, f"Reference{qf.shape[0]}").quintic(_vec(q0, qf.shape[0], "q0"), qf, float(duration))
+    qf = _target(q_target)
+    return getattr(_cs, f"Reference{qf.shape[0]}").quintic(
+        _vec(q0, qf.shape[0], "q0"), qf, _checks.number(duration, "duration")
+    )
 
 
 def sinusoid(offset, amplitude, frequency, phase=0.0):
     """offset + amplitude sin(2 pi frequency t + phase), per joint."""
-    off = np.asarray(offset, dtype=float)
+    off = _target(offset, "offset")
     n = off.shape[0]
     return getattr(_cs, f"Reference{n}").sinusoid(
         off, _vec(amplitude, n, "amplitude"), _vec(frequency, n, "frequency"), _vec(phase, n, "phase")
@@ -117,10 +118,25 @@ def band_limited_noise(
     Give ``sigma`` (dof,) (the project's 40 % rule: ``sigma = 0.40 * U``) or Simulink's noise
     ``power`` (dof,), ``sigma = sqrt(power / sample_time)``.
     """
-    t_arr = np.ascontiguousarray(t, dtype=np.float64)
-    sig = None if sigma is None else np.atleast_1d(np.asarray(sigma, dtype=np.float64))
-    pw = None if power is None else np.atleast_1d(np.asarray(power, dtype=np.float64))
-    return _core.sim.band_limited_noise(t_arr, sample_time, sig, pw, seed, stream)
+    t_arr = _checks.vector(t, "t", empty=True)
+    sig = (
+        None
+        if sigma is None
+        else np.atleast_1d(_checks.vector(np.atleast_1d(_checks.floats(sigma, "sigma")), "sigma"))
+    )
+    pw = (
+        None
+        if power is None
+        else np.atleast_1d(_checks.vector(np.atleast_1d(_checks.floats(power, "power")), "power"))
+    )
+    return _core.sim.band_limited_noise(
+        t_arr,
+        _checks.number(sample_time, "sample_time"),
+        sig,
+        pw,
+        _integer(seed, "seed", 0),
+        _integer(stream, "stream", 0),
+    )
 
 
 def sample_reference(kind: str, t: Any, **params: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -129,7 +145,7 @@ def sample_reference(kind: str, t: Any, **params: Any) -> tuple[np.ndarray, np.n
     sampled at the times ``t`` (n,): the same formulas (``sim/reference.hpp``) as the reference
     objects :func:`step`, :func:`quintic` and :func:`sinusoid` that the simulator follows."""
     t_arr = np.ascontiguousarray(t, dtype=np.float64)
-    funcs = {
+    funcs: dict[str, Callable[..., Any]] = {
         "step": _core.sim.step_reference,
         "quintic": _core.sim.quintic_reference,
         "sinusoid": _core.sim.sinusoid_reference,
@@ -175,11 +191,15 @@ def paper_disturbance(
     plant, q_target, injection: str = "torque", fraction: float = 0.40, q_home=None
 ) -> np.ndarray:
     """sigma_i = fraction * U_i: the paper's "40 % of the input signal" (see module doc)."""
+    fraction = _checks.number(fraction, "fraction")
     if not (np.isfinite(fraction) and fraction >= 0):
         raise ValueError(f"fraction must be finite and >= 0, got {fraction}")
-    qf = np.asarray(q_target, dtype=float)
-    home = np.zeros_like(qf) if q_home is None else np.asarray(q_home, dtype=float)
-    scale = getattr(_cs, f"disturbance_scale{_dof(plant)}")(plant, home, qf, injection)
+    n = _dof(plant)
+    qf = _checks.vector(q_target, "q_target", n)
+    home = np.zeros_like(qf) if q_home is None else _checks.vector(q_home, "q_home", n)
+    if not isinstance(injection, str):
+        raise TypeError(f"injection must be one of {', '.join(INJECTIONS)}, got {injection!r}")
+    scale = getattr(_cs, f"disturbance_scale{n}")(plant, home, qf, injection)
     return fraction * np.asarray(scale)
 
 
@@ -242,7 +262,17 @@ def simulate(plant, controller, reference, duration: float = 3.0, **options):
     raises MemoryError before it starts. Ctrl-C raises KeyboardInterrupt within a second.
     """
     job = Job(plant, controller, reference, duration, **options)
-    return getattr(_cs, f"simulate{_dof(plant)}")(plant, controller, reference, job.options, job.q0, job.qd0)
+    n = _dof(plant)
+    _check_reference(reference, n)
+    return getattr(_cs, f"simulate{n}")(plant, controller, reference, job.options, job.q0, job.qd0)
+
+
+def _check_reference(reference: Any, n: int, name: str = "reference") -> None:
+    if not isinstance(reference, getattr(_cs, f"Reference{n}")):
+        raise TypeError(
+            f"{name} must be a Reference{n} (sim.step, sim.quintic or sim.sinusoid for {n} joints), "
+            f"got {type(reference).__name__}"
+        )
 
 
 def simulate_batch(jobs: Iterable[Job], threads: int = 0) -> list:
@@ -252,9 +282,14 @@ def simulate_batch(jobs: Iterable[Job], threads: int = 0) -> list:
     jobs = list(jobs)
     if not jobs:
         return []
-    n = _dof(jobs[0].plant)
-    if any(_dof(j.plant) != n for j in jobs):
+    for i, job in enumerate(jobs):
+        if not isinstance(job, Job):
+            raise TypeError(f"jobs[{i}] must be a sim.Job, got {type(job).__name__}")
+    n = _dof(jobs[0].plant, "jobs[0].plant")
+    if any(_dof(j.plant, f"jobs[{i}].plant") != n for i, j in enumerate(jobs)):
         raise ValueError("all jobs of a batch must have the same number of joints")
+    for i, job in enumerate(jobs):
+        _check_reference(job.reference, n, f"jobs[{i}].reference")
     return list(getattr(_cs, f"simulate_batch{n}")(jobs, _integer(threads, "threads", 0)))
 
 

@@ -3,6 +3,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include "arrays.hpp"
 #include "bindings.hpp"
 #include "kernels/controllers.hpp"
 #include "params.hpp"
@@ -164,9 +165,28 @@ py::dict status_dict(const ControlStatus& s) {
   return d;
 }
 
+// A joint vector argument of update/reset: N numbers (a list, an array), or a TypeError/ValueError
+// naming it rather than pybind11's "incompatible function arguments". NaN and inf pass: the
+// controller's safety stage treats them as bad samples.
 template <int N>
-Eigen::Matrix<double, N, 1> vec_or_zero(const std::optional<Eigen::Matrix<double, N, 1>>& v) {
-  return v ? *v : Eigen::Matrix<double, N, 1>::Zero();
+Eigen::Matrix<double, N, 1> joint_arg(py::handle value, const char* name) {
+  if (value.is_none() || py::isinstance<py::str>(value))
+    throw py::type_error(std::string(name) + " must be " + std::to_string(N) + " numbers, got " +
+                         py::repr(value).cast<std::string>());
+  const auto a = Array::ensure(value);
+  if (!a)
+    throw py::type_error(std::string(name) + " must be " + std::to_string(N) + " numbers, got " +
+                         py::repr(value).cast<std::string>());
+  if (a.ndim() != 1 || a.shape(0) != N)
+    throw py::value_error(std::string(name) + " has shape " + shape_of(a) + "; expected (" +
+                          std::to_string(N) + ",), one value per joint");
+  return Eigen::Map<const Eigen::Matrix<double, N, 1>>(a.data());
+}
+
+// An optional joint vector: None is zero.
+template <int N>
+Eigen::Matrix<double, N, 1> joint_arg_or_zero(py::handle value, const char* name) {
+  return value.is_none() ? Eigen::Matrix<double, N, 1>::Zero() : joint_arg<N>(value, name);
 }
 
 // Each controller's Params as its own Python class (the tag keeps them apart even if two
@@ -232,14 +252,14 @@ void add_common(py::class_<C>& cls, const Table& table) {
   using V = Eigen::Matrix<double, N, 1>;
   cls.def(
          "update",
-         [](C& c, const V& q, const V& qd, const V& q_d, std::optional<V> qd_d, std::optional<V> qdd_d) {
+         [](C& c, py::handle q, py::handle qd, py::handle q_d, py::handle qd_d, py::handle qdd_d) {
            ArmState<N> x;
-           x.q = q;
-           x.qd = qd;
+           x.q = joint_arg<N>(q, "q");
+           x.qd = joint_arg<N>(qd, "qd");
            JointReference<N> r;
-           r.q = q_d;
-           r.qd = vec_or_zero<N>(qd_d);
-           r.qdd = vec_or_zero<N>(qdd_d);
+           r.q = joint_arg<N>(q_d, "q_d");
+           r.qd = joint_arg_or_zero<N>(qd_d, "qd_d");
+           r.qdd = joint_arg_or_zero<N>(qdd_d, "qdd_d");
            return V(c.update(x, r));
          },
          py::arg("q"), py::arg("qd"), py::arg("q_d"), py::arg("qd_d") = py::none(),
@@ -247,17 +267,18 @@ void add_common(py::class_<C>& cls, const Table& table) {
          "One control step: torque (N,) for the measured state and the reference; never non-finite.")
       .def(
           "reset",
-          [](C& c, std::optional<V> q, std::optional<V> qd) {
-            if (!q) {
+          [](C& c, py::handle q, py::handle qd) {
+            if (q.is_none()) {
               // Without a state the controller forgets the arm: claiming q = 0 would make the
               // plausibility stage reject an arm that is far from zero.
-              if (qd) throw py::value_error("reset: qd was given without q; give q too (or neither)");
+              if (!qd.is_none())
+                throw py::value_error("reset: qd was given without q; give q too (or neither)");
               c.reset();
               return;
             }
             ArmState<N> x;
-            x.q = *q;
-            x.qd = vec_or_zero<N>(qd);
+            x.q = joint_arg<N>(q, "q");
+            x.qd = joint_arg_or_zero<N>(qd, "qd");
             c.reset(x);
           },
           py::arg("q") = py::none(), py::arg("qd") = py::none(),

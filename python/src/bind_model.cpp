@@ -91,15 +91,42 @@ std::array<LinkInertia<double>, N> link_rows(const std::vector<LinkInertia<doubl
   for (int i = 0; i < N; ++i) out[i] = rows[i];
   return out;
 }
+// One joint's friction: a JointFriction or a mapping with its fields (as models.serial_chain takes).
+JointFriction<double> friction_entry(py::handle entry, const std::string& where) {
+  if (py::isinstance<JointFriction<double>>(entry)) return entry.cast<JointFriction<double>>();
+  if (!py::isinstance<py::dict>(entry))
+    throw py::type_error(where +
+                         " must be a JointFriction or a dict with viscous, coulomb, velocity_scale; got " +
+                         py::repr(entry).cast<std::string>());
+  JointFriction<double> f;
+  for (auto item : entry.cast<py::dict>()) {
+    const std::string key = py::str(item.first).cast<std::string>();
+    double* field = key == "viscous"          ? &f.viscous
+                    : key == "coulomb"        ? &f.coulomb
+                    : key == "velocity_scale" ? &f.velocity_scale
+                                              : nullptr;
+    if (!field)
+      throw py::value_error(where + " has unknown key '" + key +
+                            "'; known: viscous, coulomb, velocity_scale");
+    *field = number_arg(item.second, where + "['" + key + "']");
+  }
+  return f;
+}
+
+// None (no friction) or one entry per joint; a bare dict or number is a TypeError naming friction.
 template <int N>
 std::array<JointFriction<double>, N> friction_rows(const py::object& obj) {
   std::array<JointFriction<double>, N> out{};
   if (obj.is_none()) return out;
-  const auto rows = obj.cast<std::vector<JointFriction<double>>>();
+  if (py::isinstance<py::dict>(obj) || py::isinstance<py::str>(obj) || !py::isinstance<py::sequence>(obj))
+    throw py::type_error("friction must be a list of " + std::to_string(N) +
+                         " JointFriction (or dicts), one per joint; got " +
+                         py::repr(obj).cast<std::string>());
+  const auto rows = obj.cast<py::sequence>();
   if (rows.size() != static_cast<std::size_t>(N))
     throw py::value_error("friction has " + std::to_string(rows.size()) + " entries; this arm needs " +
                           std::to_string(N));
-  for (int i = 0; i < N; ++i) out[i] = rows[i];
+  for (int i = 0; i < N; ++i) out[i] = friction_entry(rows[i], "friction[" + std::to_string(i) + "]");
   return out;
 }
 
@@ -213,8 +240,10 @@ void bind_arm(py::module_& m, const char* name) {
           "3-5.")
       .def(
           "rk4_step",
-          [](const A& a, const py::object& q, const py::object& qd, const py::object& tau, double dt) {
+          [](const A& a, const py::object& q, const py::object& qd, const py::object& tau,
+             const py::object& dt_arg) {
             V qv = vec<N>(q, "q"), qdv = vec<N>(qd, "qd");
+            const double dt = number_arg(dt_arg, "dt");
             if (!std::isfinite(dt) || !(dt > 0))
               throw py::value_error("dt is " + std::to_string(dt) + "; must be > 0");
             check_invertible(a, qv, "rk4_step");
@@ -230,10 +259,16 @@ void bind_arm(py::module_& m, const char* name) {
           "One fixed-step RK4 step of eq. 3 under constant tau; returns (q, qd). ValueError where M(q) is "
           "singular or the result is not finite (never a silent NaN).")
       .def(
-          "with_tip_payload", [](const A& a, double mass) { return unwrap(a.with_tip_payload(mass)); },
+          "with_tip_payload",
+          [](const A& a, const py::object& mass) {
+            return unwrap(a.with_tip_payload(number_arg(mass, "mass")));
+          },
           py::arg("mass"), "Copy with a point mass (kg) at the origin of the last DH frame.")
       .def(
-          "with_scaled_inertia", [](const A& a, double s) { return unwrap(a.with_scaled_inertia(s)); },
+          "with_scaled_inertia",
+          [](const A& a, const py::object& s) {
+            return unwrap(a.with_scaled_inertia(number_arg(s, "mass_scale")));
+          },
           py::arg("mass_scale"), "Copy with every mass and inertia tensor multiplied by mass_scale.")
       .def(
           "with_friction",
@@ -277,9 +312,16 @@ void bind_model(py::module_& m) {
 
   py::class_<DHParameters<double>>(m, "DHParameters",
                                    "One standard-DH row (eqs. 5-10); q adds to theta or d.")
-      .def(py::init([](double theta_offset, double d, double a, double alpha, JointType type) {
-             return DHParameters<double>{finite_scalar(theta_offset, "theta_offset"), finite_scalar(d, "d"),
-                                         finite_scalar(a, "a"), finite_scalar(alpha, "alpha"), type};
+      .def(py::init([](const py::object& theta_offset, const py::object& d, const py::object& a,
+                       const py::object& alpha, const py::object& type) {
+             if (!py::isinstance<JointType>(type))
+               throw py::type_error(
+                   "type must be a JointType (JointType.Revolute or JointType.Prismatic), got " +
+                   py::repr(type).cast<std::string>());
+             return DHParameters<double>{
+                 finite_scalar(number_arg(theta_offset, "theta_offset"), "theta_offset"),
+                 finite_scalar(number_arg(d, "d"), "d"), finite_scalar(number_arg(a, "a"), "a"),
+                 finite_scalar(number_arg(alpha, "alpha"), "alpha"), type.cast<JointType>()};
            }),
            py::arg("theta_offset") = 0.0, py::arg("d") = 0.0, py::arg("a") = 0.0, py::arg("alpha") = 0.0,
            py::arg("type") = JointType::Revolute)
@@ -298,9 +340,9 @@ void bind_model(py::module_& m) {
       m, "LinkInertia",
       "Mass (kg), centre of mass (m, shape (3,)) and inertia about it (kg m^2, shape "
       "(3, 3)), both in the link's own DH frame (Corke's convention).")
-      .def(py::init([](double mass, const py::object& com, const py::object& inertia) {
+      .def(py::init([](const py::object& mass, const py::object& com, const py::object& inertia) {
              LinkInertia<double> l;
-             l.mass = mass;
+             l.mass = number_arg(mass, "mass");
              l.com = vec<3>(com, "com");
              l.inertia = mat3(inertia, "inertia");
              return l;
@@ -313,9 +355,11 @@ void bind_model(py::module_& m) {
   py::class_<JointFriction<double>>(
       m, "JointFriction",
       "tau_f = viscous*qd + coulomb*tanh(qd/velocity_scale); all >= 0 (velocity_scale > 0).")
-      .def(py::init([](double viscous, double coulomb, double velocity_scale) {
-             return JointFriction<double>{viscous, coulomb, velocity_scale};
-           }),
+      .def(py::init(
+               [](const py::object& viscous, const py::object& coulomb, const py::object& velocity_scale) {
+                 return JointFriction<double>{number_arg(viscous, "viscous"), number_arg(coulomb, "coulomb"),
+                                              number_arg(velocity_scale, "velocity_scale")};
+               }),
            py::arg("viscous") = 0.0, py::arg("coulomb") = 0.0, py::arg("velocity_scale") = 0.01)
       .def_readonly("viscous", &JointFriction<double>::viscous)
       .def_readonly("coulomb", &JointFriction<double>::coulomb)
@@ -325,18 +369,20 @@ void bind_model(py::module_& m) {
       m, "TwoLinkParameters",
       "Planar two-link arm of Kelly, Santibanez, Loria (2005): q = 0 hangs down, "
       "gravity g along base +x.")
-      .def(py::init([](double m1, double m2, double l1, double l2, double lc1, double lc2, double I1,
-                       double I2, double g, const py::object& torque_limits, const py::object& friction) {
+      .def(py::init([](const py::object& m1, const py::object& m2, const py::object& l1, const py::object& l2,
+                       const py::object& lc1, const py::object& lc2, const py::object& I1,
+                       const py::object& I2, const py::object& g, const py::object& torque_limits,
+                       const py::object& friction) {
              TwoLinkParameters<double> p;
-             p.m1 = m1;
-             p.m2 = m2;
-             p.l1 = l1;
-             p.l2 = l2;
-             p.lc1 = lc1;
-             p.lc2 = lc2;
-             p.I1 = I1;
-             p.I2 = I2;
-             p.g = g;
+             p.m1 = number_arg(m1, "m1");
+             p.m2 = number_arg(m2, "m2");
+             p.l1 = number_arg(l1, "l1");
+             p.l2 = number_arg(l2, "l2");
+             p.lc1 = number_arg(lc1, "lc1");
+             p.lc2 = number_arg(lc2, "lc2");
+             p.I1 = number_arg(I1, "I1");
+             p.I2 = number_arg(I2, "I2");
+             p.g = number_arg(g, "g");
              const auto a = as_array(torque_limits, "torque_limits");
              if (a.ndim() != 1 || a.shape(0) != 2)
                throw py::value_error("torque_limits must have shape (2,), got " + shape_of(a));

@@ -39,6 +39,17 @@ inline void unwrap(const fuzzyarm::Status& s) {
   if (!s.ok()) throw py::value_error(s.error().message());
 }
 
+// A number argument: anything Python turns into a float (int, float, numpy scalars, 0-d arrays),
+// else a TypeError naming `name`; pybind11's own cast would say "incompatible function arguments".
+inline double number_arg(py::handle value, const std::string& name) {
+  const double v = PyFloat_AsDouble(value.ptr());
+  if (v == -1.0 && PyErr_Occurred()) {
+    PyErr_Clear();
+    throw py::type_error(name + " must be a number, got " + py::repr(value).cast<std::string>());
+  }
+  return v;
+}
+
 // Bytes the system can still give this process: Linux MemAvailable (physical memory
 // elsewhere), and no more than what an address-space limit (ulimit -v) leaves.
 inline double available_memory_bytes() {

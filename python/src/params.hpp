@@ -4,6 +4,7 @@
 // keyword arguments). Enumerations travel as names, from one EnumTable per enum.
 #pragma once
 
+#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
@@ -49,17 +50,30 @@ struct EnumTable {
 // A per-joint vector from a scalar (every joint) or a sequence of N numbers; `label` names it.
 template <int N, class S>
 void assign_vector(Eigen::Matrix<S, N, 1>& v, py::handle value, const std::string& label) {
-  // Any scalar number, numpy's too (np.float32 is no Python float).
-  if (PyNumber_Check(value.ptr()) && !PySequence_Check(value.ptr()) && !py::isinstance<py::bool_>(value)) {
-    v.setConstant(static_cast<S>(value.cast<double>()));
+  const auto wrong = [&] {
+    return py::value_error(label + " must be a number or a sequence of " + std::to_string(N) +
+                           " numbers, got " + py::repr(value).cast<std::string>());
+  };
+  // Any scalar number, numpy's too (np.float32 is no Python float), and a 0-d array (a sequence
+  // to PySequence_Check, whose len() fails).
+  const bool zero_d = py::isinstance<py::array>(value) && value.cast<py::array>().ndim() == 0;
+  if (zero_d ||
+      (PyNumber_Check(value.ptr()) && !PySequence_Check(value.ptr()) && !py::isinstance<py::bool_>(value))) {
+    const double x = PyFloat_AsDouble(value.ptr());
+    if (x == -1.0 && PyErr_Occurred()) {
+      PyErr_Clear();
+      throw wrong();
+    }
+    v.setConstant(static_cast<S>(x));
     return;
   }
   std::vector<double> xs;
   try {
     xs = value.cast<std::vector<double>>();
   } catch (const py::cast_error&) {
-    throw py::value_error(label + " must be a number or a sequence of " + std::to_string(N) +
-                          " numbers, got " + py::repr(value).cast<std::string>());
+    throw wrong();
+  } catch (const py::error_already_set&) {  // e.g. a sequence whose len() or items fail
+    throw wrong();
   }
   if (static_cast<int>(xs.size()) != N)
     throw py::value_error(label + " needs " + std::to_string(N) + " values (one per joint), got " +

@@ -1,0 +1,74 @@
+"""Argument checks of the Python layer, before a value reaches the compiled module.
+
+Each raises TypeError (wrong kind) or ValueError (wrong value or shape) naming the argument and
+what it got, so that no pybind11 cast message ("incompatible function arguments") reaches a
+user. Numbers may be Python or numpy scalars or 0-d arrays.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Union
+
+import numpy as np
+
+from . import _core
+
+ArmModel = Union[_core.Arm2, _core.Arm6]
+
+
+def dof_of(arm: Any, name: str = "arm") -> int:
+    """The joint count of an arm model; TypeError naming ``name`` for anything else."""
+    if not isinstance(arm, (_core.Arm2, _core.Arm6)):
+        raise TypeError(
+            f"{name} must be an arm model (fuzzyarm.models.Arm2 or Arm6, e.g. models.pelican()), "
+            f"got {type(arm).__name__}"
+        )
+    return int(arm.dof)
+
+
+def number(x: Any, name: str) -> float:
+    """A real number (bool, str and arrays of more than one value are not)."""
+    if isinstance(x, (bool, np.bool_, str, bytes)) or np.ndim(x) != 0:
+        raise TypeError(f"{name} must be a number, got {x!r}")
+    try:
+        return float(x)
+    except (TypeError, ValueError):
+        raise TypeError(f"{name} must be a number, got {x!r}") from None
+
+
+def integer(x: Any, name: str, minimum: int | None = None) -> int:
+    """An integer (int, numpy integer or 0-d integer array; not bool or float), at least ``minimum``."""
+    if isinstance(x, np.ndarray) and x.ndim == 0:
+        x = x[()]
+    if isinstance(x, (bool, np.bool_)) or not isinstance(x, (int, np.integer)):
+        raise TypeError(f"{name} must be an integer, got {x!r}")
+    if minimum is not None and x < minimum:
+        raise ValueError(f"{name} must be >= {minimum}, got {x}")
+    return int(x)
+
+
+def vector(x: Any, name: str, n: int | None = None, scalar: bool = False, empty: bool = False) -> np.ndarray:
+    """A float vector of shape ``(n,)`` (any length when ``n`` is None, 0 only with ``empty``);
+    with ``scalar``, one number stands for every entry."""
+    if x is None or isinstance(x, (str, bytes)):
+        raise TypeError(f"{name} must be a sequence of numbers, got {x!r}")
+    try:
+        v = np.asarray(x, dtype=float)
+    except (TypeError, ValueError):
+        raise TypeError(f"{name} must be a sequence of numbers, got {x!r}") from None
+    if v.ndim == 0 and scalar and n is not None:
+        return np.full(n, float(v))
+    if v.ndim != 1 or (n is not None and v.shape[0] != n) or (v.shape[0] == 0 and not empty):
+        expected = f"({n},)" if n is not None else "(n,)"
+        raise ValueError(f"{name} has shape {v.shape}; expected {expected}")
+    return v
+
+
+def floats(x: Any, name: str) -> np.ndarray:
+    """Numbers as a float array of any shape (the compiled side checks the shape and names it)."""
+    if x is None or isinstance(x, (str, bytes)):
+        raise TypeError(f"{name} must be numbers, got {x!r}")
+    try:
+        return np.asarray(x, dtype=float)
+    except (TypeError, ValueError):
+        raise TypeError(f"{name} must be numbers, got {x!r}") from None
