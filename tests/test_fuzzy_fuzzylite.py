@@ -170,16 +170,16 @@ def test_matlab_sigmoid_pairs_and_linear_saturations_match_fuzzylite(oracle, tmp
     print(f"dsigmf/psigmf: max relative difference vs fuzzylite {err:.1e}")
     assert err < 1e-9
 
-    lin = fuzzy.System("linsat", preset="max-min", defuzz="coa")
-    lin.add_input("a", (0, 10), {"lo": ("linzmf", [2, 6]), "hi": ("linsmf", [4, 9])})
-    lin.add_output("y", (0, 1), {"s": ("trimf", [0, 0.25, 0.5]), "l": ("trimf", [0.5, 0.75, 1])})
-    lin.add_rule("if a is lo then y is s")
-    lin.add_rule("if a is hi then y is l")
-    same = fuzzy.System("linsat", preset="max-min", defuzz="coa")
-    same.add_input("a", (0, 10), {"lo": ("trapmf", [-1, -1, 2, 6]), "hi": ("trapmf", [4, 9, 11, 11])})
-    same.add_output("y", (0, 1), {"s": ("trimf", [0, 0.25, 0.5]), "l": ("trimf", [0.5, 0.75, 1])})
-    same.add_rule("if a is lo then y is s")
-    same.add_rule("if a is hi then y is l")
+    def saturations(lo, hi):
+        fs = fuzzy.System("linsat", preset="max-min", defuzz="coa")
+        fs.add_input("a", (0, 10), {"lo": lo, "hi": hi})
+        fs.add_output("y", (0, 1), {"s": ("trimf", [0, 0.25, 0.5]), "l": ("trimf", [0.5, 0.75, 1])})
+        fs.add_rule("if a is lo then y is s")
+        fs.add_rule("if a is hi then y is l")
+        return fs
+
+    lin = saturations(("linzmf", [2, 6]), ("linsmf", [4, 9]))
+    same = saturations(("trapmf", [-1, -1, 2, 6]), ("trapmf", [4, 9, 11, 11]))
     X = safe_inputs(lin, 300, 9)
     same.configure(integration="midpoint", resolution=200)
     path = tmp_path / "linsat.fis"

@@ -247,6 +247,20 @@ def ruleview(system, x, rules: str | Sequence[int] = "fired", points: int = 201,
     return _finish(fig, path)
 
 
+def _default_ranges(controller, joint: int) -> tuple[tuple[float, float], tuple[float, float]]:
+    """(e, de_f) ranges over which the rule base's inputs span their range."""
+    system = controller.fuzzy_system
+    p = controller.params
+    lo, hi = system.range(system.input_names[0])
+    span = max(abs(lo), abs(hi))
+    if system.num_inputs == 1:
+        lam, S = p["lambda"][joint], p["S_scale"][joint]
+        return (-span * S / lam, span * S / lam), (-span * S, span * S)
+    lo2, hi2 = system.range(system.input_names[1])
+    span2 = max(abs(lo2), abs(hi2))
+    return (-span * p["E"][joint], span * p["E"][joint]), (-span2 * p["dE"][joint], span2 * p["dE"][joint])
+
+
 def controller_surface_data(controller, joint: int = 0, e_range=None, de_range=None, points: int = 61):
     """The fuzzy torque tau_fuzzy (eq. 26) of a FuzzyPDGravity controller's joint over the error
     e [rad] and the filtered error rate de_f [rad/s] it is fed: theta_j F(e / E_j, de_f / dE_j)
@@ -258,17 +272,9 @@ def controller_surface_data(controller, joint: int = 0, e_range=None, de_range=N
     if not 0 <= joint < len(p["theta"]):
         raise ValueError(f"joint {joint} out of range: the controller has {len(p['theta'])} joints")
     one_input = system.num_inputs == 1
-    lo, hi = system.range(system.input_names[0])
-    span = max(abs(lo), abs(hi))
-    if one_input:
-        lam, S = p["lambda"][joint], p["S_scale"][joint]
-        e_range = e_range or (-span * S / lam, span * S / lam)
-        de_range = de_range or (-span * S, span * S)
-    else:
-        e_range = e_range or (-span * p["E"][joint], span * p["E"][joint])
-        lo2, hi2 = system.range(system.input_names[1])
-        span2 = max(abs(lo2), abs(hi2))
-        de_range = de_range or (-span2 * p["dE"][joint], span2 * p["dE"][joint])
+    default_e, default_de = _default_ranges(controller, joint)
+    e_range = e_range or default_e
+    de_range = de_range or default_de
     if points < 2:
         raise ValueError(f"points must be at least 2, got {points}")
     e = np.linspace(*e_range, points)
@@ -315,9 +321,9 @@ def controller_surface(
         paths = {label: operating_trajectory(controller, run, j) for label, run in runs.items()}
         er, der = e_range, de_range
         if paths:  # the surface covers its default ranges and every trajectory
-            e0, d0, _ = controller_surface_data(controller, j, e_range, de_range, 2)  # the default ranges
-            te_all = np.concatenate([p[0] for p in paths.values()] + [e0])
-            td_all = np.concatenate([p[1] for p in paths.values()] + [d0])
+            e0, d0 = _default_ranges(controller, j)
+            te_all = np.concatenate([p[0] for p in paths.values()] + [np.asarray(e_range or e0)])
+            td_all = np.concatenate([p[1] for p in paths.values()] + [np.asarray(de_range or d0)])
             er = er or (float(te_all.min()), float(te_all.max()))
             der = der or (float(td_all.min()), float(td_all.max()))
         e, de, T = controller_surface_data(controller, j, er, der, points)
