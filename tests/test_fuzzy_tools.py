@@ -248,6 +248,11 @@ def test_controller_surface_is_what_the_controller_computes_along_a_run(tmp_path
         )
         assert T[k, i] == pytest.approx(p["theta"][1] * c.fuzzy_system.evaluate(x)[0], abs=1e-12)
         assert [ln.get_gid() for ln in fig.axes[0].get_lines()].count("trajectory") == 1
+    for bad in ((0.5, -0.5), (0.0, 1.0, 7), (0.0, np.nan)):
+        with pytest.raises(ValueError, match=r"e_range must be \(low, high\) with low < high"):
+            fuzzyplot.controller_surface_data(c, e_range=bad)
+    with pytest.raises(ValueError, match="de_range must be"):
+        fuzzyplot.controller_surface(c, de_range=(1.0, 1.0))
 
 
 # ---- the controller's fuzzy-system seam -------------------------------------------------------

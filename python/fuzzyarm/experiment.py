@@ -16,7 +16,7 @@ import math
 import os
 from collections.abc import Iterable, Sequence
 from pathlib import Path
-from typing import Callable
+from typing import Any, Callable
 
 import numpy as np
 
@@ -31,7 +31,7 @@ BASELINE = "PD+G"
 RETUNED = next(iter(gains.ABLATION_RETUNED))
 UNTUNED = "Fuzzy MPD+G (7), untuned defaults"
 # Ablations: the proposed controller's tuned gains with one part changed.
-ABLATIONS = {
+ABLATIONS: dict[str, dict[str, Any]] = {
     "Fuzzy MPD+G (7), theta = 0": {"theta": 0.0},
     "Fuzzy MPD+G (7), alpha off": {"tuning_mode": "off"},
     "Fuzzy MPD+G (7), alpha literal eq. 30": {"tuning_mode": "literal"},

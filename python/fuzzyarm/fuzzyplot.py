@@ -130,7 +130,7 @@ def surface_data(system, inputs: Sequence[int] = (0, 1), output: int = 0, points
         raise ValueError(f"points must be at least 2, got {points}")
     base = _fixed_inputs(system, fixed)
     names = list(system.input_names)
-    grids = [np.linspace(*system.range(names[i]), points) for i in axes_in]
+    grids = [np.linspace(*_span(system.range(names[i])), points) for i in axes_in]
     if len(axes_in) == 1:
         X = np.tile(base, (points, 1))
         X[:, axes_in[0]] = grids[0]
@@ -247,6 +247,14 @@ def ruleview(system, x, rules: str | Sequence[int] = "fired", points: int = 201,
     return _finish(fig, path)
 
 
+def _span(bounds, name: str = "range") -> tuple[float, float]:
+    """(low, high) of a 2-sequence, checked: np.linspace(*bounds, n) would bind a third value to n."""
+    values = np.asarray(bounds, dtype=float).ravel()
+    if values.size != 2 or not np.all(np.isfinite(values)) or not values[0] < values[1]:
+        raise ValueError(f"{name} must be (low, high) with low < high, got {bounds!r}")
+    return float(values[0]), float(values[1])
+
+
 def _default_ranges(controller, joint: int) -> tuple[tuple[float, float], tuple[float, float]]:
     """(e, de_f) ranges over which the rule base's inputs span their range."""
     system = controller.fuzzy_system
@@ -277,8 +285,8 @@ def controller_surface_data(controller, joint: int = 0, e_range=None, de_range=N
     de_range = de_range or default_de
     if points < 2:
         raise ValueError(f"points must be at least 2, got {points}")
-    e = np.linspace(*e_range, points)
-    de = np.linspace(*de_range, points)
+    e = np.linspace(*_span(e_range, "e_range"), points)
+    de = np.linspace(*_span(de_range, "de_range"), points)
     ge, gde = np.meshgrid(e, de)
     if one_input:
         X = ((gde + p["lambda"][joint] * ge) / p["S_scale"][joint]).reshape(-1, 1)

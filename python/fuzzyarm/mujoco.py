@@ -36,7 +36,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from typing import Any
 
 import mujoco
@@ -53,7 +53,7 @@ def _f(x: float) -> str:
     return repr(float(x))
 
 
-def _vec_str(v: Sequence[float]) -> str:
+def _vec_str(v: Iterable[float]) -> str:
     return " ".join(_f(x) for x in v)
 
 
@@ -410,7 +410,7 @@ def run_mujoco(
     for key in rec:
         rec[key] = rec[key][:samples]
     t_rec = times[:samples]
-    err = np.abs(rec["q_ref"] - rec["q"])
+    abs_err = np.abs(rec["q_ref"] - rec["q"])
     tau_rec = rec["torque"]
     span = t_rec[-1] - t_rec[0] if samples > 1 else 0.0
     final_q, final_qd = data.qpos.copy(), data.qvel.copy()
@@ -427,9 +427,9 @@ def run_mujoco(
         final_q=final_q,
         final_qd=final_qd,
         final_error=np.asarray(reference.at(samples * Ts)[0], dtype=float) - final_q,
-        iae=_trapz(t_rec, err),
-        ise=_trapz(t_rec, err**2),
-        itae=_trapz(t_rec, (t_rec - t_rec[0])[:, None] * err),
+        iae=_trapz(t_rec, abs_err),
+        ise=_trapz(t_rec, abs_err**2),
+        itae=_trapz(t_rec, (t_rec - t_rec[0])[:, None] * abs_err),
         peak_torque=np.max(np.abs(tau_rec), axis=0),
         rms_torque=rms_torque,
         torque_total_variation=np.sum(np.abs(np.diff(tau_rec, axis=0)), axis=0),

@@ -68,7 +68,7 @@ def _md_table(header: Sequence[str], body: Sequence[Sequence[str]]) -> list:
     return lines + [""]
 
 
-def _cell(summary: Sequence[dict], metric: str, interval: bool = False, **match) -> str:
+def _cell(summary: Sequence[dict], metric: str, interval: bool = False, /, **match) -> str:
     rs = select_rows(summary, **match)
     if not rs:
         return "-"

@@ -76,7 +76,7 @@ import json
 import math
 import os
 import time
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from concurrent.futures import Executor
 from importlib import resources
 from pathlib import Path
@@ -534,7 +534,7 @@ def default_free_params(controller: str, rule_base: str = "7", fixed: dict | Non
     return [p for p in out if p.name not in fixed]
 
 
-def bounds_hit(free: Sequence[Param], x: Sequence[float], tolerance: float = 0.005) -> list:
+def bounds_hit(free: Sequence[Param], x: Iterable[float], tolerance: float = 0.005) -> list:
     """Labels (with "lower"/"upper") of the parameters whose search coordinate lies within
     ``tolerance`` of its search span from a bound: an optimum the box may have cut short."""
     out = []
@@ -948,6 +948,8 @@ def save_gains(path, problem: TuningProblem, result: OptimizeResult, command: st
         "command": command,
         "fuzzyarm_version": __version__,
     }
+    if result.params is None:
+        raise ValueError("save_gains needs the result of a BatchCost search: result.params is None")
     doc = ControllerSpec(problem.controller, result.params, extra=extra).to_dict()
     path = Path(path)
     path.write_text(json.dumps(doc, indent=2) + "\n")

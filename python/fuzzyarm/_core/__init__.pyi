@@ -1,0 +1,375 @@
+"""
+fuzzyarm C++ core
+"""
+from __future__ import annotations
+import collections.abc
+import numpy
+import numpy.typing
+import typing
+from . import fuzzy
+from . import control
+from . import sim
+from . import simulator
+__all__: list[str] = ['Arm2', 'Arm6', 'DHParameters', 'JointFriction', 'JointType', 'LinkInertia', 'TwoLinkParameters', 'control', 'fuzzy', 'pelican', 'pelican_chain', 'puma560', 'sim', 'simulator']
+class JointType:
+    """
+    Members:
+    
+      Revolute
+    
+      Prismatic
+    """
+    Prismatic: typing.ClassVar[JointType]
+    Revolute: typing.ClassVar[JointType]
+    __members__: typing.ClassVar[dict[str, JointType]]
+    @typing.overload
+    def __eq__(self, other: JointType) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: JointType) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class DHParameters:
+    """
+    One standard-DH row (eqs. 5-10); q adds to theta or d.
+    """
+    def __init__(self, theta_offset: typing.Any = 0.0, d: typing.Any = 0.0, a: typing.Any = 0.0, alpha: typing.Any = 0.0, type: typing.Any = JointType.Revolute) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def a(self) -> float:
+        ...
+    @property
+    def alpha(self) -> float:
+        ...
+    @property
+    def d(self) -> float:
+        ...
+    @property
+    def theta_offset(self) -> float:
+        ...
+    @property
+    def type(self) -> JointType:
+        ...
+class LinkInertia:
+    """
+    Mass (kg), centre of mass (m, shape (3,)) and inertia about it (kg m^2, shape (3, 3)), both in the link's own DH frame (Corke's convention).
+    """
+    def __init__(self, mass: typing.Any, com: typing.Any, inertia: typing.Any) -> None:
+        ...
+    @property
+    def com(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
+    @property
+    def inertia(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
+        ...
+    @property
+    def mass(self) -> float:
+        ...
+class JointFriction:
+    """
+    tau_f = viscous*qd + coulomb*tanh(qd/velocity_scale); all >= 0 (velocity_scale > 0).
+    """
+    def __init__(self, viscous: typing.Any = 0.0, coulomb: typing.Any = 0.0, velocity_scale: typing.Any = 0.01) -> None:
+        ...
+    @property
+    def coulomb(self) -> float:
+        ...
+    @property
+    def velocity_scale(self) -> float:
+        ...
+    @property
+    def viscous(self) -> float:
+        ...
+class TwoLinkParameters:
+    """
+    Planar two-link arm of Kelly, Santibanez, Loria (2005): q = 0 hangs down, gravity g along base +x.
+    """
+    def __init__(self, m1: typing.Any, m2: typing.Any, l1: typing.Any, l2: typing.Any, lc1: typing.Any, lc2: typing.Any, I1: typing.Any, I2: typing.Any, g: typing.Any = 9.81, torque_limits: typing.Any = [150.0, 15.0], friction: typing.Any = None) -> None:
+        ...
+    @property
+    def I1(self) -> float:
+        ...
+    @property
+    def I2(self) -> float:
+        ...
+    @property
+    def friction(self) -> list[JointFriction]:
+        ...
+    @property
+    def g(self) -> float:
+        ...
+    @property
+    def l1(self) -> float:
+        ...
+    @property
+    def l2(self) -> float:
+        ...
+    @property
+    def lc1(self) -> float:
+        ...
+    @property
+    def lc2(self) -> float:
+        ...
+    @property
+    def m1(self) -> float:
+        ...
+    @property
+    def m2(self) -> float:
+        ...
+    @property
+    def torque_limits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+class Arm2:
+    """
+    Immutable 2-joint arm: M(q) qdd + N(q, qd) = tau (eq. 1). Vectors are float arrays of shape (2,). Make one with serial_chain() or two_link() or fuzzyarm.models.
+    """
+    dof: typing.ClassVar[int] = 2
+    @staticmethod
+    def serial_chain(dh_rows: collections.abc.Sequence[DHParameters], links: collections.abc.Sequence[LinkInertia], gravity: typing.Any, torque_limits: typing.Any, friction: typing.Any = None) -> Arm2:
+        """
+        General standard-DH chain (eqs. 5-10): recursive Newton-Euler for N(q, qd) and tau, composite rigid bodies for M(q). gravity: gravitational acceleration in the base frame, shape (3,).
+        """
+    @staticmethod
+    def two_link(params: TwoLinkParameters) -> Arm2:
+        """
+        Closed-form planar two-link arm (eq. 2 written out, Kelly et al. 2005).
+        """
+    def __repr__(self) -> str:
+        ...
+    def centrifugal_matrix(self, q: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        """
+        C(q) of eq. 2, shape (N, N); column j multiplies qd_j^2.
+        """
+    def coriolis_centrifugal(self, q: typing.Any, qd: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        B(q)[qd qd] + C(q)[qd^2] of eq. 2, shape (N,).
+        """
+    def coriolis_matrix(self, q: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        B(q) of eq. 2, shape (N, N(N-1)/2); columns multiply qd_j qd_k for j < k in row-major order.
+        """
+    def end_effector_pose(self, q: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
+        """
+        T_N^0 of eq. 10: the last DH frame in the base frame, shape (4, 4).
+        """
+    def forward_dynamics(self, q: typing.Any, qd: typing.Any, tau: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        qdd = M^-1 (tau - N) (eq. 3, LDLT solve), shape (N,). ValueError where M(q) is singular or ill-conditioned (smallest LDLT pivot below 1e-10 of M's largest diagonal entry) or qdd is not finite.
+        """
+    def friction(self, qd: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        Joint friction viscous*qd + coulomb*tanh(qd/velocity_scale), shape (N,); zero unless set.
+        """
+    def gravity(self, q: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        G(q) of eq. 2, shape (N,): the torque that holds the arm still.
+        """
+    def inverse_dynamics(self, q: typing.Any, qd: typing.Any, qdd: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        tau = M(q) qdd + N(q, qd) (eq. 1), shape (N,).
+        """
+    def jacobian(self, q: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 2]"]:
+        """
+        Geometric Jacobian of the last DH frame in the base frame, shape (6, N): linear rows 0-2, angular 3-5.
+        """
+    def kinetic_energy(self, q: typing.Any, qd: typing.Any) -> float:
+        """
+        1/2 qd^T M(q) qd (J).
+        """
+    def link_poses(self, q: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        T_i^0 for i = 1..N (eq. 10), shape (N, 4, 4).
+        """
+    def mass_matrix(self, q: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        """
+        M(q) of eq. 1, shape (N, N), symmetric positive definite.
+        """
+    def nonlinear_effects(self, q: typing.Any, qd: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        N(q, qd) of eq. 1 = B[qd qd] + C[qd^2] + G + friction, shape (N,).
+        """
+    def potential_energy(self, q: typing.Any) -> float:
+        """
+        -sum m_i g . c_i(q) (J), zero with every centre of mass at the base origin.
+        """
+    def rk4_step(self, q: typing.Any, qd: typing.Any, tau: typing.Any, dt: typing.Any) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]]:
+        """
+        One fixed-step RK4 step of eq. 3 under constant tau; returns (q, qd). ValueError where M(q) is singular or the result is not finite (never a silent NaN).
+        """
+    def with_friction(self, friction: typing.Any) -> Arm2:
+        """
+        Copy with the given per-joint JointFriction list.
+        """
+    def with_scaled_inertia(self, mass_scale: typing.Any) -> Arm2:
+        """
+        Copy with every mass and inertia tensor multiplied by mass_scale.
+        """
+    def with_tip_payload(self, mass: typing.Any) -> Arm2:
+        """
+        Copy with a point mass (kg) at the origin of the last DH frame.
+        """
+    @property
+    def dh_rows(self) -> list[DHParameters]:
+        ...
+    @property
+    def gravity_vector(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
+    @property
+    def is_closed_form(self) -> bool:
+        ...
+    @property
+    def joint_friction(self) -> list[JointFriction]:
+        ...
+    @property
+    def links(self) -> list[LinkInertia]:
+        ...
+    @property
+    def torque_limits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @property
+    def two_link_parameters(self) -> typing.Any:
+        ...
+class Arm6:
+    """
+    Immutable 6-joint arm: M(q) qdd + N(q, qd) = tau (eq. 1). Vectors are float arrays of shape (6,). Make one with serial_chain() or fuzzyarm.models.
+    """
+    dof: typing.ClassVar[int] = 6
+    @staticmethod
+    def serial_chain(dh_rows: collections.abc.Sequence[DHParameters], links: collections.abc.Sequence[LinkInertia], gravity: typing.Any, torque_limits: typing.Any, friction: typing.Any = None) -> Arm6:
+        """
+        General standard-DH chain (eqs. 5-10): recursive Newton-Euler for N(q, qd) and tau, composite rigid bodies for M(q). gravity: gravitational acceleration in the base frame, shape (3,).
+        """
+    def __repr__(self) -> str:
+        ...
+    def centrifugal_matrix(self, q: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 6]"]:
+        """
+        C(q) of eq. 2, shape (N, N); column j multiplies qd_j^2.
+        """
+    def coriolis_centrifugal(self, q: typing.Any, qd: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
+        """
+        B(q)[qd qd] + C(q)[qd^2] of eq. 2, shape (N,).
+        """
+    def coriolis_matrix(self, q: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 15]"]:
+        """
+        B(q) of eq. 2, shape (N, N(N-1)/2); columns multiply qd_j qd_k for j < k in row-major order.
+        """
+    def end_effector_pose(self, q: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
+        """
+        T_N^0 of eq. 10: the last DH frame in the base frame, shape (4, 4).
+        """
+    def forward_dynamics(self, q: typing.Any, qd: typing.Any, tau: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
+        """
+        qdd = M^-1 (tau - N) (eq. 3, LDLT solve), shape (N,). ValueError where M(q) is singular or ill-conditioned (smallest LDLT pivot below 1e-10 of M's largest diagonal entry) or qdd is not finite.
+        """
+    def friction(self, qd: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
+        """
+        Joint friction viscous*qd + coulomb*tanh(qd/velocity_scale), shape (N,); zero unless set.
+        """
+    def gravity(self, q: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
+        """
+        G(q) of eq. 2, shape (N,): the torque that holds the arm still.
+        """
+    def inverse_dynamics(self, q: typing.Any, qd: typing.Any, qdd: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
+        """
+        tau = M(q) qdd + N(q, qd) (eq. 1), shape (N,).
+        """
+    def jacobian(self, q: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 6]"]:
+        """
+        Geometric Jacobian of the last DH frame in the base frame, shape (6, N): linear rows 0-2, angular 3-5.
+        """
+    def kinetic_energy(self, q: typing.Any, qd: typing.Any) -> float:
+        """
+        1/2 qd^T M(q) qd (J).
+        """
+    def link_poses(self, q: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        T_i^0 for i = 1..N (eq. 10), shape (N, 4, 4).
+        """
+    def mass_matrix(self, q: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 6]"]:
+        """
+        M(q) of eq. 1, shape (N, N), symmetric positive definite.
+        """
+    def nonlinear_effects(self, q: typing.Any, qd: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
+        """
+        N(q, qd) of eq. 1 = B[qd qd] + C[qd^2] + G + friction, shape (N,).
+        """
+    def potential_energy(self, q: typing.Any) -> float:
+        """
+        -sum m_i g . c_i(q) (J), zero with every centre of mass at the base origin.
+        """
+    def rk4_step(self, q: typing.Any, qd: typing.Any, tau: typing.Any, dt: typing.Any) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]]:
+        """
+        One fixed-step RK4 step of eq. 3 under constant tau; returns (q, qd). ValueError where M(q) is singular or the result is not finite (never a silent NaN).
+        """
+    def with_friction(self, friction: typing.Any) -> Arm6:
+        """
+        Copy with the given per-joint JointFriction list.
+        """
+    def with_scaled_inertia(self, mass_scale: typing.Any) -> Arm6:
+        """
+        Copy with every mass and inertia tensor multiplied by mass_scale.
+        """
+    def with_tip_payload(self, mass: typing.Any) -> Arm6:
+        """
+        Copy with a point mass (kg) at the origin of the last DH frame.
+        """
+    @property
+    def dh_rows(self) -> list[DHParameters]:
+        ...
+    @property
+    def gravity_vector(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
+    @property
+    def is_closed_form(self) -> bool:
+        ...
+    @property
+    def joint_friction(self) -> list[JointFriction]:
+        ...
+    @property
+    def links(self) -> list[LinkInertia]:
+        ...
+    @property
+    def torque_limits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
+        ...
+def pelican() -> Arm2:
+    """
+    The Pelican, closed form (Kelly et al. 2005, Table 5.1).
+    """
+def pelican_chain() -> Arm2:
+    """
+    The Pelican through the DH/RNEA/CRBA path.
+    """
+def puma560() -> Arm6:
+    """
+    PUMA 560, Corke's mdl_puma560 (standard DH).
+    """
+__version__: str = '0.1.0'

@@ -1,0 +1,158 @@
+"""
+Fuzzy inference engine (paper eqs. 14-18)
+"""
+from __future__ import annotations
+import collections.abc
+import numpy
+import numpy.typing
+import typing
+__all__: list[str] = ['System', 'pd_rule_base', 'single_input_rule_base']
+class System:
+    """
+    A fuzzy inference system (Mamdani or Sugeno).
+    
+    Build it with add_input/add_output/add_rule, then evaluate(x) or evaluate_batch(X).
+    Operators: and_method and implication take the t-norms min|prod|bounded_prod|drastic_prod|
+    einstein_prod|hamacher_prod|nilpotent_min (implication also kleene_dienes); or_method and
+    aggregation the s-norms max|probor|bounded_sum|drastic_sum|einstein_sum|hamacher_sum|
+    nilpotent_max (aggregation also sum and min); MATLAB/Octave/fuzzylite spellings are accepted
+    (bounded_difference, einstein_product, nilpotent_maximum, ...). Or a paper preset (max-min,
+    sum-min, max-bounded-product, max-drastic-product, max-bounded-sum, max-algebraic-sum, min-max). defuzz cog (eq. 17, center of sums) | coa (eq. 18, centroid of the
+    aggregated set) | bisector | mom | som | lom | wtaver | wtsum; integration matlab (N points with
+    both ends) | midpoint (N cells) | exact. input_policy: clamp (default for systems built here)
+    inputs outside their range to it, or evaluate them as given (MATLAB; default of from_fis/
+    load_fis); evaluate_report counts them in inputs_out_of_range. Sugeno outputs are not clamped
+    to their range (MATLAB: it is informational).
+    """
+    @staticmethod
+    def from_fis(text: str) -> System:
+        ...
+    def __init__(self, name: str = 'fuzzy', type: str = 'mamdani', preset: str | None = None, and_method: str | None = None, or_method: str | None = None, implication: str | None = None, aggregation: str | None = None, defuzz: str | None = None, integration: str = 'matlab', resolution: typing.SupportsInt | typing.SupportsIndex = 101) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def add_input(self, name: str, range: tuple[typing.SupportsFloat | typing.SupportsIndex, typing.SupportsFloat | typing.SupportsIndex], terms: typing.Any = None) -> None:
+        """
+        Add an input; terms is {name: (kind, [params])}.
+        """
+    def add_output(self, name: str, range: tuple[typing.SupportsFloat | typing.SupportsIndex, typing.SupportsFloat | typing.SupportsIndex], terms: typing.Any = None, default: typing.SupportsFloat | typing.SupportsIndex | None = None) -> None:
+        """
+        Add an output; default is its value when no rule fires (None: middle of the range).
+        """
+    def add_rule(self, text: str) -> None:
+        """
+        Add 'if e is NB and de is not PS then u is NM [with 0.5]'.
+        """
+    def add_rule_row(self, antecedent: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], consequent: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], weight: typing.SupportsFloat | typing.SupportsIndex = 1.0, connective: str = 'and') -> None:
+        """
+        Add a MATLAB-style rule row (1-based term indices, negative = NOT, 0 = unused).
+        """
+    def add_term(self, variable: str, name: str, kind: str, params: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+    def configure(self, type: str | None = None, preset: str | None = None, and_method: str | None = None, or_method: str | None = None, implication: str | None = None, aggregation: str | None = None, defuzz: str | None = None, integration: str | None = None, resolution: typing.SupportsInt | typing.SupportsIndex | None = None, input_policy: str | None = None) -> None:
+        """
+        Change operators / defuzzifier / integration / input policy in place.
+        """
+    def copy(self) -> System:
+        ...
+    def evaluate(self, x: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Outputs (num_outputs,) for one input vector.
+        """
+    def evaluate_batch(self, X: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], scalar: str = 'double', return_counts: bool = False) -> typing.Any:
+        """
+        Outputs (n, num_outputs) for inputs X (n, num_inputs), looped in C++ (GIL released). scalar: double | float | fixed (Q16.16). return_counts adds (n,) outputs_without_rule.
+        """
+    def evaluate_report(self, x: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> tuple[numpy.typing.NDArray[numpy.float64], dict]:
+        """
+        (outputs, report dict: outputs_without_rule, inputs_clamped, inputs_out_of_range, inputs_invalid, rules_fired).
+        """
+    def explain(self, x: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], points: typing.SupportsInt | typing.SupportsIndex = 201) -> dict:
+        """
+        Why the output is what it is (MATLAB ruleview), as a dict: inputs (as used), degrees (per input, per term), strengths (per rule, weight included), outputs (evaluate's), report; Mamdani: grid (n_out, points), implied (n_out, n_rules, points), aggregated (n_out, points); Sugeno: rule_values (n_out, n_rules).
+        """
+    def header_source(self, ident: str, scalar: str = 'double') -> str:
+        """
+        C++ header with constexpr tables (namespace fuzzyarm_generated::<ident>).
+        """
+    def membership(self, variable: str, x: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Degrees (len(x), num_terms) of every term of a variable at the points x (MATLAB evalmf).
+        """
+    def range(self, variable: str) -> tuple[float, float]:
+        ...
+    def terms(self, variable: str) -> list:
+        """
+        [(name, kind, params)] of a variable.
+        """
+    def to_fis(self) -> str:
+        """
+        MATLAB .fis text.
+        """
+    def validate(self) -> None:
+        """
+        Raise ValueError if the system is invalid.
+        """
+    @property
+    def aggregation(self) -> str:
+        ...
+    @property
+    def and_method(self) -> str:
+        ...
+    @property
+    def defuzz(self) -> str:
+        ...
+    @property
+    def implication(self) -> str:
+        ...
+    @property
+    def input_names(self) -> list[str]:
+        ...
+    @property
+    def input_policy(self) -> str:
+        """
+        Inputs outside their range: 'clamp' to it or 'evaluate' as given (MATLAB).
+        """
+    @input_policy.setter
+    def input_policy(self, arg1: str) -> None:
+        ...
+    @property
+    def integration(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def num_inputs(self) -> int:
+        ...
+    @property
+    def num_outputs(self) -> int:
+        ...
+    @property
+    def num_rules(self) -> int:
+        ...
+    @property
+    def or_method(self) -> str:
+        ...
+    @property
+    def output_names(self) -> list[str]:
+        ...
+    @property
+    def resolution(self) -> int:
+        ...
+    @property
+    def rules(self) -> list:
+        """
+        [(antecedent, consequent, weight, connective)] MATLAB-style rows.
+        """
+    @property
+    def type(self) -> str:
+        ...
+def pd_rule_base(preset: str = 'max-min', defuzz: str = 'coa', integration: str = 'matlab', resolution: typing.SupportsInt | typing.SupportsIndex = 101) -> System:
+    """
+    The paper's 49-rule PD system: e, de, u on [-1, 1], seven triangles NB..PB, u = clip(i + j).
+    """
+def single_input_rule_base(preset: str = 'max-min', defuzz: str = 'coa', integration: str = 'matlab', resolution: typing.SupportsInt | typing.SupportsIndex = 101) -> System:
+    """
+    The paper's 7-rule system: e -> u, NB -> NB ... PB -> PB.
+    """
