@@ -22,6 +22,8 @@ extensions = ["sphinx.ext.autodoc", "sphinx.ext.napoleon"]
 
 napoleon_google_docstring = False
 napoleon_numpy_docstring = True
+# "float, optional" and "default: 1": the words numpydoc puts beside a type are not types.
+napoleon_preprocess_types = True
 
 autodoc_member_order = "bysource"
 # A module's members are its __all__ when it has one (the public API). Undocumented members too:
@@ -34,6 +36,9 @@ autodoc_default_options = {"members": True, "undoc-members": True}
 nitpicky = True
 nitpick_ignore_regex = [
     (r"py:.*", r"(numpy|collections\.abc|concurrent\.futures|os|pathlib|typing)(\..+)?"),
+    # Third-party types in numpy-style "name : type" lines, and numpydoc's informal ones.
+    (r"py:.*", r"(matplotlib|mujoco|dask|distributed)(\..+)?"),
+    (r"py:.*", r"array_like|array-like|path-like|callable"),
 ]
 
 html_theme = "alabaster"

@@ -82,7 +82,26 @@ def claims(rows: Sequence[dict], diags: Sequence[dict], table: dict) -> list:
     A ratio is the geometric mean of proposed / other over paired runs (same case, same noise
     draw), with its 95 % interval. A claim that the proposed controller is better holds only
     where the whole interval is below 1, in every condition it is tested in ("mixed" otherwise,
-    naming the conditions)."""
+    naming the conditions).
+
+    Parameters
+    ----------
+    rows : list of dict
+        The run rows of the experiment (:func:`fuzzyarm.experiment.simulate_cases`), one per run.
+    diags : list of dict
+        The fuzzy-term diagnostics of the same runs (:func:`fuzzyarm.experiment.simulate_cases`);
+        empty on a plant that does not record them.
+    table : dict
+        The gains table ``{(label, effort weight): spec}`` of
+        :func:`fuzzyarm.experiment.load_gains` (not used by the verdicts).
+
+    Returns
+    -------
+    list of dict
+        One dict per claim with the keys ``"claim"`` (the statement), ``"verdict"`` (``"holds"``,
+        ``"fails"``, ``"inconclusive"``, ``"mixed"`` or ``"-"``: not judged) and ``"evidence"``
+        (the numbers behind it, in words).
+    """
     out = []
 
     def add(claim: str, verdict: str, evidence: str) -> None:

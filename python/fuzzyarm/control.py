@@ -119,15 +119,64 @@ def _base_of(name: str) -> str:
 
 
 def params_class(name: str, arm):
-    """The bound Params class of the controller ``name`` for ``arm``'s number of joints."""
+    """The bound Params class of the controller ``name`` for ``arm``'s number of joints.
+
+    Parameters
+    ----------
+    name : str
+        The controller's name (``pid``, ``pd-gravity``, ``computed-torque``,
+        ``modified-pd-gravity``, ``fuzzy-pd-gravity``).
+    arm : fuzzyarm.models.Arm2 or fuzzyarm.models.Arm6
+        The arm model; only its number of joints matters.
+
+    Returns
+    -------
+    type
+        The class ``<Class><N>.Params`` of ``fuzzyarm._core.control``, e.g.
+        :class:`fuzzyarm._core.control.PID2.Params` for ``pid`` and a two-joint arm.
+
+    Raises
+    ------
+    ValueError
+        An unknown controller name.
+    TypeError
+        ``arm`` is not an arm model.
+    """
     return _cls(_base_of(name), arm).Params
 
 
 def default_params(name: str, arm, validate: bool = True, **fixed) -> dict:
     """The full parameter dict of ``name`` for ``arm``: the documented defaults with ``fixed``
-    over them, read from the Params class (no controller is built). Names and types are checked
-    always; values too with ``validate`` (ValueError naming the first bad field, as
-    :func:`make` would raise)."""
+    over them, read from the Params class (no controller is built).
+
+    Names and types are checked always; values too with ``validate`` (ValueError naming the
+    first bad field, as :func:`make` would raise).
+
+    Parameters
+    ----------
+    name : str
+        The controller's name (``pid``, ``pd-gravity``...), as in :func:`make`.
+    arm : fuzzyarm.models.Arm2 or fuzzyarm.models.Arm6
+        The controller's arm model (FuzzyPDGravity's default theta depends on it).
+    validate : bool, optional
+        Check the values too, as the controller's constructor does. Default: ``True``.
+    **fixed : dict
+        Parameters by name, over the defaults.
+
+    Returns
+    -------
+    dict
+        Every parameter of the controller by name, JSON-serializable (a per-joint parameter as a
+        list, one value per joint).
+
+    Raises
+    ------
+    ValueError
+        An unknown controller or parameter name, a value of the wrong type, or (with
+        ``validate``) a bad value.
+    TypeError
+        ``arm`` is not an arm model.
+    """
     params = params_class(name, arm).for_arm(arm, **fixed)
     if validate:
         params.validate(arm)
@@ -146,6 +195,19 @@ class Controller(abc.ABC):
     subclass, so ``isinstance(c, control.PDGravity)`` and ``isinstance(c, control.Controller)``
     hold for either. The members below are the compiled classes' (declared here for ``help()``
     and type checkers, which see this class's methods).
+
+    Parameters
+    ----------
+    arm : fuzzyarm.models.Arm2 or fuzzyarm.models.Arm6
+        The controller's own arm model (it may differ from the simulated plant).
+    **params : dict
+        The controller's parameters by keyword, over the arm's defaults (each subclass documents
+        its own).
+
+    Raises
+    ------
+    TypeError
+        ``Controller`` itself is abstract: build one of its subclasses.
     """
 
     #: The controller's name in specs and on the command line (``pid``, ``pd-gravity``...).
@@ -180,8 +242,8 @@ class Controller(abc.ABC):
         q, qd : list of float or numpy.ndarray
             Measured joint positions [rad] and velocities [rad/s], shape ``(dof,)``.
         q_d, qd_d, qdd_d : list of float or numpy.ndarray
-            Desired position, velocity and acceleration, shape ``(dof,)``; ``qd_d`` and ``qdd_d``
-            default to zero.
+            Desired position [rad], velocity [rad/s] and acceleration [rad/s^2], shape ``(dof,)``;
+            ``qd_d`` and ``qdd_d`` may be ``None`` (the default): zero.
 
         Returns
         -------
@@ -233,7 +295,13 @@ class Controller(abc.ABC):
         raise NotImplementedError  # never called: the compiled classes implement it
 
     def copy(self) -> Controller:
-        """An independent copy (same parameters and state)."""
+        """An independent copy (same parameters and state).
+
+        Returns
+        -------
+        fuzzyarm.control.Controller
+            A new controller of the same compiled class; updating one does not change the other.
+        """
         raise NotImplementedError  # never called: the compiled classes implement it
 
 
@@ -300,8 +368,15 @@ def _describe(cls: Any, summary: str, extra: Sequence[str] = ()) -> None:
         text = _ABS.sub(r"``|\1|``", doc) + f". Default: {where}."  # |q| would be an RST substitution
         lines += [f"{field} : {_type_of(field, d2[field], choices)}"]
         lines += textwrap.wrap(text, 96, initial_indent="    ", subsequent_indent="    ")
-    if any(keyword.iskeyword(f) for f in P2.fields):
+    keywords = [f for f in P2.fields if keyword.iskeyword(f)]
+    if keywords:
         sig.append(inspect.Parameter("params", inspect.Parameter.VAR_KEYWORD))
+        named = ", ".join(f"``{f}``" for f in keywords)
+        lines += [
+            "**params : dict",
+            f"    Carries the parameters whose name is a Python keyword ({named}), which no named",
+            f'    argument can take, e.g. ``{cls.__name__}(arm, **{{"{keywords[0]}": 2.0}})``.',
+        ]
     cls.__signature__ = inspect.Signature(sig)
     cls._arm_defaults = frozenset(p.name for p in sig if p.default is None and p.name != "fuzzy_system")
     per_joint = (
@@ -320,7 +395,7 @@ def _describe(cls: Any, summary: str, extra: Sequence[str] = ()) -> None:
             "",
             "Returns",
             "-------",
-            cls.__name__,
+            f"fuzzyarm.control.{cls.__name__}",
             f"    The compiled ``{cls._base}2`` (two joints) or ``{cls._base}6`` (six), a virtual subclass.",
         ]
     )
@@ -405,8 +480,30 @@ CONTROLLERS: dict[str, Callable[..., Any]] = {
 
 
 def make(name: str, arm, **params):
-    """A controller by its command-line name (``pid``, ``pd-gravity``, ``computed-torque``,
-    ``modified-pd-gravity``, ``fuzzy-pd-gravity``)."""
+    """A controller by its command-line name.
+
+    Parameters
+    ----------
+    name : str
+        ``pid``, ``pd-gravity``, ``computed-torque``, ``modified-pd-gravity`` or
+        ``fuzzy-pd-gravity`` (the keys of :data:`CONTROLLERS`).
+    arm : fuzzyarm.models.Arm2 or fuzzyarm.models.Arm6
+        The controller's own arm model.
+    **params : dict
+        The controller's parameters by keyword (``fuzzy_system`` too, for ``fuzzy-pd-gravity``),
+        as its class takes them: :class:`PID`, :class:`PDGravity`, :class:`ComputedTorque`,
+        :class:`ModifiedPDGravity` or :class:`FuzzyPDGravity`.
+
+    Returns
+    -------
+    fuzzyarm.control.Controller
+        The compiled controller for the arm's joint count.
+
+    Raises
+    ------
+    ValueError
+        An unknown controller name, or a parameter the controller rejects.
+    """
     try:
         factory = CONTROLLERS[name]
     except KeyError:
@@ -415,25 +512,112 @@ def make(name: str, arm, **params):
 
 
 def to_spec(controller) -> dict:
-    """``{"controller": name, "params": {...}}``: JSON-serializable (:class:`ControllerSpec`'s form)."""
+    """The spec of a built controller as a dict (:class:`ControllerSpec`'s JSON form).
+
+    Parameters
+    ----------
+    controller : fuzzyarm.control.Controller
+        A built controller.
+
+    Returns
+    -------
+    dict
+        ``{"controller": name, "params": {...}}`` with every parameter; JSON-serializable.
+
+    Raises
+    ------
+    TypeError
+        ``controller`` is not a fuzzyarm controller.
+    """
     return ControllerSpec.of(controller).to_dict()
 
 
 def from_spec(spec: dict, arm):
-    """Inverse of :func:`to_spec` for the given arm model. A spec that is not a dict, lacks
-    ``controller`` or has ``params`` that are not a dict of named values is a ValueError /
-    TypeError naming what is wrong (never a KeyError)."""
+    """Inverse of :func:`to_spec` for the given arm model.
+
+    Parameters
+    ----------
+    spec : dict
+        ``{"controller": name, "params": {...}}``; ``params`` may hold any subset of the
+        parameters (the others take the arm's defaults).
+    arm : fuzzyarm.models.Arm2 or fuzzyarm.models.Arm6
+        The controller's own arm model.
+
+    Returns
+    -------
+    fuzzyarm.control.Controller
+        The controller the spec names, built for ``arm``.
+
+    Raises
+    ------
+    TypeError
+        A spec that is not a dict, or has ``params`` that are not a dict of named values.
+    ValueError
+        A spec that lacks ``controller``, names an unknown controller or holds a parameter the
+        controller rejects (never a KeyError).
+    """
     return ControllerSpec.from_dict(spec).build(arm)
 
 
 def boundary_derivative_coefficients(Kf: float, A: float, Ts: float, method: str = "tustin"):
-    """((b0, b1), (1, a1)) of the discretized eq. 24, H(s) = Kf s / (100 s + A)."""
+    """((b0, b1), (1, a1)) of the discretized eq. 24, H(s) = Kf s / (100 s + A).
+
+    Parameters
+    ----------
+    Kf : float
+        The gain K of eq. 24.
+    A : float
+        A of eq. 24 (pole at A/100 rad/s).
+    Ts : float
+        The sample time [s], positive.
+    method : str, optional
+        The discretization, one of :data:`DISCRETIZATIONS`. Default: ``"tustin"``.
+
+    Returns
+    -------
+    tuple of tuple of float
+        ``((b0, b1), (1, a1))``: the numerator and denominator of H(z) in powers of z^-1.
+
+    Raises
+    ------
+    TypeError
+        A value that is not a number, or ``method`` that is not a string.
+    ValueError
+        An unknown ``method`` or a bad value (e.g. ``Ts`` not positive).
+    """
     n = _checks.number
     return _cc.boundary_derivative_coefficients(n(Kf, "Kf"), n(A, "A"), n(Ts, "Ts"), _name(method, "method"))
 
 
 def boundary_derivative_response(e, Kf: float, A: float, Ts: float, method: str = "tustin") -> np.ndarray:
-    """The discretized eq. 24 applied to the samples ``e`` (shape (n,)), zero initial state."""
+    """The discretized eq. 24 applied to the samples ``e``, from a zero initial state.
+
+    Parameters
+    ----------
+    e : array_like
+        The input samples, shape ``(n,)`` (may be empty).
+    Kf : float
+        The gain K of eq. 24.
+    A : float
+        A of eq. 24 (pole at A/100 rad/s).
+    Ts : float
+        The sample time [s], positive.
+    method : str, optional
+        The discretization, one of :data:`DISCRETIZATIONS`. Default: ``"tustin"``.
+
+    Returns
+    -------
+    numpy.ndarray
+        The filter's output, shape ``(n,)``.
+
+    Raises
+    ------
+    TypeError
+        ``e`` that is not a sequence of numbers, a value that is not a number, or ``method`` that
+        is not a string.
+    ValueError
+        ``e`` that is not one-dimensional, an unknown ``method`` or a bad value.
+    """
     n = _checks.number
     samples = _checks.vector(e, "e", empty=True)
     return np.asarray(

@@ -63,7 +63,30 @@ TAIL_WINDOW = 1.0  # [s]: the fluctuation index is the error's standard deviatio
 @dataclasses.dataclass(frozen=True)
 class Case:
     """One closed-loop run: which group, step, plant, disturbance (injection, reading, Tn),
-    noise seed (None without disturbance), controller and effort weight of its gains."""
+    noise seed (None without disturbance), controller and effort weight of its gains.
+
+    Parameters
+    ----------
+    group : str
+        ``"paper"``, ``"held-out"``, ``"readings"`` or ``"pareto"`` (see :mod:`fuzzyarm.reproduce`).
+    step : str
+        A key of :data:`STEPS` or :data:`HELD_OUT_STEPS` (the target: :func:`q_target`).
+    plant : str
+        A key of :func:`plants`.
+    disturbance : str
+        The injection: ``"none"``, ``"torque"`` or ``"reference"``.
+    reading : str
+        The reading of "40 %" (:func:`disturbance_sigma`): ``"amplitude"`` or ``"power"``;
+        ``"-"`` without disturbance.
+    Tn : float
+        Hold time of the disturbance samples [s].
+    seed : int or None
+        Seed of the noise draw; None without disturbance.
+    controller : str
+        A label of :data:`CONTROLLERS`.
+    effort_weight : float, optional
+        The effort weight the controller's gains were tuned under. Default: ``0.0``.
+    """
 
     group: str
     step: str
@@ -91,6 +114,23 @@ class Case:
 
 
 def q_target(step: str) -> tuple:
+    """The target joint positions of a named step (the steps start at home, zeros).
+
+    Parameters
+    ----------
+    step : str
+        A key of :data:`STEPS` or :data:`HELD_OUT_STEPS`.
+
+    Returns
+    -------
+    tuple of float
+        The two joints' targets [rad].
+
+    Raises
+    ------
+    KeyError
+        ``step`` is in neither table.
+    """
     return STEPS.get(step) or HELD_OUT_STEPS[step]
 
 
@@ -107,6 +147,37 @@ def build_cases(
     groups: Sequence[str] = ("paper", "held-out", "readings", "pareto"),
     controllers: Sequence[str] = CONTROLLERS,
 ) -> list:
+    """The cases of the experiment, controller by controller.
+
+    For each controller of ``controllers`` and each group of ``groups``:
+
+    - ``paper``: each step of :data:`STEPS` on each plant of :data:`PAPER_PLANTS`, undisturbed,
+      and under the torque and the reference disturbance (``amplitude`` reading, Tn =
+      :data:`DEFAULT_TN`) for each seed;
+    - ``held-out``: each step of :data:`HELD_OUT_STEPS` on each plant of
+      :data:`HELD_OUT_PLANTS`, undisturbed and (except for the ablations and the untuned row)
+      under the torque disturbance for each seed;
+    - ``readings`` (controllers of :data:`TUNED` only): the small step on the certain plant under
+      each injection, reading and Tn of :data:`READING_TNS`, for each seed;
+    - ``pareto`` (controllers of :data:`TUNED` only): for each effort weight of
+      :data:`fuzzyarm.gains.EFFORT_WEIGHTS`, the held-out steps on the held-out plants undisturbed,
+      and on the certain plant under the torque disturbance for at most :data:`PARETO_SEEDS` seeds.
+
+    Parameters
+    ----------
+    seeds : int, optional
+        Noise draws per disturbed case: the seeds ``SEED_BASE, SEED_BASE + 1, ...``. Default:
+        ``SEEDS`` (20).
+    groups : collections.abc.Sequence of str, optional
+        The groups to build. Default: all four.
+    controllers : collections.abc.Sequence of str, optional
+        Labels of :data:`CONTROLLERS`. Default: ``CONTROLLERS``.
+
+    Returns
+    -------
+    list of fuzzyarm.experiment.Case
+        The cases, in the order above.
+    """
     cases = []
     ss = _seeds(seeds)
     for c in controllers:
@@ -139,9 +210,18 @@ def build_cases(
 
 
 def plants() -> dict:
-    """Plant label -> (controller model, plant). The controller model is always the nominal
-    Pelican with the scenario friction; ``uncertain`` adds 2 kg and 20 % friction (tuned on),
-    ``payload 1 kg`` / ``payload 3 kg`` only the mass (held out)."""
+    """Plant label -> (controller model, plant).
+
+    The controller model is always the nominal Pelican with the scenario friction;
+    ``uncertain`` adds 2 kg and 20 % friction (tuned on), ``payload 1 kg`` / ``payload 3 kg``
+    only the mass (held out).
+
+    Returns
+    -------
+    dict
+        ``{"certain", "uncertain", "payload 1 kg", "payload 3 kg"}`` to ``(model, plant)``, two
+        :class:`fuzzyarm.models.Arm2` (see :func:`fuzzyarm.sim.scenario`).
+    """
     model, certain = sim.scenario("certain")
     _, uncertain = sim.scenario("uncertain")
     return {
@@ -155,10 +235,37 @@ def plants() -> dict:
 def disturbance_sigma(
     plant, q_target, injection: str, reading: str, Tn: float, fraction: float = DISTURBANCE_FRACTION
 ) -> np.ndarray:
-    """sigma of the band-limited white noise for one reading of the paper's "40 %":
+    """sigma of the band-limited white noise for one reading of the paper's "40 %".
+
     ``amplitude``: sigma = fraction U; ``power``: Simulink noise power P = fraction U^2, whose
     samples have variance P / Tn, so sigma = U sqrt(fraction / Tn). U as in
-    :func:`fuzzyarm.sim.paper_disturbance` (``|G(q_d)|`` at the torque, the step at the reference)."""
+    :func:`fuzzyarm.sim.paper_disturbance` (``|G(q_d)|`` at the torque, the step at the reference).
+
+    Parameters
+    ----------
+    plant : fuzzyarm.models.Arm
+        The simulated arm.
+    q_target : array_like
+        The step's target [rad], shape ``(dof,)`` (the step starts at zeros).
+    injection : str
+        ``"torque"`` or ``"reference"`` (``"none"`` gives zeros).
+    reading : str
+        ``"amplitude"`` or ``"power"``.
+    Tn : float
+        Hold time of the noise samples [s] (used by the ``power`` reading).
+    fraction : float, optional
+        The paper's share. Default: ``DISTURBANCE_FRACTION`` (0.40).
+
+    Returns
+    -------
+    numpy.ndarray
+        sigma per joint, shape ``(dof,)``: [N m] at the torque, [rad] at the reference.
+
+    Raises
+    ------
+    ValueError
+        ``reading`` is neither ``amplitude`` nor ``power``, or ``injection`` is unknown.
+    """
     U = sim.paper_disturbance(plant, q_target, injection, 1.0)
     if reading == "amplitude":
         return fraction * U
@@ -171,9 +278,32 @@ def disturbance_sigma(
 
 
 def load_gains(sources: Sequence[str | os.PathLike] = ()) -> dict:
-    """{(label, effort weight): spec}: the shipped gains, replaced by those in ``sources``
-    (each a ``fuzzyarm tune`` file, a ``fuzzyarm tune-all`` folder, or a JSON object
-    ``{"controllers": {label: spec}}``). A file whose controller matches no label is an error."""
+    """{(label, effort weight): spec}: the shipped gains, replaced by those in ``sources``.
+
+    Each source is a ``fuzzyarm tune`` file, a ``fuzzyarm tune-all`` folder, or a JSON object
+    ``{"controllers": {label: spec}}``; later sources replace earlier ones. A file whose
+    controller matches no label is an error.
+
+    Parameters
+    ----------
+    sources : collections.abc.Sequence of str or os.PathLike, optional
+        The ``--gains`` arguments of ``fuzzyarm reproduce``. Default: ``()``, the shipped gains.
+
+    Returns
+    -------
+    dict
+        ``(label, effort weight)`` to the gains spec dict (``{"controller", "params", "cost",
+        ...}``, as :func:`fuzzyarm.gains.load` returns), for every shipped entry
+        (``fuzzyarm.gains.entries()``) and any other a source adds.
+
+    Raises
+    ------
+    ValueError
+        A folder with no gains file, an unreadable or invalid file, or an unknown controller or
+        label.
+    FileNotFoundError
+        Some shipped entry has gains neither shipped nor in ``sources``.
+    """
     table = {}
     for label, w in gains.entries():
         try:
@@ -241,9 +371,33 @@ UNTUNED_SPEC = ControllerSpec("fuzzy-pd-gravity", {"rule_base": "7"}, UNTUNED)
 def controller_spec(
     label: str, table: dict, effort_weight: float = 0.0, defaults: bool = False
 ) -> ControllerSpec:
-    """The spec (controller, parameters, ``label``) of a label of :data:`CONTROLLERS`: its tuned
-    gains from ``table`` (or, with ``defaults``, only its fixed parameters over the documented
-    defaults); an ablation is the proposed controller's spec with one part changed."""
+    """The spec (controller, parameters, ``label``) of a label of :data:`CONTROLLERS`.
+
+    Its tuned gains from ``table`` (or, with ``defaults``, only its fixed parameters over the
+    documented defaults); an ablation is the proposed controller's spec with one part changed
+    (:data:`ABLATIONS`); the untuned row is always the documented defaults.
+
+    Parameters
+    ----------
+    label : str
+        A label of :data:`CONTROLLERS`.
+    table : dict
+        The gains, as :func:`load_gains` returns.
+    effort_weight : float, optional
+        The effort weight of the gains. Default: ``0.0``.
+    defaults : bool, optional
+        Ignore ``table``: the fixed parameters over the documented defaults. Default: ``False``.
+
+    Returns
+    -------
+    fuzzyarm.spec.ControllerSpec
+        The spec, labelled ``label``.
+
+    Raises
+    ------
+    KeyError
+        ``label`` is unknown, or ``table`` has no gains for it at ``effort_weight``.
+    """
     if label == UNTUNED:
         return UNTUNED_SPEC
     if label in ABLATIONS:
@@ -256,7 +410,24 @@ def controller_spec(
 
 
 def controller_params(label: str, table: dict, effort_weight: float = 0.0, defaults: bool = False) -> tuple:
-    """(controller name, parameters) of a label of :data:`CONTROLLERS` (see :func:`controller_spec`)."""
+    """(controller name, parameters) of a label of :data:`CONTROLLERS` (see :func:`controller_spec`).
+
+    Parameters
+    ----------
+    label : str
+        A label of :data:`CONTROLLERS`.
+    table : dict
+        The gains, as :func:`load_gains` returns.
+    effort_weight : float, optional
+        The effort weight of the gains. Default: ``0.0``.
+    defaults : bool, optional
+        Ignore ``table``: the fixed parameters over the documented defaults. Default: ``False``.
+
+    Returns
+    -------
+    tuple
+        ``(name, params)``: the controller name (``"pd-gravity"``...) and a dict of its parameters.
+    """
     spec = controller_spec(label, table, effort_weight, defaults)
     return spec.controller, dict(spec.params)
 
@@ -299,10 +470,30 @@ def _effort(result, tau_max: np.ndarray) -> float:
 
 
 def run_row(case: Case, result, tau_max: np.ndarray) -> dict:
-    """The overall metrics of one run (see :mod:`fuzzyarm.metrics`), plus the fluctuation
-    index (the standard deviation of the error over the last :data:`TAIL_WINDOW` s, root-sum-
-    square over joints: what oscillates, without the steady offset), the effort
-    (sum_j rms tau_j / tau_max_j), the ITAE per unit step, the saturated share and divergence."""
+    """The overall metrics of one run (see :mod:`fuzzyarm.metrics`), plus the fluctuation index.
+
+    The fluctuation index is the standard deviation of the error over the last
+    :data:`TAIL_WINDOW` s, root-sum-square over joints: what oscillates, without the steady
+    offset. Also the effort (sum_j rms tau_j / tau_max_j), the ITAE per unit step
+    (sum_j ITAE_j / ``|q_target_j|``), the saturated share and divergence.
+
+    Parameters
+    ----------
+    case : fuzzyarm.experiment.Case
+        The case that was run.
+    result : fuzzyarm._core.simulator.SimulationResult2 or ``fuzzyarm.mujoco.MujocoResult``
+        Its recorded result.
+    tau_max : numpy.ndarray
+        The torque limits [N m], shape ``(dof,)``.
+
+    Returns
+    -------
+    dict
+        The fields of ``case``, then ``rise_time, overshoot_pct, settling_time,
+        steady_state_error, itae, peak_torque, rms_torque, torque_total_variation`` (the
+        ``overall`` metrics of :func:`fuzzyarm.metrics.step_metrics`), ``fluctuation`` [rad],
+        ``itae_per_unit``, ``effort``, ``saturated_pct`` [%] (floats) and ``diverged`` (bool).
+    """
     t, q, q_ref, tau = (np.asarray(getattr(result, k)) for k in ("t", "q", "q_ref", "torque"))
     m = metrics.step_metrics(t, q, q_ref, tau)["overall"]
     tail = t >= t[-1] - TAIL_WINDOW + 1e-12
@@ -334,9 +525,27 @@ def run_row(case: Case, result, tau_max: np.ndarray) -> dict:
 
 
 def fuzzy_diagnostics(case: Case, result) -> dict | None:
-    """eq. 29 along one run: per joint, RMS of tau_fuzzy and of the plant's true B + C, the
-    RMS of their difference, the relative error (difference / RMS(B + C)), their correlation,
-    and the share of B + C in the applied torque (RMS(B + C) / RMS(tau))."""
+    """eq. 29 along one run: how the fuzzy torque compares with the plant's true B + C.
+
+    Per joint, RMS of tau_fuzzy and of the plant's true B + C, the RMS of their difference, the
+    relative error (difference / RMS(B + C)), their correlation, and the share of B + C in the
+    applied torque (RMS(B + C) / RMS(tau)).
+
+    Parameters
+    ----------
+    case : fuzzyarm.experiment.Case
+        The case that was run.
+    result : fuzzyarm._core.simulator.SimulationResult2
+        Its recorded result.
+
+    Returns
+    -------
+    dict or None
+        The fields of ``case``, then for each joint j (from 1) ``rms_fuzzy_j, rms_bc_j,
+        rms_diff_j`` [N m], ``relative_error_j`` (inf when RMS(B + C) is 0), ``correlation_j``
+        (NaN when either signal is constant) and ``bc_share_j`` (0 when RMS(tau) is 0). None
+        when the result has no ``fuzzy_torque`` or ``coriolis_centrifugal``.
+    """
     tf = getattr(result, "fuzzy_torque", None)
     bc = getattr(result, "coriolis_centrifugal", None)
     if tf is None or bc is None:
@@ -402,8 +611,33 @@ def simulate_cases(
     chunk: int = 512,
     progress: Callable[[str], None] = lambda m: None,
 ) -> tuple:
-    """Runs ``cases`` in chunks (so memory stays bounded); returns (rows, diagnostics, kept
-    results for the figures)."""
+    """Runs ``cases`` in chunks (so memory stays bounded).
+
+    Parameters
+    ----------
+    cases : collections.abc.Sequence of fuzzyarm.experiment.Case
+        The runs, e.g. from :func:`build_cases`.
+    table : dict
+        The gains, as :func:`load_gains` returns.
+    defaults : bool, optional
+        Run the controllers on their documented defaults (see :func:`controller_spec`).
+        Default: ``False``.
+    plant : str, optional
+        ``"ours"``: the C++ simulator (:func:`fuzzyarm.sim.simulate_batch`); any other value:
+        MuJoCo (``fuzzyarm.mujoco.simulate_mujoco``, one run at a time). Default: ``"ours"``.
+    chunk : int, optional
+        Cases per batch, >= 1. Default: ``512``.
+    progress : callable, optional
+        Called after each chunk with a message ``"done/total runs"``. Default: does nothing.
+
+    Returns
+    -------
+    tuple
+        ``(rows, diagnostics, kept)``: a list with the :func:`run_row` of each case; a list with
+        the :func:`fuzzy_diagnostics` of the undisturbed ``paper`` cases of the fuzzy controllers;
+        a dict from :class:`Case` to the result of the runs the figures use (``paper`` group,
+        the tuned and untuned controllers, seed None or :data:`SEED_BASE`, amplitude reading).
+    """
     tau_max = np.asarray(plants()["certain"][0].torque_limits, dtype=float)
     rows, diags, kept = [], [], {}
     for start in range(0, len(cases), chunk):
@@ -440,7 +674,21 @@ SUMMARY_METRICS = (
 
 
 def mean_of_runs(values: Sequence[float]) -> float:
-    """Mean over runs; inf (never rose / settled) if any run is inf, NaN if all are NaN."""
+    """Mean over runs; inf (never rose / settled) if any run is inf, NaN if all are NaN.
+
+    NaN values (not defined) are left out of the mean.
+
+    Parameters
+    ----------
+    values : collections.abc.Sequence of float
+        One value per run.
+
+    Returns
+    -------
+    float
+        The mean of the values that are not NaN; ``inf`` if any of them is infinite; NaN if
+        none is left.
+    """
     vals = [v for v in values if not math.isnan(v)]
     if not vals:
         return float("nan")
@@ -448,8 +696,23 @@ def mean_of_runs(values: Sequence[float]) -> float:
 
 
 def summarize(rows: Sequence[dict]) -> list:
-    """One row per condition (every case field but the seed): means over seeds, with the 95 %
-    interval of the ITAE, and the count of diverged runs."""
+    """One row per condition (every case field but the seed): means over seeds.
+
+    With the 95 % interval of the ITAE (:func:`fuzzyarm.stats.mean_interval`), and the count of
+    diverged runs.
+
+    Parameters
+    ----------
+    rows : collections.abc.Sequence of dict
+        Rows of :func:`run_row`.
+
+    Returns
+    -------
+    list of dict
+        One dict per condition, in order of first appearance: the ``CONDITION_KEYS``, ``runs``,
+        the :func:`mean_of_runs` of each of ``SUMMARY_METRICS``, ``itae_low``, ``itae_high`` and
+        ``diverged_runs``.
+    """
     groups: dict = {}
     for r in rows:
         groups.setdefault(tuple(r[k] for k in CONDITION_KEYS), []).append(r)
@@ -470,11 +733,47 @@ CONDITION_KEYS = ("group", "step", "plant", "disturbance", "reading", "Tn", "con
 
 
 def select_rows(rows: Iterable[dict], **match) -> list:
+    """The rows whose fields equal every value of ``match``.
+
+    Parameters
+    ----------
+    rows : collections.abc.Iterable of dict
+        Rows of :func:`run_row` or :func:`summarize`.
+    **match : dict
+        Field names and the values to keep, e.g. ``controller="PD+G"``.
+
+    Returns
+    -------
+    list of dict
+        The matching rows, in their order.
+    """
     return [r for r in rows if all(r[k] == v for k, v in match.items())]
 
 
 def paired_ratio(rows: Sequence[dict], a: str, b: str, metric: str, **match) -> stats.Interval:
-    """Geometric-mean ratio a/b of ``metric`` over the runs both share (same case and seed)."""
+    """Geometric-mean ratio a/b of ``metric`` over the runs both share (same case and seed).
+
+    Parameters
+    ----------
+    rows : collections.abc.Sequence of dict
+        Rows of :func:`run_row`.
+    a, b : str
+        The two controller labels.
+    metric : str
+        The row field compared, e.g. ``"itae"``; its values must be positive and finite.
+    **match : dict
+        Other fields the runs must have (see :func:`select_rows`), e.g. ``group="held-out"``.
+
+    Returns
+    -------
+    fuzzyarm.stats.Interval
+        The ratio and its 95 % interval (:func:`fuzzyarm.stats.ratio_interval`).
+
+    Raises
+    ------
+    ValueError
+        ``a`` and ``b`` share no run, or a value is not positive and finite.
+    """
     key = lambda r: (
         r["group"],
         r["step"],
@@ -494,7 +793,20 @@ def paired_ratio(rows: Sequence[dict], a: str, b: str, metric: str, **match) -> 
 
 
 def pareto_points(rows: Sequence[dict]) -> dict:
-    """{controller: [(effort weight, mean effort, mean ITAE per unit step), ...]}."""
+    """{controller: [(effort weight, mean effort, mean ITAE per unit step), ...]}.
+
+    Parameters
+    ----------
+    rows : collections.abc.Sequence of dict
+        Rows of :func:`run_row`; those of the ``pareto`` group are used.
+
+    Returns
+    -------
+    dict
+        Label of :data:`TUNED` to its points, in the order of
+        :data:`fuzzyarm.gains.EFFORT_WEIGHTS`, the means over runs (:func:`mean_of_runs`); a
+        controller or weight without rows is left out.
+    """
     out: dict = {}
     for c in TUNED:
         for w in gains.EFFORT_WEIGHTS:

@@ -37,10 +37,30 @@ INPUT_POLICIES = ("clamp", "evaluate")
 
 
 def load_fis(path: str | os.PathLike) -> System:
-    """Read a MATLAB or Octave .fis file (current or old padded format). Errors raise ValueError
-    naming the file and line. The system evaluates out-of-range inputs as given, as MATLAB does
+    """Read a MATLAB or Octave .fis file (current or old padded format).
+
+    The system evaluates out-of-range inputs as given, as MATLAB does
     (``input_policy="evaluate"``), unless the file says ``%fuzzyarm InputPolicy='clamp'``; set
-    ``system.input_policy = "clamp"`` to clamp them."""
+    ``system.input_policy = "clamp"`` to clamp them.
+
+    Parameters
+    ----------
+    path : str or path-like
+        The .fis file (UTF-8 text).
+
+    Returns
+    -------
+    fuzzyarm.fuzzy.System
+        The fuzzy system the file describes.
+
+    Raises
+    ------
+    ValueError
+        The file is not UTF-8 text, or its contents are not a valid .fis system; the message
+        names the file (and, for a parse error, the line).
+    OSError
+        The file cannot be read (e.g. :class:`FileNotFoundError`).
+    """
     try:
         text = Path(path).read_bytes().decode("utf-8")
     except UnicodeDecodeError as exc:
@@ -55,7 +75,18 @@ def load_fis(path: str | os.PathLike) -> System:
 
 
 def save_fis(system: System, path: str | os.PathLike) -> None:
-    """Write ``system`` as a .fis file; load_fis reads it back identically."""
+    """Write ``system`` as a .fis file; :func:`load_fis` reads it back identically.
+
+    Settings MATLAB's format has no field for (integration, resolution, input policy...) go in
+    ``%fuzzyarm`` comment lines, which other readers ignore.
+
+    Parameters
+    ----------
+    system : fuzzyarm.fuzzy.System
+        The fuzzy system to write.
+    path : str or path-like
+        The file to (over)write.
+    """
     Path(path).write_text(system.to_fis())
 
 
@@ -64,14 +95,51 @@ def to_header(
 ) -> None:
     """Write a C++ header with the compiled tables as constexpr arrays and a constexpr
     ``fuzzyarm_generated::<name>::view`` (a ``SystemView``) for heap-free firmware.
-    scalar: "double", "float" or "fixed" (Q16.16)."""
+
+    Parameters
+    ----------
+    system : fuzzyarm.fuzzy.System
+        The fuzzy system to compile.
+    path : str or path-like
+        The header file to (over)write.
+    scalar : str, optional
+        The arithmetic of the tables: ``"double"``, ``"float"`` or ``"fixed"`` (Q16.16).
+        Default: ``"double"``.
+    name : str or None, optional
+        The namespace inside ``fuzzyarm_generated`` (a C++ identifier). Default: ``None``, the
+        system's name with every character that is not a letter or digit replaced by ``_``
+        (``fuzzy_system`` if that is empty).
+
+    Raises
+    ------
+    ValueError
+        ``scalar`` is none of the three names.
+    """
     ident = name or "".join(c if c.isalnum() else "_" for c in system.name) or "fuzzy_system"
     Path(path).write_text(system.header_source(ident, scalar))
 
 
 def rule_text(system: System, rule: int) -> str:
-    """Rule ``rule`` (0-based) of ``system`` in words, as ``add_rule`` reads it:
-    ``"if e is NB and de is not PS then u is NM [0.5]"`` (the weight only when not 1)."""
+    """Rule ``rule`` (0-based) of ``system`` in words, as ``add_rule`` reads it.
+
+    Parameters
+    ----------
+    system : fuzzyarm.fuzzy.System
+        The fuzzy system.
+    rule : int
+        The rule's index, from 0 to ``system.num_rules - 1``.
+
+    Returns
+    -------
+    str
+        The rule, e.g. ``"if e is NB and de is not PS then u is NM [0.5]"`` (the antecedents
+        joined by the rule's connective; the weight only when not 1).
+
+    Raises
+    ------
+    ValueError
+        ``rule`` is out of range.
+    """
     if not 0 <= rule < system.num_rules:
         raise ValueError(f"rule index {rule} out of range: the system has {system.num_rules} rules")
     ant, con, weight, connective = system.rules[rule]

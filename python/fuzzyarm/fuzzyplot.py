@@ -1,5 +1,5 @@
 """Looking at a fuzzy system: membership functions, surfaces, rule views (MATLAB's plotmf,
-gensurf and ruleview), and the fuzzy torque surface of :func:`fuzzyarm.control.FuzzyPDGravity`.
+gensurf and ruleview), and the fuzzy torque surface of :class:`fuzzyarm.control.FuzzyPDGravity`.
 
 Every function returns a ``matplotlib.figure.Figure`` built without pyplot (so it works
 headless, in scripts and in notebooks alike, and is freed with its last reference) and writes it
@@ -73,11 +73,34 @@ def _input_vector(system, x, what: str = "x") -> np.ndarray:
 
 
 def plotmf(system, variable: str | Sequence[str] | None = None, x=None, points: int = 401, path=None):
-    """Membership functions of ``variable`` (a name, several names, or None: every input and
-    Mamdani output), one panel each (MATLAB ``plotmf``, scikit-fuzzy ``.view()``).
+    """Membership functions of one or more variables, one panel each (MATLAB ``plotmf``,
+    scikit-fuzzy ``.view()``).
 
-    ``x``: an input vector (one value per input); each input panel then marks its value and
-    lists the degree of every term there."""
+    Parameters
+    ----------
+    system : fuzzyarm.fuzzy.System
+        The fuzzy system.
+    variable : str or list of str or None, optional
+        A variable's name, several names, or ``None``: every input and, for a Mamdani system,
+        every output. Default: ``None``.
+    x : array_like or None, optional
+        An input vector (one value per input); each input panel then marks its value and lists
+        the degree of every term there. Default: ``None``, nothing marked.
+    points : int, optional
+        Grid points over each variable's range, at least 2. Default: ``401``.
+    path : str or path-like or None, optional
+        Where to write the figure as PNG (atomically). Default: ``None``, not written.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure (built without pyplot).
+
+    Raises
+    ------
+    ValueError
+        An unknown variable name, ``x`` of the wrong length, or ``points`` below 2.
+    """
     if points < 2:
         raise ValueError(f"points must be at least 2, got {points}")
     names = _variables(system, variable)
@@ -115,9 +138,34 @@ def _fixed_inputs(system, fixed) -> np.ndarray:
 def surface_data(system, inputs: Sequence[int] = (0, 1), output: int = 0, points: int = 41, fixed=None):
     """The grid and outputs :func:`gensurf` draws, computed by ``evaluate_batch`` in C++.
 
-    Two inputs: ``(x, y, Z)`` with ``Z[j, i]`` the output at ``(x[i], y[j])``. A one-input system
-    (or ``inputs`` of length 1): ``(x, y)``. Inputs not on an axis are held at ``fixed`` (default:
-    the middle of each range)."""
+    Parameters
+    ----------
+    system : fuzzyarm.fuzzy.System
+        The fuzzy system.
+    inputs : list of int, optional
+        The indices of the one or two inputs on the axes (a one-input system uses only the
+        first). Default: ``(0, 1)``.
+    output : int, optional
+        The index of the output. Default: ``0``.
+    points : int, optional
+        Grid points along each axis, over the input's range, at least 2. Default: ``41``.
+    fixed : array_like or None, optional
+        An input vector (one value per input) holding the inputs that are not on an axis.
+        Default: ``None``, the middle of each input's range.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        Two inputs: ``(x, y, Z)``, ``x`` and ``y`` of shape ``(points,)`` and ``Z`` of shape
+        ``(points, points)`` with ``Z[j, i]`` the output at ``(x[i], y[j])``. A one-input system
+        (or ``inputs`` of length 1): ``(x, y)``, both of shape ``(points,)``, ``y`` the output.
+
+    Raises
+    ------
+    ValueError
+        ``inputs`` does not name one or two different inputs, an index is out of range,
+        ``points`` is below 2 or ``fixed`` has the wrong length.
+    """
     axes_in = [int(i) for i in (inputs if system.num_inputs > 1 else inputs[:1])]
     if not 1 <= len(axes_in) <= 2 or len(set(axes_in)) != len(axes_in):
         raise ValueError(f"inputs must name one or two different inputs, got {tuple(inputs)}")
@@ -144,7 +192,33 @@ def surface_data(system, inputs: Sequence[int] = (0, 1), output: int = 0, points
 
 def gensurf(system, inputs: Sequence[int] = (0, 1), output: int = 0, points: int = 41, fixed=None, path=None):
     """The output over two inputs as a colour map with contour lines, or over one input as a
-    curve (MATLAB ``gensurf``); see :func:`surface_data` for the arguments."""
+    curve (MATLAB ``gensurf``).
+
+    Parameters
+    ----------
+    system : fuzzyarm.fuzzy.System
+        The fuzzy system.
+    inputs : list of int, optional
+        The indices of the one or two inputs on the axes. Default: ``(0, 1)``.
+    output : int, optional
+        The index of the output drawn. Default: ``0``.
+    points : int, optional
+        Grid points along each axis, at least 2. Default: ``41``.
+    fixed : array_like or None, optional
+        The values of the inputs not on an axis. Default: ``None``, the middle of each range.
+    path : str or path-like or None, optional
+        Where to write the figure as PNG (atomically). Default: ``None``, not written.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure (built without pyplot).
+
+    Raises
+    ------
+    ValueError
+        As :func:`surface_data`, which computes the values drawn.
+    """
     data = surface_data(system, inputs, output, points, fixed)
     names = list(system.input_names)
     out_name = system.output_names[output]
@@ -166,13 +240,38 @@ def gensurf(system, inputs: Sequence[int] = (0, 1), output: int = 0, points: int
 
 
 def ruleview(system, x, rules: str | Sequence[int] = "fired", points: int = 201, path=None):
-    """Why the output is what it is at the input vector ``x`` (MATLAB ``ruleview``): one row
-    per rule with its input terms (shaded up to their degree, the input marked) and its implied
-    output set (clipped or scaled by the firing strength); the last row holds the aggregated set
-    of each output with the defuzzified value marked (the value ``evaluate`` returns).
-    Sugeno outputs show each rule's consequent value as a stem of height its strength.
+    """Why the output is what it is at the input vector ``x`` (MATLAB ``ruleview``).
 
-    ``rules``: ``"fired"`` (default: the rules that fire, at most 30), ``"all"``, or indices."""
+    One row per rule with its input terms (shaded up to their degree, the input marked) and its
+    implied output set (clipped or scaled by the firing strength); the last row holds the
+    aggregated set of each output with the defuzzified value marked (the value ``evaluate``
+    returns). Sugeno outputs show each rule's consequent value as a stem of height its strength.
+
+    Parameters
+    ----------
+    system : fuzzyarm.fuzzy.System
+        The fuzzy system.
+    x : array_like
+        The input vector, one value per input.
+    rules : str or list of int, optional
+        ``"fired"`` (the rules that fire), ``"all"`` (every rule), each at most the first 30, or
+        a list of rule indices (0-based, all shown). Default: ``"fired"``.
+    points : int, optional
+        Grid points over each variable's range. Default: ``201``.
+    path : str or path-like or None, optional
+        Where to write the figure as PNG (atomically). Default: ``None``, not written.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure (built without pyplot).
+
+    Raises
+    ------
+    ValueError
+        ``x`` of the wrong length, ``rules`` neither ``"fired"``, ``"all"`` nor indices, or a
+        rule index out of range.
+    """
     xv = _input_vector(system, x)
     ex = system.explain(xv, points=points)
     strengths = ex["strengths"]
@@ -271,18 +370,45 @@ def _default_ranges(controller, joint: int) -> tuple[tuple[float, float], tuple[
 
 def controller_surface_data(controller, joint: int = 0, e_range=None, de_range=None, points: int = 61):
     """The fuzzy torque tau_fuzzy (eq. 26) of a FuzzyPDGravity controller's joint over the error
-    e [rad] and the filtered error rate de_f [rad/s] it is fed: theta_j F(e / E_j, de_f / dE_j)
-    (two-input rule base) or theta_j F((de_f + lambda_j e) / S_j) (one input, the default).
-    Returns ``(e, de_f, T)`` with ``T[k, i]`` at ``(e[i], de_f[k])`` [N m]. The default ranges
-    are where the rule base's inputs span their range."""
+    e [rad] and the filtered error rate de_f [rad/s] it is fed.
+
+    tau_fuzzy = theta_j F(e / E_j, de_f / dE_j) (two-input rule base) or
+    theta_j F((de_f + lambda_j e) / S_j) (one input, the default), evaluated in C++.
+
+    Parameters
+    ----------
+    controller : fuzzyarm.control.FuzzyPDGravity
+        The controller (its fuzzy system and parameters).
+    joint : int, optional
+        The joint's index (0-based). Default: ``0``.
+    e_range : tuple of float or None, optional
+        ``(low, high)`` of the error e [rad]. Default: ``None``, where the rule base's inputs span
+        their range.
+    de_range : tuple of float or None, optional
+        ``(low, high)`` of the filtered error rate de_f [rad/s]. Default: ``None``, as ``e_range``.
+    points : int, optional
+        Grid points along each axis, at least 2. Default: ``61``.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        ``(e, de_f, T)``: ``e`` and ``de_f`` of shape ``(points,)``, and the torque ``T`` [N m] of
+        shape ``(points, points)``, ``T[k, i]`` at ``(e[i], de_f[k])``.
+
+    Raises
+    ------
+    ValueError
+        ``joint`` out of range, ``points`` below 2, or a range that is not ``(low, high)`` with
+        finite ``low < high``.
+    """
     system = controller.fuzzy_system
     p = controller.params
     if not 0 <= joint < len(p["theta"]):
         raise ValueError(f"joint {joint} out of range: the controller has {len(p['theta'])} joints")
     one_input = system.num_inputs == 1
     default_e, default_de = _default_ranges(controller, joint)
-    e_range = e_range or default_e
-    de_range = de_range or default_de
+    e_range = default_e if e_range is None else e_range
+    de_range = default_de if de_range is None else de_range
     if points < 2:
         raise ValueError(f"points must be at least 2, got {points}")
     e = np.linspace(*_span(e_range, "e_range"), points)
@@ -297,9 +423,28 @@ def controller_surface_data(controller, joint: int = 0, e_range=None, de_range=N
 
 
 def operating_trajectory(controller, result, joint: int = 0) -> tuple[np.ndarray, np.ndarray]:
-    """(e, de_f) of a run as the controller computed them: e = q_d - q at each control sample
-    and de_f = the eq. 24 filter of e (the controller's Kf, A, Ts and discretization; its filter
-    starts from the first error, so a step does not kick)."""
+    """(e, de_f) of a run as the controller computed them.
+
+    e = q_d - q at each control sample and de_f = the eq. 24 filter of e (the controller's Kf, A,
+    Ts and discretization; its filter starts from the first error, so a step does not kick).
+
+    Parameters
+    ----------
+    controller : fuzzyarm.control.Controller
+        The controller whose filter is applied (it needs the parameters ``Kf``, ``A``, ``Ts`` and
+        ``derivative_method``, as :class:`fuzzyarm.control.FuzzyPDGravity` has).
+    result : fuzzyarm._core.simulator.SimulationResult2
+        A simulation result, or anything with arrays ``q`` and ``q_ref`` of shape
+        ``(samples, dof)``.
+    joint : int, optional
+        The joint's index (0-based). Default: ``0``.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        ``(e, de_f)``, each of shape ``(samples,)``: the error [rad] and its filtered rate
+        [rad/s].
+    """
     from . import control
 
     p = controller.params
@@ -314,8 +459,37 @@ def controller_surface(
     controller, joint=0, result: Any = None, e_range=None, de_range=None, points: int = 61, path=None
 ):
     """The fuzzy torque surface of :func:`controller_surface_data` as a colour map, one panel per
-    joint (``joint``: an index or a sequence of them), with the operating trajectory (e, de_f) of
-    a simulation ``result`` drawn on it: one result, or a dict ``{label: result}`` for several."""
+    joint, with the operating trajectory (e, de_f) of simulation results drawn on it.
+
+    Parameters
+    ----------
+    controller : fuzzyarm.control.FuzzyPDGravity
+        The controller.
+    joint : int or list of int, optional
+        A joint's index (0-based), or several: one panel each. Default: ``0``.
+    result : fuzzyarm._core.simulator.SimulationResult2 or dict or None, optional
+        One simulation result, or a dict ``{label: result}`` for several, each drawn with
+        :func:`operating_trajectory`. Default: ``None``, the surface alone.
+    e_range : tuple of float or None, optional
+        ``(low, high)`` of the error e [rad]. Default: ``None``, the default range of
+        :func:`controller_surface_data` widened to cover every trajectory.
+    de_range : tuple of float or None, optional
+        ``(low, high)`` of de_f [rad/s]. Default: ``None``, as ``e_range``.
+    points : int, optional
+        Grid points along each axis, at least 2. Default: ``61``.
+    path : str or path-like or None, optional
+        Where to write the figure as PNG (atomically). Default: ``None``, not written.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure (built without pyplot).
+
+    Raises
+    ------
+    ValueError
+        As :func:`controller_surface_data`.
+    """
     joints = [int(joint)] if np.ndim(joint) == 0 else [int(j) for j in joint]
     runs = (
         {}
@@ -330,10 +504,14 @@ def controller_surface(
         er, der = e_range, de_range
         if paths:  # the surface covers its default ranges and every trajectory
             e0, d0 = _default_ranges(controller, j)
-            te_all = np.concatenate([p[0] for p in paths.values()] + [np.asarray(e_range or e0)])
-            td_all = np.concatenate([p[1] for p in paths.values()] + [np.asarray(de_range or d0)])
-            er = er or (float(te_all.min()), float(te_all.max()))
-            der = der or (float(td_all.min()), float(td_all.max()))
+            te_all = np.concatenate(
+                [p[0] for p in paths.values()] + [np.asarray(e0 if e_range is None else e_range)]
+            )
+            td_all = np.concatenate(
+                [p[1] for p in paths.values()] + [np.asarray(d0 if de_range is None else de_range)]
+            )
+            er = (float(te_all.min()), float(te_all.max())) if er is None else er
+            der = (float(td_all.min()), float(td_all.max())) if der is None else der
         e, de, T = controller_surface_data(controller, j, er, der, points)
         vmax = float(np.max(np.abs(T))) or 1.0
         mesh = ax.pcolormesh(e, de, T, shading="nearest", cmap="RdBu_r", vmin=-vmax, vmax=vmax)

@@ -78,13 +78,56 @@ def _entry(label: str) -> tuple:
 
 
 def file_name(label: str, effort_weight: float = 0.0) -> str:
-    """``<controller>_w<weight>.json``, e.g. ``pd-gravity_w0.1.json``."""
+    """The name of one shipped gains file: ``<controller>_w<weight>.json``.
+
+    Parameters
+    ----------
+    label : str
+        A controller label, a key of :data:`TUNED` or :data:`ABLATION_RETUNED` (``"PD+G"``...).
+    effort_weight : float, optional
+        The effort weight ``w`` of the tuning cost, written with ``%g``. Default: ``0.0``.
+
+    Returns
+    -------
+    str
+        The file name, e.g. ``pd-gravity_w0.1.json`` for ``("PD+G", 0.1)``, ``pd-gravity_w0.json``
+        for ``("PD+G", 0.0)``.
+
+    Raises
+    ------
+    ValueError
+        If ``label`` is not a known controller label.
+    """
     _entry(label)
     return f"{_KEYS[label]}_w{effort_weight:g}.json"
 
 
 def tune_command(label: str, effort_weight: float, out: str | Path) -> list:
-    """The ``fuzzyarm tune`` arguments (without ``fuzzyarm``) that make one shipped file."""
+    """The ``fuzzyarm tune`` arguments (without ``fuzzyarm``) that make one shipped file.
+
+    The controller and its fixed parameters (``--rule-base``, ``--fix name=value``), the cases
+    (scenarios ``certain``, ``uncertain``, ``disturbed``; targets (pi/10, pi/30) and
+    (pi/2, pi/4); seeds 1, 2; 2 s), the effort weight and the budget :data:`BUDGET`.
+
+    Parameters
+    ----------
+    label : str
+        A controller label, a key of :data:`TUNED` or :data:`ABLATION_RETUNED`.
+    effort_weight : float
+        The effort weight ``w`` of the tuning cost (``--effort-weight``, written with ``%g``).
+    out : str or pathlib.Path
+        The gains file to write (``--out``).
+
+    Returns
+    -------
+    list of str
+        The command-line arguments, starting with ``"tune"`` (no ``--quiet``).
+
+    Raises
+    ------
+    ValueError
+        If ``label`` is not a known controller label.
+    """
     controller, fixed = _entry(label)
     argv = ["tune", "--controller", controller]
     if "rule_base" in fixed:
@@ -128,8 +171,32 @@ def _path(label: str, effort_weight: float, folder: Path | None):
 
 
 def load(label: str, effort_weight: float = 0.0, folder: str | Path | None = None) -> dict:
-    """The gains spec of one controller (``{"controller", "params", "cost", ...}``): shipped in
-    the package, or from ``folder`` (a ``fuzzyarm tune-all --out`` folder)."""
+    """The gains spec of one controller: shipped in the package, or from ``folder``.
+
+    Parameters
+    ----------
+    label : str
+        A controller label, a key of :data:`TUNED` or :data:`ABLATION_RETUNED`.
+    effort_weight : float, optional
+        The effort weight ``w`` it was tuned at, one of :data:`EFFORT_WEIGHTS` for the shipped
+        files (the retuned ablation: 0 only). Default: ``0.0``.
+    folder : str or pathlib.Path or None, optional
+        A ``fuzzyarm tune-all --out`` folder; ``None`` reads the package's data folder
+        :data:`DATA_DIR`. Default: ``None``.
+
+    Returns
+    -------
+    dict
+        The gains document (``{"controller", "params", "cost", "budget", "command", ...}``, see
+        :func:`fuzzyarm.tuning.save_gains`), checked by :func:`fuzzyarm.tuning.parse_gains`.
+
+    Raises
+    ------
+    FileNotFoundError
+        If there is no such gains file.
+    ValueError
+        If ``label`` is unknown, or the file is not a gains file.
+    """
     path, where = _path(label, effort_weight, None if folder is None else Path(folder))
     try:
         text = path.read_text()
@@ -139,19 +206,71 @@ def load(label: str, effort_weight: float = 0.0, folder: str | Path | None = Non
 
 
 def load_spec(label: str, effort_weight: float = 0.0, folder: str | Path | None = None) -> ControllerSpec:
-    """:func:`load` as a :class:`~fuzzyarm.spec.ControllerSpec` labelled ``label`` (the rest of
-    the file in its ``extra``)."""
+    """:func:`load` as a :class:`~fuzzyarm.spec.ControllerSpec` labelled ``label``.
+
+    Parameters
+    ----------
+    label : str
+        A controller label, a key of :data:`TUNED` or :data:`ABLATION_RETUNED`.
+    effort_weight : float, optional
+        The effort weight ``w`` it was tuned at. Default: ``0.0``.
+    folder : str or pathlib.Path or None, optional
+        A ``fuzzyarm tune-all --out`` folder; ``None`` reads the shipped files. Default: ``None``.
+
+    Returns
+    -------
+    fuzzyarm.spec.ControllerSpec
+        The controller and its gains, the rest of the file in its ``extra``; labelled ``label``
+        unless the file holds a ``label`` of its own.
+
+    Raises
+    ------
+    FileNotFoundError
+        If there is no such gains file.
+    ValueError
+        If ``label`` is unknown, or the file is not a gains file.
+    """
     return ControllerSpec.from_dict(load(label, effort_weight, folder), label)
 
 
 def entries(weights: Iterable[float] = EFFORT_WEIGHTS) -> list:
-    """(label, effort weight) of every shipped file."""
+    """(label, effort weight) of every shipped file.
+
+    Parameters
+    ----------
+    weights : collections.abc.Iterable of float, optional
+        The effort weights of the controllers of :data:`TUNED`. Default: :data:`EFFORT_WEIGHTS`.
+
+    Returns
+    -------
+    list of tuple
+        ``(label, weight)`` pairs: every label of :data:`TUNED` at each weight (weight by weight),
+        then every label of :data:`ABLATION_RETUNED` at weight ``0.0`` only, whatever ``weights``.
+    """
     out = [(label, w) for w in weights for label in TUNED]
     return out + [(label, 0.0) for label in ABLATION_RETUNED]
 
 
 def load_all(folder: str | Path | None = None) -> dict:
-    """{(label, effort_weight): spec} for every entry."""
+    """The gains specs of every shipped entry (``entries()`` at :data:`EFFORT_WEIGHTS`).
+
+    Parameters
+    ----------
+    folder : str or pathlib.Path or None, optional
+        A ``fuzzyarm tune-all --out`` folder; ``None`` reads the shipped files. Default: ``None``.
+
+    Returns
+    -------
+    dict
+        ``{(label, effort_weight): spec}``, each spec the dict :func:`load` returns.
+
+    Raises
+    ------
+    FileNotFoundError
+        If a gains file is missing.
+    ValueError
+        If a file is not a gains file.
+    """
     return {(label, w): load(label, w, folder) for label, w in entries()}
 
 
@@ -161,7 +280,35 @@ def tune_all(
     weights: Iterable[float] = EFFORT_WEIGHTS,
     progress: Callable[[str], None] = lambda msg: None,
 ) -> list:
-    """Runs ``fuzzyarm tune`` for every entry (or the labels in ``only``); returns the files."""
+    """Runs ``fuzzyarm tune`` for every entry (or the labels in ``only``); returns the files.
+
+    Each run is :func:`tune_command` with ``--quiet``, run in this process
+    (``fuzzyarm.cli.main``), writing :func:`file_name` into ``out_dir``.
+
+    Parameters
+    ----------
+    out_dir : str or pathlib.Path
+        The folder to write the gains files into; created (with its parents) if missing.
+    only : collections.abc.Collection of str or None, optional
+        The labels to tune (tested with ``in``); ``None`` tunes them all. Default: ``None``.
+    weights : collections.abc.Iterable of float, optional
+        The effort weights of the controllers of :data:`TUNED`; the retuned ablation is tuned at
+        ``w = 0`` only, whatever ``weights``. Default: :data:`EFFORT_WEIGHTS`.
+    progress : callable, optional
+        ``progress(message)``, called with one line of text before each run. Default: does
+        nothing.
+
+    Returns
+    -------
+    list of pathlib.Path
+        The files written, in the order they were tuned.
+
+    Raises
+    ------
+    RuntimeError
+        If a ``fuzzyarm tune`` run exits with a nonzero status (the files written so far are
+        kept).
+    """
     from . import cli
 
     out_dir = Path(out_dir)

@@ -70,11 +70,40 @@ def step_metrics(
 ) -> dict[str, Any]:
     """Metrics of a sampled step response, per joint and overall.
 
-    Shapes: ``t`` (n,) strictly increasing; ``q`` (n, dof) (or (n,) for one joint);
-    ``q_ref`` (n, dof) or (dof,) (a constant target; a scalar for one joint);
-    ``tau`` (n, dof) or None. Returns ``{"joints": [dict, ...], "overall": dict}``
-    with the keys of :data:`METRIC_NAMES` (floats; NaN / inf as documented above).
-    Raises ``ValueError`` naming the bad shape or value.
+    The definitions are those of :mod:`fuzzyarm.metrics`.
+
+    Parameters
+    ----------
+    t : array_like
+        Sample times [s], shape ``(n,)``, strictly increasing; ``t[0]`` is the step instant.
+    q : array_like
+        Joint positions, shape ``(n, dof)`` (or ``(n,)`` for one joint).
+    q_ref : array_like
+        The reference, shape ``(n, dof)``, or ``(dof,)`` for a constant target (a scalar, or
+        shape ``(n,)``, for one joint).
+    tau : array_like or None, optional
+        Joint torques [N m], shape ``(n, dof)`` (or ``(n,)`` for one joint). Default: ``None``,
+        the torque metrics are NaN.
+    settle_band : float, optional
+        The settling band, a fraction of the step amplitude ``|A|``. Default: ``0.02``.
+    final_window : float, optional
+        The final part of the run, a fraction of its duration D, over which the steady-state and
+        final RMS errors are taken. Default: ``0.10``.
+    rise_low, rise_high : float, optional
+        The fractions of the step between which the rise time is measured. Defaults: ``0.10``
+        and ``0.90``.
+
+    Returns
+    -------
+    dict
+        ``{"joints": [dict, ...], "overall": dict}``: one dict per joint, and the overall one,
+        each with the keys of :data:`METRIC_NAMES` (floats; NaN / inf as documented in
+        :mod:`fuzzyarm.metrics`).
+
+    Raises
+    ------
+    ValueError
+        A bad shape or value, naming it.
     """
     t_arr = np.ascontiguousarray(t, dtype=np.float64)
     if t_arr.ndim != 1:

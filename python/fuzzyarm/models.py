@@ -59,6 +59,11 @@ def pelican() -> Arm2:
     m1 = 6.5225 kg, m2 = 2.0458 kg, I1 = 0.1213 kg m^2, I2 = 0.01616 kg m^2, g = 9.81 m/s^2,
     torque limits (150, 15) N m. q = 0 hangs straight down; gravity acts along base +x.
     No friction, no motor inertia.
+
+    Returns
+    -------
+    fuzzyarm.models.Arm2
+        The arm (closed form: ``is_closed_form`` is true).
     """
     return _core.pelican()
 
@@ -68,6 +73,11 @@ def pelican_chain() -> Arm2:
 
     DH rows (eqs. 5-10): a_i = l_i, alpha_i = d_i = 0; each link a slender rod with centre of
     mass (lc_i - l_i, 0, 0) and inertia diag(0, I_i, I_i) in its DH frame.
+
+    Returns
+    -------
+    fuzzyarm.models.Arm2
+        The arm (a serial chain, with the dynamics of :func:`pelican`).
     """
     return _core.pelican_chain()
 
@@ -87,8 +97,35 @@ def two_link(
 ) -> Arm2:
     """A closed-form planar two-link arm in the convention of Kelly et al. (2005), eq. 2.
 
-    Masses in kg, lengths in m (lc_i: joint i to centre of mass of link i), I_i in kg m^2 about
-    the centre of mass, g in m/s^2 along base +x, torque limits in N m.
+    Parameters
+    ----------
+    m1, m2 : float
+        The links' masses [kg].
+    l1, l2 : float
+        The links' lengths [m].
+    lc1, lc2 : float
+        From joint i to the centre of mass of link i [m].
+    I1, I2 : float
+        The links' moments of inertia about their centre of mass [kg m^2].
+    g : float, optional
+        Gravitational acceleration along base +x [m/s^2]. Default: ``9.81``.
+    torque_limits : list of float, optional
+        The joints' torque limits [N m], shape ``(2,)``. Default: ``(150.0, 15.0)``.
+    friction : list of fuzzyarm.models.JointFriction or None, optional
+        Two ``JointFriction`` (or mappings with keys ``viscous``, ``coulomb``,
+        ``velocity_scale``), one per joint. Default: ``None``, no friction.
+
+    Returns
+    -------
+    fuzzyarm.models.Arm2
+        The arm.
+
+    Raises
+    ------
+    ValueError
+        A bad value (e.g. a negative mass) or shape, naming the field.
+    TypeError
+        A value that is not a number, or ``friction`` that is not a list.
     """
     n = _checks.number
     params = TwoLinkParameters(
@@ -114,6 +151,11 @@ def puma560() -> Arm6:
     friction are zero here. Torque limits (97.6, 186.4, 89.4, 24.2, 20.1, 21.3) N m: the
     maximum joint torques of Armstrong, Khatib and Burdick (1986), Table 7. Gravity
     (0, 0, -9.81) m/s^2.
+
+    Returns
+    -------
+    fuzzyarm.models.Arm6
+        The arm.
     """
     return _core.puma560()
 
@@ -207,11 +249,37 @@ def serial_chain(
     """A general standard-DH arm (eqs. 5-10) evaluated by recursive Newton-Euler and the
     composite-rigid-body algorithm.
 
-    dh_rows: N rows, each a ``DHParameters``, a mapping with keys theta_offset, d, a, alpha, type
-    or a tuple ``(theta_offset, d, a, alpha[, type])``. links: N ``LinkInertia`` or mappings
-    ``{"mass", "com", "inertia"}`` (centre of mass and inertia about it in the link's DH frame).
-    gravity: gravitational acceleration in the base frame, shape (3,). torque_limits: shape (N,).
-    friction: None or N ``JointFriction``/mappings. Only N = 2 (Arm2) and N = 6 (Arm6) are bound.
+    Only N = 2 (Arm2) and N = 6 (Arm6) joints are bound.
+
+    Parameters
+    ----------
+    dh_rows : list
+        N rows, each a :class:`DHParameters`, a mapping with keys ``theta_offset``, ``d``,
+        ``a``, ``alpha``, ``type`` (any of them may be left out) or a tuple
+        ``(theta_offset, d, a, alpha[, type])``; ``type`` is ``"revolute"`` (the default) or
+        ``"prismatic"`` (or ``"r"``, ``"p"``, or a :class:`JointType`).
+    links : list
+        N :class:`LinkInertia` or mappings ``{"mass", "com", "inertia"}`` (centre of mass and
+        inertia about it in the link's DH frame).
+    gravity : list of float
+        Gravitational acceleration in the base frame [m/s^2], shape ``(3,)``.
+    torque_limits : list of float
+        The joints' torque limits [N m], shape ``(N,)``.
+    friction : list or None, optional
+        N :class:`JointFriction` or mappings, one per joint. Default: ``None``, no friction.
+
+    Returns
+    -------
+    fuzzyarm.models.Arm2 or fuzzyarm.models.Arm6
+        The arm, by its number of joints.
+
+    Raises
+    ------
+    ValueError
+        A number of joints other than 2 or 6, ``links`` (or ``friction``) of another length than
+        ``dh_rows``, or a bad entry, naming it.
+    TypeError
+        ``dh_rows`` or ``links`` that is not a sequence, or a value of the wrong type.
     """
     for arg, name in ((dh_rows, "dh_rows"), (links, "links")):
         if isinstance(arg, (Mapping, str, bytes)) or not isinstance(arg, Sequence):

@@ -202,11 +202,32 @@ def _rot_z(t: float) -> np.ndarray:
 def mjcf(arm, timestep: float = 1e-4, name: str = "fuzzyarm") -> str:
     """The MJCF text of ``arm`` (see the module doc for the conventions).
 
-    ``timestep`` is MuJoCo's integration step (our ``Ts / substeps``). Joints are named
-    ``joint1..N``, bodies ``link1..N``, the motors ``motor1..N``; a site ``tip`` marks the
-    end-effector frame (DH frame N). Raises ``ValueError`` naming the parameter MuJoCo cannot
-    represent exactly (Coulomb friction, a singular inertia of a spatially rotating link,
-    non-positive mass or inertia of a closed-form link).
+    Joints are named ``joint1..N``, bodies ``link1..N``, the motors ``motor1..N``; a site
+    ``tip`` marks the end-effector frame (DH frame N).
+
+    Parameters
+    ----------
+    arm : fuzzyarm.models.Arm2 or fuzzyarm.models.Arm6
+        The arm: closed form (``arm.is_closed_form``) or a standard-DH chain.
+    timestep : float, optional
+        MuJoCo's integration step [s] (our ``Ts / substeps``), positive and finite. Default:
+        ``1e-4``.
+    name : str, optional
+        The model's name (``<mujoco model="...">``). Default: ``"fuzzyarm"``.
+
+    Returns
+    -------
+    str
+        The MJCF (XML) text, every number written so that it reads back bit for bit.
+
+    Raises
+    ------
+    ValueError
+        Naming the parameter MuJoCo cannot represent exactly: Coulomb friction, a negative or
+        non-finite viscous friction, a singular inertia of a spatially rotating link (or a zero
+        moment about the axis of a link that rotates about one), non-positive mass or inertia
+        of a closed-form link, a negative or non-finite mass of a chain link; or a
+        ``timestep`` that is not positive and finite.
     """
     if not (math.isfinite(timestep) and timestep > 0.0):
         raise ValueError(f"timestep must be positive and finite, got {timestep}")
@@ -231,7 +252,25 @@ def mjcf(arm, timestep: float = 1e-4, name: str = "fuzzyarm") -> str:
 
 def build_model(arm, timestep: float = 1e-4) -> mujoco.MjModel:
     """``mujoco.MjModel`` compiled from :func:`mjcf`; MuJoCo's own compile errors become
-    ``ValueError``."""
+    ``ValueError``.
+
+    Parameters
+    ----------
+    arm : fuzzyarm.models.Arm2 or fuzzyarm.models.Arm6
+        The arm (see :func:`mjcf`).
+    timestep : float, optional
+        MuJoCo's integration step [s]. Default: ``1e-4``.
+
+    Returns
+    -------
+    mujoco.MjModel
+        The compiled model.
+
+    Raises
+    ------
+    ValueError
+        :func:`mjcf` refuses the arm, or MuJoCo rejects the model.
+    """
     xml = mjcf(arm, timestep)
     try:
         return mujoco.MjModel.from_xml_string(xml)
@@ -244,7 +283,53 @@ class MujocoResult:
     """Arrays of shape (samples, dof) at t_k = k Ts, as :func:`fuzzyarm.sim.simulate`'s result:
     the true state at t_k, the nominal reference, the controller's torque (held over
     [t_k, t_k+1)), the disturbance at t_k; per-sample controller status; summary integrals
-    over the samples (trapezoid, t_0 = 0), per joint."""
+    over the samples (trapezoid, t_0 = 0), per joint. :func:`run_mujoco` makes it; its fields:
+
+    Parameters
+    ----------
+    t : numpy.ndarray
+        Sample times t_k = k Ts [s], shape ``(samples,)``.
+    q, qd : numpy.ndarray
+        The true joint positions [rad] and velocities [rad/s] at t_k, shape ``(samples, dof)``.
+    q_ref, qd_ref, qdd_ref : numpy.ndarray
+        The nominal reference and its derivatives at t_k (without a reference disturbance),
+        shape ``(samples, dof)``.
+    torque : numpy.ndarray
+        The controller's torque [N m], held over [t_k, t_k+1), shape ``(samples, dof)``.
+    disturbance : numpy.ndarray
+        The disturbance at t_k ([N m] at the torque, [rad] at the reference, zeros without),
+        shape ``(samples, dof)``.
+    saturated_mask : numpy.ndarray
+        The controller's saturation bit mask per sample, shape ``(samples,)``, ``uint32``.
+    fault : numpy.ndarray
+        The controller's fault flag per sample, shape ``(samples,)``, ``bool``.
+    fuzzy_no_rule : numpy.ndarray
+        The controller's ``fuzzy_no_rule`` status per sample, shape ``(samples,)``, ``int32``.
+    samples : int
+        Recorded samples (fewer than ``duration / Ts`` when the run diverged).
+    diverged : bool
+        The state left ``divergence_limit`` (or became non-finite); the run ended early.
+    final_q, final_qd : numpy.ndarray
+        The state at the end of the last period, shape ``(dof,)``.
+    final_error : numpy.ndarray
+        The reference at ``samples * Ts`` minus ``final_q`` [rad], shape ``(dof,)``.
+    iae, ise, itae : numpy.ndarray
+        Integrals of ``|e|``, ``e^2`` and ``t |e|`` of the error e = q_ref - q over the samples
+        (trapezoid), shape ``(dof,)``.
+    peak_torque : numpy.ndarray
+        The largest ``|torque|`` [N m] per joint, shape ``(dof,)``.
+    rms_torque : numpy.ndarray
+        The RMS torque [N m] (trapezoid over the samples' span; NaN for a single sample), shape
+        ``(dof,)``.
+    torque_total_variation : numpy.ndarray
+        The sum of ``|torque_{k+1} - torque_k|`` [N m] per joint, shape ``(dof,)``.
+    saturated_samples : int
+        Samples with a saturated joint.
+    fault_samples : int
+        Samples with the fault flag.
+    xml : str
+        The MJCF text of the model that was run (left out of ``repr``). Default: ``""``.
+    """
 
     t: np.ndarray
     q: np.ndarray
@@ -318,8 +403,56 @@ def run_mujoco(
 
     This is the one place where Python steps a loop sample by sample: MuJoCo's Python API has
     no closed-loop callback into our C++ controller. It costs about 0.16 ms per control
-    sample on the Pelican (0.5 s for a 3 s run, against 0.016 s for our C++ loop). The controller is copied; the caller's instance is not stepped. A state with
-    |q| or |qd| above ``divergence_limit`` (or non-finite) ends the run early (``diverged``).
+    sample on the Pelican (0.5 s for a 3 s run, against 0.016 s for our C++ loop). The
+    controller is copied; the caller's instance is not stepped. A state with ``|q|`` or
+    ``|qd|`` above ``divergence_limit`` (or non-finite) ends the run early (``diverged``).
+
+    Parameters
+    ----------
+    arm : fuzzyarm.models.Arm2 or fuzzyarm.models.Arm6
+        The plant, as MuJoCo models it (see :func:`mjcf`).
+    controller : fuzzyarm.control.Controller
+        The controller, for as many joints as ``arm``.
+    reference : ``fuzzyarm._core.simulator.Reference2`` or ``Reference6``
+        From :func:`fuzzyarm.sim.step`, :func:`fuzzyarm.sim.quintic` or
+        :func:`fuzzyarm.sim.sinusoid`.
+    duration : float, optional
+        Simulated time [s]: ``round(duration / Ts)`` samples. Default: ``3.0``.
+    Ts : float, optional
+        Control period [s]. Default: ``1e-3``.
+    substeps : int, optional
+        MuJoCo RK4 steps per control period, >= 1. Default: ``10``.
+    q0, qd0 : array_like or None, optional
+        Initial joint positions [rad] and velocities [rad/s], shape ``(dof,)`` or one number for
+        every joint. Default: ``None``, zeros.
+    injection : str, optional
+        Where the disturbance enters, one of :data:`fuzzyarm.sim.INJECTIONS`. Default: ``"none"``.
+    disturbance_sigma : float or array_like, optional
+        Disturbance standard deviation per joint ([N m] or [rad]), >= 0. Default: ``0.0``.
+    disturbance_Tn : float, optional
+        Hold time of the disturbance samples [s]. Default: ``1e-3``.
+    measurement_sigma_q : float or array_like, optional
+        Position measurement noise per joint [rad], >= 0, held for one period. Default: ``0.0``.
+    measurement_sigma_qd : float or array_like, optional
+        Velocity measurement noise per joint [rad/s], >= 0, held for one period. Default:
+        ``0.0``.
+    seed : int, optional
+        Seed of the noise streams. Default: ``0``.
+    divergence_limit : float, optional
+        ``|q|`` or ``|qd|`` beyond it ends the run. Default: ``1e3``.
+
+    Returns
+    -------
+    fuzzyarm.mujoco.MujocoResult
+        The recorded run and its summary.
+
+    Raises
+    ------
+    ValueError
+        ``duration``, ``Ts`` or ``disturbance_Tn`` not positive and finite, ``substeps`` not an
+        integer >= 1, an unknown ``injection``, ``divergence_limit`` not positive, a controller
+        for another number of joints, a vector of the wrong length, non-finite or (a sigma)
+        negative, or an arm that :func:`mjcf` or MuJoCo refuses.
     """
     if not (math.isfinite(duration) and duration > 0):
         raise ValueError(f"duration must be positive and finite, got {duration}")
@@ -440,10 +573,38 @@ def run_mujoco(
 
 
 def simulate_mujoco(plant, controller, reference, duration: float = 3.0, **options) -> MujocoResult:
-    """:func:`run_mujoco` under :func:`fuzzyarm.sim.simulate`'s signature (``plant`` first;
-    options ``Ts, substeps, q0, qd0, injection, disturbance_sigma, disturbance_Tn,
-    measurement_sigma_q, measurement_sigma_qd, seed, divergence_limit``; ``record`` is
-    accepted and ignored: everything is recorded). This is what ``fuzzyarm reproduce
-    --plant mujoco`` calls."""
+    """:func:`run_mujoco` under :func:`fuzzyarm.sim.simulate`'s signature.
+
+    ``plant`` first; options ``Ts, substeps, q0, qd0, injection, disturbance_sigma,
+    disturbance_Tn, measurement_sigma_q, measurement_sigma_qd, seed, divergence_limit``;
+    ``record`` is accepted and ignored: everything is recorded. This is what ``fuzzyarm
+    reproduce --plant mujoco`` calls.
+
+    Parameters
+    ----------
+    plant : fuzzyarm.models.Arm2 or fuzzyarm.models.Arm6
+        The plant, as MuJoCo models it (see :func:`mjcf`).
+    controller : fuzzyarm.control.Controller
+        The controller, for as many joints as ``plant``.
+    reference : ``fuzzyarm._core.simulator.Reference2`` or ``Reference6``
+        From :func:`fuzzyarm.sim.step`, :func:`fuzzyarm.sim.quintic` or
+        :func:`fuzzyarm.sim.sinusoid`.
+    duration : float, optional
+        Simulated time [s]. Default: ``3.0``.
+    **options : dict
+        The keywords of :func:`run_mujoco` after ``duration`` (and ``record``, ignored).
+
+    Returns
+    -------
+    fuzzyarm.mujoco.MujocoResult
+        The recorded run and its summary.
+
+    Raises
+    ------
+    ValueError
+        As :func:`run_mujoco`.
+    TypeError
+        An unknown option.
+    """
     options.pop("record", None)
     return run_mujoco(plant, controller, reference, duration, **options)

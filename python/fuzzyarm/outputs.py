@@ -47,6 +47,24 @@ def check_writable(path: str | os.PathLike, make_parents: bool = False) -> Path:
     ``path`` is a file to be (re)written. Its folder must exist (``make_parents``: it is created)
     and accept a new file, which is tested by creating and removing a temporary one. The
     returned path is absolute.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The file to be (re)written; ``~`` is expanded.
+    make_parents : bool, optional
+        Create the missing folders. Default: ``False``.
+
+    Returns
+    -------
+    pathlib.Path
+        ``path``, absolute (``~`` expanded, symbolic links kept).
+
+    Raises
+    ------
+    OutputError
+        ``path`` is a directory, its folder does not exist (without ``make_parents``), cannot be
+        created, is not a folder, or does not accept a new file.
     """
     target = Path(path).expanduser().absolute()
     if target.is_dir():
@@ -72,9 +90,23 @@ def check_writable(path: str | os.PathLike, make_parents: bool = False) -> Path:
 
 @contextlib.contextmanager
 def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
-    """Yields a temporary path beside ``path``; on normal exit it is fsynced and renamed to
-    ``path`` (atomically, replacing an old file), on an exception (KeyboardInterrupt too) it is
-    removed and ``path`` keeps its old content."""
+    """Yields a temporary path beside ``path``, renamed to ``path`` once complete.
+
+    On normal exit the temporary file is fsynced and renamed to ``path`` (atomically, replacing
+    an old file), on an exception (KeyboardInterrupt too) it is removed and ``path`` keeps its
+    old content. A context manager: ``with atomic_path(p) as tmp: write(tmp)``.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The final file; its folder must exist.
+
+    Yields
+    ------
+    pathlib.Path
+        The temporary file to write (an empty file, created with the usual permissions, named
+        ``.<name>.<random>.tmp`` in the folder of ``path``).
+    """
     target = Path(path)
     fd, tmp_name = tempfile.mkstemp(
         prefix=f".{target.name}.", suffix=".tmp", dir=target.parent if str(target.parent) else "."
@@ -95,7 +127,20 @@ def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
 
 
 def write_atomic(path: str | os.PathLike, data: bytes | str) -> Path:
-    """Writes ``data`` (text is UTF-8) to ``path`` atomically (see :func:`atomic_path`)."""
+    """Writes ``data`` (text is UTF-8) to ``path`` atomically (see :func:`atomic_path`).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The file to (over)write; its folder must exist.
+    data : bytes or str
+        The content; a str is encoded as UTF-8.
+
+    Returns
+    -------
+    pathlib.Path
+        ``path`` as a :class:`pathlib.Path`.
+    """
     payload = data.encode("utf-8") if isinstance(data, str) else bytes(data)
     with atomic_path(path) as tmp:
         tmp.write_bytes(payload)
@@ -103,7 +148,19 @@ def write_atomic(path: str | os.PathLike, data: bytes | str) -> Path:
 
 
 def current_commit(folder: str | os.PathLike | None = None) -> str | None:
-    """The git commit of ``folder`` (default: this package's source tree), or None if unknown."""
+    """The git commit of ``folder`` (default: this package's source tree), or None if unknown.
+
+    Parameters
+    ----------
+    folder : str or os.PathLike or None, optional
+        A folder inside a git work tree. Default: ``None``, the folder of this module.
+
+    Returns
+    -------
+    str or None
+        The 40-digit hash of ``HEAD``; None if git is missing, fails or takes over 10 s, or the
+        folder is not in a git work tree.
+    """
     where = Path(folder) if folder is not None else Path(__file__).resolve().parent
     try:
         out = subprocess.run(
@@ -131,9 +188,43 @@ def write_manifest(
     commit: str | None = None,
     command: str | None = None,
 ) -> Path:
-    """Writes ``folder/name`` (atomically), the last file of a run: format version, time, commit
-    (``commit`` or :func:`current_commit`), command, arguments and each file's size and SHA-256.
-    Every file must exist: a manifest is only written for a complete set."""
+    """Writes ``folder/name`` (atomically), the last file of a run.
+
+    The manifest holds the format version, time, commit (``commit`` or :func:`current_commit`),
+    command, arguments and each file's size and SHA-256. Every file must exist: a manifest is
+    only written for a complete set.
+
+    Parameters
+    ----------
+    folder : str or os.PathLike
+        The run's folder.
+    files : collections.abc.Iterable of str or os.PathLike
+        The run's files, relative to ``folder`` or absolute.
+    arguments : collections.abc.Mapping or list
+        The run's arguments (a mapping is stored as a JSON object, a list as an array).
+    name : str, optional
+        The manifest's file name in ``folder``. Default: ``"manifest.json"``.
+    commit : str or None, optional
+        The commit to record. Default: ``None``, :func:`current_commit` of the package.
+    command : str or None, optional
+        The command that made the run. Default: ``None``.
+
+    Returns
+    -------
+    pathlib.Path
+        The manifest's path, ``folder/name``.
+
+    Raises
+    ------
+    OutputError
+        A file of ``files`` does not exist.
+
+    Notes
+    -----
+    The manifest is a JSON object with the keys ``manifest_version`` (:data:`MANIFEST_VERSION`),
+    ``written`` (UTC, ISO 8601, seconds), ``commit``, ``command``, ``arguments`` and ``files``
+    (a list of ``{"path", "bytes", "sha256"}``, ``path`` relative to ``folder``).
+    """
     root = Path(folder)
     entries = []
     for f in files:
@@ -156,7 +247,21 @@ def write_manifest(
 
 def verify_manifest(folder: str | os.PathLike, name: str = "manifest.json") -> list[str]:
     """Problems of a run's folder: a missing manifest, or files missing or changed since it was
-    written. An empty list means the set is complete."""
+    written. An empty list means the set is complete.
+
+    Parameters
+    ----------
+    folder : str or os.PathLike
+        The run's folder.
+    name : str, optional
+        The manifest's file name in ``folder``. Default: ``"manifest.json"``.
+
+    Returns
+    -------
+    list of str
+        One message per problem: no manifest, an unreadable manifest, or a file missing or whose
+        size or SHA-256 differs from the manifest's; empty when the set is complete.
+    """
     root = Path(folder)
     path = root / name
     if not path.is_file():

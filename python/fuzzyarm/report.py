@@ -39,7 +39,22 @@ LEGEND = (
 
 
 def fmt(x: Any, digits: int = 3) -> str:
-    """A number for a table a person reads: no bare inf or nan; tiny values print as 0."""
+    """A number for a table a person reads: no bare inf or nan; tiny values print as 0.
+
+    Parameters
+    ----------
+    x : object
+        A number (Python or numpy), a bool, a str or None.
+    digits : int, optional
+        Significant digits (``g`` format). Default: ``3``.
+
+    Returns
+    -------
+    str
+        ``"yes"`` / ``"no"`` for a bool, a str as it is, ``"-"`` for None and NaN (not defined),
+        ``"never"`` for an infinity, ``"0"`` below ``ZERO_BELOW`` (1e-9) in magnitude, else the
+        number with ``digits`` significant digits.
+    """
     if isinstance(x, (bool, np.bool_)):
         return "yes" if x else "no"
     if isinstance(x, str):
@@ -57,6 +72,20 @@ def fmt(x: Any, digits: int = 3) -> str:
 
 
 def fmt_interval(ci: stats.Interval, digits: int = 3) -> str:
+    """An estimate and its interval for a table: ``value [low, high]``, each as :func:`fmt` writes it.
+
+    Parameters
+    ----------
+    ci : fuzzyarm.stats.Interval
+        The estimate and its interval.
+    digits : int, optional
+        Significant digits. Default: ``3``.
+
+    Returns
+    -------
+    str
+        ``"value [low, high]"``; only ``"value"`` for a single run (``ci.n == 1``).
+    """
     if ci.n == 1:
         return fmt(ci.value, digits)
     return f"{fmt(ci.value, digits)} [{fmt(ci.low, digits)}, {fmt(ci.high, digits)}]"
@@ -79,7 +108,30 @@ def _cell(summary: Sequence[dict], metric: str, interval: bool = False, /, **mat
 
 
 def condition_table(summary: Sequence[dict], step: str, plant: str, controllers: Sequence[str]) -> list:
-    """The paper's cases for one step and plant: accuracy beside effort, every controller."""
+    """The paper's cases for one step and plant: accuracy beside effort, every controller.
+
+    Columns: ITAE without disturbance, under the 40 % torque disturbance (ours) and the 40 %
+    reference disturbance (the paper's words), both with their 95 % interval over seeds; the
+    fluctuation under the torque disturbance; settling time, steady-state error, peak torque
+    and effort without disturbance; the saturated share under the reference disturbance. A
+    missing condition prints as ``-``.
+
+    Parameters
+    ----------
+    summary : collections.abc.Sequence of dict
+        Rows of :func:`fuzzyarm.experiment.summarize`.
+    step : str
+        A key of :data:`fuzzyarm.experiment.STEPS`.
+    plant : str
+        One of :data:`fuzzyarm.experiment.PAPER_PLANTS`.
+    controllers : collections.abc.Sequence of str
+        The labels, one table row each.
+
+    Returns
+    -------
+    list of str
+        The Markdown table's lines, the last one empty.
+    """
     header = (
         "controller",
         "ITAE, no disturbance",
@@ -113,6 +165,31 @@ def condition_table(summary: Sequence[dict], step: str, plant: str, controllers:
 
 
 def held_out_table(rows: Sequence[dict], controllers: Sequence[str]) -> list:
+    """The held-out cases: each controller's ITAE against :data:`fuzzyarm.experiment.BASELINE`.
+
+    Columns: the geometric-mean ITAE ratio to the baseline over the paired held-out runs
+    (:func:`fuzzyarm.experiment.paired_ratio`, 95 % interval), without disturbance and under the
+    torque disturbance (``1`` for the baseline, ``not run`` without runs); the mean ITAE per unit
+    step, the mean effort and the count of diverged runs over all of its held-out runs.
+
+    Parameters
+    ----------
+    rows : collections.abc.Sequence of dict
+        Rows of :func:`fuzzyarm.experiment.run_row` (one per run).
+    controllers : collections.abc.Sequence of str
+        The labels, one table row each.
+
+    Returns
+    -------
+    list of str
+        The Markdown table's lines, the last one empty.
+
+    Raises
+    ------
+    ValueError
+        A ratio cannot be taken (no paired runs with the baseline, or an ITAE that is not
+        positive and finite).
+    """
     header = (
         "controller",
         f"ITAE / {BASELINE}, no disturbance",
@@ -144,6 +221,22 @@ def held_out_table(rows: Sequence[dict], controllers: Sequence[str]) -> list:
 
 
 def readings_table(summary: Sequence[dict]) -> list:
+    """The readings of "40 %": the tuned controllers' ITAE under each injection, reading and Tn.
+
+    One row per injection (torque, reference), reading (amplitude, power) and Tn of
+    :data:`fuzzyarm.experiment.READING_TNS` (in ms); one cell ``ITAE (saturated %)`` per
+    controller of :data:`fuzzyarm.experiment.TUNED`.
+
+    Parameters
+    ----------
+    summary : collections.abc.Sequence of dict
+        Rows of :func:`fuzzyarm.experiment.summarize` (the ``readings`` group is used).
+
+    Returns
+    -------
+    list of str
+        The Markdown table's lines, the last one empty.
+    """
     header = ("injection", "reading", "Tn [ms]") + tuple(f"{c}: ITAE (sat. %)" for c in TUNED)
     body = []
     for inj in ("torque", "reference"):
@@ -158,12 +251,45 @@ def readings_table(summary: Sequence[dict]) -> list:
 
 
 def pareto_table(points: dict) -> list:
+    """Effort against accuracy: one row per controller, one column per effort weight.
+
+    Each cell is ``ITAE per unit step, effort`` (the means of
+    :func:`fuzzyarm.experiment.pareto_points`), one per point, in order; the header names the
+    weights of :data:`fuzzyarm.gains.EFFORT_WEIGHTS`.
+
+    Parameters
+    ----------
+    points : dict
+        As :func:`fuzzyarm.experiment.pareto_points` returns: label to its
+        ``(effort weight, effort, ITAE per unit step)`` points.
+
+    Returns
+    -------
+    list of str
+        The Markdown table's lines, the last one empty.
+    """
     header = ("controller",) + tuple(f"w = {w:g}: ITAE/unit, effort" for w in gains.EFFORT_WEIGHTS)
     body = [[c] + [f"{fmt(y)}, {fmt(x)}" for _, x, y in pts] for c, pts in points.items()]
     return _md_table(header, body)
 
 
 def diagnostics_table(diags: Sequence[dict]) -> list:
+    """What the fuzzy term does (eq. 29): tau_fuzzy against the plant's true B + C.
+
+    One row per diagnostic of the proposed controller and of ``Fuzzy MPD+G (49)`` (the other
+    labels are left out) and per joint (1 and 2): the RMS values, the relative error, the
+    correlation and the share of B + C in the torque.
+
+    Parameters
+    ----------
+    diags : collections.abc.Sequence of dict
+        Rows of :func:`fuzzyarm.experiment.fuzzy_diagnostics` (two-joint runs).
+
+    Returns
+    -------
+    list of str
+        The Markdown table's lines, the last one empty.
+    """
     header = (
         "controller",
         "step",
@@ -192,6 +318,20 @@ def diagnostics_table(diags: Sequence[dict]) -> list:
 
 
 def tuning_table(table: dict) -> list:
+    """The tuning of each gains entry: its cost, its free parameters and budget, bounds reached.
+
+    Parameters
+    ----------
+    table : dict
+        The gains, as :func:`fuzzyarm.experiment.load_gains` returns: ``(label, effort weight)``
+        to the spec dict (its ``cost``, ``tuned``, ``budget`` and ``bounds_hit`` are read; a
+        missing one prints as ``-``, ``0`` or ``none``).
+
+    Returns
+    -------
+    list of str
+        The Markdown table's lines, one row per entry, the last line empty.
+    """
     header = ("controller", "effort weight", "tuned cost", "free parameters", "simulations", "bounds reached")
     body = []
     for (label, w), spec in table.items():
@@ -210,6 +350,22 @@ def tuning_table(table: dict) -> list:
 
 
 def claims_markdown(items: Sequence[dict], headline: Sequence[str]) -> str:
+    """The text of ``claims.md``: each claim with its verdict and evidence, then a headline table.
+
+    Parameters
+    ----------
+    items : collections.abc.Sequence of dict
+        The claims, as :func:`fuzzyarm.claims.claims` returns (keys ``"claim"``, ``"verdict"``,
+        ``"evidence"``).
+    headline : collections.abc.Sequence of str
+        The lines of the table printed after them (the small step on the certain plant, from
+        :func:`condition_table`).
+
+    Returns
+    -------
+    str
+        Markdown, ending with ``LEGEND`` and a newline.
+    """
     lines = [
         "<!-- generated by `fuzzyarm reproduce`; the README quotes it and a test checks the quote -->",
         "",
@@ -258,6 +414,25 @@ SUMMARY_COLUMNS = CONDITION_KEYS + ("runs",) + SUMMARY_METRICS + ("itae_low", "i
 
 
 def csv_text(rows: Sequence[dict], columns: Sequence[str]) -> str:
+    """Rows as CSV text: a header line, then one line per row, floats with 10 significant digits.
+
+    Parameters
+    ----------
+    rows : collections.abc.Sequence of dict
+        The rows; other keys than ``columns`` are left out.
+    columns : collections.abc.Sequence of str
+        The columns, in order (e.g. ``RUN_COLUMNS`` or ``SUMMARY_COLUMNS``).
+
+    Returns
+    -------
+    str
+        The CSV text, ``\\n`` line ends.
+
+    Raises
+    ------
+    KeyError
+        A row lacks a column.
+    """
     buf = io.StringIO()
     w = csv.DictWriter(buf, fieldnames=columns, extrasaction="ignore", lineterminator="\n")
     w.writeheader()
@@ -267,6 +442,31 @@ def csv_text(rows: Sequence[dict], columns: Sequence[str]) -> str:
 
 
 def results_markdown(summary, rows, diags, table, header: str) -> str:
+    """The text of ``results.md``: every table of the run, with their explanations.
+
+    The paper's cases (:func:`condition_table`, each step and plant), the held-out cases
+    (:func:`held_out_table`), the readings of "40 %" (:func:`readings_table`), effort against
+    accuracy (:func:`pareto_table`), the fuzzy term (:func:`diagnostics_table`) and the tuning
+    (:func:`tuning_table`), for every label of :data:`fuzzyarm.experiment.CONTROLLERS`.
+
+    Parameters
+    ----------
+    summary : collections.abc.Sequence of dict
+        Rows of :func:`fuzzyarm.experiment.summarize`.
+    rows : collections.abc.Sequence of dict
+        Rows of :func:`fuzzyarm.experiment.run_row`.
+    diags : collections.abc.Sequence of dict
+        Rows of :func:`fuzzyarm.experiment.fuzzy_diagnostics`.
+    table : dict
+        The gains, as :func:`fuzzyarm.experiment.load_gains` returns.
+    header : str
+        The first lines (the title and a description of the run).
+
+    Returns
+    -------
+    str
+        Markdown, ending with a newline.
+    """
     lines = [
         header,
         "",
@@ -313,4 +513,16 @@ def results_markdown(summary, rows, diags, table, header: str) -> str:
 
 
 def fmt_q(q: Sequence[float]) -> str:
+    """Joint positions for a title: ``(0.3142, 0.1047) rad``.
+
+    Parameters
+    ----------
+    q : collections.abc.Sequence of float
+        The positions [rad].
+
+    Returns
+    -------
+    str
+        Each with 4 decimals, in parentheses, then ``rad``.
+    """
     return "(" + ", ".join(f"{v:.4f}" for v in q) + ") rad"

@@ -55,7 +55,51 @@ def run(
     defaults: bool = False,
     progress: Callable[[str], None] | None = None,
 ) -> dict:
-    """Runs the whole experiment; returns {"rows", "summary", "diagnostics", "claims", "files"}."""
+    """Runs the whole experiment and writes its files into ``out_dir``.
+
+    The files: ``runs.csv`` (one row per run), ``results.csv`` and ``results.md`` (one row per
+    condition), ``claims.md``, the figures (with ``plots``) and, last, ``manifest.json``; an old
+    manifest is removed first, so an interrupted run leaves a folder without one.
+
+    Parameters
+    ----------
+    out_dir : str or path-like, optional
+        The output folder, created if missing. Default: ``"fuzzyarm-results"``.
+    gains_sources : list of str or path-like, optional
+        Gains that replace the shipped ones, as :func:`fuzzyarm.experiment.load_gains` reads them
+        (``fuzzyarm tune`` files, ``fuzzyarm tune-all`` folders). Default: ``()``, the shipped
+        gains.
+    plant : str, optional
+        The plant's integrator: ``"ours"`` (the C++ RK4; every group of runs) or ``"mujoco"``
+        (MuJoCo stepped from Python; the ``paper`` and ``held-out`` groups only). Default:
+        ``"ours"``.
+    plots : bool, optional
+        Write the figures too. Default: ``True``.
+    seeds : int, optional
+        Noise draws per disturbed case, at least 2. Default: :data:`fuzzyarm.experiment.SEEDS`
+        (20).
+    defaults : bool, optional
+        Run every controller with its documented default parameters (untuned) instead of the
+        tuned gains. Default: ``False``.
+    progress : callable or None, optional
+        Called with a message (str) at each stage. Default: ``None``, silent.
+
+    Returns
+    -------
+    dict
+        ``"rows"`` (list of dict, one per run), ``"summary"`` (list of dict, one per condition),
+        ``"diagnostics"`` (list of dict, the fuzzy-term diagnostics), ``"claims"`` (list of dict,
+        as :func:`fuzzyarm.claims.claims` returns), ``"files"`` (list of pathlib.Path, the files
+        written, the manifest last), ``"seconds"`` (float, the run's wall time [s]) and
+        ``"cases"`` (list of :class:`fuzzyarm.experiment.Case`, the runs).
+
+    Raises
+    ------
+    ValueError
+        An unknown ``plant``, or ``seeds`` that is not an integer of at least 2.
+    fuzzyarm.outputs.OutputError
+        ``out_dir`` cannot be written (checked before any simulation).
+    """
     progress = progress or (lambda msg: None)
     if plant not in PLANTS:
         raise ValueError(f"unknown plant {plant!r}; choose one of {', '.join(PLANTS)}")

@@ -82,14 +82,58 @@ _integer = _checks.integer
 
 
 def step(q_target: Sequence[float], q0: Sequence[float] | None = None):
-    """Step from ``q0`` (default home, zeros) to ``q_target`` at t = 0 (the paper's test)."""
+    """Step from ``q0`` (default home, zeros) to ``q_target`` at t = 0 (the paper's test).
+
+    Parameters
+    ----------
+    q_target : array_like
+        Target joint positions [rad], shape ``(dof,)`` with 2 or 6 joints.
+    q0 : array_like or None, optional
+        Joint positions before the step [rad], shape ``(dof,)`` or one number for every joint.
+        Default: ``None``, home (zeros).
+
+    Returns
+    -------
+    ``fuzzyarm._core.simulator.Reference2`` or ``Reference6``
+        The reference object the simulator follows (q_d jumps to ``q_target`` at t = 0; zero
+        velocity and acceleration).
+
+    Raises
+    ------
+    ValueError
+        ``q_target`` does not have 2 or 6 joints, or ``q0`` does not have as many.
+    TypeError
+        An argument is not numbers.
+    """
     qf = _target(q_target)
     n = qf.shape[0]
     return getattr(_cs, f"Reference{n}").step(np.zeros(n) if q0 is None else _vec(q0, n, "q0"), qf)
 
 
 def quintic(q0: Sequence[float], q_target: Sequence[float], duration: float):
-    """Quintic point-to-point move with zero velocity and acceleration at both ends."""
+    """Quintic point-to-point move with zero velocity and acceleration at both ends.
+
+    Parameters
+    ----------
+    q0 : array_like
+        Start joint positions [rad], shape ``(dof,)`` or one number for every joint.
+    q_target : array_like
+        End joint positions [rad], shape ``(dof,)`` with 2 or 6 joints.
+    duration : float
+        Time of the move [s], from t = 0; the reference holds ``q_target`` after it.
+
+    Returns
+    -------
+    ``fuzzyarm._core.simulator.Reference2`` or ``Reference6``
+        The reference object the simulator follows.
+
+    Raises
+    ------
+    ValueError
+        ``q_target`` does not have 2 or 6 joints, or ``q0`` does not have as many.
+    TypeError
+        An argument is not numbers.
+    """
     qf = _target(q_target)
     return getattr(_cs, f"Reference{qf.shape[0]}").quintic(
         _vec(q0, qf.shape[0], "q0"), qf, _checks.number(duration, "duration")
@@ -97,7 +141,31 @@ def quintic(q0: Sequence[float], q_target: Sequence[float], duration: float):
 
 
 def sinusoid(offset, amplitude, frequency, phase=0.0):
-    """offset + amplitude sin(2 pi frequency t + phase), per joint."""
+    """offset + amplitude sin(2 pi frequency t + phase), per joint.
+
+    Parameters
+    ----------
+    offset : array_like
+        Centre of the motion [rad], shape ``(dof,)`` with 2 or 6 joints.
+    amplitude : float or array_like
+        Amplitude [rad], shape ``(dof,)`` or one number for every joint.
+    frequency : float or array_like
+        Frequency [Hz], shape ``(dof,)`` or one number for every joint.
+    phase : float or array_like, optional
+        Phase at t = 0 [rad], shape ``(dof,)`` or one number for every joint. Default: ``0.0``.
+
+    Returns
+    -------
+    ``fuzzyarm._core.simulator.Reference2`` or ``Reference6``
+        The reference object the simulator follows (with exact velocity and acceleration).
+
+    Raises
+    ------
+    ValueError
+        ``offset`` does not have 2 or 6 joints, or another argument does not have as many.
+    TypeError
+        An argument is not numbers.
+    """
     off = _target(offset, "offset")
     n = off.shape[0]
     return getattr(_cs, f"Reference{n}").sinusoid(
@@ -113,10 +181,42 @@ def band_limited_noise(
     seed: int = 0,
     stream: int = 0,
 ) -> np.ndarray:
-    """Band-limited white noise at times ``t`` (n,), shape (n, dof) (C++ ``BandLimitedWhiteNoise``).
+    """Band-limited white noise at times ``t`` (C++ ``BandLimitedWhiteNoise``).
 
     Give ``sigma`` (dof,) (the project's 40 % rule: ``sigma = 0.40 * U``) or Simulink's noise
-    ``power`` (dof,), ``sigma = sqrt(power / sample_time)``.
+    ``power`` (dof,), ``sigma = sqrt(power / sample_time)``. Each value is held over
+    ``[k sample_time, (k + 1) sample_time)``; channel ``i`` draws from the stream
+    ``(seed, stream, i)``, the streams of the simulator (0: disturbance, 1 and 2: position and
+    velocity measurement noise).
+
+    Parameters
+    ----------
+    t : array_like
+        Sample times [s], shape ``(n,)`` (may be empty).
+    sample_time : float
+        Hold time ``Tn`` of each noise value [s].
+    sigma : float or array_like or None, optional
+        Standard deviation per channel, shape ``(dof,)`` (one number: one channel); finite, >= 0.
+        Default: ``None`` (give ``power``).
+    power : float or array_like or None, optional
+        Simulink's noise power per channel, shape ``(dof,)``; give it instead of ``sigma``. Default: ``None``.
+    seed : int, optional
+        Seed of the random streams, >= 0. Default: ``0``.
+    stream : int, optional
+        Stream number, >= 0. Default: ``0``.
+
+    Returns
+    -------
+    numpy.ndarray
+        The noise, shape ``(n, dof)``.
+
+    Raises
+    ------
+    ValueError
+        Neither or both of ``sigma`` and ``power`` are given, a ``sigma`` is negative or not finite,
+        or ``seed`` or ``stream`` is negative.
+    TypeError
+        An argument is not numbers (``seed`` and ``stream``: not an integer).
     """
     t_arr = _checks.vector(t, "t", empty=True)
     sig = (
@@ -140,10 +240,35 @@ def band_limited_noise(
 
 
 def sample_reference(kind: str, t: Any, **params: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(q_d, qd_d, qdd_d), each (n, dof), of a ``"step"`` (q0, q_f, t0), ``"quintic"``
-    (q0, q_f, duration, t0) or ``"sinusoid"`` (offset, amplitude, frequency, phase) reference
-    sampled at the times ``t`` (n,): the same formulas (``sim/reference.hpp``) as the reference
-    objects :func:`step`, :func:`quintic` and :func:`sinusoid` that the simulator follows."""
+    """A reference trajectory sampled at the times ``t``, from its formula.
+
+    The same formulas (``sim/reference.hpp``) as the reference objects :func:`step`,
+    :func:`quintic` and :func:`sinusoid` that the simulator follows.
+
+    Parameters
+    ----------
+    kind : str
+        ``"step"``, ``"quintic"`` or ``"sinusoid"``.
+    t : array_like
+        Sample times [s], shape ``(n,)``.
+    **params : dict
+        The keywords of the kind: ``q0, q_f, t0`` (step at ``t0``, default 0), ``q0, q_f,
+        duration, t0`` (quintic over ``[t0, t0 + duration]``, held outside) or ``offset,
+        amplitude, frequency, phase`` (sinusoid; ``phase`` default 0); positions [rad], shape
+        ``(dof,)``, times [s], frequency [Hz].
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        ``(q_d, qd_d, qdd_d)``, each of shape ``(n, dof)``.
+
+    Raises
+    ------
+    ValueError
+        ``kind`` is none of the three.
+    TypeError
+        ``params`` are not the keywords of ``kind`` (the compiled function's message).
+    """
     t_arr = np.ascontiguousarray(t, dtype=np.float64)
     funcs: dict[str, Callable[..., Any]] = {
         "step": _core.sim.step_reference,
@@ -161,7 +286,27 @@ def scenario(name: str, model=None):
     - ``certain``: plant = model = Pelican with the nominal viscous friction
       :data:`NOMINAL_VISCOUS_FRICTION`.
     - ``uncertain``: the same model for the controller; the plant carries a 2 kg point
-      payload at the tip of link 2 and 20 % more friction than the model.
+      payload at the tip of the last link and 20 % more friction (viscous and Coulomb) than the
+      model.
+
+    Parameters
+    ----------
+    name : str
+        One of :data:`SCENARIOS`: ``"certain"`` or ``"uncertain"``.
+    model : fuzzyarm.models.Arm or None, optional
+        The controller's model. Default: ``None``, the Pelican with
+        :data:`NOMINAL_VISCOUS_FRICTION`.
+
+    Returns
+    -------
+    tuple of fuzzyarm.models.Arm
+        ``(model, plant)``: the controller's model and the simulated plant (the same object for
+        ``certain``).
+
+    Raises
+    ------
+    ValueError
+        ``name`` is not a scenario.
     """
     from . import models
 
@@ -190,7 +335,37 @@ def scenario(name: str, model=None):
 def paper_disturbance(
     plant, q_target, injection: str = "torque", fraction: float = 0.40, q_home=None
 ) -> np.ndarray:
-    """sigma_i = fraction * U_i: the paper's "40 % of the input signal" (see module doc)."""
+    """sigma_i = fraction * U_i: the paper's "40 % of the input signal" (see module doc).
+
+    U_i is ``|G_i(q_target)|`` of the plant for a ``torque`` injection, ``|q_target_i -
+    q_home_i|`` for a ``reference`` injection, 0 for ``none``.
+
+    Parameters
+    ----------
+    plant : fuzzyarm.models.Arm
+        The simulated arm (its gravity gives U for a torque injection).
+    q_target : array_like
+        The step's target [rad], shape ``(dof,)``.
+    injection : str, optional
+        Where the disturbance enters, one of :data:`INJECTIONS`. Default: ``"torque"``.
+    fraction : float, optional
+        The share of U, finite and >= 0. Default: ``0.40``.
+    q_home : array_like or None, optional
+        The step's start [rad], shape ``(dof,)``. Default: ``None``, zeros.
+
+    Returns
+    -------
+    numpy.ndarray
+        sigma per joint, shape ``(dof,)``: [N m] for a torque injection, [rad] for a reference one.
+
+    Raises
+    ------
+    ValueError
+        ``fraction`` is negative or not finite, a vector has the wrong length, or ``injection`` is
+        not one of :data:`INJECTIONS`.
+    TypeError
+        ``plant`` is not an arm model, ``injection`` is not a string, or a vector is not numbers.
+    """
     fraction = _checks.number(fraction, "fraction")
     if not (np.isfinite(fraction) and fraction >= 0):
         raise ValueError(f"fraction must be finite and >= 0, got {fraction}")
@@ -204,7 +379,23 @@ def paper_disturbance(
 
 
 def options_class(dof: int):
-    """The bound SimulationOptions class for ``dof`` joints (2 or 6)."""
+    """The bound SimulationOptions class for ``dof`` joints (2 or 6).
+
+    Parameters
+    ----------
+    dof : int
+        The number of joints, 2 or 6.
+
+    Returns
+    -------
+    type
+        :class:`fuzzyarm._core.simulator.SimulationOptions2` or ``SimulationOptions6``.
+
+    Raises
+    ------
+    ValueError
+        ``dof`` is neither 2 nor 6.
+    """
     try:
         return getattr(_cs, f"SimulationOptions{int(dof)}")
     except AttributeError:
@@ -213,7 +404,46 @@ def options_class(dof: int):
 
 @dataclasses.dataclass
 class Job:
-    """One simulation of a batch (see :func:`simulate_batch`)."""
+    """One simulation of a batch (see :func:`simulate_batch`).
+
+    Its fields are the arguments of :func:`simulate`; the option fields are checked when
+    :attr:`options` converts them (as :func:`simulate` and :func:`simulate_batch` do).
+
+    Parameters
+    ----------
+    plant : fuzzyarm.models.Arm
+        The simulated arm.
+    controller : fuzzyarm.control.Controller
+        The controller (copied by the simulation: this instance is not stepped).
+    reference : ``fuzzyarm._core.simulator.Reference2`` or ``Reference6``
+        From :func:`step`, :func:`quintic` or :func:`sinusoid`.
+    duration : float, optional
+        Simulated time [s]. Default: ``3.0``.
+    Ts : float, optional
+        Control period [s]; must equal the controller's. Default: ``0.001``.
+    substeps : int, optional
+        RK4 steps per control period, in [1, 10000]. Default: ``10``.
+    injection : str, optional
+        Where the disturbance enters, one of :data:`INJECTIONS`. Default: ``"none"``.
+    disturbance_sigma : float or array_like, optional
+        Disturbance standard deviation per joint ([N m] or [rad]), e.g. from
+        :func:`paper_disturbance`. Default: ``0.0``.
+    disturbance_Tn : float, optional
+        Hold time of the disturbance samples [s]. Default: ``0.001``.
+    measurement_sigma_q : float or array_like, optional
+        Position measurement noise per joint [rad]. Default: ``0.0``.
+    measurement_sigma_qd : float or array_like, optional
+        Velocity measurement noise per joint [rad/s]. Default: ``0.0``.
+    seed : int, optional
+        Seed of the noise streams, >= 0. Default: ``0``.
+    divergence_limit : float, optional
+        ``|q|`` or ``|qd|`` beyond it ends the run (``diverged``). Default: ``1000.0``.
+    record : bool, optional
+        False: summary only (for tuning), nothing per sample is stored. Default: ``True``.
+    q0, qd0 : array_like or None, optional
+        Initial joint positions [rad] and velocities [rad/s], shape ``(dof,)``. Default:
+        ``None``, zeros.
+    """
 
     plant: Any
     controller: Any
@@ -235,7 +465,8 @@ class Job:
     @property
     def options(self):
         """The C++ SimulationOptions of this job: every option field converted and checked once
-        (ValueError/TypeError naming it). ``record`` is taken by truth value, as it always was."""
+        (ValueError/TypeError naming it). ``record`` is taken by truth value, as it always was.
+        """
         fields = {name: getattr(self, name) for name in _OPTION_FIELDS}
         fields["record"] = bool(self.record)
         return options_class(_dof(self.plant))(**fields)
@@ -246,20 +477,49 @@ _OPTION_FIELDS = options_class(2).fields
 
 
 def simulate(plant, controller, reference, duration: float = 3.0, **options):
-    """One closed-loop run; returns a result with arrays of shape (samples, dof):
-    ``t, q, qd, q_ref, qd_ref, qdd_ref, torque, disturbance`` and per-sample
-    ``saturated_mask, fault, fuzzy_no_rule``, plus ``iae, ise, itae, peak_torque,
-    rms_torque, torque_total_variation, diverged, final_error``.
+    """One closed-loop run.
 
     Options (keywords of :class:`Job`): ``Ts, substeps, injection ("none" | "torque" |
     "reference"), disturbance_sigma, disturbance_Tn, measurement_sigma_q,
     measurement_sigma_qd, seed, divergence_limit, record, q0, qd0``. The controller is
     copied: the caller's instance is not stepped.
 
-    Contracts (ValueError/TypeError naming the argument): the controller's ``Ts`` equals the
-    simulation's; ``duration`` covers at least one sample and at most 10^9; ``substeps`` is an
-    integer in [1, 10000] and ``seed`` an integer >= 0. A recorded run that cannot fit in memory
-    raises MemoryError before it starts. Ctrl-C raises KeyboardInterrupt within a second.
+    Parameters
+    ----------
+    plant : fuzzyarm.models.Arm
+        The simulated arm, 2 or 6 joints.
+    controller : fuzzyarm.control.Controller
+        The controller, for as many joints; its sample time must equal ``Ts``.
+    reference : ``fuzzyarm._core.simulator.Reference2`` or ``Reference6``
+        From :func:`step`, :func:`quintic` or :func:`sinusoid`, for as many joints.
+    duration : float, optional
+        Simulated time [s]. Default: ``3.0``.
+    **options : dict
+        The option fields of :class:`Job` (defaults there).
+
+    Returns
+    -------
+    fuzzyarm._core.simulator.SimulationResult2 or ``SimulationResult6``
+        Arrays of shape ``(samples, dof)``: ``q, qd, q_ref, qd_ref, qdd_ref, torque,
+        disturbance``; of shape ``(samples,)``: ``t`` and the per-sample ``saturated_mask,
+        fault, fuzzy_no_rule``; per joint ``(dof,)``: ``iae, ise, itae, peak_torque,
+        rms_torque, torque_total_variation, final_q, final_qd, final_error``; and ``samples,
+        saturated_samples, fault_samples, diverged, cancelled``.
+
+    Raises
+    ------
+    ValueError
+        A value breaks a contract (the message names the argument): the controller's ``Ts``
+        equals the simulation's; ``duration`` covers at least one sample and at most 10^9
+        samples; ``substeps`` is in [1, 10000], ``seed`` >= 0, ``injection`` one of
+        :data:`INJECTIONS`.
+    TypeError
+        An argument of the wrong kind (``substeps`` and ``seed`` are integers), a ``controller``
+        or ``reference`` for another number of joints than ``plant``, or an unknown option.
+    MemoryError
+        A recorded run that cannot fit in memory, before it starts.
+    KeyboardInterrupt
+        Ctrl-C, within a second.
     """
     job = Job(plant, controller, reference, duration, **options)
     n = _dof(plant)
@@ -276,8 +536,31 @@ def _check_reference(reference: Any, n: int, name: str = "reference") -> None:
 
 
 def simulate_batch(jobs: Iterable[Job], threads: int = 0) -> list:
-    """Runs many jobs on the C++ thread pool (``threads=0``: all cores). Results equal
-    running the jobs one by one, bit for bit. All jobs must have the same number of joints.
+    """Runs many jobs on the C++ thread pool (``threads=0``: all cores).
+
+    Results equal running the jobs one by one, bit for bit. All jobs must have the same number
+    of joints.
+
+    Parameters
+    ----------
+    jobs : collections.abc.Iterable of fuzzyarm.sim.Job
+        The simulations.
+    threads : int, optional
+        Worker threads, >= 0. Default: ``0``, all cores.
+
+    Returns
+    -------
+    list of fuzzyarm._core.simulator.SimulationResult2 or ``SimulationResult6``
+        One result per job, in the order of ``jobs`` (as :func:`simulate` returns); empty for no
+        job.
+
+    Raises
+    ------
+    TypeError
+        An item is not a :class:`Job`, or a job's reference or plant is of the wrong kind.
+    ValueError
+        The jobs do not all have the same number of joints, or an option breaks a contract of
+        :func:`simulate`.
     """
     jobs = list(jobs)
     if not jobs:
@@ -294,7 +577,24 @@ def simulate_batch(jobs: Iterable[Job], threads: int = 0) -> list:
 
 
 def write_csv(result, path: str | os.PathLike) -> Path:
-    """Writes one result as CSV: t, q_i, qd_i, q_ref_i, torque_i, disturbance_i, status."""
+    """Writes one result as CSV: t, q_i, qd_i, q_ref_i, torque_i, disturbance_i, status.
+
+    One header line (``t,q1,q2,...,saturated_mask,fault,fuzzy_no_rule``), then one line per
+    sample, numbers with 10 significant digits. The status columns are the controller's
+    ``saturated_mask``, ``fault`` and ``fuzzy_no_rule``.
+
+    Parameters
+    ----------
+    result : fuzzyarm._core.simulator.SimulationResult2
+        A recorded result of :func:`simulate` (2 or 6 joints).
+    path : str or os.PathLike
+        The file to (over)write.
+
+    Returns
+    -------
+    pathlib.Path
+        ``path`` as a :class:`pathlib.Path`.
+    """
     path = Path(path)
     q = np.asarray(result.q)
     n = q.shape[1]

@@ -61,7 +61,28 @@ def _t_cdf(t: float, df: float) -> float:
 
 
 def t_quantile(p: float, df: float) -> float:
-    """The p-quantile of Student's t with ``df`` degrees of freedom (0 < p < 1, df > 0)."""
+    """The p-quantile of Student's t with ``df`` degrees of freedom.
+
+    Bisection on the distribution function (the regularized incomplete beta function, see
+    the module documentation), to a relative width of 1e-13.
+
+    Parameters
+    ----------
+    p : float
+        Probability, in (0, 1).
+    df : float
+        Degrees of freedom, finite and > 0 (need not be an integer).
+
+    Returns
+    -------
+    float
+        The t such that P(T <= t) = p; exactly ``0.0`` for ``p == 0.5``.
+
+    Raises
+    ------
+    ValueError
+        If ``p`` is not in (0, 1) or ``df`` is not finite and > 0.
+    """
     if not (0.0 < p < 1.0):
         raise ValueError(f"p must be in (0, 1), got {p}")
     if not (df > 0 and math.isfinite(df)):
@@ -86,7 +107,19 @@ def t_quantile(p: float, df: float) -> float:
 
 @dataclasses.dataclass(frozen=True)
 class Interval:
-    """An estimate with its two-sided interval (``low == high == value`` for n = 1)."""
+    """An estimate with its two-sided interval (``low == high == value`` for n = 1).
+
+    Parameters
+    ----------
+    value : float
+        The estimate (a mean, or a geometric mean of ratios).
+    low, high : float
+        The interval's lower and upper ends.
+    n : int
+        Sample size.
+    level : float, optional
+        Confidence level of the interval. Default: ``0.95``.
+    """
 
     value: float
     low: float
@@ -95,11 +128,40 @@ class Interval:
     level: float = 0.95
 
     def to_dict(self) -> dict:
+        """The interval as a plain dict.
+
+        Returns
+        -------
+        dict
+            ``{"value", "low", "high", "n", "level"}``.
+        """
         return dataclasses.asdict(self)
 
 
 def mean_interval(x: Sequence[float], level: float = 0.95) -> Interval:
-    """Mean of ``x`` with its Student-t interval (n - 1 degrees of freedom)."""
+    """Mean of ``x`` with its two-sided Student-t interval (n - 1 degrees of freedom).
+
+    The half-width is ``t_(0.5 + level/2, n-1) s / sqrt(n)``, ``s`` the sample standard
+    deviation (``n - 1`` in its denominator). The sums are exact (``math.fsum``).
+
+    Parameters
+    ----------
+    x : array_like
+        The sample: a 1-D sequence of at least one number.
+    level : float, optional
+        Confidence level, in (0, 1) (not checked for a single value). Default: ``0.95``.
+
+    Returns
+    -------
+    fuzzyarm.stats.Interval
+        The mean with its interval; for a single value ``low == high == value`` and ``n = 1``.
+
+    Raises
+    ------
+    ValueError
+        If ``x`` is empty, or (from :func:`t_quantile`, for two values or more) if ``level`` is
+        not in (-1, 1).
+    """
     xs = [float(v) for v in x]
     n = len(xs)
     if n == 0:
@@ -113,7 +175,31 @@ def mean_interval(x: Sequence[float], level: float = 0.95) -> Interval:
 
 
 def ratio_interval(a: Sequence[float], b: Sequence[float], level: float = 0.95) -> Interval:
-    """Geometric mean of the paired ratios a_k / b_k with its interval (see module doc)."""
+    """Geometric mean of the paired ratios a_k / b_k with its interval.
+
+    The Student-t interval of the mean of log(a_k / b_k) (:func:`mean_interval`), mapped back
+    by exp: ``exp(mean(log r) +- t s / sqrt(n))`` (see the module documentation). A ratio
+    below 1 means ``a`` is lower.
+
+    Parameters
+    ----------
+    a, b : array_like
+        The paired samples, 1-D sequences of equal, nonzero length (``a[k]`` and ``b[k]`` on the
+        same case) of positive finite numbers.
+    level : float, optional
+        Confidence level, in (0, 1). Default: ``0.95``.
+
+    Returns
+    -------
+    fuzzyarm.stats.Interval
+        The geometric mean of the ratios with its interval, ``n`` the number of pairs.
+
+    Raises
+    ------
+    ValueError
+        If the samples differ in length or are empty, or a value is not positive and finite
+        (the message names the pair).
+    """
     if len(a) != len(b) or not len(a):
         raise ValueError(
             f"ratio_interval needs two samples of equal, nonzero length, got {len(a)} and {len(b)}"
@@ -128,7 +214,21 @@ def ratio_interval(a: Sequence[float], b: Sequence[float], level: float = 0.95) 
 
 
 def verdict(ratio: Interval, lower_is_claimed: bool = True) -> str:
-    """ "holds" / "fails" / "inconclusive" for a claim that the ratio is below 1 (or above 1)."""
+    """The verdict on a claim that a ratio is below 1 (or above 1).
+
+    Parameters
+    ----------
+    ratio : fuzzyarm.stats.Interval
+        A ratio with its interval, e.g. from :func:`ratio_interval`.
+    lower_is_claimed : bool, optional
+        ``True``: the claim is that the ratio is below 1; ``False``: above 1. Default: ``True``.
+
+    Returns
+    -------
+    str
+        ``"holds"`` when the whole interval is strictly on the claimed side of 1, ``"fails"``
+        when it is strictly on the other side, else ``"inconclusive"``.
+    """
     below, above = ratio.high < 1.0, ratio.low > 1.0
     if lower_is_claimed:
         return "holds" if below else "fails" if above else "inconclusive"

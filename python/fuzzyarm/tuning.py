@@ -24,9 +24,10 @@ Both take a *batched* cost ``f(X) -> costs`` with ``X`` of shape ``(n, d)`` and 
   Bounds: ``bounds_mode="reflect"`` (default) mirrors a coordinate that leaves the box back
   into it and flips that velocity component; ``"clamp"`` puts it on the bound and zeroes that
   velocity component (particles can then stall on a bound in the other coordinates too:
-  reflect is the default for that reason). Non-finite costs count as +inf (never a best). One call of ``f`` per
-  generation on the whole swarm; ``iterations`` generations after the initial one, so the
-  budget is ``swarm * (iterations + 1)`` evaluations. Seeded by ``seed`` (numpy PCG64).
+  reflect is the default for that reason). Non-finite costs count as +inf (never a best).
+  One call of ``f`` per generation on the whole swarm; ``iterations`` generations after the
+  initial one, so the budget is ``swarm * (iterations + 1)`` evaluations. Seeded by ``seed``
+  (numpy PCG64).
   The paper calls this algorithm "gradient descent optimization" (GDO/GDOA); it is a
   particle swarm and uses no gradient. The CLI accepts ``--method gdo`` as an alias of
   ``pso``.
@@ -36,7 +37,9 @@ Both take a *batched* cost ``f(X) -> costs`` with ``X`` of shape ``(n, d)`` and 
   accept t if f(x(t)) <= f(x) + c g.(x(t) - x). The trial steps t0, t0 b, ..., t0 b^(m-1)
   are evaluated in ONE batch together and the largest accepted one is taken: the point
   sequential backtracking would pick, at the price of m evaluations. t0 is the
-  Barzilai-Borwein step s.s / s.y when it is positive, else twice the last accepted step.
+  Barzilai-Borwein step s.s / s.y when it is positive, else twice the last accepted step
+  (the first one: ``initial_step``; after an iteration that accepted no step, the next
+  trials continue below its smallest one), kept in [``min_step``, 1e6].
   Stops at ``max_iterations``, when the projected-gradient norm is below ``gtol``, or when no
   trial step down to ``min_step`` decreases the cost. Usable to polish a PSO result (``x0``).
 
@@ -114,8 +117,26 @@ GAINS_FILE = "gains/fuzzy-pd-gravity-7_w0.json"  # see fuzzyarm.gains
 
 
 def constriction(c1: float = 2.05, c2: float = 2.05) -> float:
-    """Clerc and Kennedy's ``chi = 2 / |2 - phi - sqrt(phi^2 - 4 phi)|`` (eq. 21 with the ``|.|`` it
-    omits), phi = c1 + c2 > 4 (eq. 22)."""
+    """Clerc and Kennedy's constriction coefficient (eq. 21 with the absolute value it omits).
+
+    ``chi = 2 / |2 - phi - sqrt(phi^2 - 4 phi)|`` with ``phi = c1 + c2 > 4`` (eq. 22).
+
+    Parameters
+    ----------
+    c1, c2 : float, optional
+        Acceleration coefficients of the personal-best (``c1``) and global-best (``c2``) terms
+        of the velocity update (eq. 19). Default: ``2.05`` each (chi = 0.72984).
+
+    Returns
+    -------
+    float
+        The constriction coefficient chi, in (0, 1).
+
+    Raises
+    ------
+    ValueError
+        If ``phi = c1 + c2`` is not finite or not > 4.
+    """
     phi = float(c1) + float(c2)
     if not (math.isfinite(phi) and phi > 4):
         raise ValueError(f"constriction needs phi = c1 + c2 > 4, got c1 = {c1}, c2 = {c2} (phi = {phi})")
@@ -123,7 +144,25 @@ def constriction(c1: float = 2.05, c2: float = 2.05) -> float:
 
 
 def paper_constriction(c1: float = 2.05, c2: float = 2.05) -> float:
-    """Eq. 21 exactly as printed, W = 2 / (2 - phi - sqrt(phi^2 - 4 phi)): negative for phi > 4."""
+    """Eq. 21 exactly as printed, W = 2 / (2 - phi - sqrt(phi^2 - 4 phi)): negative for phi > 4.
+
+    Kept for the record; :func:`constriction` is the coefficient the swarm uses.
+
+    Parameters
+    ----------
+    c1, c2 : float, optional
+        Acceleration coefficients, ``phi = c1 + c2 > 4`` (eq. 22). Default: ``2.05`` each.
+
+    Returns
+    -------
+    float
+        The printed coefficient, in (-1, 0): ``-constriction(c1, c2)`` (-0.7298 by default).
+
+    Raises
+    ------
+    ValueError
+        If ``phi = c1 + c2`` is not finite or not > 4.
+    """
     phi = float(c1) + float(c2)
     if not (math.isfinite(phi) and phi > 4):
         raise ValueError(f"eq. 21 needs phi = c1 + c2 > 4, got c1 = {c1}, c2 = {c2} (phi = {phi})")
@@ -132,13 +171,29 @@ def paper_constriction(c1: float = 2.05, c2: float = 2.05) -> float:
 
 @dataclasses.dataclass
 class OptimizeResult:
-    """Result of :func:`pso` / :func:`gradient_descent`.
+    """Result of :func:`pso` / :func:`gradient_descent` (and :func:`tune`).
 
-    ``x``: best point (search coordinates); ``cost``: its cost; ``history``: best cost after
-    each generation / iteration (``history[0]`` is the initial one); ``evaluations``: cost
-    evaluations (candidate points); ``simulations``: simulations run (``evaluations *
-    simulations_per_candidate`` of the cost, = evaluations for a plain function);
-    ``params``: the decoded parameter dict when the cost is a :class:`BatchCost`.
+    Parameters
+    ----------
+    x : numpy.ndarray
+        Best point, shape ``(d,)``, in search coordinates (log10 for the ``log`` parameters of a
+        :class:`TuningProblem`).
+    cost : float
+        Its cost.
+    history : list of float
+        Best cost after each generation / iteration (``history[0]`` is the initial one).
+    evaluations : int
+        Cost evaluations (candidate points).
+    simulations : int
+        Simulations run: ``evaluations * simulations_per_candidate`` of the cost (=
+        ``evaluations`` for a plain function).
+    method : str
+        ``"pso"``, ``"gradient"``, or ``"pso+gradient"`` for a :func:`tune` with ``polish``.
+    wall_time : float, optional
+        Wall-clock time of the run [s]. Default: ``0.0``.
+    params : dict or None, optional
+        The decoded full parameter dict when the cost is a :class:`BatchCost`, else ``None``.
+        Default: ``None``.
     """
 
     x: np.ndarray
@@ -151,6 +206,14 @@ class OptimizeResult:
     params: dict | None = None
 
     def to_dict(self) -> dict:
+        """The result as plain JSON-able data.
+
+        Returns
+        -------
+        dict
+            ``x`` and ``history`` (lists of float), ``cost``, ``evaluations``, ``simulations``,
+            ``method``, ``wall_time_s`` (the field ``wall_time``, [s]) and ``params``.
+        """
         return {
             "x": [float(v) for v in self.x],
             "cost": float(self.cost),
@@ -210,9 +273,53 @@ def pso(
 ) -> OptimizeResult:
     """Constricted global-best particle swarm (module doc), minimizing the batched ``f``.
 
-    ``bounds = (lower, upper)``, each shape (d,). ``init``: optional (k, d) positions, k <=
-    swarm, used for the first k particles (e.g. the current gains); the rest are uniform in
-    the box. ``callback(generation, best_cost, evaluations)`` after each generation.
+    Eqs. 19-23 with the absolute value of eq. 21 (:func:`constriction`); the update, the
+    bounds handling and the budget are described in the module documentation.
+
+    Parameters
+    ----------
+    f : callable
+        The batched cost: ``f(X)``, ``X`` a ``numpy.ndarray`` of shape ``(n, d)``, returns ``n``
+        costs (array_like); non-finite costs count as +inf. Called once per generation on the
+        whole swarm.
+    bounds : tuple of array_like
+        ``(lower, upper)``, each of shape ``(d,)``, finite, with ``lower < upper``.
+    swarm : int, optional
+        Number of particles, >= 1. Default: ``20``.
+    iterations : int, optional
+        Generations after the initial one, >= 0: ``swarm * (iterations + 1)`` evaluations.
+        Default: ``50``.
+    seed : int, optional
+        Seed of the random generator (``numpy.random.default_rng``, PCG64). Default: ``0``.
+    c1, c2 : float, optional
+        Acceleration coefficients of the personal-best and global-best terms, ``c1 + c2 > 4``.
+        Default: ``2.05`` each.
+    velocity_fraction : float, optional
+        Velocities are clamped to ``+-velocity_fraction * (upper - lower)`` per dimension;
+        finite and > 0. Default: ``0.5``.
+    bounds_mode : str, optional
+        ``"reflect"`` (mirror back into the box, flip the velocity component) or ``"clamp"``
+        (put on the bound, zero the velocity component). Default: ``"reflect"``.
+    init : array_like or None, optional
+        Positions of the first ``k <= swarm`` particles, shape ``(k, d)`` (or ``(d,)`` for one),
+        inside the bounds (e.g. the current gains); the rest are uniform in the box.
+        Default: ``None`` (all uniform).
+    callback : callable or None, optional
+        ``callback(generation, best_cost, evaluations)``, called after each generation (0: the
+        initial one). Default: ``None``.
+
+    Returns
+    -------
+    fuzzyarm.tuning.OptimizeResult
+        The global best (``x``, ``cost``), the best cost after each generation (``history``,
+        ``iterations + 1`` values), ``method="pso"``; ``params`` when ``f`` is a
+        :class:`BatchCost`.
+
+    Raises
+    ------
+    ValueError
+        If the bounds, ``swarm``, ``iterations``, ``velocity_fraction``, ``bounds_mode``,
+        ``c1 + c2`` or ``init`` are invalid, or ``f`` returns a number of costs other than ``n``.
     """
     lo, hi = _check_bounds(bounds)
     d = lo.size
@@ -301,11 +408,59 @@ def gradient_descent(
     max_evaluations: int | None = None,
     callback: Callable[[int, float, int], None] | None = None,
 ) -> OptimizeResult:
-    """Projected gradient descent with central differences and batched Armijo backtracking
-    (module doc). Coordinates are normalized to the unit box, so ``fd_step``,
-    ``initial_step``, ``min_step`` are fractions of each dimension's range; ``x0`` defaults to
-    the box centre. ``max_evaluations`` caps the budget (the run stops before an iteration
-    that would exceed it). ``callback(iteration, best_cost, evaluations)``.
+    """Projected gradient descent with central differences and batched Armijo backtracking.
+
+    The method is described in the module documentation. Coordinates are normalized to the
+    unit box, so ``fd_step``, ``initial_step``, ``min_step`` and ``gtol`` are in fractions of
+    each dimension's range. One iteration costs ``2 d + trial_steps`` evaluations (the start
+    point one more).
+
+    Parameters
+    ----------
+    f : callable
+        The batched cost: ``f(X)``, ``X`` a ``numpy.ndarray`` of shape ``(n, d)``, returns ``n``
+        costs (array_like); non-finite costs count as +inf.
+    bounds : tuple of array_like
+        ``(lower, upper)``, each of shape ``(d,)``, finite, with ``lower < upper``.
+    x0 : array_like or None, optional
+        Start point, shape ``(d,)``, in the coordinates of ``bounds`` (clipped to the box); its
+        cost must be finite. Default: ``None`` (the box centre).
+    max_iterations : int, optional
+        Maximum number of iterations. Default: ``100``.
+    fd_step : float, optional
+        Finite-difference step, > 0 (one-sided where a bound is nearer). Default: ``1e-6``.
+    initial_step : float, optional
+        First trial step t0, > 0. Default: ``0.1``.
+    backtrack : float, optional
+        Ratio b of successive trial steps, in (0, 1). Default: ``0.5``.
+    trial_steps : int, optional
+        Number m of trial steps evaluated per iteration, >= 1. Default: ``8``.
+    armijo : float, optional
+        Sufficient-decrease constant c of the Armijo rule, in (0, 1). Default: ``1e-4``.
+    gtol : float, optional
+        Stop when the projected-gradient norm is below it. Default: ``1e-10``.
+    min_step : float, optional
+        Stop when the trial steps would go below it without an accepted one; also the smallest
+        t0. Default: ``1e-12``.
+    max_evaluations : int or None, optional
+        Budget cap: the run stops before an iteration that would exceed it. Default: ``None``
+        (no cap).
+    callback : callable or None, optional
+        ``callback(iteration, cost, evaluations)``, called at the start point (iteration 0)
+        and after each iteration that does not stop the run. Default: ``None``.
+
+    Returns
+    -------
+    fuzzyarm.tuning.OptimizeResult
+        The last (and best) point and its cost, the cost after each iteration (``history``),
+        ``method="gradient"``; ``params`` when ``f`` is a :class:`BatchCost`.
+
+    Raises
+    ------
+    ValueError
+        If the bounds, a step, ``backtrack``, ``armijo``, ``trial_steps`` or ``x0`` are invalid,
+        the cost at the start point is not finite, or ``f`` returns a number of costs other
+        than ``n``.
     """
     lo, hi = _check_bounds(bounds)
     d = lo.size
@@ -399,9 +554,26 @@ def gradient_descent(
 
 @dataclasses.dataclass(frozen=True)
 class Param:
-    """A free controller parameter: ``name`` (a key of ``controller.params``), bounds in its
-    units, ``log``: search on log10 (for gains spanning decades), ``joint``: None ties one
-    value to every joint, ``i`` frees element i of a per-joint vector."""
+    """A free controller parameter, its bounds and its search scale.
+
+    Parameters
+    ----------
+    name : str
+        A key of the controller's parameter dict (``"Kp"``, ``"theta"``...).
+    lower, upper : float
+        Bounds, in the parameter's units; finite, ``lower < upper`` (``lower > 0`` with ``log``).
+    log : bool, optional
+        Search on log10 (for gains spanning decades). Default: ``False``.
+    joint : int or None, optional
+        ``None`` ties one value to every joint; ``i`` (>= 0) frees element i of a per-joint
+        vector. Default: ``None``.
+
+    Raises
+    ------
+    ValueError
+        If the bounds are not finite with ``lower < upper``, ``log`` has ``lower <= 0``, or
+        ``joint`` is negative.
+    """
 
     name: str
     lower: float
@@ -423,25 +595,71 @@ class Param:
 
     @property
     def label(self) -> str:
+        """The name, with the joint for a per-joint parameter: ``Kp`` or ``theta[1]``."""
         return self.name if self.joint is None else f"{self.name}[{self.joint}]"
 
     def to_search(self, value: float) -> float:
+        """The search coordinate of a parameter value.
+
+        Parameters
+        ----------
+        value : float
+            A value in the parameter's units (> 0 for a ``log`` parameter).
+
+        Returns
+        -------
+        float
+            ``log10(value)`` for a ``log`` parameter, else ``value``.
+        """
         return math.log10(value) if self.log else float(value)
 
     def from_search(self, x: float) -> float:
+        """The parameter value of a search coordinate (the inverse of :meth:`to_search`).
+
+        Parameters
+        ----------
+        x : float
+            A search coordinate.
+
+        Returns
+        -------
+        float
+            ``10**x`` for a ``log`` parameter, else ``x``.
+        """
         return 10.0**x if self.log else float(x)
 
     @property
     def search_bounds(self) -> tuple[float, float]:
+        """The bounds in search coordinates: ``(to_search(lower), to_search(upper))``."""
         return self.to_search(self.lower), self.to_search(self.upper)
 
 
 @dataclasses.dataclass(frozen=True)
 class Case:
-    """One tuning scenario: the plant (``certain`` / ``uncertain``, :func:`fuzzyarm.sim.scenario`),
-    the step target (rad, from home), the disturbance injection (``none`` / ``torque`` /
-    ``reference``) at ``fraction`` of the input signal (:func:`fuzzyarm.sim.paper_disturbance`)
-    and the noise seeds (a case without noise runs once, whatever the seeds)."""
+    """One tuning scenario: a plant, a step target, a disturbance injection and noise seeds.
+
+    Parameters
+    ----------
+    plant : str
+        ``"certain"`` or ``"uncertain"`` (:func:`fuzzyarm.sim.scenario`).
+    q_target : tuple of float
+        The step target from home [rad], one value per joint; finite (stored as floats).
+    injection : str, optional
+        Where the disturbance enters, one of :data:`fuzzyarm.sim.INJECTIONS` (``"none"``,
+        ``"torque"``, ``"reference"``). Default: ``"none"``.
+    fraction : float, optional
+        The disturbance's standard deviation as a fraction of the input signal
+        (:func:`fuzzyarm.sim.paper_disturbance`). Default: ``0.40``.
+    seeds : tuple of int, optional
+        Noise seeds, at least one; a case without injection (no noise) runs once, with the
+        first, whatever the others. Default: ``(0,)``.
+
+    Raises
+    ------
+    ValueError
+        If the plant or the injection is unknown, ``q_target`` is not finite, or ``seeds`` is
+        empty.
+    """
 
     plant: str
     q_target: tuple
@@ -465,12 +683,35 @@ class Case:
 
     @property
     def run_seeds(self) -> tuple:
+        """The seeds actually run: all of them with an injection, else only the first."""
         return self.seeds if self.injection != "none" else self.seeds[:1]
 
     @staticmethod
     def parse(name: str, q_target, seeds=(0,), fraction: float = 0.40) -> Case:
-        """``certain``, ``uncertain``, ``disturbed`` (= ``certain+torque``), or
-        ``<plant>+<injection>`` such as ``uncertain+torque``, ``certain+reference``."""
+        """A case from a scenario name, as the command line's ``--scenario`` takes it.
+
+        Parameters
+        ----------
+        name : str
+            ``certain``, ``uncertain``, ``disturbed`` (= ``certain+torque``), or
+            ``<plant>+<injection>`` such as ``uncertain+torque``, ``certain+reference``.
+        q_target : array_like
+            The step target from home [rad], one value per joint.
+        seeds : array_like, optional
+            Noise seeds (integers). Default: ``(0,)``.
+        fraction : float, optional
+            The disturbance as a fraction of the input signal. Default: ``0.40``.
+
+        Returns
+        -------
+        fuzzyarm.tuning.Case
+            The case (injection ``"none"`` without a ``+<injection>``).
+
+        Raises
+        ------
+        ValueError
+            If ``name`` is not such a scenario name, or the case is invalid.
+        """
         from . import sim
 
         aliases = {"disturbed": "certain+torque"}
@@ -489,14 +730,39 @@ def default_free_params(controller: str, rule_base: str = "7", fixed: dict | Non
     Every gain is searched on a log scale over four to five decades around its textbook
     value, the same spans for every controller (so no controller is held back by its box):
     Kp in [1, 1e5] and Kv in [0.1, 1e4] for gains in acceleration units (computed torque and
-    the proposed controller, which act through M^), per joint in N m units otherwise (joint 2
-    a tenth of joint 1, as the Pelican's torque limits); PID's Ki in [1e-2, 1e4] (joint 2 a
-    tenth); the filter pole A of eq. 24 in [200, 2e5]. The proposed controller also frees K in
-    [0, 100] and gamma in [0, 5] (eq. 30; 0 turns the term off), theta per joint up to the
-    joint's torque limit (F is in [-1, 1], so a larger theta only saturates), and the fuzzy
-    input scales (lambda, S_scale or E, dE) over four decades. Parameters named in ``fixed`` are
-    not free; with theta fixed to zero the fuzzy input scales have no effect and are not free
-    either. :func:`bounds_hit` says which bound an optimum reached."""
+    the proposed controller, which act through M^), per joint in N m units otherwise (Kp in
+    [1, 1e4] and Kv in [0.1, 1e3] for joint 1, joint 2 a tenth of joint 1, as the Pelican's
+    torque limits); PID's Ki in [1e-2, 1e4] (joint 2 a tenth); the filter pole A of eq. 24 in
+    [200, 2e5]. The proposed controller also frees K in [0, 100] and gamma in [0, 5] (eq. 30;
+    0 turns the term off), theta per joint up to the joint's torque limit, [0, 150] and
+    [0, 15] N m (F is in [-1, 1], so a larger theta only saturates), and the fuzzy input
+    scales on a log scale: lambda in [0.1, 1000] and S_scale in [0.01, 100] (7 rules), E in
+    [0.005, 5] and dE in [0.05, 500] (49 rules). Parameters named in ``fixed`` are not free;
+    with theta fixed to zero the fuzzy input scales have no effect and are not free either.
+    :func:`bounds_hit` says which bound an optimum reached.
+
+    Parameters
+    ----------
+    controller : str
+        ``"pid"``, ``"pd-gravity"``, ``"computed-torque"``, ``"modified-pd-gravity"`` or
+        ``"fuzzy-pd-gravity"``.
+    rule_base : str, optional
+        The fuzzy rule base of ``fuzzy-pd-gravity``: ``"7"`` (scales lambda, S_scale), any
+        other value the 49-rule scales E, dE; ignored for the other controllers.
+        Default: ``"7"``.
+    fixed : dict or None, optional
+        Fixed parameters, by name: those are left out of the free set. Default: ``None``.
+
+    Returns
+    -------
+    list of fuzzyarm.tuning.Param
+        The free parameters, with their bounds and search scales.
+
+    Raises
+    ------
+    ValueError
+        If ``controller`` has no default free set.
+    """
     fixed = dict(fixed or {})
     if controller == "fuzzy-pd-gravity":
         scales = (
@@ -535,8 +801,24 @@ def default_free_params(controller: str, rule_base: str = "7", fixed: dict | Non
 
 
 def bounds_hit(free: Sequence[Param], x: Iterable[float], tolerance: float = 0.005) -> list:
-    """Labels (with "lower"/"upper") of the parameters whose search coordinate lies within
-    ``tolerance`` of its search span from a bound: an optimum the box may have cut short."""
+    """The parameters whose search coordinate lies at a bound: an optimum the box may have cut short.
+
+    Parameters
+    ----------
+    free : collections.abc.Sequence of fuzzyarm.tuning.Param
+        The free parameters.
+    x : collections.abc.Iterable of float
+        Their search coordinates, in the same order.
+    tolerance : float, optional
+        Distance from a bound, as a fraction of the parameter's search span, within which it
+        counts as at the bound. Default: ``0.005``.
+
+    Returns
+    -------
+    list of str
+        One ``"<label> lower (<bound>)"`` or ``"<label> upper (<bound>)"`` per parameter at a
+        bound, e.g. ``"theta[1] upper (15)"``, in the order of ``free``.
+    """
     out = []
     for p, xi in zip(free, x):
         lo, hi = p.search_bounds
@@ -550,7 +832,43 @@ def bounds_hit(free: Sequence[Param], x: Iterable[float], tolerance: float = 0.0
 
 @dataclasses.dataclass
 class TuningProblem:
-    """Plain data (picklable, JSON-able via :meth:`to_dict`): see the module doc."""
+    """A controller tuning problem: plain data (picklable, JSON-able via :meth:`to_dict`).
+
+    The cost it defines is described in the module documentation.
+
+    Parameters
+    ----------
+    controller : str
+        The controller's name, a key of :data:`fuzzyarm.control.CONTROLLERS`.
+    free : list of fuzzyarm.tuning.Param
+        The free parameters, at least one, each label once (dicts of :class:`Param` fields are
+        converted); a parameter is either tied (``joint=None``) or free per joint, not both.
+    cases : list of fuzzyarm.tuning.Case
+        The cases, at least one (dicts of :class:`Case` fields are converted).
+    fixed : dict, optional
+        Controller parameters fixed over the defaults, by name. Default: ``{}``.
+    duration : float, optional
+        Duration of each run [s], > 0. Default: ``2.0``.
+    Ts : float, optional
+        Sample period [s], > 0. Default: ``1e-3``.
+    substeps : int, optional
+        Integration substeps per sample period. Default: ``10``.
+    divergence_limit : float, optional
+        A run whose ``|state|`` exceeds it has diverged and ends; > 0. Default: ``1e3``.
+    effort_weight : float, optional
+        Weight of ``sum_j rms_torque_j / tau_max_j`` in the cost, >= 0. Default: ``0.0``.
+    saturation_weight : float, optional
+        Weight of the saturated fraction of the samples in the cost, >= 0. Default: ``10.0``.
+    divergence_penalty : float, optional
+        Cost scale of a diverged run, >= 0. Default: ``1e3``.
+
+    Raises
+    ------
+    ValueError
+        If the controller is unknown, a free parameter is not one of its parameters (or has no
+        such joint) or is listed twice, ``free`` or ``cases`` is empty, a number is out of its
+        range, or ``fixed`` is invalid for the controller.
+    """
 
     controller: str
     free: list
@@ -613,17 +931,38 @@ class TuningProblem:
 
     # --- plain data
     def to_dict(self) -> dict:
+        """The problem as plain JSON-able data (:meth:`from_dict` rebuilds it).
+
+        Returns
+        -------
+        dict
+            The fields by name; ``free`` and ``cases`` as lists of dicts of their fields (the
+            cases' ``q_target`` and ``seeds`` as lists).
+        """
         d = dataclasses.asdict(self)
         d["cases"] = [dict(c, q_target=list(c["q_target"]), seeds=list(c["seeds"])) for c in d["cases"]]
         return d
 
     @staticmethod
     def from_dict(d: dict) -> TuningProblem:
+        """The problem from its :meth:`to_dict` form.
+
+        Parameters
+        ----------
+        d : dict
+            The fields by name, as :meth:`to_dict` writes them.
+
+        Returns
+        -------
+        fuzzyarm.tuning.TuningProblem
+            The problem, checked as by the constructor.
+        """
         return TuningProblem(**d)
 
     # --- parameter vector
     @property
     def labels(self) -> list:
+        """The free parameters' labels (:attr:`Param.label`), in the order of the search vector."""
         return [p.label for p in self.free]
 
     @property
@@ -633,12 +972,37 @@ class TuningProblem:
         return b[:, 0].copy(), b[:, 1].copy()
 
     def base_params(self) -> dict:
-        """The controller's full parameter dict with ``fixed`` applied (before the free ones)."""
+        """The controller's full parameter dict with ``fixed`` applied (before the free ones).
+
+        The defaults are those for the model of the first case's plant.
+
+        Returns
+        -------
+        dict
+            Every parameter of the controller, by name (per-joint ones as lists).
+        """
         arm, _ = _arms(self.cases[0].plant)
         return _defaults(self.controller, arm, self.fixed)
 
     def decode(self, x) -> dict:
-        """The full parameter dict for the search-coordinate vector ``x`` (shape (d,))."""
+        """The full parameter dict for a search-coordinate vector.
+
+        Parameters
+        ----------
+        x : array_like
+            Search coordinates, shape ``(d,)``, one per free parameter.
+
+        Returns
+        -------
+        dict
+            :meth:`base_params` with the free parameters set: a tied parameter's value on every
+            joint, a per-joint one in its element.
+
+        Raises
+        ------
+        ValueError
+            If ``x`` does not have shape ``(d,)``.
+        """
         x = np.asarray(x, dtype=float)
         if x.shape != (len(self.free),):
             raise ValueError(f"x has shape {x.shape}; expected ({len(self.free)},) for {self.labels}")
@@ -653,7 +1017,20 @@ class TuningProblem:
         return params
 
     def encode(self, params: dict) -> np.ndarray:
-        """Search coordinates of ``params`` (tied parameters: the first joint's value), clipped to the bounds."""
+        """Search coordinates of a parameter dict, clipped to the bounds.
+
+        Parameters
+        ----------
+        params : dict
+            Parameters by name, at least the free ones' (tied parameters: the first joint's
+            value is taken).
+
+        Returns
+        -------
+        numpy.ndarray
+            The search coordinates, shape ``(d,)``, clipped to :attr:`bounds`; a ``log``
+            parameter's value <= 0 maps to its lower bound.
+        """
         lo, hi = self.bounds
         x = []
         for p in self.free:
@@ -664,15 +1041,46 @@ class TuningProblem:
 
     @property
     def simulations_per_candidate(self) -> int:
+        """Simulations per evaluated candidate: the cases' :attr:`Case.run_seeds`, summed."""
         return sum(len(c.run_seeds) for c in self.cases)
 
     def cost_function(
         self, executor: Executor | None = None, chunks: int | None = None, threads: int = 0
     ) -> BatchCost:
+        """The batched cost function of this problem, for :func:`pso` / :func:`gradient_descent`.
+
+        Parameters
+        ----------
+        executor : concurrent.futures.Executor or None, optional
+            Where to run the chunks of each call; ``None``: serially, in this process.
+            Default: ``None``.
+        chunks : int or None, optional
+            Tasks per call with an ``executor``. Default: ``None`` (``2 x os.cpu_count()``).
+        threads : int, optional
+            Threads of each simulate_batch (``0``: all cores). Default: ``0``.
+
+        Returns
+        -------
+        fuzzyarm.tuning.BatchCost
+            ``BatchCost(self, executor=executor, chunks=chunks, threads=threads)``.
+        """
         return BatchCost(self, executor=executor, chunks=chunks, threads=threads)
 
     def evaluate_params(self, params_list: Sequence[dict], threads: int = 0) -> list:
-        """Costs of full parameter dicts: ONE simulate_batch over all candidates x cases x seeds."""
+        """Costs of full parameter dicts: ONE simulate_batch over all candidates x cases x seeds.
+
+        Parameters
+        ----------
+        params_list : collections.abc.Sequence of dict
+            Full parameter dicts of the controller (e.g. from :meth:`decode`).
+        threads : int, optional
+            Threads of the simulate_batch (``0``: all cores). Default: ``0``.
+
+        Returns
+        -------
+        list of float
+            The cost of each dict, in order (module documentation).
+        """
         return _costs_of(self, list(params_list), threads)
 
 
@@ -783,7 +1191,25 @@ class BatchCost:
     """The batched cost ``f(X) -> costs`` of a :class:`TuningProblem` (X: (n, d) search
     coordinates). Serial: one simulate_batch per call. With ``executor``: ``chunks`` tasks of
     plain data per call (default: 2 x os.cpu_count(), at most n), results in order.
-    Counts ``evaluations`` and ``simulations``."""
+    Counts ``evaluations`` (candidates evaluated, attribute) and :attr:`simulations`.
+
+    Parameters
+    ----------
+    problem : fuzzyarm.tuning.TuningProblem
+        The problem.
+    executor : concurrent.futures.Executor or None, optional
+        Where to run the chunks (e.g. a Dask ``client.get_executor()``); ``None``: serially, in
+        this process. Default: ``None``.
+    chunks : int or None, optional
+        Tasks per call with an ``executor``, >= 1. Default: ``None`` (``2 x os.cpu_count()``).
+    threads : int, optional
+        Threads of each simulate_batch (``0``: all cores). Default: ``0``.
+
+    Raises
+    ------
+    ValueError
+        If ``chunks`` is < 1.
+    """
 
     def __init__(
         self,
@@ -804,12 +1230,37 @@ class BatchCost:
 
     @property
     def simulations(self) -> int:
+        """Simulations run so far: ``evaluations * simulations_per_candidate``."""
         return self.evaluations * self.simulations_per_candidate
 
     def decode(self, x) -> dict:
+        """The full parameter dict of a search-coordinate vector (:meth:`TuningProblem.decode`).
+
+        Parameters
+        ----------
+        x : array_like
+            Search coordinates, shape ``(d,)``.
+
+        Returns
+        -------
+        dict
+            The controller's full parameter dict.
+        """
         return self.problem.decode(x)
 
     def __call__(self, X) -> np.ndarray:
+        """The costs of the candidates ``X``.
+
+        Parameters
+        ----------
+        X : array_like
+            Search coordinates, shape ``(n, d)`` (or ``(d,)`` for one candidate).
+
+        Returns
+        -------
+        numpy.ndarray
+            The ``n`` costs, shape ``(n,)``, in the order of ``X``.
+        """
         X = np.atleast_2d(np.asarray(X, dtype=float))
         if X.shape[1] != len(self.problem.free):
             raise ValueError(
@@ -842,7 +1293,37 @@ def pelican_problem(
     **options,
 ) -> TuningProblem:
     """The shipped tuning problem: steps to each target on each scenario (``disturbed`` =
-    certain plant with the paper's 40 % torque disturbance), ``seeds`` for the noisy ones."""
+    certain plant with the paper's 40 % torque disturbance), ``seeds`` for the noisy ones.
+
+    Parameters
+    ----------
+    targets : collections.abc.Sequence of collections.abc.Sequence of float, optional
+        Step targets from home [rad]. Default: ``((pi/10, pi/30), (pi/2, pi/4))``.
+    scenarios : collections.abc.Sequence of str, optional
+        Scenario names (:meth:`Case.parse`). Default: ``("certain", "uncertain", "disturbed")``.
+    seeds : collections.abc.Sequence of int, optional
+        Noise seeds of every case (only the first runs on a case without noise).
+        Default: ``(1, 2)``.
+    controller : str, optional
+        The controller's name. Default: ``"fuzzy-pd-gravity"``.
+    fixed : dict or None, optional
+        Fixed controller parameters (its ``rule_base`` also picks the default free set).
+        Default: ``None``.
+    free : list of fuzzyarm.tuning.Param or None, optional
+        The free parameters. Default: ``None`` (:func:`default_free_params`).
+    **options
+        Further :class:`TuningProblem` fields (``duration``, ``Ts``, ``effort_weight``...).
+
+    Returns
+    -------
+    fuzzyarm.tuning.TuningProblem
+        The problem, one case per target and scenario (target by target).
+
+    Raises
+    ------
+    ValueError
+        If a scenario, the controller or a parameter is invalid.
+    """
     fixed = dict(fixed or {})
     if free is None:
         free = default_free_params(controller, fixed.get("rule_base", "7"), fixed)
@@ -865,10 +1346,54 @@ def tune(
     **options,
 ) -> OptimizeResult:
     """Tunes ``problem``: ``method`` ``pso`` (alias ``gdo``: the paper's name) or ``gradient``.
+
     PSO starts one particle at the current (default + fixed) parameters when
     ``include_defaults``; ``polish`` > 0 runs that many gradient iterations from the PSO best.
-    Returns the :class:`OptimizeResult` (``params``: full dict; ``evaluations`` and
-    ``simulations`` over both stages)."""
+    The gradient method starts from the current parameters; it and the polish run with
+    ``fd_step=1e-3`` and ``initial_step=0.05``.
+
+    Parameters
+    ----------
+    problem : fuzzyarm.tuning.TuningProblem
+        The problem.
+    method : str, optional
+        ``"pso"`` (aliases ``"gdo"``, ``"gdoa"``) or ``"gradient"``. Default: ``"pso"``.
+    seed : int, optional
+        Seed of the swarm (unused by ``gradient``). Default: ``0``.
+    swarm : int, optional
+        Number of particles (unused by ``gradient``). Default: ``16``.
+    iterations : int, optional
+        PSO generations after the initial one, or the gradient method's ``max_iterations``.
+        Default: ``20``.
+    polish : int, optional
+        Gradient iterations run from the PSO best (``pso`` only; ``0``: none); their best
+        replaces the PSO's if lower. Default: ``0``.
+    include_defaults : bool, optional
+        Start one particle at the current parameters (``pso`` only). Default: ``True``.
+    executor : concurrent.futures.Executor or None, optional
+        Where to run the cost's chunks (:class:`BatchCost`). Default: ``None`` (serially).
+    chunks : int or None, optional
+        Tasks per cost call with an ``executor``. Default: ``None`` (``2 x os.cpu_count()``).
+    threads : int, optional
+        Threads of each simulate_batch (``0``: all cores). Default: ``0``.
+    callback : callable or None, optional
+        Passed to :func:`pso` or :func:`gradient_descent` (not to the polish). Default: ``None``.
+    **options
+        Further keyword arguments of :func:`pso` or :func:`gradient_descent` (for the latter,
+        not ``fd_step`` or ``initial_step``, which it already sets).
+
+    Returns
+    -------
+    fuzzyarm.tuning.OptimizeResult
+        The best point; ``params``: its full parameter dict; ``evaluations``, ``simulations``,
+        ``wall_time`` and ``history`` over both stages; ``method`` ``"pso"``, ``"gradient"`` or
+        ``"pso+gradient"``.
+
+    Raises
+    ------
+    ValueError
+        If ``method`` is unknown, or an optimizer's argument is invalid.
+    """
     method = {"gdo": "pso", "gdoa": "pso"}.get(method, method)
     if method not in ("pso", "gradient"):
         raise ValueError(f"method is {method!r}; choose pso (alias gdo) or gradient")
@@ -916,7 +1441,25 @@ def tune(
 
 
 def evaluate_spec(problem: TuningProblem, spec_or_params: dict, threads: int = 0) -> float:
-    """The cost of one parameter dict (or ``{"controller", "params"}`` spec) on ``problem``."""
+    """The cost of one parameter dict (or ``{"controller", "params"}`` spec) on ``problem``.
+
+    Parameters
+    ----------
+    problem : fuzzyarm.tuning.TuningProblem
+        The problem.
+    spec_or_params : dict
+        Parameters by name, or a spec dict (it has a ``controller`` entry) whose ``params`` are
+        taken; its ``controller`` is not checked against ``problem.controller``. The parameters
+        override :meth:`TuningProblem.base_params`, so a partial dict is completed with the
+        defaults and ``fixed``.
+    threads : int, optional
+        Threads of the simulate_batch (``0``: all cores). Default: ``0``.
+
+    Returns
+    -------
+    float
+        The cost (module documentation).
+    """
     params = (
         spec_or_params.get("params", spec_or_params) if "controller" in spec_or_params else spec_or_params
     )
@@ -930,7 +1473,35 @@ def evaluate_spec(problem: TuningProblem, spec_or_params: dict, threads: int = 0
 
 def save_gains(path, problem: TuningProblem, result: OptimizeResult, command: str, budget: dict) -> Path:
     """Writes the tuned gains JSON: a ``fuzzyarm.control.from_spec`` spec plus the cost,
-    the budget, the problem and the exact command line."""
+    the budget, the problem and the exact command line.
+
+    Parameters
+    ----------
+    path : path-like
+        The file to write (overwritten).
+    problem : fuzzyarm.tuning.TuningProblem
+        The problem that was tuned.
+    result : fuzzyarm.tuning.OptimizeResult
+        Its result, from a :class:`BatchCost` search (``result.params`` set, as :func:`tune`
+        returns it).
+    command : str
+        The command line that made it.
+    budget : dict
+        The search budget (``method``, ``seed``, ``swarm``, ``iterations``...); written with
+        ``evaluations``, ``simulations`` and ``wall_time_s`` added.
+
+    Returns
+    -------
+    pathlib.Path
+        ``path``. The file holds ``controller``, ``params``, then ``tuned`` (the free values, by
+        label), ``bounds_hit``, ``cost``, ``budget``, ``history``, ``problem``, ``command`` and
+        ``fuzzyarm_version``.
+
+    Raises
+    ------
+    ValueError
+        If ``result.params`` is ``None``.
+    """
     from . import __version__
 
     extra = {
@@ -959,7 +1530,26 @@ def save_gains(path, problem: TuningProblem, result: OptimizeResult, command: st
 def load_gains(path=None) -> dict:
     """The tuned gains as a spec dict (``controller``, ``params``, plus ``cost``, ``budget``,
     ``command``, ...); ``path=None`` loads the proposed controller's gains shipped in the
-    package (:mod:`fuzzyarm.gains` has every controller's)."""
+    package (:mod:`fuzzyarm.gains` has every controller's).
+
+    Parameters
+    ----------
+    path : path-like or None, optional
+        A gains file (:func:`save_gains`); ``None``: the shipped :data:`GAINS_FILE`.
+        Default: ``None``.
+
+    Returns
+    -------
+    dict
+        The gains document, checked by :func:`parse_gains`.
+
+    Raises
+    ------
+    OSError
+        If the file cannot be read (FileNotFoundError if it does not exist).
+    ValueError
+        If it is not a gains file.
+    """
     if path is None:
         text = resources.files("fuzzyarm").joinpath("data", GAINS_FILE).read_text()
         where = f"fuzzyarm/data/{GAINS_FILE}"
@@ -970,7 +1560,26 @@ def load_gains(path=None) -> dict:
 
 
 def parse_gains(text: str, where: str) -> dict:
-    """A gains document from its JSON text; ``where`` names it in errors."""
+    """A gains document from its JSON text; ``where`` names it in errors.
+
+    Parameters
+    ----------
+    text : str
+        The JSON text.
+    where : str
+        Where it comes from (a path), for the error messages.
+
+    Returns
+    -------
+    dict
+        The document: a JSON object with a ``controller`` entry and a nonempty ``params``
+        object.
+
+    Raises
+    ------
+    ValueError
+        If ``text`` is not JSON, or not such an object.
+    """
     try:
         doc = json.loads(text)
     except json.JSONDecodeError as exc:
