@@ -26,6 +26,7 @@
 #include "fuzzyarm/control/modified_pd_gravity.hpp"
 #include "fuzzyarm/control/pd_gravity.hpp"
 #include "fuzzyarm/control/pid.hpp"
+#include "fuzzyarm/fuzzy/basis.hpp"
 #include "fuzzyarm/fuzzy/system.hpp"
 #include "fuzzyarm/model/models.hpp"
 #include "fuzzyarm/sim/simulator.hpp"
@@ -88,6 +89,37 @@ int register_fuzzy(const char* scalar_name) {
                                      [s = std::move(*sys)](benchmark::State& st) { fuzzy_case<S>(st, s); });
       }
   return skipped;
+}
+
+// Fuzzy basis functions (eqs. 27-28): 3 inputs x 5 sets (125 rules, at most 8 firing), two
+// outputs (a two-joint arm), theta random; inputs cycled through kInputs random points.
+template <class S>
+void register_basis(const char* scalar_name) {
+  const fz::BasisAxis axes[3] = {{-1.0, 1.0, 5}, {-5.0, 5.0, 5}, {-8.0, 8.0, 5}};
+  auto made = fz::BasisExpansion<S>::make(axes, 3, 2);
+  if (!made) return;
+  fz::BasisExpansion<S> basis = *made;
+  fb::Rng rng(7);
+  std::vector<double> theta(static_cast<std::size_t>(2 * basis.num_rules()));
+  for (auto& t : theta) t = rng.uniform(-1.0, 1.0);
+  if (!basis.set_theta(theta.data(), static_cast<long>(theta.size()))) return;
+  const std::string name = std::string("basis/3x5/") + scalar_name;
+  benchmark::RegisterBenchmark(name.c_str(), [basis](benchmark::State& st) {
+    std::vector<S> in(static_cast<std::size_t>(kInputs) * 3);
+    fb::Rng r(42);
+    for (std::size_t k = 0; k < in.size(); ++k)
+      in[k] = to_scalar<S>(r.uniform(-1.0, 1.0) * (k % 3 == 0 ? 1 : 6));
+    const fz::BasisView<S> view = basis.view();
+    S out[2];
+    long i = 0;
+    for (auto _ : st) {
+      fz::basis_evaluate(view, &in[static_cast<std::size_t>(i & (kInputs - 1)) * 3], out);
+      benchmark::DoNotOptimize(out[0]);
+      benchmark::DoNotOptimize(out[1]);
+      ++i;
+    }
+    st.SetItemsProcessed(st.iterations());
+  });
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -278,6 +310,9 @@ int main(int argc, char** argv) {
 
   int skipped =
       register_fuzzy<double>("double") + register_fuzzy<float>("float") + register_fuzzy<fz::Fixed>("fixed");
+  register_basis<double>("double");
+  register_basis<float>("float");
+  register_basis<fz::Fixed>("fixed");
   register_controllers(pelican, "pelican");
   register_controllers(puma, "puma560");
   register_model(pelican, "pelican");

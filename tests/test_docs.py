@@ -24,6 +24,7 @@ DOCS = ROOT / "docs" / "api"
 MODULES = (
     "fuzzy",
     "fuzzyplot",
+    "estimate",
     "control",
     "spec",
     "models",

@@ -19,6 +19,8 @@ from pathlib import Path
 from ._core import fuzzy as _fz
 
 System = _fz.System
+# Fuzzy basis functions (eqs. 27-28, fuzzy/basis.hpp); fitted by fuzzyarm.estimate.
+BasisExpansion = _fz.BasisExpansion
 pd_rule_base = _fz.pd_rule_base
 single_input_rule_base = _fz.single_input_rule_base
 
@@ -160,6 +162,7 @@ def rule_text(system: System, rule: int) -> str:
 
 __all__ = [
     "System",
+    "BasisExpansion",
     "rule_text",
     "pd_rule_base",
     "single_input_rule_base",

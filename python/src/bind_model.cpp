@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "arrays.hpp"
 #include "bindings.hpp"
 
 namespace fuzzyarm_py {
@@ -164,6 +165,49 @@ void bind_arm(py::module_& m, const char* name) {
             return a.coriolis_centrifugal(vec<N>(q, "q"), vec<N>(qd, "qd"));
           },
           py::arg("q"), py::arg("qd"), "B(q)[qd qd] + C(q)[qd^2] of eq. 2, shape (N,).")
+      .def(
+          "dynamics_terms_batch",
+          [](const A& a, const Array& q, const Array& qd, const Array& qdd) {
+            // One row per sample; the loop runs in C++ (estimators fit 1e5 samples).
+            const py::ssize_t n = q.ndim() == 2 ? q.shape(0) : -1;
+            const auto require = [n](const Array& arr, const char* label) {
+              if (arr.ndim() != 2 || arr.shape(1) != N || arr.shape(0) != n)
+                throw py::value_error(std::string(label) + " has shape " + shape_of(arr) + "; expected (" +
+                                      (n >= 0 ? std::to_string(n) : std::string("n")) + ", " +
+                                      std::to_string(N) + "), like q");
+            };
+            require(q, "q");
+            require(qd, "qd");
+            require(qdd, "qdd");
+            check_memory(4.0 * static_cast<double>(n) * N * 8.0, "dynamics_terms_batch");
+            py::array_t<double> inertial({n, static_cast<py::ssize_t>(N)}),
+                cc({n, static_cast<py::ssize_t>(N)}), grav({n, static_cast<py::ssize_t>(N)}),
+                fric({n, static_cast<py::ssize_t>(N)});
+            double *pi = inertial.mutable_data(), *pc = cc.mutable_data(), *pg = grav.mutable_data(),
+                   *pf = fric.mutable_data();
+            const double *pq = q.data(), *pqd = qd.data(), *pqdd = qdd.data();
+            {
+              py::gil_scoped_release release;
+              for (py::ssize_t i = 0; i < n; ++i) {
+                const Eigen::Map<const V> qi(pq + i * N), qdi(pqd + i * N), qddi(pqdd + i * N);
+                Eigen::Map<V>(pi + i * N) = a.mass_matrix(qi) * qddi;
+                Eigen::Map<V>(pc + i * N) = a.coriolis_centrifugal(qi, qdi);
+                Eigen::Map<V>(pg + i * N) = a.gravity(qi);
+                Eigen::Map<V>(pf + i * N) = a.friction(qdi);
+              }
+            }
+            py::dict out;
+            out["inertial"] = inertial;
+            out["coriolis_centrifugal"] = cc;
+            out["gravity"] = grav;
+            out["friction"] = fric;
+            return out;
+          },
+          py::arg("q"), py::arg("qd"), py::arg("qdd"),
+          "The terms of eq. 1 for n samples, looped in C++ (GIL released): q, qd, qdd of shape (n, N) give a "
+          "dict of (n, N) arrays: inertial = M(q) qdd, coriolis_centrifugal = B(q)[qd qd] + C(q)[qd^2] (eq. "
+          "2), "
+          "gravity = G(q), friction = F(qd); their sum is the inverse dynamics.")
       .def(
           "coriolis_matrix",
           [](const A& a, const py::object& q) { return a.coriolis_matrix(vec<N>(q, "q")); }, py::arg("q"),

@@ -23,6 +23,7 @@ namespace py = pybind11;
 
 void bind_model(py::module_& m);
 void bind_fuzzy(py::module_& m);
+void bind_basis(py::module_& m);  // fuzzyarm._core.fuzzy.BasisExpansion
 void bind_control(py::module_& m);
 // fuzzyarm._core.sim (the simulation building blocks) is filled by two files:
 void bind_signals(py::module_& sim);

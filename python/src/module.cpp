@@ -9,6 +9,7 @@ PYBIND11_MODULE(_core, m) {
   m.attr("__version__") = FUZZYARM_VERSION;
   fuzzyarm_py::bind_model(m);
   fuzzyarm_py::bind_fuzzy(m);
+  fuzzyarm_py::bind_basis(m);
   fuzzyarm_py::bind_control(m);
   py::module_ sim =
       m.def_submodule("sim", "Simulation building blocks: random source, noise, references, metrics");

@@ -177,6 +177,10 @@ class Arm2:
         """
         B(q) of eq. 2, shape (N, N(N-1)/2); columns multiply qd_j qd_k for j < k in row-major order.
         """
+    def dynamics_terms_batch(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qdd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> dict:
+        """
+        The terms of eq. 1 for n samples, looped in C++ (GIL released): q, qd, qdd of shape (n, N) give a dict of (n, N) arrays: inertial = M(q) qdd, coriolis_centrifugal = B(q)[qd qd] + C(q)[qd^2] (eq. 2), gravity = G(q), friction = F(qd); their sum is the inverse dynamics.
+        """
     def end_effector_pose(self, q: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
         """
         T_N^0 of eq. 10: the last DH frame in the base frame, shape (4, 4).
@@ -281,6 +285,10 @@ class Arm6:
     def coriolis_matrix(self, q: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 15]"]:
         """
         B(q) of eq. 2, shape (N, N(N-1)/2); columns multiply qd_j qd_k for j < k in row-major order.
+        """
+    def dynamics_terms_batch(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qdd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> dict:
+        """
+        The terms of eq. 1 for n samples, looped in C++ (GIL released): q, qd, qdd of shape (n, N) give a dict of (n, N) arrays: inertial = M(q) qdd, coriolis_centrifugal = B(q)[qd qd] + C(q)[qd^2] (eq. 2), gravity = G(q), friction = F(qd); their sum is the inverse dynamics.
         """
     def end_effector_pose(self, q: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
         """

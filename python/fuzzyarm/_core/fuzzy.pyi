@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['System', 'pd_rule_base', 'single_input_rule_base']
+__all__: list[str] = ['BasisExpansion', 'System', 'pd_rule_base', 'single_input_rule_base']
 class System:
     """
     A fuzzy inference system (Mamdani or Sugeno).
@@ -147,6 +147,59 @@ class System:
         """
     @property
     def type(self) -> str:
+        ...
+class BasisExpansion:
+    """
+    Fuzzy basis functions (Wang and Mendel 1992), eqs. 27-28:
+    y_i(x) = theta_i^T zeta(x), one rule per cell of a grid of triangular sets on each input.
+    
+    Each input k has a uniform triangular partition of [low_k, high_k] with terms_k >= 2 peaks, so
+    at most two sets per input are nonzero, with degrees 1 - f and f, and at most 2^d of the
+    prod(terms_k) rules fire; the normalization of eq. 28 is exactly 1. Inputs outside their range
+    are clamped to it (the end sets are shoulders). Rule index: input 0 varies slowest (numpy's
+    C order over the grid). theta has shape (num_outputs, num_rules) and starts at zero.
+    """
+    def __init__(self, axes: typing.Any, num_outputs: typing.Any, theta: typing.Any = None) -> None:
+        """
+        axes: one (low, high, terms) per input; num_outputs >= 1; theta: (num_outputs, num_rules) or None (zeros). ValueError/TypeError naming a bad value.
+        """
+    def activations_batch(self, X: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> tuple[numpy.typing.NDArray[numpy.int32], numpy.typing.NDArray[numpy.float64]]:
+        """
+        The rules that fire at each row of X (n, num_inputs) and their activations zeta (eq. 28): (rules, zeta), both (n, 2**num_inputs); unused slots have rule -1 and zeta 0.
+        """
+    def evaluate_batch(self, X: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], scalar: str = 'double') -> numpy.typing.NDArray[numpy.float64]:
+        """
+        theta zeta(x) (eq. 27) for each row of X (n, num_inputs): (n, num_outputs), in the scalar type a controller would run (double, float or Q16.16 'fixed').
+        """
+    def normal_equations(self, X: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], Y: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+        """
+        Z^T Z (num_rules, num_rules) and Z^T Y (num_rules, num_outputs) of the regressor matrix Z (n, num_rules) whose row i is zeta(X[i]): the normal equations of theta^T = argmin |Z theta^T - Y|^2, accumulated over the firing rules only, without forming Z.
+        """
+    def out_of_range(self, X: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.bool]:
+        """
+        Per row of X: whether an input lies outside its range (and is clamped to it).
+        """
+    @property
+    def axes(self) -> list[tuple[float, float, int]]:
+        """
+        One (low, high, terms) per input.
+        """
+    @property
+    def num_inputs(self) -> int:
+        ...
+    @property
+    def num_outputs(self) -> int:
+        ...
+    @property
+    def num_rules(self) -> int:
+        ...
+    @property
+    def theta(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The consequents, (num_outputs, num_rules); a copy. Assigning checks the shape and finiteness.
+        """
+    @theta.setter
+    def theta(self, arg1: typing.Any) -> None:
         ...
 def pd_rule_base(preset: str = 'max-min', defuzz: str = 'coa', integration: str = 'matlab', resolution: typing.SupportsInt | typing.SupportsIndex = 101) -> System:
     """
