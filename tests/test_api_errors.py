@@ -162,6 +162,22 @@ BAD = {
     "chain mass text": (lambda: chain(links=[{**LINK, "mass": "x"}] * 2), TypeError, "links[0]['mass']"),
     "chain dh value text": (lambda: chain(dh_rows=[(0, "x", 1, 0)] * 2), TypeError, "dh_rows[0][1]"),
     "chain gravity short": (lambda: chain(gravity=[0, 0]), ValueError, "gravity"),
+    "sample_reference keyword": (
+        lambda: sim.sample_reference("step", [0, 1], q0=[0, 0], qf=[1, 1]),
+        TypeError,
+        "unknown keyword(s) ['qf']; missing keyword(s) ['q_f']",
+    ),
+    "sample_reference missing": (
+        lambda: sim.sample_reference("sinusoid", [0, 1], offset=[0, 0], amplitude=[1, 1]),
+        TypeError,
+        "missing keyword(s) ['frequency']",
+    ),
+    "sample_reference text": (
+        lambda: sim.sample_reference("quintic", [0, 1], q0=[0, 0], q_f=[1, "a"], duration=1),
+        TypeError,
+        "q_f",
+    ),
+    "options_class 2.5": (lambda: sim.options_class(2.5), ValueError, "2.5"),
 }
 
 

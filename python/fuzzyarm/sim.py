@@ -267,7 +267,8 @@ def sample_reference(kind: str, t: Any, **params: Any) -> tuple[np.ndarray, np.n
     ValueError
         ``kind`` is none of the three.
     TypeError
-        ``params`` are not the keywords of ``kind`` (the compiled function's message).
+        ``params`` are not the keywords of ``kind`` (the message names the unknown and missing
+        ones), or a value is not numbers.
     """
     t_arr = np.ascontiguousarray(t, dtype=np.float64)
     funcs: dict[str, Callable[..., Any]] = {
@@ -277,7 +278,36 @@ def sample_reference(kind: str, t: Any, **params: Any) -> tuple[np.ndarray, np.n
     }
     if kind not in funcs:
         raise ValueError(f"reference kind is {kind!r}; expected one of {sorted(funcs)}")
-    return funcs[kind](t_arr, **params)
+    # The keywords are checked here, so a wrong one is named (not pybind11's list of overloads).
+    required, optional = _REFERENCE_KEYWORDS[kind]
+    unknown = sorted(set(params) - set(required) - set(optional))
+    missing = [k for k in required if k not in params]
+    if unknown or missing:
+        raise TypeError(
+            f"sample_reference({kind!r}): "
+            + "; ".join(
+                ([f"unknown keyword(s) {unknown}"] if unknown else [])
+                + ([f"missing keyword(s) {missing}"] if missing else [])
+            )
+            + f"; it takes {list(required) + list(optional)}"
+        )
+    values: dict[str, Any] = {}
+    for key, value in params.items():
+        try:
+            values[key] = np.ascontiguousarray(value, dtype=np.float64)
+        except (TypeError, ValueError):
+            raise TypeError(f"{key} must be numbers, got {value!r}") from None
+        if key in ("t0", "duration"):
+            values[key] = _checks.number(value, key)
+    return funcs[kind](t_arr, **values)
+
+
+# sample_reference's keywords per kind: (required, optional).
+_REFERENCE_KEYWORDS = {
+    "step": (("q0", "q_f"), ("t0",)),
+    "quintic": (("q0", "q_f", "duration"), ("t0",)),
+    "sinusoid": (("offset", "amplitude", "frequency"), ("phase",)),
+}
 
 
 def scenario(name: str, model=None):
@@ -396,6 +426,8 @@ def options_class(dof: int):
     ValueError
         ``dof`` is neither 2 nor 6.
     """
+    if dof not in (2, 6) or isinstance(dof, bool):
+        raise ValueError(f"simulations are bound for 2 and 6 joints only; the plant has {dof!r}")
     try:
         return getattr(_cs, f"SimulationOptions{int(dof)}")
     except AttributeError:
