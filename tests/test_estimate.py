@@ -227,3 +227,95 @@ def test_estimator_inputs_and_samples_are_checked():
     np.testing.assert_allclose(s["qdd"], [[4, 4], [0, 4]])
     np.testing.assert_allclose(s["q"], [[0.5, 1], [2, 3]])
     assert s["tau"].shape == (2, 2)
+
+
+# ---- the basis term in the controller (eq. 26 with Theta zeta(q, qd)) --------------------------
+
+FAST = ([0.1, 0.1], [1.1, 1.3], [0.45, 0.7], [0.3, 0.8])  # a held-out fast sinusoid
+
+
+def _fitted_pelican():
+    plant = models.pelican()
+    rng = np.random.default_rng(1)
+    runs = [
+        _sinusoid_samples(
+            plant,
+            rng.uniform(-0.5, 0.5, 2),
+            rng.uniform(0.8, 1.6, 2),
+            rng.uniform(0.3, 0.9, 2),
+            rng.uniform(0, 6, 2),
+        )
+        for _ in range(6)
+    ]
+    return plant, estimate.fit(plant, {k: np.concatenate([r[k] for r in runs]) for k in runs[0]})
+
+
+def test_the_controller_adds_the_fitted_term_to_the_law_without_fuzzy_torque():
+    plant, fitted = _fitted_pelican()
+    with_term = control.FuzzyPDGravity(plant, fuzzy_system=fitted)
+    without = control.FuzzyPDGravity(plant, theta=0.0)
+    assert isinstance(with_term, control.FuzzyPDGravity) and without.basis_expansion is None
+    np.testing.assert_array_equal(with_term.basis_expansion.theta, fitted.expansion.theta)
+    rng = np.random.default_rng(8)
+    for _ in range(5):
+        q, qd, q_d = rng.uniform(-1, 1, 2), rng.uniform(-3, 3, 2), rng.uniform(-1, 1, 2)
+        with_term.reset()
+        without.reset()
+        delta = with_term.update(q, qd, q_d) - without.update(q, qd, q_d)
+        expected = fitted.predict(q[None, :], qd[None, :])[0]
+        np.testing.assert_allclose(delta, expected, atol=1e-12)
+        np.testing.assert_allclose(with_term.fuzzy_torque, expected, atol=1e-12)
+    with pytest.raises(TypeError, match="needs its inputs"):
+        control.FuzzyPDGravity(plant, fuzzy_system=fitted.expansion)
+    with pytest.raises(ValueError, match="input 'q3' is not q<i> or qd<i>"):
+        control.FuzzyPDGravity(plant, fuzzy_system=estimate.BasisTerm(fitted.expansion, ["q3", "qd1", "qd2"]))
+    with pytest.raises(ValueError, match="basis term: gamma is -1; must be >= 0"):
+        control.FuzzyPDGravity(plant, fuzzy_system=fitted.term(gamma=-1.0))
+
+
+def test_the_learned_term_cuts_the_tracking_error_of_the_same_law_on_a_held_out_fast_sinusoid():
+    # Same gains, same law; the only difference is tau_fuzzy = the fitted estimate of B + C.
+    plant, fitted = _fitted_pelican()
+    offset, amplitude, frequency, phase = FAST
+    reference = sim.sinusoid(offset, amplitude, frequency, phase)
+    q0 = np.asarray(offset) + np.asarray(amplitude) * np.sin(phase)
+    runs = {
+        name: sim.simulate(plant, c, reference, 8.0, q0=q0)
+        for name, c in {
+            "none": control.FuzzyPDGravity(plant, theta=0.0),
+            "learned": control.FuzzyPDGravity(plant, fuzzy_system=fitted),
+        }.items()
+    }
+    ratio = np.asarray(runs["learned"].itae) / np.asarray(runs["none"].itae)
+    assert np.all(ratio < 0.5), ratio
+
+
+def test_the_online_law_learns_b_plus_c_on_a_repeated_motion_and_stays_bounded_under_disturbance():
+    plant = models.pelican()
+    zero = _core.fuzzy.BasisExpansion([(-2.5, 2.5, 7), (-8.0, 8.0, 7), (-10.0, 10.0, 7)], 2)
+    offset, amplitude = [0.1, 0.1], [1.1, 1.3]
+    reference = sim.sinusoid(offset, amplitude, [0.5, 0.5], [0.0, 0.0])  # period 2 s
+    term = estimate.BasisTerm(zero, ["q2", "qd1", "qd2"], gamma=20.0, bound=5.0, dead_zone=0.01)
+    run = sim.simulate(plant, control.FuzzyPDGravity(plant, fuzzy_system=term), reference, 20.0, q0=offset)
+    q, qd = np.asarray(run.q), np.asarray(run.qd)
+    bc = plant.dynamics_terms_batch(q, qd, np.zeros_like(q))["coriolis_centrifugal"]
+    err = np.asarray(run.fuzzy_torque) - bc
+    first, last = (np.sqrt(np.mean(err[k : k + 2000] ** 2, axis=0)) for k in (0, 18000))
+    assert np.all(last < 0.5 * first), (first, last)
+    # The paper's 40 % torque disturbance, with a far larger gain: the projection holds.
+    sigma = sim.paper_disturbance(plant, [1.2, 1.4])
+    for gamma in (20.0, 1e4):
+        noisy = estimate.BasisTerm(zero, ["q2", "qd1", "qd2"], gamma=gamma, bound=5.0, dead_zone=0.01)
+        run = sim.simulate(
+            plant,
+            control.FuzzyPDGravity(plant, fuzzy_system=noisy),
+            reference,
+            10.0,
+            q0=offset,
+            injection="torque",
+            disturbance_sigma=sigma,
+            seed=3,
+        )
+        tau_f = np.asarray(run.fuzzy_torque)
+        assert not run.diverged and np.all(np.isfinite(tau_f))
+        assert np.abs(tau_f).max() <= 5.0 + 1e-9

@@ -28,6 +28,17 @@ def test_readme_python_example_runs(capsys):
     assert np.asarray(tau).shape == (2,) and np.isfinite(tau).all()  # "one step, numpy (2,)"
 
 
+def test_readme_estimator_example_runs():
+    blocks = [b for b in python_blocks() if "estimate.fit" in b]
+    assert len(blocks) == 1, "README has one estimator example"
+    namespace: dict = {}
+    exec(compile(blocks[0], "README.md", "exec"), namespace)
+    fit, ctrl, online = namespace["fit"], namespace["ctrl"], namespace["online"]
+    assert fit.inputs == ["q2", "qd1", "qd2"] and fit.rules_fired > 0
+    tau = online.update([0.1, 0.2], [0.5, -0.3], [0.2, 0.1])
+    assert np.isfinite(tau).all() and ctrl.basis_expansion.num_rules == fit.expansion.num_rules
+
+
 def test_readme_images_exist_and_are_png():
     """Every figure the README shows is a committed PNG (written by the command the README names)."""
     text = (ROOT / "README.md").read_text()

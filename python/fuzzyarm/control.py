@@ -421,6 +421,13 @@ class FuzzyPDGravity(Controller):
     _base = "FuzzyPDGravity"
 
     def __new__(cls: type[_C], arm: Arm, fuzzy_system: Any = None, **params: Any) -> _C:
+        from . import estimate  # estimate imports this module's peers, not this module
+
+        if isinstance(fuzzy_system, estimate.BasisFit):
+            fuzzy_system = fuzzy_system.term()
+        if isinstance(fuzzy_system, estimate.BasisTerm):
+            expansion, sources, law = fuzzy_system.controller_arguments(_checks.dof_of(arm))
+            return cls._build(arm, params, expansion, sources, law)
         return cls._build(arm, params, fuzzy_system)
 
 
@@ -462,9 +469,10 @@ tau = theta F(.) + M^(q)(qdd_d + alpha Kp e + alpha Kv de_f) + G^(q).
 target and flips sign with e, so it is not the default), or ``off``. theta defaults to 5 % of
 each joint's torque limit.""",
     [
-        "fuzzy_system : fuzzyarm.fuzzy.System or None",
+        "fuzzy_system : fuzzyarm.fuzzy.System, fuzzyarm.estimate.BasisTerm, fuzzyarm.estimate.BasisFit or None",
         "    A 1- or 2-input, 1-output fuzzy system (built, or read by :func:`fuzzyarm.fuzzy.load_fis`)",
-        "    in place of the built-in rule base.",
+        "    in place of the built-in rule base; or a basis-function estimate of B + C",
+        "    (:mod:`fuzzyarm.estimate`, eqs. 27-29) in place of the whole Mamdani term.",
     ],
 )
 

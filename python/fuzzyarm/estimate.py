@@ -42,6 +42,7 @@ from . import fuzzy as _fuzzy
 
 __all__ = [
     "BasisFit",
+    "BasisTerm",
     "default_inputs",
     "fit",
     "samples_from_log",
@@ -122,6 +123,17 @@ def state_inputs(names: Sequence[str], q: Any, qd: Any) -> np.ndarray:
             raise ValueError(f"input {name!r} is not q<i> or qd<i> with i in 1..{q.shape[1]}")
         columns.append((q if m.group(1) == "q" else qd)[:, int(m.group(2)) - 1])
     return np.column_stack(columns)
+
+
+def _sources(names: Sequence[str], dof: int) -> list[int]:
+    """The C++ input sources of names: ``q<i>`` is ``i - 1``, ``qd<i>`` is ``dof + i - 1``."""
+    out = []
+    for name in names:
+        m = _NAME.match(str(name))
+        if not m or int(m.group(2)) > dof:
+            raise ValueError(f"input {name!r} is not q<i> or qd<i> with i in 1..{dof}")
+        out.append(int(m.group(2)) - 1 + (dof if m.group(1) == "qd" else 0))
+    return out
 
 
 def samples_from_log(t: Any, q: Any, qd: Any, tau: Any) -> dict[str, np.ndarray]:
@@ -249,6 +261,21 @@ class BasisFit:
         """
         return self.expansion.evaluate_batch(state_inputs(self.inputs, q, qd))
 
+    def term(self, gamma: float = 0.0, bound: float | None = None, dead_zone: float = 0.0) -> BasisTerm:
+        """This fit as the fuzzy term of a controller (:class:`BasisTerm`).
+
+        Parameters
+        ----------
+        gamma, bound, dead_zone : float, optional
+            The adaptive law, as :class:`BasisTerm` documents (default: fixed consequents).
+
+        Returns
+        -------
+        BasisTerm
+            The term, with this fit's expansion and inputs.
+        """
+        return BasisTerm(self.expansion, list(self.inputs), gamma, bound, dead_zone)
+
     def rms_error(self, q: Any, qd: Any, target: Any) -> np.ndarray:
         """Root-mean-square error of the estimate against a target, per joint.
 
@@ -267,6 +294,59 @@ class BasisFit:
         """
         err = self.predict(q, qd) - np.asarray(target, dtype=float)
         return np.sqrt(np.mean(err**2, axis=0))
+
+
+@dataclasses.dataclass
+class BasisTerm:
+    """A basis expansion as the fuzzy term of :class:`fuzzyarm.control.FuzzyPDGravity`.
+
+    ``FuzzyPDGravity(arm, fuzzy_system=term)`` uses ``Theta zeta(x)`` of the measured state in
+    place of the Mamdani term ``theta F(.)`` of eq. 26 (``theta``, ``E``, ``dE`` and ``S_scale``
+    then have no effect). With ``gamma > 0`` the consequents adapt online, once per accepted
+    sample (``control/basis_term.hpp``): ``theta_i,r += Ts gamma zeta_r s_i``, with
+    ``s = de_f + lambda e`` and ``e = q_d - q``, clamped to ``|theta| <= bound`` (the projection
+    that keeps them from drifting) and frozen while ``|s_i| <= dead_zone``; ``reset()`` restores
+    the configured consequents. The term is not part of the controller's spec (``to_spec``).
+
+    Parameters
+    ----------
+    expansion : fuzzyarm.fuzzy.BasisExpansion
+        The expansion, one output per joint.
+    inputs : list of str
+        Its input names (``q<i>`` / ``qd<i>``, 1-based).
+    gamma : float, optional
+        Adaptation gain [N m s/rad per s]; ``0`` (the default) keeps the consequents fixed.
+    bound : float or None, optional
+        ``|theta| <= bound`` [N m]; ``None`` (the default): twice the largest consequent, and at
+        least 1 N m.
+    dead_zone : float, optional
+        No adaptation of joint i while ``|s_i| <= dead_zone`` [rad/s]. Default: ``0.0``.
+    """
+
+    expansion: Any
+    inputs: list
+    gamma: float = 0.0
+    bound: float | None = None
+    dead_zone: float = 0.0
+
+    def controller_arguments(self, dof: int) -> tuple[Any, list[int], tuple[float, float, float]]:
+        """What the compiled controller takes: the expansion, input sources and adaptive law.
+
+        Parameters
+        ----------
+        dof : int
+            The arm's joint count.
+
+        Returns
+        -------
+        tuple
+            ``(expansion, sources, (gamma, bound, dead_zone))``; source ``j`` is ``q_j+1``,
+            ``dof + j`` is ``qd_j+1``.
+        """
+        theta = np.asarray(self.expansion.theta)
+        bound = max(1.0, 2.0 * float(np.abs(theta).max())) if self.bound is None else float(self.bound)
+        law = (float(self.gamma), bound, float(self.dead_zone))
+        return self.expansion, _sources(self.inputs, dof), law
 
 
 def fit(

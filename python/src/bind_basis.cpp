@@ -11,6 +11,7 @@
 
 #include "arrays.hpp"
 #include "bindings.hpp"
+#include "py_basis.hpp"
 
 namespace fuzzyarm_py {
 namespace {
@@ -19,11 +20,6 @@ using fuzzyarm::fuzzy::BasisAxis;
 using fuzzyarm::fuzzy::BasisExpansion;
 using fuzzyarm::fuzzy::Fixed;
 using fuzzyarm::fuzzy::kMaxBasisFiring;
-
-struct PyBasis {
-  std::vector<BasisAxis> axes;
-  BasisExpansion<double> basis;
-};
 
 std::vector<BasisAxis> axes_arg(const py::object& axes) {
   std::vector<BasisAxis> out;

@@ -3,10 +3,13 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <limits>
+
 #include "arrays.hpp"
 #include "bindings.hpp"
 #include "kernels/controllers.hpp"
 #include "params.hpp"
+#include "py_basis.hpp"
 #include "py_system.hpp"
 
 namespace fuzzyarm_py {
@@ -315,6 +318,29 @@ py::class_<C> bind_controller(py::module_& m, const std::string& name, const cha
   return cls;
 }
 
+// The basis term of FuzzyPDGravity from an expansion, its input sources (q_j: j, qd_j: N + j)
+// and the adaptive law (gamma, bound, dead_zone), or None: fixed consequents.
+template <int N>
+BasisTerm<N> basis_term(const PyBasis& b, const py::object& sources, const py::object& adaptation) {
+  if (sources.is_none())
+    throw py::type_error(
+        "a BasisExpansion as fuzzy_system needs its inputs: pass a fuzzyarm.estimate.BasisTerm or BasisFit");
+  std::vector<std::int32_t> src;
+  for (const py::handle s : sources.cast<py::sequence>())
+    src.push_back(static_cast<std::int32_t>(integer_arg(s, "basis_sources entry", 0)));
+  BasisAdaptation<double> law;
+  if (!adaptation.is_none()) {
+    const auto t = adaptation.cast<py::sequence>();
+    if (t.size() != 3) throw py::value_error("basis_adaptation must be (gamma, bound, dead_zone)");
+    law.gamma = number_arg(t[0], "gamma");
+    law.bound = number_arg(t[1], "bound");
+    law.dead_zone = number_arg(t[2], "dead_zone");
+  } else {
+    law.bound = std::numeric_limits<double>::max();
+  }
+  return unwrap(BasisTerm<N>::make(b.basis, src.data(), static_cast<int>(src.size()), law));
+}
+
 template <int N>
 void bind_dof(py::module_& m) {
   using V = Eigen::Matrix<double, N, 1>;
@@ -351,17 +377,22 @@ void bind_dof(py::module_& m) {
        fuzzy_table.describe())
           .c_str());
   const std::string name = "FuzzyPDGravity" + suffix;
-  cls.def(py::init([name](const Arm<N, double>& arm, py::handle params, py::object system) {
+  cls.def(py::init([name](const Arm<N, double>& arm, py::handle params, py::object system,
+                          const py::object& basis_sources, const py::object& basis_adaptation) {
             const auto p = params_from<N, F>(params, fuzzy_table, arm, name);
             if (system.is_none()) return unwrap(F::create(arm, p));
+            if (py::isinstance<PyBasis>(system))
+              return unwrap(F::create(
+                  arm, p, basis_term<N>(system.cast<const PyBasis&>(), basis_sources, basis_adaptation)));
             if (!py::isinstance<PySystem>(system))
               throw py::type_error(
                   "fuzzy_system must be a fuzzyarm.fuzzy.System (built, or read by "
-                  "fuzzy.load_fis), got " +
+                  "fuzzy.load_fis) or a basis term (fuzzyarm.estimate.BasisTerm or BasisFit), got " +
                   std::string(py::str(py::type::of(system).attr("__name__"))));
             return unwrap(F::create(arm, p, system.cast<PySystem&>().sys_d()));
           }),
-          py::arg("arm"), py::arg("params") = py::dict(), py::arg("fuzzy_system") = py::none());
+          py::arg("arm"), py::arg("params") = py::dict(), py::arg("fuzzy_system") = py::none(),
+          py::arg("basis_sources") = py::none(), py::arg("basis_adaptation") = py::none());
   cls.attr("name") = "fuzzy-pd-gravity";
   bind_params<N>(cls, name, fuzzy_table);
   cls.def_property_readonly(
@@ -375,7 +406,19 @@ void bind_dof(py::module_& m) {
         s->spec = c.fuzzy_system().spec();
         return s;
       },
-      "A copy of the fuzzy system the controller evaluates (a fuzzyarm.fuzzy.System).");
+      "A copy of the Mamdani fuzzy system (a fuzzyarm.fuzzy.System; unused with a basis term).");
+  cls.def_property_readonly(
+      "basis_expansion",
+      [](const F& c) -> py::object {
+        const auto* term = c.basis_term();
+        if (!term) return py::none();
+        auto b = std::make_unique<PyBasis>();  // a copy, with the consequents as adapted so far
+        for (int k = 0; k < term->expansion().num_inputs(); ++k) b->axes.push_back(term->expansion().axis(k));
+        b->basis = term->expansion();
+        return py::cast(std::move(b));
+      },
+      "A copy of the basis-function term's expansion with its current (adapted) consequents, or None "
+      "for the Mamdani term.");
   add_common<N>(cls, fuzzy_table);
 }
 

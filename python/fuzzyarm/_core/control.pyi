@@ -1067,7 +1067,7 @@ class FuzzyPDGravity2:
             ...
     dof: typing.ClassVar[int] = 2
     name: typing.ClassVar[str] = 'fuzzy-pd-gravity'
-    def __init__(self, arm: fuzzyarm._core.Arm2, params: typing.Any = {}, fuzzy_system: typing.Any = None) -> None:
+    def __init__(self, arm: fuzzyarm._core.Arm2, params: typing.Any = {}, fuzzy_system: typing.Any = None, basis_sources: typing.Any = None, basis_adaptation: typing.Any = None) -> None:
         ...
     def copy(self) -> FuzzyPDGravity2:
         """
@@ -1083,9 +1083,14 @@ class FuzzyPDGravity2:
         One control step: torque (N,) for the measured state and the reference; never non-finite.
         """
     @property
+    def basis_expansion(self) -> typing.Any:
+        """
+        A copy of the basis-function term's expansion with its current (adapted) consequents, or None for the Mamdani term.
+        """
+    @property
     def fuzzy_system(self) -> fuzzyarm._core.fuzzy.System:
         """
-        A copy of the fuzzy system the controller evaluates (a fuzzyarm.fuzzy.System).
+        A copy of the Mamdani fuzzy system (a fuzzyarm.fuzzy.System; unused with a basis term).
         """
     @property
     def fuzzy_torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
@@ -2177,7 +2182,7 @@ class FuzzyPDGravity6:
             ...
     dof: typing.ClassVar[int] = 6
     name: typing.ClassVar[str] = 'fuzzy-pd-gravity'
-    def __init__(self, arm: fuzzyarm._core.Arm6, params: typing.Any = {}, fuzzy_system: typing.Any = None) -> None:
+    def __init__(self, arm: fuzzyarm._core.Arm6, params: typing.Any = {}, fuzzy_system: typing.Any = None, basis_sources: typing.Any = None, basis_adaptation: typing.Any = None) -> None:
         ...
     def copy(self) -> FuzzyPDGravity6:
         """
@@ -2193,9 +2198,14 @@ class FuzzyPDGravity6:
         One control step: torque (N,) for the measured state and the reference; never non-finite.
         """
     @property
+    def basis_expansion(self) -> typing.Any:
+        """
+        A copy of the basis-function term's expansion with its current (adapted) consequents, or None for the Mamdani term.
+        """
+    @property
     def fuzzy_system(self) -> fuzzyarm._core.fuzzy.System:
         """
-        A copy of the fuzzy system the controller evaluates (a fuzzyarm.fuzzy.System).
+        A copy of the Mamdani fuzzy system (a fuzzyarm.fuzzy.System; unused with a basis term).
         """
     @property
     def fuzzy_torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:

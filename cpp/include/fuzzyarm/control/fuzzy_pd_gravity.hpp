@@ -4,10 +4,12 @@
 #pragma once
 
 #include <cmath>
+#include <optional>
 #include <type_traits>
 
 #include "../fuzzy/system.hpp"
 #include "../model/arm.hpp"
+#include "basis_term.hpp"
 #include "boundary_derivative.hpp"
 #include "controller_base.hpp"
 #include "online_tuning.hpp"
@@ -53,6 +55,11 @@ struct FuzzyPDGravityParams {
 // num_inputs(), num_outputs() and evaluate(const S*, S*) -> fuzzy::EvalReport, such as the
 // non-owning fuzzy::SystemView<S> of a generated header, for heap-free firmware (use the
 // create(model, params, system) overload with it).
+//
+// With the owning System<S>, the fuzzy term can instead be a basis-function estimate of B + C
+// (control/basis_term.hpp, eqs. 27-29 read as Wang and Mendel's expansion): create(model, params,
+// basis) replaces theta F(.) by Theta zeta(q, qd), adapted online when its gamma > 0 (s uses
+// lambda). theta, E, dE and S_scale then have no effect; the Mamdani system is kept but unused.
 template <int N, class S = double, class FuzzySystem = fuzzy::System<S>>
 class FuzzyPDGravity
     : public ControllerBase<FuzzyPDGravity<N, S, FuzzySystem>, N, S, FuzzyPDGravityParams<N, S>> {
@@ -67,6 +74,9 @@ class FuzzyPDGravity
   using typename Base::State;
   using typename Base::Vector;
   using System = FuzzySystem;
+  // The basis term needs the host containers; firmware types (SystemView) have none.
+  static constexpr bool kHostSystem = std::is_same<FuzzySystem, fuzzy::System<S>>::value;
+  using Basis = BasisTerm<N, S>;
 
   // Documented defaults for an arm: theta_i = 5 % of joint i's torque limit.
   static Params defaults_for(const Model& model) noexcept {
@@ -92,16 +102,34 @@ class FuzzyPDGravity
     return Base::make(model, model.torque_limits(), p, system);
   }
 
+  // With a basis term in place of the Mamdani term (host containers only).
+  static Result<FuzzyPDGravity> create(const Model& model, const Params& p, const Basis& basis) noexcept {
+    static_assert(kHostSystem, "the basis term needs the owning fuzzy::System<S>");
+    auto made = create(model, p);
+    if (!made) return made.error();
+    made->basis_ = basis;
+    return made;
+  }
+
   const System& fuzzy_system() const noexcept { return system_; }
+  // The basis term (with its current, possibly adapted, consequents), if the controller has one.
+  const Basis* basis_term() const noexcept {
+    if constexpr (kHostSystem) return basis_ ? &*basis_ : nullptr;
+    return nullptr;
+  }
   // alpha of eq. 30 used by the last accepted update.
   const Vector& gain_factor() const noexcept { return alpha_; }
   // tau_fuzzy of the last accepted update.
   const Vector& fuzzy_torque() const noexcept { return tau_fuzzy_; }
 
  private:
+  struct NoBasis {};
   struct Pending {
     Vector e, de_f, tau_fuzzy, alpha;
     typename OnlineGainTuner<N, S>::Step tuning;
+    // What the basis term fired this step, for its adaptation at commit (host types only: the
+    // 768 bytes stay off a firmware stack).
+    std::conditional_t<kHostSystem, typename Basis::Activations, NoBasis> basis;
   };
 
   FuzzyPDGravity(const Model& model, const Params& p, const System& system)
@@ -139,6 +167,25 @@ class FuzzyPDGravity
     out.tuning = tuner_.peek(out.e, out.de_f);  // eq. 30
     out.alpha = out.tuning.alpha;
 
+    bool basis_term = false;
+    if constexpr (kHostSystem) {
+      if (basis_) {  // eqs. 27-29: tau_fuzzy = Theta zeta(q, qd), the estimate of B + C
+        out.tau_fuzzy = basis_->evaluate(x.q, x.qd, out.basis);
+        this->status_.fuzzy_no_rule = 0;  // a basis grid always fires
+        basis_term = true;
+      }
+    }
+    if (!basis_term) mamdani_term(out);
+
+    const Vector v = r.qdd + out.alpha.cwiseProduct(p.Kp).cwiseProduct(out.e) +
+                     out.alpha.cwiseProduct(p.Kv).cwiseProduct(out.de_f);  // eq. 25 inside M^
+    const Vector linear = p.inertia == InertiaEstimate::Model ? Vector(arm.mass_matrix(x.q) * v) : v;
+    return out.tau_fuzzy + linear + arm.gravity(x.q);  // eq. 26
+  }
+
+  // eq. 27 with the Mamdani rule base: tau_fuzzy_i = theta_i F(.) of joint i's (e, de_f).
+  void mamdani_term(Pending& out) noexcept {
+    const Params& p = this->params_;
     // The normalized fuzzy inputs of every joint, chosen once per update (not per joint).
     S inputs[N][2];
     if (system_.num_inputs() == 1) {
@@ -159,26 +206,30 @@ class FuzzyPDGravity
       out.tau_fuzzy[i] = p.theta[i] * f;
     }
     this->status_.fuzzy_no_rule = no_rule;
-
-    const Vector v = r.qdd + out.alpha.cwiseProduct(p.Kp).cwiseProduct(out.e) +
-                     out.alpha.cwiseProduct(p.Kv).cwiseProduct(out.de_f);  // eq. 25 inside M^
-    const Vector linear = p.inertia == InertiaEstimate::Model ? Vector(arm.mass_matrix(x.q) * v) : v;
-    return out.tau_fuzzy + linear + arm.gravity(x.q);  // eq. 26
   }
 
   void commit(const Pending& p) noexcept {
+    if constexpr (kHostSystem) {
+      if (basis_) {
+        const Vector s = p.de_f + this->params_.lambda.cwiseProduct(p.e);
+        basis_->adapt(p.basis, s, this->params_.settings.Ts);
+      }
+    }
     derivative_.commit(p.e, p.de_f);
     tuner_.commit(p.tuning);
     alpha_ = p.alpha;
     tau_fuzzy_ = p.tau_fuzzy;
   }
   void reset_internal() noexcept {
+    if constexpr (kHostSystem)
+      if (basis_) basis_->reset();
     tuner_.reset();
     alpha_.setOnes();
     tau_fuzzy_.setZero();
   }
 
   System system_;
+  std::conditional_t<kHostSystem, std::optional<Basis>, NoBasis> basis_{};
   BoundaryDerivative<N, S> derivative_;
   OnlineGainTuner<N, S> tuner_;
   Vector alpha_ = Vector::Ones();
