@@ -126,7 +126,7 @@ def as_float(hex_bits: str) -> float:
 def test_generated_headers_are_current(host_reference, tmp_path):
     """The committed tables equal what header_source writes from today's built-in systems."""
     run([str(host_reference), "--headers", str(tmp_path)])
-    for name in ("pd49_fixed.hpp", "pd7_fixed.hpp", "pd7_float.hpp"):
+    for name in ("pd49_fixed.hpp", "pd7_fixed.hpp", "pd7_float.hpp", "basis_fixed.hpp"):
         assert (tmp_path / name).read_text() == (FW / "generated" / name).read_text(), (
             f"examples/firmware/generated/{name} is stale: regenerate with host_reference --headers examples/firmware/generated"
         )
@@ -141,6 +141,12 @@ def test_firmware_matches_host(cpu, firmware, host_lines):
     got_fz = [l for l in lines if l.startswith("fz")]
     want_fz = [l for l in host_lines if l.startswith("fz")]
     assert len(want_fz) == 128 and got_fz == want_fz  # Q16.16: bit for bit
+    # The basis expansion from its generated header (eqs. 27-28), bit for bit too; its firing
+    # counts span 1 (on grid points and clamped corners) to 8 (2^3).
+    got_basis = [l for l in lines if l.startswith("basis")]
+    want_basis = [l for l in host_lines if l.startswith("basis")]
+    assert len(want_basis) == 64 and got_basis == want_basis
+    assert {int(l.split()[-1]) for l in want_basis} >= {1, 8}
     got_ctl = [l.split() for l in lines if l.startswith("ctl")]
     want_ctl = [l.split() for l in host_lines if l.startswith("ctl")]
     if not with_controller:

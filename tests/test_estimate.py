@@ -6,8 +6,12 @@ matrix and its least squares, the plant's own B + C (known in simulation) for th
 
 from __future__ import annotations
 
+import shutil
+import subprocess
+
 import numpy as np
 import pytest
+from conftest import ROOT
 from fuzzyarm import _core, control, estimate, models, sim
 
 skfuzzy = pytest.importorskip("skfuzzy")
@@ -319,3 +323,50 @@ def test_the_online_law_learns_b_plus_c_on_a_repeated_motion_and_stays_bounded_u
         tau_f = np.asarray(run.fuzzy_torque)
         assert not run.diverged and np.all(np.isfinite(tau_f))
         assert np.abs(tau_f).max() <= 5.0 + 1e-9
+
+
+def test_the_generated_header_evaluates_as_the_expansion(tmp_path):
+    # The firmware path (fuzzy/basis_header.hpp): a fitted-like expansion written as a header,
+    # compiled by the host compiler and evaluated through its BasisView, equals evaluate_batch in
+    # that scalar type exactly (tests/test_embedded.py runs the Q16.16 one under QEMU).
+    cxx = shutil.which("c++") or shutil.which("g++")
+    if cxx is None:
+        pytest.skip("no C++ compiler")
+    rng = np.random.default_rng(9)
+    b = _core.fuzzy.BasisExpansion(AXES, 2, theta=rng.uniform(-30, 30, size=(2, 60)))
+    X = np.column_stack([rng.uniform(lo - 0.2, hi + 0.2, 50) for lo, hi, _ in AXES])
+    for scalar, ctype, to_raw in (
+        ("fixed", "fuzzyarm::fuzzy::Fixed", "Fixed::from_double"),
+        ("float", "float", "float"),
+    ):
+        (tmp_path / "gen.hpp").write_text(b.header_source("gen", scalar))
+        rows = ",\n".join("{" + ", ".join(repr(float(v)) for v in x) + "}" for x in X)
+        (tmp_path / "main.cpp").write_text(
+            '#include <cstdio>\n#include "gen.hpp"\nusing fuzzyarm::fuzzy::Fixed;\n'
+            f"const double X[][3] = {{{rows}}};\n"
+            "int main() {\n"
+            f"  for (const auto& x : X) {{\n    {ctype} in[3], y[2];\n"
+            f"    for (int k = 0; k < 3; ++k) in[k] = {to_raw}(x[k]);\n"
+            "    fuzzyarm::fuzzy::basis_evaluate(fuzzyarm_generated::gen::view, in, y);\n"
+            '    for (auto v : y) std::printf("%.17g\\n", fuzzyarm::fuzzy::Arith<decltype(v)>::to_double(v));\n'
+            "  }\n}\n"
+        )
+        exe = tmp_path / f"main_{scalar}"
+        cmd = [
+            cxx,
+            "-std=c++17",
+            "-O1",
+            f"-I{ROOT / 'cpp' / 'include'}",
+            str(tmp_path / "main.cpp"),
+            "-o",
+            str(exe),
+        ]
+        subprocess.run(cmd, check=True, capture_output=True, text=True, timeout=300)
+        out = subprocess.run([str(exe)], check=True, capture_output=True, text=True).stdout.split()
+        np.testing.assert_array_equal(
+            np.array(out, dtype=float).reshape(-1, 2), b.evaluate_batch(X, scalar=scalar)
+        )
+    with pytest.raises(ValueError, match="name must be a C\\+\\+ identifier, got '1x'"):
+        b.header_source("1x")
+    with pytest.raises(ValueError, match="does not fit Q16.16"):
+        _core.fuzzy.BasisExpansion([(-40000.0, 40000.0, 3)], 1).header_source("big", "fixed")

@@ -37,6 +37,7 @@ def test_readme_estimator_example_runs():
     assert fit.inputs == ["q2", "qd1", "qd2"] and fit.rules_fired > 0
     tau = online.update([0.1, 0.2], [0.5, -0.3], [0.2, 0.1])
     assert np.isfinite(tau).all() and ctrl.basis_expansion.num_rules == fit.expansion.num_rules
+    assert "constexpr fuzzyarm::fuzzy::BasisView<S> view{3, 2, 343," in namespace["header"]
 
 
 def test_readme_images_exist_and_are_png():

@@ -15,7 +15,7 @@ set(FUZZYARM_BUILD_TESTS OFF CACHE BOOL "" FORCE)
 add_subdirectory(${FUZZYARM_ROOT} fuzzyarm EXCLUDE_FROM_ALL)
 
 # Generated fuzzy tables (host_reference --headers DIR); the committed copies by default.
-set(FUZZYARM_FW_GENERATED_DIR ${CMAKE_CURRENT_SOURCE_DIR}/generated CACHE PATH "Directory of pd49_fixed.hpp, pd7_fixed.hpp, pd7_float.hpp")
+set(FUZZYARM_FW_GENERATED_DIR ${CMAKE_CURRENT_SOURCE_DIR}/generated CACHE PATH "Directory of pd49_fixed.hpp, pd7_fixed.hpp, pd7_float.hpp, basis_fixed.hpp")
 
 if(FUZZYARM_ARM_CPU STREQUAL "cortex-m0")
   set(board_ld microbit.ld)

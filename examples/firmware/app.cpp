@@ -1,6 +1,8 @@
 // Firmware example: fuzzyarm on a Cortex-M, heap-free, results over semihosting.
 //   (a) the 49-rule and 7-rule fuzzy systems in Q16.16 fixed point, from generated headers
 //       (fuzzyarm::fuzzy::header_source) evaluated through the non-owning SystemView;
+//       and a fuzzy basis-function expansion (eqs. 27-28) in Q16.16 from its generated header
+//       (fuzzyarm::fuzzy::basis_header_source), evaluated through the non-owning BasisView;
 //   (b) FWARE_CONTROLLER (hard-float builds): FuzzyPDGravity in float on the Pelican against the
 //       float plant (rk4_step), 200 steps of 1 ms.
 // The host program host_reference.cpp prints the same lines from the owning host containers;
@@ -8,6 +10,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "basis_fixed.hpp"
 #include "pd49_fixed.hpp"
 #include "pd7_fixed.hpp"
 #include "vectors.hpp"
@@ -59,6 +62,35 @@ __attribute__((noinline)) fuzzyarm::fuzzy::EvalReport eval49(const Fixed* in, Fi
 }
 __attribute__((noinline)) fuzzyarm::fuzzy::EvalReport eval7(const Fixed* in, Fixed* y) {
   return fuzzyarm_generated::pd7_fixed::view.evaluate(in, y);
+}
+
+__attribute__((noinline)) int eval_basis(const Fixed* in, Fixed* y) {
+  namespace fz = fuzzyarm::fuzzy;
+  fz::basis_evaluate(fuzzyarm_generated::basis_fixed::view, in, y);
+  std::int32_t rule[fz::kMaxBasisFiring];
+  Fixed zeta[fz::kMaxBasisFiring];
+  return fz::basis_activations(fuzzyarm_generated::basis_fixed::view, in, rule, zeta);
+}
+
+void run_basis() {
+  for (int k = 0; k < fw::kFuzzyVectors; ++k) {
+    std::int32_t e, de, s;
+    fw::fuzzy_inputs(k, &e, &de, &s);
+    const Fixed in[3] = {Fixed::from_raw(e), Fixed::from_raw(de), Fixed::from_raw(s)};
+    Fixed y[2];
+    const int fired = eval_basis(in, y);
+    out.str("basis");
+    out.i32(k);
+    out.i32(y[0].raw);
+    out.i32(y[1].raw);
+    out.i32(fired);
+    out.end();
+  }
+  const Fixed in[3] = {Fixed::from_raw(30000), Fixed::from_raw(-12000), Fixed::from_raw(5000)};
+  Fixed y[2];
+  out.str("stack basis_evaluate");
+  out.i32(stack_bytes([&] { eval_basis(in, y); }));
+  out.end();
 }
 
 void run_fuzzy() {
@@ -163,6 +195,7 @@ int run_controller() {
 int main() {
   out.str("fuzzyarm firmware\n");
   run_fuzzy();
+  run_basis();
   int rc = 0;
 #if FWARE_CONTROLLER
   rc = run_controller();

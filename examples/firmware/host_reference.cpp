@@ -6,10 +6,12 @@
 #include <cstdio>
 #include <cstring>
 #include <fuzzyarm/control/fuzzy_pd_gravity.hpp>
+#include <fuzzyarm/fuzzy/basis_header.hpp>
 #include <fuzzyarm/fuzzy/header_writer.hpp>
 #include <fuzzyarm/model/integrator.hpp>
 #include <fuzzyarm/model/models.hpp>
 #include <string>
+#include <vector>
 
 #include "vectors.hpp"
 
@@ -26,14 +28,29 @@ std::uint32_t bits(float v) {
   return u;
 }
 
-template <class S>
-bool write_header(const fuzzyarm::fuzzy::System<S>& sys, const std::string& dir, const std::string& ident) {
+bool write_text(const std::string& text, const std::string& dir, const std::string& ident) {
   const std::string path = dir + "/" + ident + ".hpp";
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) return false;
-  const std::string text = fuzzyarm::fuzzy::header_source(sys, ident);
   const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
   return std::fclose(f) == 0 && ok;
+}
+template <class S>
+bool write_header(const fuzzyarm::fuzzy::System<S>& sys, const std::string& dir, const std::string& ident) {
+  return write_text(fuzzyarm::fuzzy::header_source(sys, ident), dir, ident);
+}
+
+// The basis expansion the firmware runs (basis_fixed.hpp): 3 inputs (the test vectors' e, de, s),
+// 5 x 4 x 6 sets, 2 outputs, consequents k/8 N m (exact in Q16.16) from an integer formula.
+fuzzyarm::Result<fuzzyarm::fuzzy::BasisExpansion<Fixed>> firmware_basis() {
+  const fuzzyarm::fuzzy::BasisAxis axes[3] = {{-1.0, 1.0, 5}, {-1.0, 1.0, 4}, {-1.25, 1.25, 6}};
+  auto b = fuzzyarm::fuzzy::BasisExpansion<Fixed>::make(axes, 3, 2);
+  if (!b) return b.error();
+  std::vector<double> theta(static_cast<std::size_t>(2 * b->num_rules()));
+  for (std::size_t i = 0; i < theta.size(); ++i)
+    theta[i] = static_cast<double>(static_cast<int>(i * 37 % 41) - 20) / 8.0;
+  if (auto s = b->set_theta(theta.data(), static_cast<long>(theta.size())); !s) return s.error();
+  return b;
 }
 }  // namespace
 
@@ -42,13 +59,15 @@ int main(int argc, char** argv) {
   const auto pd49 = fuzzy::pd_rule_base<Fixed>(fuzzy::BuiltinOptions{});
   const auto pd7 = fuzzy::single_input_rule_base<Fixed>(fuzzy::BuiltinOptions{});
   const auto pd7f = fuzzy::single_input_rule_base<float>(fuzzy::BuiltinOptions{});
-  if (!pd49 || !pd7 || !pd7f) {
+  const auto basis = firmware_basis();
+  if (!pd49 || !pd7 || !pd7f || !basis) {
     std::fprintf(stderr, "fuzzy system error\n");
     return 1;
   }
   if (argc == 3 && std::strcmp(argv[1], "--headers") == 0) {
     const bool ok = write_header(*pd49, argv[2], "pd49_fixed") && write_header(*pd7, argv[2], "pd7_fixed") &&
-                    write_header(*pd7f, argv[2], "pd7_float");
+                    write_header(*pd7f, argv[2], "pd7_float") &&
+                    write_text(fuzzy::basis_header_source(*basis, "basis_fixed"), argv[2], "basis_fixed");
     if (!ok) std::fprintf(stderr, "cannot write headers into %s\n", argv[2]);
     return ok ? 0 : 1;
   }
@@ -75,6 +94,21 @@ int main(int argc, char** argv) {
     out.i32(y7.raw);
     out.i32(r7.rules_fired);
     out.i32(r7.inputs_clamped);
+    out.end();
+  }
+  for (int k = 0; k < fw::kFuzzyVectors; ++k) {
+    std::int32_t e, de, s;
+    fw::fuzzy_inputs(k, &e, &de, &s);
+    const Fixed x[3] = {Fixed::from_raw(e), Fixed::from_raw(de), Fixed::from_raw(s)};
+    Fixed y[2];
+    std::int32_t rule[fuzzy::kMaxBasisFiring];
+    Fixed zeta[fuzzy::kMaxBasisFiring];
+    basis->evaluate(x, y);
+    out.str("basis");
+    out.i32(k);
+    out.i32(y[0].raw);
+    out.i32(y[1].raw);
+    out.i32(basis->activations(x, rule, zeta));
     out.end();
   }
   using Vec = Eigen::Vector2f;

@@ -4,7 +4,9 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <cctype>
 #include <fuzzyarm/fuzzy/basis.hpp>
+#include <fuzzyarm/fuzzy/basis_header.hpp>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -52,12 +54,20 @@ void check_inputs(const Array& X, int num_inputs) {
                             "; inputs must be finite");
 }
 
+// The expansion in another scalar type (validated there: a Q16.16 range check may fail).
+template <class S>
+BasisExpansion<S> as_scalar(const PyBasis& b) {
+  BasisExpansion<S> e =
+      unwrap(BasisExpansion<S>::make(b.axes.data(), b.basis.num_inputs(), b.basis.num_outputs()));
+  unwrap(e.set_theta(b.basis.theta().data(), static_cast<long>(b.basis.theta().size())));
+  return e;
+}
+
 template <class S>
 py::array_t<double> evaluate_as(const PyBasis& b, const Array& X) {
   using A = fuzzyarm::fuzzy::Arith<S>;
   const int n_in = b.basis.num_inputs(), n_out = b.basis.num_outputs();
-  BasisExpansion<S> e = unwrap(BasisExpansion<S>::make(b.axes.data(), n_in, n_out));
-  unwrap(e.set_theta(b.basis.theta().data(), static_cast<long>(b.basis.theta().size())));
+  const BasisExpansion<S> e = as_scalar<S>(b);
   const py::ssize_t n = X.shape(0);
   py::array_t<double> Y({n, static_cast<py::ssize_t>(n_out)});
   double* y = Y.mutable_data();
@@ -217,6 +227,21 @@ C order over the grid). theta has shape (num_outputs, num_rules) and starts at z
           "(n, num_rules) whose row i is zeta(X[i]): the normal equations of theta^T = argmin |Z theta^T - "
           "Y|^2, "
           "accumulated over the firing rules only, without forming Z.")
+      .def(
+          "header_source",
+          [](const PyBasis& b, const std::string& name, const std::string& scalar) {
+            bool ok = !name.empty() && !std::isdigit(static_cast<unsigned char>(name[0]));
+            for (const char c : name) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
+            if (!ok) throw py::value_error("name must be a C++ identifier, got '" + name + "'");
+            if (scalar == "double") return fuzzyarm::fuzzy::basis_header_source(as_scalar<double>(b), name);
+            if (scalar == "float") return fuzzyarm::fuzzy::basis_header_source(as_scalar<float>(b), name);
+            if (scalar == "fixed") return fuzzyarm::fuzzy::basis_header_source(as_scalar<Fixed>(b), name);
+            throw py::value_error("scalar must be 'double', 'float' or 'fixed', got '" + scalar + "'");
+          },
+          py::arg("name"), py::arg("scalar") = "fixed",
+          "A self-contained C++ header of the expansion's tables and a constexpr BasisView named `view` in "
+          "namespace fuzzyarm_generated::<name>, for heap-free firmware (fuzzy/basis_header.hpp); the "
+          "firmware calls fuzzyarm::fuzzy::basis_evaluate(view, x, y).")
       .def(
           "out_of_range",
           [](const PyBasis& b, const Array& X) {

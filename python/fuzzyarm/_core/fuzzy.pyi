@@ -171,6 +171,10 @@ class BasisExpansion:
         """
         theta zeta(x) (eq. 27) for each row of X (n, num_inputs): (n, num_outputs), in the scalar type a controller would run (double, float or Q16.16 'fixed').
         """
+    def header_source(self, name: str, scalar: str = 'fixed') -> str:
+        """
+        A self-contained C++ header of the expansion's tables and a constexpr BasisView named `view` in namespace fuzzyarm_generated::<name>, for heap-free firmware (fuzzy/basis_header.hpp); the firmware calls fuzzyarm::fuzzy::basis_evaluate(view, x, y).
+        """
     def normal_equations(self, X: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], Y: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
         """
         Z^T Z (num_rules, num_rules) and Z^T Y (num_rules, num_outputs) of the regressor matrix Z (n, num_rules) whose row i is zeta(X[i]): the normal equations of theta^T = argmin |Z theta^T - Y|^2, accumulated over the firing rules only, without forming Z.
