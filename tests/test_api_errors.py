@@ -212,6 +212,17 @@ def test_numpy_numbers_are_numbers(number):
     assert noise.shape == (2, 1)
 
 
+def test_sample_reference_takes_one_number_for_every_joint_as_sinusoid_does():
+    t = np.linspace(0.0, 1.0, 11)
+    one = sim.sample_reference("sinusoid", t, offset=[0.1, 0.2], amplitude=0.5, frequency=1.0, phase=0.3)
+    each = sim.sample_reference(
+        "sinusoid", t, offset=[0.1, 0.2], amplitude=[0.5, 0.5], frequency=[1.0, 1.0], phase=[0.3, 0.3]
+    )
+    for a, b in zip(one, each):
+        np.testing.assert_array_equal(a, b)
+    np.testing.assert_allclose(one[0][:, 1], 0.2 + 0.5 * np.sin(2 * np.pi * t + 0.3), atol=1e-12)
+
+
 def test_friction_as_dicts_is_the_same_as_joint_friction():
     # A list of dicts is accepted as models.serial_chain always took it.
     as_dicts = ARM.with_friction([{"viscous": 0.2}, {"viscous": 0.05, "coulomb": 0.1}])

@@ -260,6 +260,12 @@ def test_formatting_for_people():
     assert report.fmt(0.012345) == "0.0123"
 
 
+def test_the_pareto_table_places_each_point_under_its_weight():
+    w = gains.EFFORT_WEIGHTS
+    lines = report.pareto_table({"A": [(w[0], 1.0, 2.0), (w[-1], 3.0, 4.0)]})
+    assert lines[2] == "| A | 2, 1 |" + " - |" * (len(w) - 2) + " 4, 3 |"
+
+
 def test_manifest_is_written_last_and_matches(fresh_run):
     from fuzzyarm import outputs
 

@@ -51,3 +51,8 @@ def test_bad_inputs_name_the_value():
         stats.ratio_interval([1.0, 1.0], [1.0, 0.0])
     with pytest.raises(ValueError, match="equal, nonzero length"):
         stats.ratio_interval([1.0], [1.0, 2.0])
+    for level in (0.0, 1.0, -0.5, float("nan")):
+        with pytest.raises(ValueError, match="a confidence level must be in"):
+            stats.mean_interval([1.0], level)  # a single value too
+        with pytest.raises(ValueError, match="a confidence level must be in"):
+            stats.ratio_interval([1.0, 2.0], [1.0, 1.0], level)

@@ -292,6 +292,14 @@ def test_batch_cost_is_chunking_independent():
     assert np.array_equal(serial, chunked)
 
 
+def test_gradient_tuning_takes_its_step_options():
+    # fd_step and initial_step are tune()'s defaults for the gradient method, not fixed values:
+    # passing one used to be "got multiple values for keyword argument".
+    p = small_problem()
+    res = tuning.tune(p, method="gradient", iterations=1, fd_step=1e-2, initial_step=0.1)
+    assert res.method == "gradient" and np.isfinite(res.cost)
+
+
 def test_tuning_improves_itae_on_held_out_seeds():
     p = small_problem()
     res = tuning.tune(p, method="pso", seed=0, swarm=8, iterations=4)

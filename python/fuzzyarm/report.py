@@ -269,7 +269,11 @@ def pareto_table(points: dict) -> list:
         The Markdown table's lines, the last one empty.
     """
     header = ("controller",) + tuple(f"w = {w:g}: ITAE/unit, effort" for w in gains.EFFORT_WEIGHTS)
-    body = [[c] + [f"{fmt(y)}, {fmt(x)}" for _, x, y in pts] for c, pts in points.items()]
+    # Placed by weight, so a weight without runs is a "-" cell, not a shift of the later cells.
+    body = []
+    for c, pts in points.items():
+        by_weight = {w: f"{fmt(y)}, {fmt(x)}" for w, x, y in pts}
+        body.append([c] + [by_weight.get(w, "-") for w in gains.EFFORT_WEIGHTS])
     return _md_table(header, body)
 
 

@@ -299,6 +299,11 @@ def sample_reference(kind: str, t: Any, **params: Any) -> tuple[np.ndarray, np.n
             raise TypeError(f"{key} must be numbers, got {value!r}") from None
         if key in ("t0", "duration"):
             values[key] = _checks.number(value, key)
+    if kind == "sinusoid":  # one number for every joint, as sinusoid() takes them
+        n = _target(values["offset"], "offset").shape[0]
+        for key in ("amplitude", "frequency", "phase"):
+            if key in values:
+                values[key] = _vec(params[key], n, key)
     return funcs[kind](t_arr, **values)
 
 

@@ -138,6 +138,11 @@ class Interval:
         return dataclasses.asdict(self)
 
 
+def _check_level(level: float) -> None:
+    if not (isinstance(level, (int, float)) and 0.0 < level < 1.0):
+        raise ValueError(f"level is {level!r}; a confidence level must be in (0, 1)")
+
+
 def mean_interval(x: Sequence[float], level: float = 0.95) -> Interval:
     """Mean of ``x`` with its two-sided Student-t interval (n - 1 degrees of freedom).
 
@@ -149,7 +154,7 @@ def mean_interval(x: Sequence[float], level: float = 0.95) -> Interval:
     x : array_like
         The sample: a 1-D sequence of at least one number.
     level : float, optional
-        Confidence level, in (0, 1) (not checked for a single value). Default: ``0.95``.
+        Confidence level, in (0, 1). Default: ``0.95``.
 
     Returns
     -------
@@ -159,11 +164,11 @@ def mean_interval(x: Sequence[float], level: float = 0.95) -> Interval:
     Raises
     ------
     ValueError
-        If ``x`` is empty, or (from :func:`t_quantile`, for two values or more) if ``level`` is
-        not in (-1, 1).
+        If ``x`` is empty, or ``level`` is not in (0, 1).
     """
     xs = [float(v) for v in x]
     n = len(xs)
+    _check_level(level)
     if n == 0:
         raise ValueError("mean_interval needs at least one value")
     mean = math.fsum(xs) / n
@@ -197,9 +202,10 @@ def ratio_interval(a: Sequence[float], b: Sequence[float], level: float = 0.95) 
     Raises
     ------
     ValueError
-        If the samples differ in length or are empty, or a value is not positive and finite
-        (the message names the pair).
+        If the samples differ in length or are empty, a value is not positive and finite
+        (the message names the pair), or ``level`` is not in (0, 1).
     """
+    _check_level(level)
     if len(a) != len(b) or not len(a):
         raise ValueError(
             f"ratio_interval needs two samples of equal, nonzero length, got {len(a)} and {len(b)}"

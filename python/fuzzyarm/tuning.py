@@ -1412,15 +1412,15 @@ def tune(
             **options,
         )
     else:
+        # fd_step and initial_step have defaults here; options may override them.
+        gradient_options = {"fd_step": 1e-3, "initial_step": 0.05, **options}
         res = gradient_descent(
             f,
             problem.bounds,
             x0=x_def,
             max_iterations=iterations,
-            fd_step=1e-3,
-            initial_step=0.05,
             callback=callback,
-            **options,
+            **gradient_options,
         )
     if polish and method == "pso":
         g = gradient_descent(
