@@ -176,8 +176,12 @@ def _sinusoid_samples(plant, offset, amplitude, frequency, phase, duration=8.0):
     return estimate.samples_from_result(res)
 
 
-def test_the_fit_approximates_the_pelicans_true_b_plus_c_on_held_out_trajectories():
-    plant = models.pelican()
+# A held-out fast sinusoid: (offset, amplitude, frequency, phase), none of the training ones.
+FAST = ([0.1, 0.1], [1.1, 1.3], [0.45, 0.7], [0.3, 0.8])
+
+
+def _training_samples(plant):
+    """Six fast sinusoids of random offset, amplitude, frequency and phase, concatenated."""
     rng = np.random.default_rng(1)
     runs = [
         _sinusoid_samples(
@@ -189,7 +193,12 @@ def test_the_fit_approximates_the_pelicans_true_b_plus_c_on_held_out_trajectorie
         )
         for _ in range(6)
     ]
-    train = {k: np.concatenate([r[k] for r in runs]) for k in runs[0]}
+    return {k: np.concatenate([r[k] for r in runs]) for k in runs[0]}
+
+
+def test_the_fit_approximates_the_pelicans_true_b_plus_c_on_held_out_trajectories():
+    plant = models.pelican()
+    train = _training_samples(plant)
     # The target is the true B + C (the model is the plant, no friction), up to the log's
     # zero-order-hold differencing.
     truth = plant.dynamics_terms_batch(train["q"], train["qd"], train["qdd"])["coriolis_centrifugal"]
@@ -198,7 +207,7 @@ def test_the_fit_approximates_the_pelicans_true_b_plus_c_on_held_out_trajectorie
     fitted = estimate.fit(plant, train)
     assert fitted.inputs == ["q2", "qd1", "qd2"] and fitted.expansion.num_rules == 7**3
     for held_out in (
-        ([0.1, 0.1], [1.1, 1.3], [0.45, 0.7], [0.3, 0.8]),
+        FAST,
         ([-0.3, 0.4], [0.9, 1.2], [0.7, 0.4], [2.0, 1.0]),
     ):
         test = _sinusoid_samples(plant, *held_out)
@@ -235,23 +244,10 @@ def test_estimator_inputs_and_samples_are_checked():
 
 # ---- the basis term in the controller (eq. 26 with Theta zeta(q, qd)) --------------------------
 
-FAST = ([0.1, 0.1], [1.1, 1.3], [0.45, 0.7], [0.3, 0.8])  # a held-out fast sinusoid
-
 
 def _fitted_pelican():
     plant = models.pelican()
-    rng = np.random.default_rng(1)
-    runs = [
-        _sinusoid_samples(
-            plant,
-            rng.uniform(-0.5, 0.5, 2),
-            rng.uniform(0.8, 1.6, 2),
-            rng.uniform(0.3, 0.9, 2),
-            rng.uniform(0, 6, 2),
-        )
-        for _ in range(6)
-    ]
-    return plant, estimate.fit(plant, {k: np.concatenate([r[k] for r in runs]) for k in runs[0]})
+    return plant, estimate.fit(plant, _training_samples(plant))
 
 
 def test_the_controller_adds_the_fitted_term_to_the_law_without_fuzzy_torque():

@@ -41,6 +41,16 @@ std::vector<BasisAxis> axes_arg(const py::object& axes) {
   return out;
 }
 
+// theta as (num_outputs, num_rules), finite, or ValueError naming the shape or the entry.
+void assign_theta(PyBasis& b, const py::object& value) {
+  const Array t = Array::ensure(value);
+  if (!t || t.ndim() != 2 || t.shape(0) != b.basis.num_outputs() || t.shape(1) != b.basis.num_rules())
+    throw py::value_error("theta must have shape (" + std::to_string(b.basis.num_outputs()) + ", " +
+                          std::to_string(b.basis.num_rules()) + ")" +
+                          (t ? ", got " + shape_of(t) : std::string()));
+  unwrap(b.basis.set_theta(t.data(), static_cast<long>(t.size())));
+}
+
 // X as (n, num_inputs), every value finite, or ValueError naming the first bad entry.
 void check_inputs(const Array& X, int num_inputs) {
   if (X.ndim() != 2 || X.shape(1) != num_inputs)
@@ -103,14 +113,7 @@ C order over the grid). theta has shape (num_outputs, num_rules) and starts at z
              const int n_out = static_cast<int>(integer_arg(num_outputs, "num_outputs", 1));
              b->basis = unwrap(
                  BasisExpansion<double>::make(b->axes.data(), static_cast<int>(b->axes.size()), n_out));
-             if (!theta.is_none()) {
-               const Array t = Array::ensure(theta);
-               if (!t || t.ndim() != 2 || t.shape(0) != n_out || t.shape(1) != b->basis.num_rules())
-                 throw py::value_error("theta must have shape (" + std::to_string(n_out) + ", " +
-                                       std::to_string(b->basis.num_rules()) + ")" +
-                                       (t ? ", got " + shape_of(t) : std::string()));
-               unwrap(b->basis.set_theta(t.data(), static_cast<long>(t.size())));
-             }
+             if (!theta.is_none()) assign_theta(*b, theta);
              return b;
            }),
            py::arg("axes"), py::arg("num_outputs"), py::arg("theta") = py::none(),
@@ -135,15 +138,7 @@ C order over the grid). theta has shape (num_outputs, num_rules) and starts at z
             std::copy(b.basis.theta().begin(), b.basis.theta().end(), t.mutable_data());
             return t;
           },
-          [](PyBasis& b, const py::object& value) {
-            const Array t = Array::ensure(value);
-            if (!t || t.ndim() != 2 || t.shape(0) != b.basis.num_outputs() ||
-                t.shape(1) != b.basis.num_rules())
-              throw py::value_error("theta must have shape (" + std::to_string(b.basis.num_outputs()) + ", " +
-                                    std::to_string(b.basis.num_rules()) + ")" +
-                                    (t ? ", got " + shape_of(t) : std::string()));
-            unwrap(b.basis.set_theta(t.data(), static_cast<long>(t.size())));
-          },
+          &assign_theta,
           "The consequents, (num_outputs, num_rules); a copy. Assigning checks the shape and finiteness.")
       .def(
           "activations_batch",
