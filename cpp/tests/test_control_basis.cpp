@@ -102,6 +102,8 @@ TEST_CASE("basis term: a bad configuration is an error naming it") {
         "basis term: 2 input sources for an expansion of 3 inputs");
   BasisAdaptation<double> law;
   law.bound = 1.0;
+  CHECK(message(BasisTerm<2>::make(expansion(1.5, 0), kSources, 3, law)) == "ok");  // fixed Theta: no bound
+  law.gamma = 1.0;
   CHECK(message(BasisTerm<2>::make(expansion(1.5, 0), kSources, 3, law)) ==
         "basis term: a consequent is 1.5, beyond the bound 1");
   law.bound = 10.0;

@@ -65,8 +65,10 @@ class BasisTerm {
     if (!(std::isfinite(static_cast<double>(adaptation.dead_zone)) && adaptation.dead_zone >= S(0)))
       return Error::make("basis term: dead_zone is ", static_cast<double>(adaptation.dead_zone),
                          "; must be >= 0");
+    // The bound is the adaptation's projection set: a fixed Theta (gamma = 0) is not held to it.
     for (const S v : expansion.theta())
-      if (std::fabs(static_cast<double>(v)) > static_cast<double>(adaptation.bound))
+      if (adaptation.gamma > S(0) &&
+          std::fabs(static_cast<double>(v)) > static_cast<double>(adaptation.bound))
         return Error::make("basis term: a consequent is ", static_cast<double>(v), ", beyond the bound ",
                            static_cast<double>(adaptation.bound));
     t.expansion_ = expansion;
