@@ -230,6 +230,8 @@ def test_estimator_inputs_and_samples_are_checked():
         estimate.samples_from_log(
             [0, 1, 2], np.zeros((3, 2)), np.zeros((3, 2)), [[0, 0], [np.nan, 0], [0, 0]]
         )
+    with pytest.raises(ValueError, match=r"q has shape \(3,\); expected \(n, N\)"):
+        estimate.samples_from_log([0, 1, 2], [0, 0, 0], np.zeros((3, 2)), np.zeros((3, 2)))
     with pytest.raises(ValueError, match="samples lacks"):
         estimate.fit(plant, {"q": np.zeros((3, 2))})
     with pytest.raises(TypeError, match="arm must be a fuzzyarm.models.Arm2 or Arm6"):

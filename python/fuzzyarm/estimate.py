@@ -169,7 +169,9 @@ def samples_from_log(t: Any, q: Any, qd: Any, tau: Any) -> dict[str, np.ndarray]
     if not np.all(dt > 0):
         raise ValueError(f"t must increase strictly; t[{int(np.argmin(dt)) + 1}] does not")
     n = t.size
-    q = _matrix(q, "q", np.shape(q)[-1] if np.ndim(q) == 2 else -1, n)
+    if np.ndim(q) != 2:
+        raise ValueError(f"q has shape {np.shape(q)}; expected (n, N), one row per sample")
+    q = _matrix(q, "q", np.shape(q)[1], n)
     qd = _matrix(qd, "qd", q.shape[1], n)
     tau = _matrix(tau, "tau", q.shape[1], n)
     return {
