@@ -234,7 +234,7 @@ def test_estimator_inputs_and_samples_are_checked():
         estimate.samples_from_log([0, 1, 2], [0, 0, 0], np.zeros((3, 2)), np.zeros((3, 2)))
     with pytest.raises(ValueError, match="samples lacks"):
         estimate.fit(plant, {"q": np.zeros((3, 2))})
-    with pytest.raises(TypeError, match="arm must be a fuzzyarm.models.Arm2 or Arm6"):
+    with pytest.raises(TypeError, match=r"arm must be an arm model \(fuzzyarm.models.Arm2 or Arm6"):
         estimate.default_inputs("pelican")
     s = estimate.samples_from_log(
         [0.0, 0.5, 1.5], [[0, 0], [1, 2], [3, 4]], [[0, 0], [2, 2], [2, 6]], np.ones((3, 2))
@@ -271,6 +271,12 @@ def test_the_controller_adds_the_fitted_term_to_the_law_without_fuzzy_torque():
         control.FuzzyPDGravity(plant, fuzzy_system=fitted.expansion)
     with pytest.raises(ValueError, match="input 'q3' is not q<i> or qd<i>"):
         control.FuzzyPDGravity(plant, fuzzy_system=estimate.BasisTerm(fitted.expansion, ["q3", "qd1", "qd2"]))
+    # The compiled class names its basis arguments too (no pybind11 cast message).
+    compiled = type(with_term)
+    with pytest.raises(TypeError, match="basis_sources must be a sequence, got 5"):
+        compiled(plant, {}, fitted.expansion, 5)
+    with pytest.raises(TypeError, match="basis_adaptation must be a sequence, got 7"):
+        compiled(plant, {}, fitted.expansion, [1, 2, 3], 7)
     with pytest.raises(ValueError, match="basis term: gamma is -1; must be >= 0"):
         control.FuzzyPDGravity(plant, fuzzy_system=fitted.term(gamma=-1.0))
 

@@ -38,6 +38,7 @@ from typing import Any
 
 import numpy as np
 
+from . import _checks
 from . import fuzzy as _fuzzy
 
 __all__ = [
@@ -52,13 +53,6 @@ __all__ = [
 ]
 
 _NAME = re.compile(r"^(q|qd)([1-9][0-9]*)$")
-
-
-def _dof(arm: Any) -> int:
-    dof = getattr(type(arm), "dof", None)
-    if not isinstance(dof, int):
-        raise TypeError(f"arm must be a fuzzyarm.models.Arm2 or Arm6, got {type(arm).__name__}")
-    return dof
 
 
 def _matrix(value: Any, name: str, columns: int, rows: int | None = None) -> np.ndarray:
@@ -86,7 +80,7 @@ def default_inputs(arm: Any) -> list[str]:
         ``q2..q_m`` and ``qd1..qd_m`` with ``m = min(N, 3)``: ``["q2", "qd1", "qd2"]`` for two
         joints, ``["q2", "q3", "qd1", "qd2", "qd3"]`` for six.
     """
-    m = min(_dof(arm), 3)
+    m = min(_checks.dof_of(arm), 3)
     return [f"q{i}" for i in range(2, m + 1)] + [f"qd{i}" for i in range(1, m + 1)]
 
 
@@ -116,13 +110,8 @@ def state_inputs(names: Sequence[str], q: Any, qd: Any) -> np.ndarray:
         raise ValueError(f"q and qd must have one shape (n, N); got {q.shape} and {qd.shape}")
     if isinstance(names, str) or not len(names):
         raise ValueError(f"inputs must be a non-empty list of names such as 'q2', 'qd1'; got {names!r}")
-    columns = []
-    for name in names:
-        m = _NAME.match(str(name))
-        if not m or int(m.group(2)) > q.shape[1]:
-            raise ValueError(f"input {name!r} is not q<i> or qd<i> with i in 1..{q.shape[1]}")
-        columns.append((q if m.group(1) == "q" else qd)[:, int(m.group(2)) - 1])
-    return np.column_stack(columns)
+    state = np.hstack([q, qd])  # column j is q_j+1, N + j is qd_j+1: the sources' numbering
+    return state[:, _sources(names, q.shape[1])]
 
 
 def _sources(names: Sequence[str], dof: int) -> list[int]:
@@ -216,7 +205,7 @@ def targets(model: Any, q: Any, qd: Any, qdd: Any, tau: Any) -> np.ndarray:
     numpy.ndarray
         Shape ``(n, N)``: for a plant equal to the model, B + C + friction of the plant.
     """
-    n_joints = _dof(model)
+    n_joints = _checks.dof_of(model, "model")
     q = _matrix(q, "q", n_joints)
     n = q.shape[0]
     qd, qdd, tau = (_matrix(v, k, n_joints, n) for v, k in ((qd, "qd"), (qdd, "qdd"), (tau, "tau")))
@@ -391,7 +380,7 @@ def fit(
     ValueError
         A bad shape, name, count, range or ridge (named in the message).
     """
-    n_joints = _dof(model)
+    n_joints = _checks.dof_of(model, "model")
     names = list(default_inputs(model) if inputs is None else inputs)
     missing = [k for k in ("q", "qd", "qdd", "tau") if k not in samples]
     if missing:

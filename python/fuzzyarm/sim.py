@@ -292,18 +292,15 @@ def sample_reference(kind: str, t: Any, **params: Any) -> tuple[np.ndarray, np.n
             + f"; it takes {list(required) + list(optional)}"
         )
     values: dict[str, Any] = {}
+    # A sinusoid's amplitude, frequency and phase take one number for every joint, as sinusoid().
+    n = _target(params["offset"], "offset").shape[0] if kind == "sinusoid" else 0
     for key, value in params.items():
-        try:
-            values[key] = np.ascontiguousarray(value, dtype=np.float64)
-        except (TypeError, ValueError):
-            raise TypeError(f"{key} must be numbers, got {value!r}") from None
         if key in ("t0", "duration"):
             values[key] = _checks.number(value, key)
-    if kind == "sinusoid":  # one number for every joint, as sinusoid() takes them
-        n = _target(values["offset"], "offset").shape[0]
-        for key in ("amplitude", "frequency", "phase"):
-            if key in values:
-                values[key] = _vec(params[key], n, key)
+        elif kind == "sinusoid" and key != "offset":
+            values[key] = _vec(value, n, key)
+        else:
+            values[key] = np.ascontiguousarray(_checks.floats(value, key))
     return funcs[kind](t_arr, **values)
 
 

@@ -74,10 +74,9 @@ BasisExpansion<S> as_scalar(const PyBasis& b) {
 }
 
 template <class S>
-py::array_t<double> evaluate_as(const PyBasis& b, const Array& X) {
+py::array_t<double> evaluate_as(const BasisExpansion<S>& e, const Array& X) {
   using A = fuzzyarm::fuzzy::Arith<S>;
-  const int n_in = b.basis.num_inputs(), n_out = b.basis.num_outputs();
-  const BasisExpansion<S> e = as_scalar<S>(b);
+  const int n_in = e.num_inputs(), n_out = e.num_outputs();
   const py::ssize_t n = X.shape(0);
   py::array_t<double> Y({n, static_cast<py::ssize_t>(n_out)});
   double* y = Y.mutable_data();
@@ -172,9 +171,11 @@ C order over the grid). theta has shape (num_outputs, num_rules) and starts at z
           "evaluate_batch",
           [](const PyBasis& b, const Array& X, const std::string& scalar) {
             check_inputs(X, b.basis.num_inputs());
-            if (scalar == "double") return evaluate_as<double>(b, X);
-            if (scalar == "float") return evaluate_as<float>(b, X);
-            if (scalar == "fixed") return evaluate_as<Fixed>(b, X);
+            // A copy in every type, double too: the loop runs without the GIL, and another thread may
+            // assign theta meanwhile.
+            if (scalar == "double") return evaluate_as(as_scalar<double>(b), X);
+            if (scalar == "float") return evaluate_as(as_scalar<float>(b), X);
+            if (scalar == "fixed") return evaluate_as(as_scalar<Fixed>(b), X);
             throw py::value_error("scalar must be 'double', 'float' or 'fixed', got '" + scalar + "'");
           },
           py::arg("X"), py::arg("scalar") = "double",
@@ -228,7 +229,7 @@ C order over the grid). theta has shape (num_outputs, num_rules) and starts at z
             bool ok = !name.empty() && !std::isdigit(static_cast<unsigned char>(name[0]));
             for (const char c : name) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
             if (!ok) throw py::value_error("name must be a C++ identifier, got '" + name + "'");
-            if (scalar == "double") return fuzzyarm::fuzzy::basis_header_source(as_scalar<double>(b), name);
+            if (scalar == "double") return fuzzyarm::fuzzy::basis_header_source(b.basis, name);
             if (scalar == "float") return fuzzyarm::fuzzy::basis_header_source(as_scalar<float>(b), name);
             if (scalar == "fixed") return fuzzyarm::fuzzy::basis_header_source(as_scalar<Fixed>(b), name);
             throw py::value_error("scalar must be 'double', 'float' or 'fixed', got '" + scalar + "'");

@@ -325,12 +325,17 @@ BasisTerm<N> basis_term(const PyBasis& b, const py::object& sources, const py::o
   if (sources.is_none())
     throw py::type_error(
         "a BasisExpansion as fuzzy_system needs its inputs: pass a fuzzyarm.estimate.BasisTerm or BasisFit");
+  const auto sequence_arg = [](const py::object& v, const char* name) {
+    if (!py::isinstance<py::sequence>(v) || py::isinstance<py::str>(v))
+      throw py::type_error(std::string(name) + " must be a sequence, got " + py::repr(v).cast<std::string>());
+    return v.cast<py::sequence>();
+  };
   std::vector<std::int32_t> src;
-  for (const py::handle s : sources.cast<py::sequence>())
+  for (const py::handle s : sequence_arg(sources, "basis_sources"))
     src.push_back(static_cast<std::int32_t>(integer_arg(s, "basis_sources entry", 0)));
   BasisAdaptation<double> law;
   if (!adaptation.is_none()) {
-    const auto t = adaptation.cast<py::sequence>();
+    const auto t = sequence_arg(adaptation, "basis_adaptation");
     if (t.size() != 3) throw py::value_error("basis_adaptation must be (gamma, bound, dead_zone)");
     law.gamma = number_arg(t[0], "gamma");
     law.bound = number_arg(t[1], "bound");

@@ -85,15 +85,10 @@ class BasisTerm {
       const std::int32_t s = source_[static_cast<std::size_t>(k)];
       x[k] = s < N ? q[s] : qd[s - N];
     }
-    act.count = expansion_.activations(x, act.rule, act.zeta);
     const fuzzy::BasisView<S> v = expansion_.view();
+    act.count = fuzzy::basis_activations(v, x, act.rule, act.zeta);
     Vector tau;
-    for (int i = 0; i < N; ++i) {
-      const S* row = v.theta + static_cast<long>(i) * v.n_rules;
-      S acc = S(0);
-      for (int r = 0; r < act.count; ++r) acc += row[act.rule[r]] * act.zeta[r];
-      tau[i] = acc;
-    }
+    fuzzy::basis_weighted_sum(v, act.rule, act.zeta, act.count, tau.data());  // n_out == N (make)
     return tau;
   }
 

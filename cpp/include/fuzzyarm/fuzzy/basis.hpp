@@ -100,19 +100,26 @@ int basis_activations(const BasisView<S>& v, const S* x, std::int32_t* rule, S* 
   return count;
 }
 
-// y = Theta zeta(x) (eq. 27), out holds n_out values. Q16.16 accumulates in Q32.32 and rounds once.
+// y_i = sum over the firing rules of theta_i,r zeta_r (eq. 27) from basis_activations' output;
+// out holds n_out values. Q16.16 accumulates in Q32.32 and rounds once.
 template <class S>
-void basis_evaluate(const BasisView<S>& v, const S* x, S* out) noexcept {
+void basis_weighted_sum(const BasisView<S>& v, const std::int32_t* rule, const S* zeta, int count,
+                        S* out) noexcept {
   using A = Arith<S>;
-  std::int32_t rule[kMaxBasisFiring];
-  S zeta[kMaxBasisFiring];
-  const int count = basis_activations(v, x, rule, zeta);
   for (int i = 0; i < v.n_out; ++i) {
     const S* row = v.theta + static_cast<long>(i) * v.n_rules;
     typename A::Wide acc = typename A::Wide{};
     for (int r = 0; r < count; ++r) acc += A::wide_mul(row[rule[r]], zeta[r]);
     out[i] = A::narrow_product(acc);
   }
+}
+
+// y = Theta zeta(x) (eq. 27), out holds n_out values.
+template <class S>
+void basis_evaluate(const BasisView<S>& v, const S* x, S* out) noexcept {
+  std::int32_t rule[kMaxBasisFiring];
+  S zeta[kMaxBasisFiring];
+  basis_weighted_sum(v, rule, zeta, basis_activations(v, x, rule, zeta), out);
 }
 
 // Whether any input lies outside its grid's range (and so was clamped to it).
