@@ -586,6 +586,8 @@ def _simulate(jobs: Sequence, plant: str) -> list:
             disturbance_sigma=j.disturbance_sigma,
             disturbance_Tn=j.disturbance_Tn,
             seed=j.seed,
+            q0=j.q0,
+            qd0=j.qd0,
         )
         for j in jobs
     ]

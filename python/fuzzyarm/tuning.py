@@ -108,6 +108,7 @@ __all__ = [
     "save_gains",
     "GAINS_FILE",
     "evaluate_spec",
+    "run_cost",
 ]
 
 GAINS_FILE = "gains/fuzzy-pd-gravity-7_w0.json"  # see fuzzyarm.gains
@@ -1138,21 +1139,66 @@ def _jobs_for(problem: TuningProblem, params: dict) -> list:
     return jobs
 
 
-def _job_cost(problem: TuningProblem, case: Case, r, tau_max: np.ndarray) -> float:
-    expected = int(round(problem.duration / problem.Ts))
-    itae = np.asarray(r.itae, dtype=float)
-    rms = np.asarray(r.rms_torque, dtype=float)
-    amp = np.abs(np.asarray(case.q_target, dtype=float))
-    if r.diverged or not (np.all(np.isfinite(itae)) and np.all(np.isfinite(rms))):
-        done = min(1.0, r.samples / expected) if expected > 0 else 0.0
-        return problem.divergence_penalty * (2.0 - done)
+def run_cost(
+    result,
+    scale: np.ndarray,
+    tau_max: np.ndarray,
+    expected_samples: int,
+    effort_weight: float = 0.0,
+    saturation_weight: float = 10.0,
+    divergence_penalty: float = 1e3,
+) -> float:
+    """The cost of one run (module documentation): ITAE per unit of ``scale``, effort,
+    saturation, or the divergence penalty.
+
+    Parameters
+    ----------
+    result : fuzzyarm._core.simulator.SimulationResult2
+        The run (``itae``, ``rms_torque``, ``diverged``, ``samples``, ``saturated_samples``).
+    scale : numpy.ndarray
+        Per joint, what the ITAE is divided by: the step's ``|q_target_j|`` or a motion's
+        amplitude [rad], shape ``(dof,)``; a joint with 0 uses the raw ITAE.
+    tau_max : numpy.ndarray
+        The torque limits [N m], shape ``(dof,)``.
+    expected_samples : int
+        Samples of a run that does not end early (duration / Ts).
+    effort_weight : float, optional
+        Weight of ``sum_j rms_torque_j / tau_max_j``. Default: ``0.0``.
+    saturation_weight : float, optional
+        Weight of the saturated fraction of the samples. Default: ``10.0``.
+    divergence_penalty : float, optional
+        Cost scale of a diverged run. Default: ``1e3``.
+
+    Returns
+    -------
+    float
+        The cost of the run.
+    """
+    itae = np.asarray(result.itae, dtype=float)
+    rms = np.asarray(result.rms_torque, dtype=float)
+    amp = np.abs(np.asarray(scale, dtype=float))
+    if result.diverged or not (np.all(np.isfinite(itae)) and np.all(np.isfinite(rms))):
+        done = min(1.0, result.samples / expected_samples) if expected_samples > 0 else 0.0
+        return divergence_penalty * (2.0 - done)
     w = np.where(amp > 0, 1.0 / np.where(amp > 0, amp, 1.0), 1.0)
     cost = math.fsum((w * itae).tolist())
-    if problem.effort_weight:
-        cost += problem.effort_weight * math.fsum((rms / tau_max).tolist())
-    if problem.saturation_weight:
-        cost += problem.saturation_weight * r.saturated_samples / max(1, r.samples)
+    if effort_weight:
+        cost += effort_weight * math.fsum((rms / tau_max).tolist())
+    if saturation_weight:
+        cost += saturation_weight * result.saturated_samples / max(1, result.samples)
     return cost
+
+
+def _job_cost(problem: TuningProblem, case: Case, r, tau_max: np.ndarray) -> float:
+    return run_cost(
+        r,
+        np.asarray(case.q_target, dtype=float),
+        tau_max,
+        int(round(problem.duration / problem.Ts)),
+        problem.effort_weight,
+        problem.saturation_weight,
+        problem.divergence_penalty,
+    )
 
 
 def _costs_of(problem: TuningProblem, params_list: list, threads: int) -> list:
