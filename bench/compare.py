@@ -494,6 +494,19 @@ def tuning_peer(quick: bool) -> dict:
         return {"gap": f"bench/compare_tuning.py run() failed: {type(exc).__name__}: {exc}"}
 
 
+def estimator_fit_seconds(quick: bool) -> float:
+    """Median wall time of fuzzyarm.estimate.fit on 10^5 samples (7 sets on 3 inputs, 343 rules)."""
+    from fuzzyarm import estimate, models
+
+    arm = models.pelican()
+    rng = np.random.default_rng(3)
+    n = 100_000
+    q, qd, qdd = rng.uniform(-1.5, 1.5, (n, 2)), rng.uniform(-6, 6, (n, 2)), rng.uniform(-30, 30, (n, 2))
+    tau = sum(arm.dynamics_terms_batch(q, qd, qdd).values())  # the inverse dynamics, term by term
+    samples = {"q": q, "qd": qd, "qdd": qdd, "tau": tau}
+    return median_time(lambda: estimate.fit(arm, samples), 3 if quick else 7)
+
+
 # ----------------------------------------------------------------------------------------------
 # report
 def cpp_value(cpp: dict, name: str, key: str = "cpu_ns"):
@@ -501,7 +514,9 @@ def cpp_value(cpp: dict, name: str, key: str = "cpu_ns"):
     return None if b is None else b[key]
 
 
-def targets(cpp: dict, fl_lines: list[str], pin_lines: list[str]) -> list[tuple[str, str, str]]:
+def targets(
+    cpp: dict, fl_lines: list[str], pin_lines: list[str], fit_s: float | None = None
+) -> list[tuple[str, str, str]]:
     rows = []
 
     def ratio_from(lines, pattern):
@@ -539,6 +554,25 @@ def targets(cpp: dict, fl_lines: list[str], pin_lines: list[str]) -> list[tuple[
                 (f"fastest mode {best7[1]} {fmt_ns(best7[0])}; " if best7 else "")
                 + f"default (double, COA, matlab N = 101) {fmt_ns(t7)}",
                 verdict,
+            )
+        )
+    tb = cpp_value(cpp, "basis/3x5/double")
+    if tb is not None:
+        rows.append(
+            (
+                "fuzzy basis zeta, 3 inputs x 5 sets (125 rules), double < 100 ns",
+                f"{fmt_ns(tb)} (float {fmt_ns(cpp_value(cpp, 'basis/3x5/float') or float('nan'))}, "
+                f"Q16.16 {fmt_ns(cpp_value(cpp, 'basis/3x5/fixed') or float('nan'))}; the 7-rule Mamdani default "
+                f"{fmt_ns(t7) if t7 is not None else '?'} in the same run)",
+                "met" if tb < 100 else f"missed ({tb / 100:.1f}x over)",
+            )
+        )
+    if fit_s is not None:
+        rows.append(
+            (
+                "fitting Theta from 10^5 samples (estimate.fit, 343 rules) < 1 s",
+                f"{fit_s:.3f} s (wall, median)",
+                "met" if fit_s < 1.0 else f"missed ({fit_s:.2f} s)",
             )
         )
     for n, arm, lim in ((2, "pelican", 1000.0), (6, "puma560", 3000.0)):
@@ -600,7 +634,15 @@ def targets(cpp: dict, fl_lines: list[str], pin_lines: list[str]) -> list[tuple[
 
 
 def write_report(
-    path: Path, info: dict, cpp: dict, fl: dict, pin: dict, pyrows: list[dict], loop: list[dict], tune: dict
+    path: Path,
+    info: dict,
+    cpp: dict,
+    fl: dict,
+    pin: dict,
+    pyrows: list[dict],
+    loop: list[dict],
+    tune: dict,
+    fit_s: float | None = None,
 ) -> str:
     L = [
         "# fuzzyarm benchmark results",
@@ -619,7 +661,9 @@ def write_report(
         "",
     ]
     L += ["## Targets", "", "| target | measured | verdict |", "|---|---|---|"]
-    L += [f"| {a} | {b} | {c} |" for a, b, c in targets(cpp, fl.get("lines", []), pin.get("lines", []))]
+    L += [
+        f"| {a} | {b} | {c} |" for a, b, c in targets(cpp, fl.get("lines", []), pin.get("lines", []), fit_s)
+    ]
     L += ["", "## C++ peers", ""]
     for name, peer in (
         ("fuzzylite 6 (fuzzyarm-bench-fuzzylite)", fl),
@@ -710,8 +754,10 @@ def main(argv=None) -> int:
     loop = closed_loop_peer(a.quick)
     print("tuning vs pyswarms ...", flush=True)
     tune = tuning_peer(a.quick)
+    print("estimator fit ...", flush=True)
+    fit_s = estimator_fit_seconds(a.quick)
     info["load"] = " ".join(f"{x:.2f}" for x in os.getloadavg())
-    print(write_report(a.out, info, cpp, fl, pin, pyrows, loop, tune))
+    print(write_report(a.out, info, cpp, fl, pin, pyrows, loop, tune, fit_s))
     print(f"wrote {a.out}")
     return 0
 

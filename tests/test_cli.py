@@ -101,7 +101,13 @@ def test_choices_are_the_enumerations_of_the_library():
     assert option(("tune",), "--controller").choices == tuple(control.CONTROLLERS)
     assert option(("tune",), "--rule-base").choices == control.RULE_BASES
     assert option(("reproduce",), "--plant").choices == reproduce.PLANTS
-    assert set(option(("tune-all",), "--only").choices) == {*gains.TUNED, *gains.ABLATION_RETUNED}
+    from fuzzyarm import tracking
+
+    assert set(option(("tune-all",), "--only").choices) == {
+        *gains.TUNED,
+        *gains.ABLATION_RETUNED,
+        *tracking.CONTROLLERS,
+    }
     scenarios = option(("tune",), "--scenario").choices
     assert {*sim.SCENARIOS, "disturbed"} <= set(scenarios)
     for name in scenarios:  # each one the tuner takes
@@ -381,7 +387,7 @@ def test_reproduce_counts_its_runs_and_keeps_its_messages(monkeypatch, capsys, t
         for done in (512, 1024, 1500):
             progress(f"{done}/1500 runs")
         progress("plotting")
-        return {"claims": [], "files": [], "rows": [], "seconds": 0.0}
+        return {"claims": [], "files": [], "rows": [], "tracking_rows": [], "seconds": 0.0}
 
     monkeypatch.setattr(reproduce, "run", fake_run)
     code, _, err = run(capsys, ["reproduce", "--out", tmp_path / "results"])

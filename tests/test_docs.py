@@ -34,6 +34,7 @@ MODULES = (
     "gains",
     "reproduce",
     "experiment",
+    "tracking",
     "claims",
     "stats",
     "report",

@@ -19,6 +19,8 @@ FILES = (
     "results.csv",
     "results.md",
     "claims.md",
+    "tracking.csv",
+    "tracking.md",
     "fig2_tracking.png",
     "fig3_disturbance.png",
     "torques.png",
@@ -90,7 +92,7 @@ def second_run(tmp_path_factory):
 def test_two_runs_give_identical_tables(fresh_run, second_run):
     out, _ = fresh_run
     again, result = second_run
-    for name in ("runs.csv", "results.csv", "results.md", "claims.md"):
+    for name in ("runs.csv", "results.csv", "results.md", "tracking.csv", "tracking.md", "claims.md"):
         assert (out / name).read_bytes() == (again / name).read_bytes(), name
     assert result["seconds"] > 0
 
@@ -310,3 +312,18 @@ def test_an_unwritable_out_fails_before_any_work(tmp_path):
     )
     assert proc.returncode == 2
     assert "simulating" not in proc.stderr and proc.stderr.count("\n") == 1, proc.stderr
+
+
+def test_readme_quotes_the_tracking_tables_of_a_fresh_run(second_run):
+    from fuzzyarm import tracking
+
+    again, result = second_run
+    excerpt = tracking.readme_excerpt(result["tracking_rows"])
+    readme = (ROOT / "README.md").read_text()
+    m = re.search(r"<!-- tracking:begin -->\n(.*?)<!-- tracking:end -->", readme, re.S)
+    assert m, "README has no tracking block"
+    assert m.group(1) == excerpt, (
+        "README's tracking tables differ from a fresh run: copy them from tracking.md"
+    )
+    assert excerpt in (again / "tracking.md").read_text()
+    assert (ROOT / "docs" / "results" / "tracking.md").read_text() == (again / "tracking.md").read_text()

@@ -12,7 +12,11 @@ plus ablations of the proposed controller. Four groups of runs, all in one C++ b
 * ``readings``: the readings of "40 %" (amplitude sigma = 0.4 U or Simulink noise power
   0.4 U^2, at the torque or at the reference, noise sample time Tn = 1, 10, 100 ms) on the
   small step, for the tuned controllers;
-* ``pareto``: each controller tuned under each effort weight, on the held-out cases.
+* ``pareto``: each controller tuned under each effort weight, on the held-out cases;
+* ``tracking``: fast sinusoids and quintic moves where B + C is a real share of the torque,
+  with PD + gravity, computed torque, the proposed controller and the learned fuzzy
+  basis-function term (offline and online) tuned alike on tracking motions
+  (:mod:`fuzzyarm.tracking`); ``tracking.csv`` and ``tracking.md``, its claims in ``claims.md``.
 
 Every disturbed case runs over ``seeds`` noise draws (20), the same draw for every
 controller, so comparisons are paired; intervals are 95 % Student-t intervals over seeds
@@ -28,7 +32,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Callable
 
-from . import experiment, outputs, report
+from . import experiment, outputs, report, tracking
 from .claims import claims
 from .experiment import (
     DURATION,
@@ -58,7 +62,8 @@ def run(
     """Runs the whole experiment and writes its files into ``out_dir``.
 
     The files: ``runs.csv`` (one row per run), ``results.csv`` and ``results.md`` (one row per
-    condition), ``claims.md``, the figures (with ``plots``) and, last, ``manifest.json``; an old
+    condition), ``tracking.csv`` and ``tracking.md`` (the ``tracking`` group), ``claims.md``,
+    the figures (with ``plots``) and, last, ``manifest.json``; an old
     manifest is removed first, so an interrupted run leaves a folder without one.
 
     Parameters
@@ -71,7 +76,7 @@ def run(
         gains.
     plant : str, optional
         The plant's integrator: ``"ours"`` (the C++ RK4; every group of runs) or ``"mujoco"``
-        (MuJoCo stepped from Python; the ``paper`` and ``held-out`` groups only). Default:
+        (MuJoCo stepped from Python; the ``paper``, ``held-out`` and ``tracking`` groups only). Default:
         ``"ours"``.
     plots : bool, optional
         Write the figures too. Default: ``True``.
@@ -88,7 +93,9 @@ def run(
     -------
     dict
         ``"rows"`` (list of dict, one per run), ``"summary"`` (list of dict, one per condition),
-        ``"diagnostics"`` (list of dict, the fuzzy-term diagnostics), ``"claims"`` (list of dict,
+        ``"tracking_rows"`` (list of dict, one per run of the ``tracking`` group,
+        :func:`fuzzyarm.tracking.run_row`), ``"diagnostics"`` (list of dict, the fuzzy-term
+        diagnostics), ``"claims"`` (list of dict,
         as :func:`fuzzyarm.claims.claims` returns), ``"files"`` (list of pathlib.Path, the files
         written, the manifest last), ``"seconds"`` (float, the run's wall time [s]) and
         ``"cases"`` (list of :class:`fuzzyarm.experiment.Case`, the runs).
@@ -107,6 +114,7 @@ def run(
         raise ValueError(f"seeds must be an integer >= 2 (intervals need two draws), got {seeds}")
     t0 = time.perf_counter()
     table = load_gains(gains_sources)
+    tracking_table = tracking.default_table() if defaults else tracking.load_table(gains_sources)
     out = Path(out_dir)
     # The folder is checked before any simulation; an old manifest goes first, so a run
     # interrupted from here on leaves a folder without one (fuzzyarm.outputs.verify_manifest).
@@ -119,7 +127,10 @@ def run(
     )
     rows, diags, kept = simulate_cases(cases, table, defaults, plant, progress=progress)
     summary = summarize(rows)
-    items = claims(rows, diags, table)
+    tracking_rows = tracking.simulate_cases(
+        tracking.build_cases(int(seeds)), tracking_table, plant, progress=progress
+    )
+    items = claims(rows, diags, table) + tracking.claims(tracking_rows)
     header = (
         "# fuzzyarm reproduce: results\n\n"
         f"Pelican arm, steps from home, {DURATION:g} s at 1 kHz (RK4, 10 substeps), plant: {plant}; "
@@ -133,6 +144,10 @@ def run(
         outputs.write_atomic(out / "results.csv", report.csv_text(summary, report.SUMMARY_COLUMNS)),
         outputs.write_atomic(
             out / "results.md", report.results_markdown(summary, rows, diags, table, header)
+        ),
+        outputs.write_atomic(out / "tracking.csv", report.csv_text(tracking_rows, tracking.ROW_COLUMNS)),
+        outputs.write_atomic(
+            out / "tracking.md", tracking.markdown(tracking_rows, tracking_table, plant, seeds)
         ),
     ]
     if items:
@@ -164,6 +179,7 @@ def run(
     progress(f"done in {elapsed:.1f} s")
     return {
         "rows": rows,
+        "tracking_rows": tracking_rows,
         "summary": summary,
         "diagnostics": diags,
         "claims": items,

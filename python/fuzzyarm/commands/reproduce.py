@@ -60,7 +60,7 @@ def run(args: argparse.Namespace) -> int:
     for it in result["claims"]:
         print(f"- {it['claim']} Verdict: {it['verdict']}.")
     print(f"wrote {', '.join(str(f) for f in result['files'])}")
-    print(f"{len(result['rows'])} runs in {result['seconds']:.1f} s")
+    print(f"{len(result['rows']) + len(result['tracking_rows'])} runs in {result['seconds']:.1f} s")
     return 0
 
 

@@ -1,0 +1,1139 @@
+"""Fast tracking: the experiment where B + C matters (the ``tracking`` group of ``reproduce``).
+
+The paper's steps barely excite the Coriolis/centrifugal torques B + C (under 0.006 N m), so
+they cannot tell whether a fuzzy term that estimates B + C (eqs. 27-29) is worth having. This
+group asks it on fast sinusoids and quintic point-to-point moves of the Pelican, where B + C is
+a real share of the torque (``bc_share`` in ``tracking.md``: about 10-45 % of the RMS torque of
+joint 2 and up to 20 % of joint 1 under computed torque).
+
+What is compared, every controller tuned alike on the same tracking cases (:func:`tune_all`:
+same cost, cases, budget and bounds as the step tuning of :mod:`fuzzyarm.gains`):
+
+* ``PD+G`` and ``CTC`` (computed torque, which has the whole model and so the exact B + C);
+* ``Fuzzy MPD+G (7)``: the proposed law (eq. 26) with its Mamdani term theta F(.);
+* ``Fuzzy MPD+G (7), theta = 0``: the same law with no fuzzy term (what any term must beat);
+* ``Basis MPD+G, offline``: eq. 26 with the fuzzy basis-function term Theta zeta(q2, qd1, qd2)
+  (:mod:`fuzzyarm.estimate`) fitted from a log of the plant itself: the tuned step gains of
+  PD+G (:mod:`fuzzyarm.gains`, a controller without any B + C model) drive the plant along the
+  training motions, and Theta is fitted to ``tau - M^(q) qdd - G^(q)`` (B + C, friction and
+  whatever of the plant's mismatch the inputs can explain);
+* ``Basis MPD+G, online``: the same grid with Theta = 0 at the start, adapted online
+  (``theta_i,r += Ts gamma zeta_r s_i``, projected onto ``|theta| <= ONLINE_BOUND``); gamma is
+  tuned with the rest.
+
+The tuner sees :data:`TRAIN_MOTIONS` on the certain plant, the uncertain plant and the certain
+plant under the 40 % torque disturbance (seeds 1, 2), 2 s each, as the step tuning does. The
+experiment runs :data:`HELD_OUT_MOTIONS` (motions neither the tuner nor the fit saw) for 3 s on
+the certain and the uncertain plant and with 3 kg at the tip (a plant the tuner never saw),
+undisturbed and under the torque disturbance over the seeds of ``reproduce``. Each plant's
+basis term is fitted from that plant's own log (on MuJoCo: from MuJoCo's log).
+
+Choices where the issue is silent: sinusoids start on the trajectory (q, qd = q_d(0),
+qd_d(0)) so the error measures tracking, not a start-up transient; a quintic starts at rest.
+The torque disturbance's sigma is 40 % of the RMS of G(q_d(t)) along the motion (the step
+experiment's ``|G(q_target)|`` has no single target here). The ITAE of joint j is divided by
+the motion's amplitude on that joint (:meth:`Motion.scale`).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import json
+import math
+import os
+import shlex
+import time
+from collections.abc import Sequence
+from importlib import resources
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+
+from . import control, estimate, gains, sim, stats, tuning
+from .experiment import Case, mean_of_runs, paired_ratio, select_rows
+from .report import fmt, fmt_interval
+from .spec import ControllerSpec
+
+__all__ = [
+    "Motion",
+    "TRAIN_MOTIONS",
+    "HELD_OUT_MOTIONS",
+    "CONTROLLERS",
+    "GRID",
+    "ONLINE_BOUND",
+    "fit_for",
+    "build_controller",
+    "tuning_cost",
+    "tune",
+    "tune_all",
+    "load_table",
+    "build_cases",
+    "simulate_cases",
+    "claims",
+    "readme_excerpt",
+    "markdown",
+    "default_table",
+    "free_params",
+    "file_name",
+    "run_row",
+    "EXCITATION_MOTIONS",
+    "summary_table",
+    "PLANTS",
+    "INPUTS",
+    "SETS",
+    "FIT_DURATION",
+    "TUNE_DURATION",
+    "DURATION",
+    "TUNE_PLANTS",
+    "TUNE_SEEDS",
+    "ADAPTATION_GAIN",
+    "DEFAULT_ADAPTATION_GAIN",
+]
+
+
+@dataclasses.dataclass(frozen=True)
+class Motion:
+    """A reference motion of the Pelican: a sinusoid per joint or a quintic point-to-point move.
+
+    Parameters
+    ----------
+    kind : str
+        ``"sinusoid"`` or ``"quintic"``.
+    params : tuple of tuple
+        The keywords of :func:`fuzzyarm.sim.sample_reference` for the kind, as ``(name, value)``
+        pairs (``offset, amplitude, frequency, phase`` or ``q0, q_f, duration``).
+    """
+
+    kind: str
+    params: tuple
+
+    @property
+    def keywords(self) -> dict:
+        """The parameters as the keywords of :func:`fuzzyarm.sim.sample_reference`."""
+        return dict(self.params)
+
+    def reference(self):
+        """The reference object the simulator follows.
+
+        Returns
+        -------
+        ``fuzzyarm._core.simulator.Reference2``
+            From :func:`fuzzyarm.sim.sinusoid` or :func:`fuzzyarm.sim.quintic`.
+        """
+        p = self.keywords
+        if self.kind == "sinusoid":
+            return sim.sinusoid(p["offset"], p["amplitude"], p["frequency"], p["phase"])
+        return sim.quintic(p["q0"], p["q_f"], p["duration"])
+
+    def sample(self, t: Any) -> tuple:
+        """``(q_d, qd_d, qdd_d)`` at the times ``t`` [s], each of shape ``(len(t), 2)``.
+
+        Parameters
+        ----------
+        t : array_like
+            Sample times [s].
+
+        Returns
+        -------
+        tuple of numpy.ndarray
+            Positions [rad], velocities [rad/s] and accelerations [rad/s^2].
+        """
+        return sim.sample_reference(self.kind, t, **self.keywords)
+
+    def initial_state(self) -> tuple:
+        """``(q0, qd0)``: the arm starts on the reference (a quintic: at rest at its start).
+
+        Returns
+        -------
+        tuple of numpy.ndarray
+            Joint positions [rad] and velocities [rad/s] at t = 0.
+        """
+        q, qd, _ = self.sample([0.0])
+        return q[0], qd[0]
+
+    def scale(self) -> np.ndarray:
+        """Per joint, the amplitude the ITAE is divided by [rad]: a sinusoid's amplitude, a
+        quintic's ``|q_f - q0|``.
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape ``(2,)``.
+        """
+        p = self.keywords
+        if self.kind == "sinusoid":
+            return np.abs(np.asarray(p["amplitude"], dtype=float))
+        return np.abs(np.asarray(p["q_f"], dtype=float) - np.asarray(p["q0"], dtype=float))
+
+    def disturbance_sigma(self, plant, duration: float, fraction: float = 0.40) -> np.ndarray:
+        """sigma of the torque disturbance: ``fraction`` of the RMS of the plant's G(q_d(t)).
+
+        Parameters
+        ----------
+        plant : fuzzyarm.models.Arm2
+            The simulated arm.
+        duration : float
+            The run's duration [s] (the RMS is over it, at 1 ms).
+        fraction : float, optional
+            The paper's share. Default: ``0.40``.
+
+        Returns
+        -------
+        numpy.ndarray
+            sigma per joint [N m], shape ``(2,)``.
+        """
+        q, qd, qdd = self.sample(np.arange(0.0, duration, 1e-3))
+        g = plant.dynamics_terms_batch(q, np.zeros_like(qd), np.zeros_like(qdd))["gravity"]
+        return fraction * np.sqrt(np.mean(g * g, axis=0))
+
+
+def _sine(offset, amplitude, frequency, phase) -> Motion:
+    return Motion(
+        "sinusoid", (("offset", offset), ("amplitude", amplitude), ("frequency", frequency), ("phase", phase))
+    )
+
+
+def _quintic(q_f, duration) -> Motion:
+    return Motion("quintic", (("q0", (0.0, 0.0)), ("q_f", q_f), ("duration", duration)))
+
+
+# What the tuner and the offline fit see.
+TRAIN_MOTIONS = {
+    "sine a": _sine((0.0, 0.0), (1.0, 1.4), (1.0, 1.2), (0.0, 0.0)),
+    "sine b": _sine((0.3, -0.3), (0.8, 1.2), (0.8, 1.4), (1.0, 2.0)),
+    "quintic a": _quintic((1.5, 2.0), 0.5),
+}
+# What neither saw: the experiment's motions.
+HELD_OUT_MOTIONS = {
+    "sine h1": _sine((-0.2, 0.2), (1.2, 1.3), (0.9, 1.1), (0.5, 1.5)),
+    "sine h2": _sine((0.1, 0.4), (0.9, 1.5), (1.2, 0.8), (2.5, 0.3)),
+    "quintic h": _quintic((-1.4, 2.2), 0.55),
+    "sine h3": _sine((0.2, -0.2), (1.1, 1.2), (1.1, 1.0), (1.2, 2.8)),
+    "sine h4": _sine((-0.1, 0.0), (0.7, 1.4), (1.3, 1.2), (0.0, 1.0)),
+    "quintic h2": _quintic((1.2, -1.9), 0.5),
+}
+# The offline fit's log: the training motions and six more sinusoids drawn once (seed 12), so
+# that Theta sees more of its grid than three motions cover. None of the held-out motions.
+_rng = np.random.default_rng(12)
+EXCITATION_MOTIONS = {
+    f"excitation {k + 1}": _sine(
+        tuple(np.round(_rng.uniform(-0.5, 0.5, 2), 3)),
+        tuple(np.round(_rng.uniform(0.6, 1.4, 2), 3)),
+        tuple(np.round(_rng.uniform(0.5, 1.3, 2), 3)),
+        tuple(np.round(_rng.uniform(0.0, 2 * math.pi, 2), 3)),
+    )
+    for k in range(6)
+}
+del _rng
+TUNE_DURATION = 2.0  # [s], as the step tuning
+DURATION = 3.0  # [s], as the step experiment
+FIT_DURATION = 4.0  # [s] of log per training motion
+TUNE_PLANTS = ("certain", "uncertain", "disturbed")  # "disturbed": certain + 40 % torque noise
+TUNE_SEEDS = (1, 2)
+PLANTS = ("certain", "uncertain", "payload 3 kg")
+# The basis term's inputs and grid: 7 triangular sets on each, spanning every motion above.
+INPUTS = ("q2", "qd1", "qd2")
+GRID = ((-2.5, 2.5), (-10.0, 10.0), (-12.0, 12.0))
+SETS = 7
+ONLINE_BOUND = 5.0  # [N m]: |theta| of the online law (a third of joint 2's torque limit)
+DEFAULT_ADAPTATION_GAIN = 20.0  # the online law's gain on the documented defaults (untuned)
+
+PROPOSED = "Fuzzy MPD+G (7)"
+NO_TERM = "Fuzzy MPD+G (7), theta = 0"
+OFFLINE = "Basis MPD+G, offline"
+ONLINE = "Basis MPD+G, online"
+# label -> (controller, fixed parameters, basis term: None, "offline" or "online")
+CONTROLLERS: dict[str, tuple[str, dict[str, Any], str | None]] = {
+    "PD+G": ("pd-gravity", {}, None),
+    "CTC": ("computed-torque", {}, None),
+    PROPOSED: ("fuzzy-pd-gravity", {"rule_base": "7"}, None),
+    NO_TERM: ("fuzzy-pd-gravity", {"rule_base": "7", "theta": 0}, None),
+    OFFLINE: ("fuzzy-pd-gravity", {"rule_base": "7"}, "offline"),
+    ONLINE: ("fuzzy-pd-gravity", {"rule_base": "7"}, "online"),
+}
+_KEYS = {
+    "PD+G": "pd-gravity",
+    "CTC": "computed-torque",
+    PROPOSED: "fuzzy-pd-gravity-7",
+    NO_TERM: "fuzzy-pd-gravity-7-theta0",
+    OFFLINE: "basis-offline",
+    ONLINE: "basis-online",
+}
+DATA_DIR = "gains/tracking"  # inside the package's data folder
+ADAPTATION_GAIN = tuning.Param("adaptation_gain", 0.1, 1e4, log=True)
+
+
+def _plant_pair(plant: str):
+    """(controller model, plant) of a plant label; ``disturbed`` is the certain plant."""
+    from .experiment import plants
+
+    return plants()["certain" if plant == "disturbed" else plant]
+
+
+# --------------------------------------------------------------------------- the basis term
+
+
+@functools.cache
+def fit_for(plant: str, integrator: str = "ours") -> estimate.BasisFit:
+    """The offline basis term of a plant: Theta fitted from the plant's own log.
+
+    The tuned step gains of PD + gravity (``fuzzyarm.gains``, effort weight 0) drive the plant
+    along each of :data:`TRAIN_MOTIONS` and :data:`EXCITATION_MOTIONS` for :data:`FIT_DURATION` s,
+    undisturbed; the logs are
+    differenced (:func:`fuzzyarm.estimate.samples_from_result`) and Theta is fitted on
+    :data:`INPUTS` over :data:`GRID` with :data:`SETS` sets per input
+    (:func:`fuzzyarm.estimate.fit`, against the controller's model M^, G^). Cached.
+
+    Parameters
+    ----------
+    plant : str
+        ``"certain"``, ``"uncertain"``, ``"payload 3 kg"`` (or ``"disturbed"``: the certain
+        plant's fit).
+    integrator : str, optional
+        ``"ours"`` (the C++ simulator) or ``"mujoco"`` (MuJoCo's log). Default: ``"ours"``.
+
+    Returns
+    -------
+    fuzzyarm.estimate.BasisFit
+        The fitted term.
+    """
+    model, arm = _plant_pair(plant)
+    collector = gains.load_spec("PD+G").build(model)
+    jobs = []
+    for motion in (*TRAIN_MOTIONS.values(), *EXCITATION_MOTIONS.values()):
+        q0, qd0 = motion.initial_state()
+        jobs.append(sim.Job(arm, collector, motion.reference(), FIT_DURATION, q0=q0, qd0=qd0))
+    from .experiment import _simulate
+
+    results = _simulate(jobs, integrator)
+    logs = [estimate.samples_from_result(r) for r in results]
+    samples = {k: np.concatenate([s[k] for s in logs]) for k in logs[0]}
+    return estimate.fit(model, samples, inputs=list(INPUTS), terms=SETS, ranges=list(GRID))
+
+
+def _term(mode: str, plant: str, integrator: str, adaptation_gain: float) -> estimate.BasisTerm:
+    if mode == "offline":
+        return fit_for(plant, integrator).term()
+    from .fuzzy import BasisExpansion
+
+    # the same grid with Theta = 0: the online law starts knowing nothing of B + C
+    expansion = BasisExpansion([(lo, hi, SETS) for lo, hi in GRID], 2)
+    return estimate.BasisTerm(expansion, list(INPUTS), gamma=adaptation_gain, bound=ONLINE_BOUND)
+
+
+def build_controller(label: str, doc: dict, plant: str, integrator: str = "ours"):
+    """The controller of a tracking label for one plant, from its gains document.
+
+    Parameters
+    ----------
+    label : str
+        A key of :data:`CONTROLLERS`.
+    doc : dict
+        Its gains (``{"controller", "params", "basis"...}``, as :func:`load_table` returns).
+    plant : str
+        The plant label (the basis term is that plant's, :func:`fit_for`).
+    integrator : str, optional
+        ``"ours"`` or ``"mujoco"``: whose log the basis term is fitted from. Default: ``"ours"``.
+
+    Returns
+    -------
+    fuzzyarm.control.Controller
+        The controller on the plant's controller model.
+    """
+    name, _, mode = CONTROLLERS[label]
+    model, _ = _plant_pair(plant)
+    spec = ControllerSpec(name, doc["params"])
+    if mode is None:
+        return spec.build(model)
+    gain = float(doc.get("basis", {}).get("adaptation_gain", 0.0))
+    return spec.build(model, fuzzy_system=_term(mode, plant, integrator, gain))
+
+
+# --------------------------------------------------------------------------- tuning alike
+
+
+def free_params(label: str) -> list:
+    """The free set of a label: the step tuning's (:func:`fuzzyarm.tuning.default_free_params`)
+    less what has no effect, plus the online law's gain.
+
+    With a basis term, theta and S_scale (the Mamdani term's scales) have no effect and are not
+    free; lambda only enters the online law's ``s = de_f + lambda e``, so it is free for the
+    online term only, which also frees its gain gamma (:data:`ADAPTATION_GAIN`, log scale).
+
+    Parameters
+    ----------
+    label : str
+        A key of :data:`CONTROLLERS`.
+
+    Returns
+    -------
+    list of fuzzyarm.tuning.Param
+        The free parameters; an ``adaptation_gain`` is last when there is one.
+    """
+    name, fixed, mode = CONTROLLERS[label]
+    free = tuning.default_free_params(name, fixed.get("rule_base", "7"), fixed)
+    if mode is not None:
+        drop = {"theta", "S_scale"} | ({"lambda"} if mode == "offline" else set())
+        free = [p for p in free if p.name not in drop]
+    if mode == "online":
+        free.append(ADAPTATION_GAIN)
+    return free
+
+
+def _decode(label: str, free: Sequence[tuning.Param], x: np.ndarray) -> dict:
+    """(params, basis) of a search point: the controller's defaults with the free values set."""
+    name, fixed, mode = CONTROLLERS[label]
+    params = control.default_params(name, _plant_pair("certain")[0], validate=False, **fixed)
+    basis: dict = {}
+    for p, xi in zip(free, x):
+        v = p.from_search(float(xi))
+        if p is ADAPTATION_GAIN:
+            basis["adaptation_gain"] = v
+        elif p.joint is None:
+            params[p.name] = [v] * len(params[p.name]) if isinstance(params[p.name], list) else v
+        else:
+            params[p.name] = list(params[p.name])
+            params[p.name][p.joint] = v
+    if mode == "online":
+        basis.setdefault("adaptation_gain", DEFAULT_ADAPTATION_GAIN)
+    return {"controller": name, "params": params, **({"basis": {"mode": mode, **basis}} if mode else {})}
+
+
+def default_table() -> dict:
+    """{label: gains document} on the documented defaults (``reproduce --default-gains``): the
+    controllers' default parameters, the online law's gain :data:`DEFAULT_ADAPTATION_GAIN`.
+
+    Returns
+    -------
+    dict
+        Every label of :data:`CONTROLLERS` to its untuned document.
+    """
+    return {label: _decode(label, [], np.zeros(0)) for label in CONTROLLERS}
+
+
+def _tuning_cases() -> list:
+    """(motion name, plant label, seeds) of the tuning cases, motion by motion."""
+    return [
+        (m, p, TUNE_SEEDS if p == "disturbed" else TUNE_SEEDS[:1]) for m in TRAIN_MOTIONS for p in TUNE_PLANTS
+    ]
+
+
+def tuning_cost(label: str, docs: Sequence[dict], threads: int = 0) -> list:
+    """The tuning cost of each gains document of a label on the tracking tuning cases.
+
+    The step tuning's cost (:func:`fuzzyarm.tuning.run_cost`: ITAE per unit amplitude
+    + 10 x saturated fraction, effort weight 0), averaged over each case's seeds, then over the
+    cases (:data:`TRAIN_MOTIONS` x :data:`TUNE_PLANTS`, :data:`TUNE_DURATION` s); one
+    :func:`fuzzyarm.sim.simulate_batch` for all.
+
+    Parameters
+    ----------
+    label : str
+        A key of :data:`CONTROLLERS`.
+    docs : collections.abc.Sequence of dict
+        Gains documents (``{"controller", "params", "basis"...}``).
+    threads : int, optional
+        Simulator threads (0: all cores). Default: ``0``.
+
+    Returns
+    -------
+    list of float
+        One cost per document.
+    """
+    cases = _tuning_cases()
+    jobs, owners = [], []
+    for doc in docs:
+        for motion_name, plant, seeds in cases:
+            motion = TRAIN_MOTIONS[motion_name]
+            _, arm = _plant_pair(plant)
+            ctl = build_controller(label, doc, plant)
+            q0, qd0 = motion.initial_state()
+            disturbed = plant == "disturbed"
+            sigma = motion.disturbance_sigma(arm, TUNE_DURATION) if disturbed else 0.0
+            for seed in seeds:
+                jobs.append(
+                    sim.Job(
+                        arm,
+                        ctl,
+                        motion.reference(),
+                        TUNE_DURATION,
+                        injection="torque" if disturbed else "none",
+                        disturbance_sigma=sigma,
+                        seed=seed,
+                        record=False,
+                        q0=q0,
+                        qd0=qd0,
+                    )
+                )
+                owners.append(motion_name)
+    results = sim.simulate_batch(jobs, threads=threads)
+    tau_max = np.asarray(_plant_pair("certain")[0].torque_limits, dtype=float)
+    expected = int(round(TUNE_DURATION / 1e-3))
+    costs, i = [], 0
+    for _ in docs:
+        means = []
+        for motion_name, _, seeds in cases:
+            scale = TRAIN_MOTIONS[motion_name].scale()
+            vals = [tuning.run_cost(r, scale, tau_max, expected) for r in results[i : i + len(seeds)]]
+            means.append(math.fsum(vals) / len(vals))
+            i += len(seeds)
+        costs.append(math.fsum(means) / len(means))
+    return costs
+
+
+def tune(
+    label: str, budget: dict | None = None, threads: int = 0, progress: Callable[[str], None] = lambda m: None
+) -> dict:
+    """Tunes one label on the tracking cases with the step tuning's swarm and budget.
+
+    :func:`fuzzyarm.tuning.pso` with :data:`fuzzyarm.gains.BUDGET` (one particle at the
+    controller's defaults) minimizing :func:`tuning_cost` over :func:`free_params`.
+
+    Parameters
+    ----------
+    label : str
+        A key of :data:`CONTROLLERS`.
+    budget : dict or None, optional
+        ``{"seed", "swarm", "iterations"}`` of the swarm. Default: ``None``,
+        :data:`fuzzyarm.gains.BUDGET`.
+    threads : int, optional
+        Simulator threads (0: all cores). Default: ``0``.
+    progress : callable, optional
+        Called with a line of text after each generation. Default: does nothing.
+
+    Returns
+    -------
+    dict
+        The gains document: ``controller``, ``params`` (full), ``basis`` (for a basis term:
+        ``mode`` and the online ``adaptation_gain``), ``tuned`` (the free values by label),
+        ``bounds_hit``, ``cost`` and ``budget`` (with ``evaluations``, ``simulations``,
+        ``wall_time_s``); :func:`tune_all` adds the ``command`` that wrote it.
+
+    Raises
+    ------
+    ValueError
+        An unknown label.
+    """
+    if label not in CONTROLLERS:
+        raise ValueError(f"unknown tracking controller {label!r}; known: {', '.join(CONTROLLERS)}")
+    budget = {
+        k: v for k, v in {**gains.BUDGET, **(budget or {})}.items() if k in ("seed", "swarm", "iterations")
+    }
+    free = free_params(label)
+    lo = np.array([p.search_bounds[0] for p in free])
+    hi = np.array([p.search_bounds[1] for p in free])
+    # the first particle at the controller's defaults (the online gain at its lower bound)
+    defaults = _decode(label, [], np.zeros(0))["params"]
+    x_def = []
+    for p in free:
+        v = ADAPTATION_GAIN.lower if p is ADAPTATION_GAIN else defaults[p.name]
+        v = v[0 if p.joint is None else p.joint] if isinstance(v, list) else float(v)
+        x_def.append(p.to_search(v) if not (p.log and v <= 0) else p.search_bounds[0])
+    x0 = np.clip(np.array(x_def), lo, hi)
+    t0 = time.perf_counter()
+    runs = sum(len(s) for _, _, s in _tuning_cases())
+    res = tuning.pso(
+        lambda X: tuning_cost(label, [_decode(label, free, x) for x in X], threads),
+        (lo, hi),
+        swarm=int(budget["swarm"]),
+        iterations=int(budget["iterations"]),
+        seed=int(budget["seed"]),
+        init=x0[None, :],
+        callback=lambda it, best, evals: progress(f"{label}: generation {it}, best cost {best:.6g}"),
+    )
+    doc = _decode(label, free, res.x)
+    doc["tuned"] = {p.label: p.from_search(float(x)) for p, x in zip(free, res.x)}
+    doc["bounds_hit"] = tuning.bounds_hit(free, res.x)
+    doc["cost"] = float(res.cost)
+    doc["budget"] = {
+        "method": "pso",
+        **budget,
+        "evaluations": res.evaluations,
+        "simulations": res.evaluations * runs,
+        "wall_time_s": round(time.perf_counter() - t0, 3),
+    }
+    return doc
+
+
+def file_name(label: str) -> str:
+    """The gains file of a tracking label: ``<key>.json`` (in ``tracking/`` of a gains folder).
+
+    Parameters
+    ----------
+    label : str
+        A key of :data:`CONTROLLERS`.
+
+    Returns
+    -------
+    str
+        The file name.
+    """
+    return f"{_KEYS[label]}.json"
+
+
+def tune_all(
+    out_dir: str | os.PathLike,
+    only: Sequence[str] | None = None,
+    progress: Callable[[str], None] = lambda m: None,
+) -> list:
+    """Tunes every tracking label (or those in ``only``) and writes ``out_dir/tracking/<key>.json``.
+
+    Parameters
+    ----------
+    out_dir : str or os.PathLike
+        A gains folder (``fuzzyarm tune-all --out``); the files go into its ``tracking/``.
+    only : collections.abc.Sequence of str or None, optional
+        The labels to tune; ``None``: all. Default: ``None``.
+    progress : callable, optional
+        Called with a line of text as each label starts. Default: does nothing.
+
+    Returns
+    -------
+    list of pathlib.Path
+        The files written.
+    """
+    from . import outputs
+
+    folder = Path(out_dir) / "tracking"
+    folder.mkdir(parents=True, exist_ok=True)
+    files = []
+    for label in CONTROLLERS:
+        if only is not None and label not in only:
+            continue
+        progress(f"tracking: {label} -> {folder / file_name(label)}")
+        doc = tune(label)
+        doc["command"] = (
+            f"fuzzyarm tune-all --tracking --only {shlex.quote(label)} --out {shlex.quote(str(out_dir))}"
+        )
+        files.append(outputs.write_atomic(folder / file_name(label), json.dumps(doc, indent=2) + "\n"))
+    return files
+
+
+def load_table(sources: Sequence[str | os.PathLike] = ()) -> dict:
+    """{label: gains document} of the tracking labels: shipped, replaced by ``sources``' own.
+
+    Parameters
+    ----------
+    sources : collections.abc.Sequence of str or os.PathLike, optional
+        ``fuzzyarm tune-all`` folders (``reproduce --gains``); a folder's ``tracking/`` files
+        replace the shipped ones. Default: ``()``.
+
+    Returns
+    -------
+    dict
+        Every label of :data:`CONTROLLERS` to its document.
+
+    Raises
+    ------
+    ValueError
+        A file that is not a tracking gains document of its label.
+    FileNotFoundError
+        A label with no file.
+    """
+    table = {}
+    places = [(resources.files("fuzzyarm").joinpath("data", DATA_DIR), f"fuzzyarm/data/{DATA_DIR}")]
+    places += [(Path(s) / "tracking", str(Path(s) / "tracking")) for s in sources if Path(s).is_dir()]
+    for folder, where in places:
+        for label in CONTROLLERS:
+            path = folder.joinpath(file_name(label))
+            if not path.is_file():
+                continue
+            try:
+                doc = json.loads(path.read_text())
+            except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+                raise ValueError(f"cannot read {where}/{file_name(label)}: {exc}") from None
+            name, _, mode = CONTROLLERS[label]
+            if (
+                not isinstance(doc, dict)
+                or doc.get("controller") != name
+                or not isinstance(doc.get("params"), dict)
+            ):
+                raise ValueError(
+                    f"{where}/{file_name(label)} is not the tracking gains of {label!r} ({name})"
+                )
+            if (doc.get("basis") or {}).get("mode") != mode:
+                raise ValueError(f"{where}/{file_name(label)}: basis mode must be {mode!r} for {label!r}")
+            table[label] = doc
+    missing = [label for label in CONTROLLERS if label not in table]
+    if missing:
+        raise FileNotFoundError(
+            f"no tracking gains for {', '.join(missing)}; make them with `fuzzyarm tune-all --tracking`"
+        )
+    return table
+
+
+# --------------------------------------------------------------------------- the experiment
+
+
+def build_cases(seeds: int, controllers: Sequence[str] = tuple(CONTROLLERS)) -> list:
+    """The ``tracking`` cases: each held-out motion on each plant of :data:`PLANTS`,
+    undisturbed and under the torque disturbance for each seed (``SEED_BASE``, ...).
+
+    Parameters
+    ----------
+    seeds : int
+        Noise draws per disturbed case.
+    controllers : collections.abc.Sequence of str, optional
+        Labels of :data:`CONTROLLERS`. Default: all.
+
+    Returns
+    -------
+    list of fuzzyarm.experiment.Case
+        Cases of group ``"tracking"`` whose ``step`` names a motion of :data:`HELD_OUT_MOTIONS`.
+    """
+    from .experiment import DEFAULT_TN, SEED_BASE
+
+    cases = []
+    for c in controllers:
+        for motion in HELD_OUT_MOTIONS:
+            for plant in PLANTS:
+                cases.append(Case("tracking", motion, plant, "none", "-", DEFAULT_TN, None, c))
+                cases += [
+                    Case("tracking", motion, plant, "torque", "amplitude", DEFAULT_TN, SEED_BASE + k, c)
+                    for k in range(seeds)
+                ]
+    return cases
+
+
+def run_row(case: Case, result, plant) -> dict:
+    """The metrics of one tracking run.
+
+    Parameters
+    ----------
+    case : fuzzyarm.experiment.Case
+        The case.
+    result : fuzzyarm._core.simulator.SimulationResult2 or ``fuzzyarm.mujoco.MujocoResult``
+        Its recorded result.
+    plant : fuzzyarm.models.Arm2
+        The simulated arm (its true B + C and friction along the run).
+
+    Returns
+    -------
+    dict
+        The fields of ``case``, then ``itae`` (sum over joints), ``itae_per_unit`` (sum_j
+        ITAE_j / amplitude_j, the tuning cost's measure), ``rms_error`` [rad] (root-sum-square
+        over joints of the RMS error), ``effort`` (sum_j RMS tau_j / tau_max_j),
+        ``saturated_pct`` [%], ``diverged``, per joint j ``bc_share_j`` (RMS of the plant's
+        B + C / RMS tau_j) and, for a controller with a fuzzy term, ``estimate_error_j``
+        (RMS(tau_fuzzy - (B + C + friction)) / RMS(B + C + friction), the plant's true terms;
+        NaN otherwise) with its two parts ``estimate_rms_diff_j`` and ``estimate_rms_truth_j``
+        [N m].
+    """
+    t, q, qd, q_ref, tau = (
+        np.asarray(getattr(result, k), dtype=float) for k in ("t", "q", "qd", "q_ref", "torque")
+    )
+    itae = np.asarray(result.itae, dtype=float)
+    tau_max = np.asarray(plant.torque_limits, dtype=float)
+    terms = plant.dynamics_terms_batch(q, qd, np.zeros_like(qd))
+    bc = terms["coriolis_centrifugal"]
+    truth = bc + terms["friction"]
+    rms = lambda x: np.sqrt(np.mean(x * x, axis=0))  # noqa: E731
+    row = dataclasses.asdict(case)
+    row["itae"] = float(np.sum(itae))
+    row["itae_per_unit"] = float(np.sum(itae / HELD_OUT_MOTIONS[case.step].scale()))
+    row["rms_error"] = float(np.sqrt(np.sum(rms(q_ref - q) ** 2)))
+    row["effort"] = float(np.sum(rms(tau) / tau_max))
+    row["saturated_pct"] = 100.0 * result.saturated_samples / max(1, result.samples)
+    row["diverged"] = bool(result.diverged)
+    tf = getattr(result, "fuzzy_torque", None)
+    tf = None if tf is None or not CONTROLLERS[case.controller][0].startswith("fuzzy") else np.asarray(tf)
+    for j in range(q.shape[1]):
+        row[f"bc_share_{j + 1}"] = float(rms(bc[:, j]) / rms(tau[:, j])) if rms(tau[:, j]) > 0 else 0.0
+        diff = float(rms(tf[:, j] - truth[:, j])) if tf is not None else float("nan")
+        size = float(rms(truth[:, j])) if tf is not None else float("nan")
+        row[f"estimate_rms_diff_{j + 1}"], row[f"estimate_rms_truth_{j + 1}"] = diff, size
+        row[f"estimate_error_{j + 1}"] = diff / size if size > 0 else float("nan")
+    return row
+
+
+def simulate_cases(
+    cases: Sequence[Case],
+    table: dict,
+    integrator: str = "ours",
+    progress: Callable[[str], None] = lambda m: None,
+) -> list:
+    """Runs the tracking cases; one row (:func:`run_row`) per case.
+
+    Parameters
+    ----------
+    cases : collections.abc.Sequence of fuzzyarm.experiment.Case
+        From :func:`build_cases`.
+    table : dict
+        The gains, as :func:`load_table` returns.
+    integrator : str, optional
+        ``"ours"`` (one C++ batch) or ``"mujoco"``. Default: ``"ours"``.
+    progress : callable, optional
+        Called with a message when the runs start. Default: does nothing.
+
+    Returns
+    -------
+    list of dict
+        The rows, in the order of ``cases``.
+    """
+    from .experiment import _simulate
+
+    built: dict = {}
+    jobs = []
+    for case in cases:
+        motion = HELD_OUT_MOTIONS[case.step]
+        _, arm = _plant_pair(case.plant)
+        key = (case.controller, case.plant)
+        if key not in built:
+            built[key] = build_controller(case.controller, table[case.controller], case.plant, integrator)
+        q0, qd0 = motion.initial_state()
+        sigma = 0.0 if case.disturbance == "none" else motion.disturbance_sigma(arm, DURATION)
+        jobs.append(
+            sim.Job(
+                arm,
+                built[key],
+                motion.reference(),
+                DURATION,
+                injection=case.disturbance,
+                disturbance_sigma=sigma,
+                seed=0 if case.seed is None else case.seed,
+                q0=q0,
+                qd0=qd0,
+            )
+        )
+    progress(f"tracking: {len(jobs)} runs of fast motions ({DURATION:g} s each)")
+    rows = []
+    chunk = 256
+    for start in range(0, len(jobs), chunk):
+        part = cases[start : start + chunk]
+        for case, result in zip(part, _simulate(jobs[start : start + chunk], integrator)):
+            rows.append(run_row(case, result, _plant_pair(case.plant)[1]))
+    return rows
+
+
+ROW_COLUMNS = (
+    "step",
+    "plant",
+    "disturbance",
+    "seed",
+    "controller",
+    "itae",
+    "itae_per_unit",
+    "rms_error",
+    "effort",
+    "saturated_pct",
+    "diverged",
+    "bc_share_1",
+    "bc_share_2",
+    "estimate_error_1",
+    "estimate_error_2",
+    "estimate_rms_diff_1",
+    "estimate_rms_diff_2",
+    "estimate_rms_truth_1",
+    "estimate_rms_truth_2",
+)
+
+
+def _ratio(rows, a, b, metric="itae_per_unit", **match) -> stats.Interval:
+    return paired_ratio(rows, a, b, metric, group="tracking", **match)
+
+
+def summary_table(rows: Sequence[dict]) -> list:
+    """Markdown lines: per controller, mean ITAE per unit amplitude with its 95 % interval over
+    the disturbed runs, undisturbed, effort and saturation, plant by plant.
+
+    Parameters
+    ----------
+    rows : collections.abc.Sequence of dict
+        Rows of :func:`run_row`.
+
+    Returns
+    -------
+    list of str
+        The table's lines, a blank line last.
+    """
+    header = ["controller"]
+    for plant in PLANTS:
+        header += [f"{plant}: ITAE/unit, torque noise", f"{plant}: undisturbed", f"{plant}: effort"]
+    header.append("saturated %")
+    body = []
+    for c in CONTROLLERS:
+        cells = [c]
+        for plant in PLANTS:
+            noisy = [
+                r["itae_per_unit"] for r in select_rows(rows, controller=c, plant=plant, disturbance="torque")
+            ]
+            calm = [
+                r["itae_per_unit"] for r in select_rows(rows, controller=c, plant=plant, disturbance="none")
+            ]
+            eff = [r["effort"] for r in select_rows(rows, controller=c, plant=plant)]
+            cells += [
+                fmt_interval(stats.mean_interval(noisy)) if len(noisy) > 1 else fmt(mean_of_runs(noisy)),
+                fmt(mean_of_runs(calm)),
+                fmt(mean_of_runs(eff)),
+            ]
+        cells.append(fmt(mean_of_runs([r["saturated_pct"] for r in select_rows(rows, controller=c)])))
+        body.append(cells)
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    return lines + ["| " + " | ".join(row) + " |" for row in body] + [""]
+
+
+MISMATCHED = ("uncertain", "payload 3 kg")  # plants whose model (computed torque's too) is wrong
+
+
+def _within(ci: stats.Interval, limit: float = 1.1) -> str:
+    """Verdict on "a does as well as b": the ratio's interval wholly below ``limit`` (within 10 %
+    or better), wholly above it, or neither."""
+    return "holds" if ci.high <= limit else "fails" if ci.low > limit else "inconclusive"
+
+
+def _combined(verdicts: Sequence[str]) -> str:
+    return verdicts[0] if len(set(verdicts)) == 1 else "mixed"
+
+
+def _pooled_estimate_error(rows: Sequence[dict], controller: str, joint: int) -> float:
+    """RMS(tau_fuzzy - truth) / RMS(truth) over all samples of the undisturbed certain-plant runs."""
+    rs = select_rows(rows, controller=controller, plant="certain", disturbance="none")
+    diff = [r[f"estimate_rms_diff_{joint}"] for r in rs]
+    truth = [r[f"estimate_rms_truth_{joint}"] for r in rs]
+    if not rs or any(math.isnan(v) for v in diff + truth):
+        return float("nan")
+    return math.sqrt(math.fsum(d * d for d in diff) / math.fsum(t * t for t in truth))
+
+
+def claims(rows: Sequence[dict]) -> list:
+    """The verdicts of the tracking group (the same form as :func:`fuzzyarm.claims.claims`).
+
+    Ratios are geometric means over paired runs (same motion, plant and noise draw) of the
+    ITAE per unit amplitude, with 95 % intervals; undisturbed runs are deterministic, so their
+    interval is over the three held-out motions. "Does as well as" holds where the interval
+    stays below 1.1 (the rule of the "partly model-free" claim); a claim tested in several
+    conditions holds only where it holds in each ("mixed" otherwise).
+
+    Parameters
+    ----------
+    rows : collections.abc.Sequence of dict
+        Rows of :func:`run_row`.
+
+    Returns
+    -------
+    list of dict
+        ``{"claim", "verdict", "evidence"}`` each.
+    """
+    out = []
+
+    def add(claim: str, verdict: str, evidence: str) -> None:
+        out.append({"claim": claim, "verdict": verdict, "evidence": evidence})
+
+    calm = select_rows(rows, controller="CTC", plant="certain", disturbance="none")
+    share = {j: [r[f"bc_share_{j}"] for r in calm] for j in (1, 2)}
+    share_text = (
+        "Under computed torque on the certain plant, B + C is "
+        + " and ".join(f"{fmt(min(v))} to {fmt(max(v))} of joint {j}'s RMS torque" for j, v in share.items())
+        + " on the held-out motions (tracking.md has every plant)"
+    )
+    conditions = (
+        ("none", f"undisturbed (interval over the {len(HELD_OUT_MOTIONS)} held-out motions)"),
+        ("torque", "under the 40 % torque noise"),
+    )
+
+    # 1. the gap between PD + G and computed torque, where computed torque's B + C is exact
+    parts, verdicts = [], []
+    for dist, words in conditions:
+        pd_ct = _ratio(rows, "PD+G", "CTC", plant="certain", disturbance=dist)
+        off_ct = _ratio(rows, OFFLINE, "CTC", plant="certain", disturbance=dist)
+        verdicts.append(_within(off_ct))
+        closed = ""
+        if pd_ct.value > 1.0:  # the share of log(PD + G / CT) the learned term removes
+            share_closed = 100 * math.log(pd_ct.value / off_ct.value) / math.log(pd_ct.value)
+            closed = f"; it closes {fmt(share_closed)} % of the gap on the log scale" + (
+                " (it goes past computed torque)" if share_closed > 100 else ""
+            )
+        parts.append(
+            f"{words}: PD + gravity / computed torque {fmt_interval(pd_ct)}, learned / computed torque "
+            f"{fmt_interval(off_ct)} ({verdicts[-1]}){closed}"
+        )
+    mism = [
+        f"{p}: PD + gravity / computed torque {fmt_interval(_ratio(rows, 'PD+G', 'CTC', plant=p, disturbance='torque'))}, "
+        f"learned / computed torque {fmt_interval(_ratio(rows, OFFLINE, 'CTC', plant=p, disturbance='torque'))}"
+        for p in MISMATCHED
+    ]
+    add(
+        "(Issue 12) On fast motions, the learned fuzzy term (offline) closes the gap between PD + gravity and "
+        "computed torque, which knows B + C exactly.",
+        _combined(verdicts),
+        f"{share_text}. ITAE per unit amplitude on the certain plant, "
+        + "; ".join(parts)
+        + " (holds where the learned term's interval stays below 1.1). Where computed torque's model is wrong "
+        "too, under the torque noise: " + "; ".join(mism) + ".",
+    )
+    # 2. the learned term against the Mamdani term, plant by plant
+    parts, verdicts = [], []
+    for p in PLANTS:
+        ci = _ratio(rows, OFFLINE, PROPOSED, plant=p, disturbance="torque")
+        verdicts.append(stats.verdict(ci))
+        parts.append(f"{p}: {fmt_interval(ci)} ({verdicts[-1]})")
+    earns = "; ".join(
+        f"{p}: learned {fmt_interval(_ratio(rows, OFFLINE, NO_TERM, plant=p, disturbance='torque'))}, "
+        f"Mamdani {fmt_interval(_ratio(rows, PROPOSED, NO_TERM, plant=p, disturbance='torque'))}"
+        for p in PLANTS
+    )
+    add(
+        "(Issue 12) The learned term tracks better than the Mamdani term of the proposed controller.",
+        _combined(verdicts),
+        "Learned / Mamdani under the torque noise: "
+        + "; ".join(parts)
+        + ". What each term earns over the same law without a term (theta = 0, tuned on its own): "
+        + earns
+        + ". The fit's target tau - M^ qdd - G^ also holds the model's mismatch on the payload plants, which "
+        "(q2, qd1, qd2) cannot express; the Mamdani term, a bounded sliding-mode-like feedback, rejects it.",
+    )
+    # 3. online against offline
+    parts, verdicts = [], []
+    for p in PLANTS:
+        ci = _ratio(rows, ONLINE, OFFLINE, plant=p, disturbance="torque")
+        verdicts.append(_within(ci))
+        parts.append(f"{p}: {fmt_interval(ci)} ({verdicts[-1]})")
+    on_none = _ratio(rows, ONLINE, NO_TERM, disturbance="torque")
+    errors = {c: [_pooled_estimate_error(rows, c, j) for j in (1, 2)] for c in (OFFLINE, ONLINE, PROPOSED)}
+    if all(not math.isnan(v) for vs in errors.values() for v in vs):
+        est_text = (
+            "RMS(tau_fuzzy - (B + C + friction)) / RMS(B + C + friction), the plant's true terms, over the "
+            "undisturbed certain-plant runs (joint 1, joint 2): "
+            + "; ".join(
+                f"{k} {fmt(errors[c][0])}, {fmt(errors[c][1])}"
+                for k, c in (("offline", OFFLINE), ("online", ONLINE), ("Mamdani", PROPOSED))
+            )
+        )
+    else:
+        est_text = "This plant does not record tau_fuzzy, so the estimate itself is not measured here"
+    add(
+        "(Issue 12) Adapted online from Theta = 0 within one 3 s run, the term does as well as the offline fit.",
+        _combined(verdicts),
+        "Online / offline under the torque noise: "
+        + "; ".join(parts)
+        + f" (holds where the interval stays below 1.1); online / no term, pooled: {fmt_interval(on_none)}. "
+        f"{est_text}.",
+    )
+    # 4. effort beside accuracy
+    eff = []
+    for c in ("PD+G", PROPOSED, OFFLINE, ONLINE):
+        cert = _ratio(rows, c, "CTC", "effort", plant="certain", disturbance="torque")
+        other = _ratio(rows, c, "CTC", "effort", disturbance="torque", plant=MISMATCHED[0])
+        eff.append(f"{c}: certain {fmt_interval(cert)}, uncertain {fmt_interval(other)}")
+    add(
+        "(Issue 12) The price: torque beside accuracy.",
+        "-",
+        "Effort (sum over joints of RMS torque / torque limit) ratio to computed torque under the torque noise: "
+        + "; ".join(eff)
+        + ".",
+    )
+    return out
+
+
+def _motion_text(motion: Motion) -> str:
+    p = motion.keywords
+    v = lambda x: "(" + ", ".join(f"{float(a):g}" for a in x) + ")"  # noqa: E731
+    if motion.kind == "sinusoid":
+        return (
+            f"sinusoid: offset {v(p['offset'])} rad, amplitude {v(p['amplitude'])} rad, "
+            f"frequency {v(p['frequency'])} Hz, phase {v(p['phase'])} rad"
+        )
+    return f"quintic from {v(p['q0'])} to {v(p['q_f'])} rad in {float(p['duration']):g} s"
+
+
+def readme_excerpt(rows: Sequence[dict]) -> str:
+    """The two tables the README quotes: the share of B + C on each held-out motion and the
+    results (:func:`summary_table`), each under a ``###`` heading.
+
+    Parameters
+    ----------
+    rows : collections.abc.Sequence of dict
+        Rows of :func:`run_row`.
+
+    Returns
+    -------
+    str
+        Markdown, ending with a newline.
+    """
+    lines = [
+        "### Share of B + C in the torque",
+        "",
+        "RMS of the plant's B + C / RMS torque, under computed torque, undisturbed, on each held-out motion:",
+        "",
+        "| motion | " + " | ".join(f"{p}: joint 1, joint 2" for p in PLANTS) + " |",
+        "|---|" + "---|" * len(PLANTS),
+    ]
+    for m in HELD_OUT_MOTIONS:
+        cells = []
+        for p in PLANTS:
+            r = select_rows(rows, controller="CTC", step=m, plant=p, disturbance="none")
+            cells.append(f"{fmt(r[0]['bc_share_1'])}, {fmt(r[0]['bc_share_2'])}" if r else "-")
+        lines.append(f"| {m} | " + " | ".join(cells) + " |")
+    lines += [
+        "",
+        "### Tracking error and effort on the held-out motions",
+        "",
+        "ITAE per unit amplitude (sum_j ITAE_j / amplitude_j): mean [95 % interval] over the disturbed runs of "
+        f"the {len(HELD_OUT_MOTIONS)} held-out motions, and the mean of their undisturbed runs; effort: sum over "
+        "joints of RMS torque / torque limit, mean over every run on the plant; saturated: share of samples "
+        "with a joint at its torque limit, every run.",
+        "",
+    ]
+    lines += summary_table(rows)
+    return "\n".join(lines)
+
+
+def markdown(rows: Sequence[dict], table: dict, plant: str, seeds: int) -> str:
+    """The text of ``tracking.md``: the motions, the share of B + C, the results and the tuning.
+
+    Parameters
+    ----------
+    rows : collections.abc.Sequence of dict
+        Rows of :func:`run_row`.
+    table : dict
+        The gains, as :func:`load_table` returns.
+    plant : str
+        The integrator (``"ours"`` or ``"mujoco"``), for the title.
+    seeds : int
+        Noise draws per disturbed case.
+
+    Returns
+    -------
+    str
+        Markdown, ending with a newline.
+    """
+    from .experiment import SEED_BASE
+
+    lines = [
+        "<!-- generated by `fuzzyarm reproduce` -->",
+        "",
+        "# Fast tracking: where B + C matters (fuzzyarm.tracking)",
+        "",
+        f"Pelican, {DURATION:g} s at 1 kHz, plant integrator: {plant}; {seeds} torque-noise draws (seeds "
+        f"{SEED_BASE}-{SEED_BASE + seeds - 1}, sigma = 40 % of the RMS of G(q_d(t))) per disturbed case. Every "
+        f"controller tuned alike on the training motions ({', '.join(TRAIN_MOTIONS)}: certain, uncertain and "
+        "disturbed plant, 2 s, the step tuning's cost and budget); the runs below are on motions neither the "
+        "tuner nor the fit saw.",
+        "",
+        "## Motions",
+        "",
+    ]
+    for group, motions in (("training (tuner and fit)", TRAIN_MOTIONS), ("held out", HELD_OUT_MOTIONS)):
+        lines += [f"- {name} ({group}): {_motion_text(m)}" for name, m in motions.items()]
+    lines += [
+        f"- the fit's log also has {len(EXCITATION_MOTIONS)} excitation sinusoids (seeded, "
+        "`tracking.EXCITATION_MOTIONS`)",
+        "",
+    ]
+    lines += readme_excerpt(rows).splitlines() + [""]
+    lines += [
+        "## Tuning (`fuzzyarm tune-all --tracking`; the command of each is in its file)",
+        "",
+        "| controller | cost | tuned | bounds hit |",
+        "|---|---|---|---|",
+    ]
+    for label in CONTROLLERS:
+        doc = table[label]
+        tuned = ", ".join(f"{k} = {fmt(v)}" for k, v in doc.get("tuned", {}).items()) or "documented defaults"
+        lines.append(
+            f"| {label} | {fmt(doc['cost']) if 'cost' in doc else '-'} | {tuned} | "
+            f"{', '.join(doc.get('bounds_hit', [])) or 'none'} |"
+        )
+    return "\n".join(lines) + "\n"
