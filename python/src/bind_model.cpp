@@ -131,6 +131,83 @@ std::array<JointFriction<double>, N> friction_rows(const py::object& obj) {
   return out;
 }
 
+// --- stacks of states (issue 13 point 4): q of shape (k, N) runs k calls in C++ without the GIL.
+
+using Rows = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+// True when obj is a 2-D array (a stack of states); anything else takes the single-state path.
+bool is_stack(const py::handle& obj) {
+  const auto a = py::array::ensure(obj);
+  return a && a.ndim() == 2;
+}
+
+// A (k, N) stack, every value finite; k < 0 takes the first stack's count, else it must match.
+Rows stack_arg(const py::handle& obj, const std::string& name, int N, py::ssize_t k) {
+  Rows a = as_array(obj, name);
+  if (a.ndim() != 2 || a.shape(1) != N || (k >= 0 && a.shape(0) != k))
+    throw py::value_error(name + " has shape " + shape_of(a) + "; expected (" +
+                          (k >= 0 ? std::to_string(k) : std::string("k")) + ", " + std::to_string(N) + ")" +
+                          (k >= 0 ? ", like q" : ""));
+  const double* p = a.data();
+  for (py::ssize_t i = 0; i < a.size(); ++i)
+    if (!std::isfinite(p[i]))
+      throw py::value_error(name + "[" + std::to_string(i / N) + ", " + std::to_string(i % N) + "] is " +
+                            std::to_string(p[i]));
+  return a;
+}
+
+// Runs f(rows, out) for each of the k rows of the stacks (GIL released) into an array of shape
+// (k, tail...). f returns false to stop at a row it cannot compute; *bad is then that row.
+template <int N, std::size_t Args, class F>
+py::array_t<double> over_stacks(const std::array<py::handle, Args>& objs,
+                                const std::array<const char*, Args>& names,
+                                const std::vector<py::ssize_t>& tail, const char* what, F&& f,
+                                py::ssize_t* bad = nullptr) {
+  std::array<Rows, Args> in;
+  in[0] = stack_arg(objs[0], names[0], N, -1);
+  const py::ssize_t k = in[0].shape(0);
+  for (std::size_t j = 1; j < Args; ++j) in[j] = stack_arg(objs[j], names[j], N, k);
+  py::ssize_t width = 1;
+  for (const auto t : tail) width *= t;
+  check_memory(static_cast<double>(k) * static_cast<double>(width) * 8.0, what);
+  std::vector<py::ssize_t> shape{k};
+  shape.insert(shape.end(), tail.begin(), tail.end());
+  py::array_t<double> out(shape);
+  std::array<const double*, Args> base;
+  for (std::size_t j = 0; j < Args; ++j) base[j] = in[j].data();
+  double* po = out.mutable_data();
+  py::ssize_t stopped = -1;
+  {
+    py::gil_scoped_release release;
+    std::array<const double*, Args> row;
+    for (py::ssize_t i = 0; i < k; ++i) {
+      for (std::size_t j = 0; j < Args; ++j) row[j] = base[j] + i * N;
+      if (!f(row, po + i * width)) {
+        stopped = i;
+        break;
+      }
+    }
+  }
+  if (bad) *bad = stopped;
+  return out;
+}
+
+template <int N>
+using CMap = Eigen::Map<const Eigen::Matrix<double, N, 1>>;
+
+// Eigen stores column-major; a numpy row of the output is row-major.
+template <class M>
+void write_row_major(const Eigen::MatrixBase<M>& m, double* out) {
+  for (Eigen::Index r = 0; r < m.rows(); ++r)
+    for (Eigen::Index c = 0; c < m.cols(); ++c) out[r * m.cols() + c] = m(r, c);
+}
+
+// A single call's Eigen result as the numpy array a stack's path also returns.
+template <class M>
+py::array_t<double> as_numpy(const M& m) {
+  return py::cast(m).template cast<py::array_t<double>>();
+}
+
 template <int N>
 void bind_arm(py::module_& m, const char* name) {
   using A = Arm<N, double>;
@@ -157,14 +234,31 @@ void bind_arm(py::module_& m, const char* name) {
          "bodies for M(q). gravity: gravitational acceleration in the base frame, shape (3,).")
       .def_property_readonly_static("dof", [](const py::object&) { return N; })
       .def(
-          "mass_matrix", [](const A& a, const py::object& q) { return a.mass_matrix(vec<N>(q, "q")); },
-          py::arg("q"), "M(q) of eq. 1, shape (N, N), symmetric positive definite.")
+          "mass_matrix",
+          [](const A& a, const py::object& q) {
+            if (is_stack(q))
+              return over_stacks<N, 1>({q}, {"q"}, {N, N}, "mass_matrix", [&a](const auto& r, double* o) {
+                write_row_major(a.mass_matrix(CMap<N>(r[0])), o);
+                return true;
+              });
+            return as_numpy(a.mass_matrix(vec<N>(q, "q")));
+          },
+          py::arg("q"),
+          "M(q) of eq. 1, shape (N, N), symmetric positive definite. A stack q of shape (k, N) gives shape "
+          "(k, N, N), looped in C++ without the GIL.")
       .def(
           "coriolis_centrifugal",
           [](const A& a, const py::object& q, const py::object& qd) {
-            return a.coriolis_centrifugal(vec<N>(q, "q"), vec<N>(qd, "qd"));
+            if (is_stack(q))
+              return over_stacks<N, 2>(
+                  {q, qd}, {"q", "qd"}, {N}, "coriolis_centrifugal", [&a](const auto& r, double* o) {
+                    write_row_major(a.coriolis_centrifugal(CMap<N>(r[0]), CMap<N>(r[1])), o);
+                    return true;
+                  });
+            return as_numpy(a.coriolis_centrifugal(vec<N>(q, "q"), vec<N>(qd, "qd")));
           },
-          py::arg("q"), py::arg("qd"), "B(q)[qd qd] + C(q)[qd^2] of eq. 2, shape (N,).")
+          py::arg("q"), py::arg("qd"),
+          "B(q)[qd qd] + C(q)[qd^2] of eq. 2, shape (N,); stacks of shape (k, N) give (k, N).")
       .def(
           "dynamics_terms_batch",
           [](const A& a, const Array& q, const Array& qd, const Array& qdd) {
@@ -217,39 +311,97 @@ void bind_arm(py::module_& m, const char* name) {
           [](const A& a, const py::object& q) { return a.centrifugal_matrix(vec<N>(q, "q")); }, py::arg("q"),
           "C(q) of eq. 2, shape (N, N); column j multiplies qd_j^2.")
       .def(
-          "gravity", [](const A& a, const py::object& q) { return a.gravity(vec<N>(q, "q")); }, py::arg("q"),
-          "G(q) of eq. 2, shape (N,): the torque that holds the arm still.")
+          "gravity",
+          [](const A& a, const py::object& q) {
+            if (is_stack(q))
+              return over_stacks<N, 1>({q}, {"q"}, {N}, "gravity", [&a](const auto& r, double* o) {
+                write_row_major(a.gravity(CMap<N>(r[0])), o);
+                return true;
+              });
+            return as_numpy(a.gravity(vec<N>(q, "q")));
+          },
+          py::arg("q"),
+          "G(q) of eq. 2, shape (N,): the torque that holds the arm still; a stack (k, N) gives (k, N).")
       .def(
-          "friction", [](const A& a, const py::object& qd) { return a.friction(vec<N>(qd, "qd")); },
+          "friction",
+          [](const A& a, const py::object& qd) {
+            if (is_stack(qd))
+              return over_stacks<N, 1>({qd}, {"qd"}, {N}, "friction", [&a](const auto& r, double* o) {
+                write_row_major(a.friction(CMap<N>(r[0])), o);
+                return true;
+              });
+            return as_numpy(a.friction(vec<N>(qd, "qd")));
+          },
           py::arg("qd"),
-          "Joint friction viscous*qd + coulomb*tanh(qd/velocity_scale), shape (N,); zero unless set.")
+          "Joint friction viscous*qd + coulomb*tanh(qd/velocity_scale), shape (N,); zero unless set; a stack "
+          "(k, N) gives (k, N).")
       .def(
           "nonlinear_effects",
           [](const A& a, const py::object& q, const py::object& qd) {
-            return a.nonlinear_effects(vec<N>(q, "q"), vec<N>(qd, "qd"));
+            if (is_stack(q))
+              return over_stacks<N, 2>(
+                  {q, qd}, {"q", "qd"}, {N}, "nonlinear_effects", [&a](const auto& r, double* o) {
+                    write_row_major(a.nonlinear_effects(CMap<N>(r[0]), CMap<N>(r[1])), o);
+                    return true;
+                  });
+            return as_numpy(a.nonlinear_effects(vec<N>(q, "q"), vec<N>(qd, "qd")));
           },
-          py::arg("q"), py::arg("qd"), "N(q, qd) of eq. 1 = B[qd qd] + C[qd^2] + G + friction, shape (N,).")
+          py::arg("q"), py::arg("qd"),
+          "N(q, qd) of eq. 1 = B[qd qd] + C[qd^2] + G + friction, shape (N,); stacks (k, N) give (k, N), "
+          "looped in C++ without the GIL.")
       .def(
           "inverse_dynamics",
           [](const A& a, const py::object& q, const py::object& qd, const py::object& qdd) {
-            return a.inverse_dynamics(vec<N>(q, "q"), vec<N>(qd, "qd"), vec<N>(qdd, "qdd"));
+            if (is_stack(q))
+              return over_stacks<N, 3>(
+                  {q, qd, qdd}, {"q", "qd", "qdd"}, {N}, "inverse_dynamics", [&a](const auto& r, double* o) {
+                    write_row_major(a.inverse_dynamics(CMap<N>(r[0]), CMap<N>(r[1]), CMap<N>(r[2])), o);
+                    return true;
+                  });
+            return as_numpy(a.inverse_dynamics(vec<N>(q, "q"), vec<N>(qd, "qd"), vec<N>(qdd, "qdd")));
           },
-          py::arg("q"), py::arg("qd"), py::arg("qdd"), "tau = M(q) qdd + N(q, qd) (eq. 1), shape (N,).")
+          py::arg("q"), py::arg("qd"), py::arg("qdd"),
+          "tau = M(q) qdd + N(q, qd) (eq. 1), shape (N,); stacks (k, N) give (k, N), looped in C++ without "
+          "the GIL (like the Robotics Toolbox's rne(Q, QD, QDD)).")
       .def(
           "forward_dynamics",
           [](const A& a, const py::object& q, const py::object& qd, const py::object& tau) {
+            if (is_stack(q)) {
+              py::ssize_t bad = -1;
+              double ratio = 0;
+              auto out = over_stacks<N, 3>(
+                  {q, qd, tau}, {"q", "qd", "tau"}, {N}, "forward_dynamics",
+                  [&a, &ratio](const auto& r, double* o) {
+                    const CMap<N> qi(r[0]);
+                    if (!a.mass_matrix_invertible(qi, &ratio)) return false;
+                    const V qdd = a.forward_dynamics(qi, CMap<N>(r[1]), CMap<N>(r[2]));
+                    if (!qdd.allFinite()) return false;
+                    write_row_major(qdd, o);
+                    return true;
+                  },
+                  &bad);
+              if (bad >= 0) {
+                const Rows qs = as_array(q, "q");
+                const std::string where = "forward_dynamics: row " + std::to_string(bad);
+                check_invertible(a, V(CMap<N>(qs.data() + bad * N)),
+                                 where.c_str());  // the single call's message
+                throw py::value_error("forward_dynamics: row " + std::to_string(bad) +
+                                      ": the acceleration is not finite (inputs too large for double)");
+              }
+              return out;
+            }
             const V qv = vec<N>(q, "q");
             check_invertible(a, qv, "forward_dynamics");
             const V qdd = a.forward_dynamics(qv, vec<N>(qd, "qd"), vec<N>(tau, "tau"));
             if (!qdd.allFinite())
               throw py::value_error(
                   "forward_dynamics: the acceleration is not finite (inputs too large for double)");
-            return qdd;
+            return as_numpy(qdd);
           },
           py::arg("q"), py::arg("qd"), py::arg("tau"),
           "qdd = M^-1 (tau - N) (eq. 3, LDLT solve), shape (N,). ValueError where M(q) is singular or "
           "ill-conditioned (smallest LDLT pivot below 1e-10 of M's largest diagonal entry) or qdd is not "
-          "finite.")
+          "finite. Stacks (k, N) give (k, N), looped in C++ without the GIL; the error names the row.")
       .def(
           "kinetic_energy",
           [](const A& a, const py::object& q, const py::object& qd) {
@@ -262,8 +414,18 @@ void bind_arm(py::module_& m, const char* name) {
           "-sum m_i g . c_i(q) (J), zero with every centre of mass at the base origin.")
       .def(
           "end_effector_pose",
-          [](const A& a, const py::object& q) { return a.end_effector_pose(vec<N>(q, "q")); }, py::arg("q"),
-          "T_N^0 of eq. 10: the last DH frame in the base frame, shape (4, 4).")
+          [](const A& a, const py::object& q) {
+            if (is_stack(q))
+              return over_stacks<N, 1>({q}, {"q"}, {4, 4}, "end_effector_pose",
+                                       [&a](const auto& r, double* o) {
+                                         write_row_major(a.end_effector_pose(CMap<N>(r[0])), o);
+                                         return true;
+                                       });
+            return as_numpy(a.end_effector_pose(vec<N>(q, "q")));
+          },
+          py::arg("q"),
+          "T_N^0 of eq. 10: the last DH frame in the base frame, shape (4, 4); a stack (k, N) gives "
+          "(k, 4, 4).")
       .def(
           "link_poses",
           [](const A& a, const py::object& q) {
@@ -278,10 +440,18 @@ void bind_arm(py::module_& m, const char* name) {
           },
           py::arg("q"), "T_i^0 for i = 1..N (eq. 10), shape (N, 4, 4).")
       .def(
-          "jacobian", [](const A& a, const py::object& q) { return a.jacobian(vec<N>(q, "q")); },
+          "jacobian",
+          [](const A& a, const py::object& q) {
+            if (is_stack(q))
+              return over_stacks<N, 1>({q}, {"q"}, {6, N}, "jacobian", [&a](const auto& r, double* o) {
+                write_row_major(a.jacobian(CMap<N>(r[0])), o);
+                return true;
+              });
+            return as_numpy(a.jacobian(vec<N>(q, "q")));
+          },
           py::arg("q"),
           "Geometric Jacobian of the last DH frame in the base frame, shape (6, N): linear rows 0-2, angular "
-          "3-5.")
+          "3-5; a stack (k, N) gives (k, 6, N).")
       .def(
           "rk4_step",
           [](const A& a, const py::object& q, const py::object& qd, const py::object& tau,

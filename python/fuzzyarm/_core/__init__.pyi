@@ -169,9 +169,9 @@ class Arm2:
         """
         C(q) of eq. 2, shape (N, N); column j multiplies qd_j^2.
         """
-    def coriolis_centrifugal(self, q: typing.Any, qd: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def coriolis_centrifugal(self, q: typing.Any, qd: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
         """
-        B(q)[qd qd] + C(q)[qd^2] of eq. 2, shape (N,).
+        B(q)[qd qd] + C(q)[qd^2] of eq. 2, shape (N,); stacks of shape (k, N) give (k, N).
         """
     def coriolis_matrix(self, q: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
@@ -181,29 +181,29 @@ class Arm2:
         """
         The terms of eq. 1 for n samples, looped in C++ (GIL released): q, qd, qdd of shape (n, N) give a dict of (n, N) arrays: inertial = M(q) qdd, coriolis_centrifugal = B(q)[qd qd] + C(q)[qd^2] (eq. 2), gravity = G(q), friction = F(qd); their sum is the inverse dynamics.
         """
-    def end_effector_pose(self, q: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
+    def end_effector_pose(self, q: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
         """
-        T_N^0 of eq. 10: the last DH frame in the base frame, shape (4, 4).
+        T_N^0 of eq. 10: the last DH frame in the base frame, shape (4, 4); a stack (k, N) gives (k, 4, 4).
         """
-    def forward_dynamics(self, q: typing.Any, qd: typing.Any, tau: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def forward_dynamics(self, q: typing.Any, qd: typing.Any, tau: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
         """
-        qdd = M^-1 (tau - N) (eq. 3, LDLT solve), shape (N,). ValueError where M(q) is singular or ill-conditioned (smallest LDLT pivot below 1e-10 of M's largest diagonal entry) or qdd is not finite.
+        qdd = M^-1 (tau - N) (eq. 3, LDLT solve), shape (N,). ValueError where M(q) is singular or ill-conditioned (smallest LDLT pivot below 1e-10 of M's largest diagonal entry) or qdd is not finite. Stacks (k, N) give (k, N), looped in C++ without the GIL; the error names the row.
         """
-    def friction(self, qd: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def friction(self, qd: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
         """
-        Joint friction viscous*qd + coulomb*tanh(qd/velocity_scale), shape (N,); zero unless set.
+        Joint friction viscous*qd + coulomb*tanh(qd/velocity_scale), shape (N,); zero unless set; a stack (k, N) gives (k, N).
         """
-    def gravity(self, q: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def gravity(self, q: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
         """
-        G(q) of eq. 2, shape (N,): the torque that holds the arm still.
+        G(q) of eq. 2, shape (N,): the torque that holds the arm still; a stack (k, N) gives (k, N).
         """
-    def inverse_dynamics(self, q: typing.Any, qd: typing.Any, qdd: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def inverse_dynamics(self, q: typing.Any, qd: typing.Any, qdd: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
         """
-        tau = M(q) qdd + N(q, qd) (eq. 1), shape (N,).
+        tau = M(q) qdd + N(q, qd) (eq. 1), shape (N,); stacks (k, N) give (k, N), looped in C++ without the GIL (like the Robotics Toolbox's rne(Q, QD, QDD)).
         """
-    def jacobian(self, q: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 2]"]:
+    def jacobian(self, q: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
         """
-        Geometric Jacobian of the last DH frame in the base frame, shape (6, N): linear rows 0-2, angular 3-5.
+        Geometric Jacobian of the last DH frame in the base frame, shape (6, N): linear rows 0-2, angular 3-5; a stack (k, N) gives (k, 6, N).
         """
     def kinetic_energy(self, q: typing.Any, qd: typing.Any) -> float:
         """
@@ -213,13 +213,13 @@ class Arm2:
         """
         T_i^0 for i = 1..N (eq. 10), shape (N, 4, 4).
         """
-    def mass_matrix(self, q: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+    def mass_matrix(self, q: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
         """
-        M(q) of eq. 1, shape (N, N), symmetric positive definite.
+        M(q) of eq. 1, shape (N, N), symmetric positive definite. A stack q of shape (k, N) gives shape (k, N, N), looped in C++ without the GIL.
         """
-    def nonlinear_effects(self, q: typing.Any, qd: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def nonlinear_effects(self, q: typing.Any, qd: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
         """
-        N(q, qd) of eq. 1 = B[qd qd] + C[qd^2] + G + friction, shape (N,).
+        N(q, qd) of eq. 1 = B[qd qd] + C[qd^2] + G + friction, shape (N,); stacks (k, N) give (k, N), looped in C++ without the GIL.
         """
     def potential_energy(self, q: typing.Any) -> float:
         """
@@ -278,9 +278,9 @@ class Arm6:
         """
         C(q) of eq. 2, shape (N, N); column j multiplies qd_j^2.
         """
-    def coriolis_centrifugal(self, q: typing.Any, qd: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
+    def coriolis_centrifugal(self, q: typing.Any, qd: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
         """
-        B(q)[qd qd] + C(q)[qd^2] of eq. 2, shape (N,).
+        B(q)[qd qd] + C(q)[qd^2] of eq. 2, shape (N,); stacks of shape (k, N) give (k, N).
         """
     def coriolis_matrix(self, q: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 15]"]:
         """
@@ -290,29 +290,29 @@ class Arm6:
         """
         The terms of eq. 1 for n samples, looped in C++ (GIL released): q, qd, qdd of shape (n, N) give a dict of (n, N) arrays: inertial = M(q) qdd, coriolis_centrifugal = B(q)[qd qd] + C(q)[qd^2] (eq. 2), gravity = G(q), friction = F(qd); their sum is the inverse dynamics.
         """
-    def end_effector_pose(self, q: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
+    def end_effector_pose(self, q: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
         """
-        T_N^0 of eq. 10: the last DH frame in the base frame, shape (4, 4).
+        T_N^0 of eq. 10: the last DH frame in the base frame, shape (4, 4); a stack (k, N) gives (k, 4, 4).
         """
-    def forward_dynamics(self, q: typing.Any, qd: typing.Any, tau: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
+    def forward_dynamics(self, q: typing.Any, qd: typing.Any, tau: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
         """
-        qdd = M^-1 (tau - N) (eq. 3, LDLT solve), shape (N,). ValueError where M(q) is singular or ill-conditioned (smallest LDLT pivot below 1e-10 of M's largest diagonal entry) or qdd is not finite.
+        qdd = M^-1 (tau - N) (eq. 3, LDLT solve), shape (N,). ValueError where M(q) is singular or ill-conditioned (smallest LDLT pivot below 1e-10 of M's largest diagonal entry) or qdd is not finite. Stacks (k, N) give (k, N), looped in C++ without the GIL; the error names the row.
         """
-    def friction(self, qd: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
+    def friction(self, qd: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
         """
-        Joint friction viscous*qd + coulomb*tanh(qd/velocity_scale), shape (N,); zero unless set.
+        Joint friction viscous*qd + coulomb*tanh(qd/velocity_scale), shape (N,); zero unless set; a stack (k, N) gives (k, N).
         """
-    def gravity(self, q: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
+    def gravity(self, q: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
         """
-        G(q) of eq. 2, shape (N,): the torque that holds the arm still.
+        G(q) of eq. 2, shape (N,): the torque that holds the arm still; a stack (k, N) gives (k, N).
         """
-    def inverse_dynamics(self, q: typing.Any, qd: typing.Any, qdd: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
+    def inverse_dynamics(self, q: typing.Any, qd: typing.Any, qdd: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
         """
-        tau = M(q) qdd + N(q, qd) (eq. 1), shape (N,).
+        tau = M(q) qdd + N(q, qd) (eq. 1), shape (N,); stacks (k, N) give (k, N), looped in C++ without the GIL (like the Robotics Toolbox's rne(Q, QD, QDD)).
         """
-    def jacobian(self, q: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 6]"]:
+    def jacobian(self, q: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
         """
-        Geometric Jacobian of the last DH frame in the base frame, shape (6, N): linear rows 0-2, angular 3-5.
+        Geometric Jacobian of the last DH frame in the base frame, shape (6, N): linear rows 0-2, angular 3-5; a stack (k, N) gives (k, 6, N).
         """
     def kinetic_energy(self, q: typing.Any, qd: typing.Any) -> float:
         """
@@ -322,13 +322,13 @@ class Arm6:
         """
         T_i^0 for i = 1..N (eq. 10), shape (N, 4, 4).
         """
-    def mass_matrix(self, q: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 6]"]:
+    def mass_matrix(self, q: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
         """
-        M(q) of eq. 1, shape (N, N), symmetric positive definite.
+        M(q) of eq. 1, shape (N, N), symmetric positive definite. A stack q of shape (k, N) gives shape (k, N, N), looped in C++ without the GIL.
         """
-    def nonlinear_effects(self, q: typing.Any, qd: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
+    def nonlinear_effects(self, q: typing.Any, qd: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
         """
-        N(q, qd) of eq. 1 = B[qd qd] + C[qd^2] + G + friction, shape (N,).
+        N(q, qd) of eq. 1 = B[qd qd] + C[qd^2] + G + friction, shape (N,); stacks (k, N) give (k, N), looped in C++ without the GIL.
         """
     def potential_energy(self, q: typing.Any) -> float:
         """
