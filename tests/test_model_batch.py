@@ -64,6 +64,11 @@ def test_bad_stacks_are_named():
         arm.inverse_dynamics(np.zeros((3, 2)), np.zeros((4, 2)), np.zeros((3, 2)))
     with pytest.raises(ValueError, match=r"qd has shape \(3,\); expected \(3, 2\)"):
         arm.nonlinear_effects(np.zeros((3, 2)), np.zeros(3))
+    # a stack in any argument makes it a stacked call, and the single one is named
+    with pytest.raises(ValueError, match=r"q has shape \(2,\); expected \(k, 2\)"):
+        arm.nonlinear_effects(np.zeros(2), np.zeros((3, 2)))
+    with pytest.raises(ValueError, match="q must be an array of numbers"):
+        arm.gravity([["a", "b"]])
     q = np.zeros((3, 2))
     q[1, 1] = np.nan
     with pytest.raises(ValueError, match=r"q\[1, 1\] is nan"):

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <fuzzyarm/model/models.hpp>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -135,10 +136,14 @@ std::array<JointFriction<double>, N> friction_rows(const py::object& obj) {
 
 using Rows = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
-// True when obj is a 2-D array (a stack of states); anything else takes the single-state path.
-bool is_stack(const py::handle& obj) {
-  const auto a = py::array::ensure(obj);
-  return a && a.ndim() == 2;
+// True when any argument is a 2-D array (a stack of states); then every argument must be one
+// (stack_arg names the one that is not). Otherwise the single-state path.
+bool is_stack(std::initializer_list<py::handle> args) {
+  for (const auto& obj : args) {
+    const auto a = py::array::ensure(obj);
+    if (a && a.ndim() == 2) return true;
+  }
+  return false;
 }
 
 // A (k, N) stack, every value finite; k < 0 takes the first stack's count, else it must match.
@@ -169,7 +174,7 @@ py::array_t<double> over_stacks(const std::array<py::handle, Args>& objs,
   for (std::size_t j = 1; j < Args; ++j) in[j] = stack_arg(objs[j], names[j], N, k);
   py::ssize_t width = 1;
   for (const auto t : tail) width *= t;
-  check_memory(static_cast<double>(k) * static_cast<double>(width) * 8.0, what);
+  check_memory(static_cast<double>(k) * static_cast<double>(width) * 8.0, what, "pass a shorter stack");
   std::vector<py::ssize_t> shape{k};
   shape.insert(shape.end(), tail.begin(), tail.end());
   py::array_t<double> out(shape);
@@ -236,7 +241,7 @@ void bind_arm(py::module_& m, const char* name) {
       .def(
           "mass_matrix",
           [](const A& a, const py::object& q) {
-            if (is_stack(q))
+            if (is_stack({q}))
               return over_stacks<N, 1>({q}, {"q"}, {N, N}, "mass_matrix", [&a](const auto& r, double* o) {
                 write_row_major(a.mass_matrix(CMap<N>(r[0])), o);
                 return true;
@@ -249,7 +254,7 @@ void bind_arm(py::module_& m, const char* name) {
       .def(
           "coriolis_centrifugal",
           [](const A& a, const py::object& q, const py::object& qd) {
-            if (is_stack(q))
+            if (is_stack({q, qd}))
               return over_stacks<N, 2>(
                   {q, qd}, {"q", "qd"}, {N}, "coriolis_centrifugal", [&a](const auto& r, double* o) {
                     write_row_major(a.coriolis_centrifugal(CMap<N>(r[0]), CMap<N>(r[1])), o);
@@ -313,7 +318,7 @@ void bind_arm(py::module_& m, const char* name) {
       .def(
           "gravity",
           [](const A& a, const py::object& q) {
-            if (is_stack(q))
+            if (is_stack({q}))
               return over_stacks<N, 1>({q}, {"q"}, {N}, "gravity", [&a](const auto& r, double* o) {
                 write_row_major(a.gravity(CMap<N>(r[0])), o);
                 return true;
@@ -325,7 +330,7 @@ void bind_arm(py::module_& m, const char* name) {
       .def(
           "friction",
           [](const A& a, const py::object& qd) {
-            if (is_stack(qd))
+            if (is_stack({qd}))
               return over_stacks<N, 1>({qd}, {"qd"}, {N}, "friction", [&a](const auto& r, double* o) {
                 write_row_major(a.friction(CMap<N>(r[0])), o);
                 return true;
@@ -338,7 +343,7 @@ void bind_arm(py::module_& m, const char* name) {
       .def(
           "nonlinear_effects",
           [](const A& a, const py::object& q, const py::object& qd) {
-            if (is_stack(q))
+            if (is_stack({q, qd}))
               return over_stacks<N, 2>(
                   {q, qd}, {"q", "qd"}, {N}, "nonlinear_effects", [&a](const auto& r, double* o) {
                     write_row_major(a.nonlinear_effects(CMap<N>(r[0]), CMap<N>(r[1])), o);
@@ -352,7 +357,7 @@ void bind_arm(py::module_& m, const char* name) {
       .def(
           "inverse_dynamics",
           [](const A& a, const py::object& q, const py::object& qd, const py::object& qdd) {
-            if (is_stack(q))
+            if (is_stack({q, qd, qdd}))
               return over_stacks<N, 3>(
                   {q, qd, qdd}, {"q", "qd", "qdd"}, {N}, "inverse_dynamics", [&a](const auto& r, double* o) {
                     write_row_major(a.inverse_dynamics(CMap<N>(r[0]), CMap<N>(r[1]), CMap<N>(r[2])), o);
@@ -366,7 +371,7 @@ void bind_arm(py::module_& m, const char* name) {
       .def(
           "forward_dynamics",
           [](const A& a, const py::object& q, const py::object& qd, const py::object& tau) {
-            if (is_stack(q)) {
+            if (is_stack({q, qd, tau})) {
               py::ssize_t bad = -1;
               double ratio = 0;
               auto out = over_stacks<N, 3>(
@@ -415,7 +420,7 @@ void bind_arm(py::module_& m, const char* name) {
       .def(
           "end_effector_pose",
           [](const A& a, const py::object& q) {
-            if (is_stack(q))
+            if (is_stack({q}))
               return over_stacks<N, 1>({q}, {"q"}, {4, 4}, "end_effector_pose",
                                        [&a](const auto& r, double* o) {
                                          write_row_major(a.end_effector_pose(CMap<N>(r[0])), o);
@@ -442,7 +447,7 @@ void bind_arm(py::module_& m, const char* name) {
       .def(
           "jacobian",
           [](const A& a, const py::object& q) {
-            if (is_stack(q))
+            if (is_stack({q}))
               return over_stacks<N, 1>({q}, {"q"}, {6, N}, "jacobian", [&a](const auto& r, double* o) {
                 write_row_major(a.jacobian(CMap<N>(r[0])), o);
                 return true;

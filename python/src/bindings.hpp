@@ -77,19 +77,20 @@ inline double available_memory_bytes() {
 }
 
 // Raises MemoryError for a run that needs `bytes` and cannot have them, naming both.
-[[noreturn]] inline void raise_memory_error(double bytes, double available, const std::string& what) {
-  const std::string message = what + " needs " + std::to_string(static_cast<long long>(bytes / 1e6)) +
-                              " MB but only " +
-                              std::to_string(static_cast<long long>(std::max(0.0, available) / 1e6)) +
-                              " MB are available; shorten the run or pass record=False";
+[[noreturn]] inline void raise_memory_error(double bytes, double available, const std::string& what,
+                                            const char* hint = "shorten the run or pass record=False") {
+  const std::string message =
+      what + " needs " + std::to_string(static_cast<long long>(bytes / 1e6)) + " MB but only " +
+      std::to_string(static_cast<long long>(std::max(0.0, available) / 1e6)) + " MB are available; " + hint;
   PyErr_SetString(PyExc_MemoryError, message.c_str());
   throw py::error_already_set();
 }
 
 // MemoryError before a run starts when it would need more than the system has.
-inline void check_memory(double bytes, const std::string& what) {
+inline void check_memory(double bytes, const std::string& what,
+                         const char* hint = "shorten the run or pass record=False") {
   const double available = available_memory_bytes();
-  if (bytes > available) raise_memory_error(bytes, available, what);
+  if (bytes > available) raise_memory_error(bytes, available, what, hint);
 }
 
 // An integer argument: Python int or numpy integer (not bool, not float), at least `min`.
