@@ -77,7 +77,7 @@ def test_reproduce_writes_tables_claims_and_figures(fresh_run):
 
 def test_tables_have_no_bare_inf_or_nan(fresh_run):
     out, _ = fresh_run
-    for name in ("results.md", "claims.md"):
+    for name in ("results.md", "claims.md", "tracking.md"):
         text = (out / name).read_text()
         assert not re.search(r"\b(inf|nan|NaN)\b", text), name
     assert "never" in (out / "results.md").read_text()  # the legend's word is used where a run never settles

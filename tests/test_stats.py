@@ -56,3 +56,16 @@ def test_bad_inputs_name_the_value():
             stats.mean_interval([1.0], level)  # a single value too
         with pytest.raises(ValueError, match="a confidence level must be in"):
             stats.ratio_interval([1.0, 2.0], [1.0, 1.0], level)
+
+
+def test_verdict_within_and_combined_verdict():
+    from fuzzyarm.stats import Interval, combined_verdict, verdict_within
+
+    assert verdict_within(Interval(1.0, 0.9, 1.1, 5)) == "holds"
+    assert verdict_within(Interval(1.2, 1.11, 1.3, 5)) == "fails"
+    assert verdict_within(Interval(1.1, 1.0, 1.2, 5)) == "inconclusive"
+    assert verdict_within(Interval(1.4, 1.3, 1.5, 5), limit=1.5) == "holds"
+    assert combined_verdict(["holds", "holds"]) == "holds"
+    assert combined_verdict(["holds", "fails"]) == "mixed"
+    with pytest.raises(ValueError, match="at least one verdict"):
+        combined_verdict([])

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 import subprocess
 import sys
 
@@ -107,10 +108,9 @@ def test_free_sets_leave_out_what_has_no_effect():
     assert labels[tracking.ONLINE][-1] == "adaptation_gain"
 
 
-def test_tune_starts_from_the_defaults_and_keeps_the_best(tmp_path):
+def test_tune_starts_from_the_defaults_and_keeps_the_best():
     doc = tracking.tune(tracking.ONLINE, budget={"swarm": 3, "iterations": 1})
-    defaults = tracking.default_table()[tracking.ONLINE]
-    defaults["basis"]["adaptation_gain"] = tracking.ADAPTATION_GAIN.lower  # the first particle's
+    defaults = tracking.default_table()[tracking.ONLINE]  # the first particle
     assert doc["cost"] <= tracking.tuning_cost(tracking.ONLINE, [defaults])[0]
     assert tracking.tuning_cost(tracking.ONLINE, [doc])[0] == doc["cost"]
     assert doc["budget"]["evaluations"] == 6 and doc["basis"]["mode"] == "online"
@@ -151,7 +151,11 @@ def test_tune_all_tracking_command_line_errors(tmp_path):
     blocker = tmp_path / "file"
     blocker.write_text("")
     proc = run("--tracking", "--out", str(blocker))
-    assert proc.returncode == 2 and "file" in proc.stderr
+    assert (
+        proc.returncode == 2
+        and "cannot create output folder" in proc.stderr
+        and "Not a directory" in proc.stderr
+    )
 
 
 @pytest.fixture(scope="module")
@@ -163,12 +167,15 @@ def small_run():
 def test_tracking_cases_and_rows(small_run):
     cases, rows = small_run
     per_controller = len(tracking.HELD_OUT_MOTIONS) * len(tracking.PLANTS) * (1 + 3)
-    assert len(cases) == len(rows) == per_controller * len(tracking.CONTROLLERS)
-    assert {r["controller"] for r in rows} == set(tracking.CONTROLLERS)
+    assert len(cases) == len(rows) == per_controller * len(tracking.LABELS)
+    assert {r["controller"] for r in rows} == set(tracking.LABELS)
     for r in rows:
         assert math.isfinite(r["itae_per_unit"]) and r["itae_per_unit"] > 0 and not r["diverged"], r
-        fuzzy = tracking.CONTROLLERS[r["controller"]][0] == "fuzzy-pd-gravity"
+        assert r["torque_variation"] > 0, r
+        fuzzy = r["controller"] not in ("PD+G", "CTC")
         assert math.isfinite(r["estimate_error_1"]) == fuzzy, r
+        if r["controller"] in (tracking.NO_TERM, tracking.NO_TERM_AT_OFFLINE_GAINS):
+            assert r["estimate_error_1"] == 1.0 and r["estimate_error_2"] == 1.0  # tau_fuzzy = 0
     # paired draws: the same seeds for every controller
     seeds = {(r["controller"], r["step"], r["plant"]): set() for r in rows if r["disturbance"] == "torque"}
     for r in rows:
@@ -188,19 +195,19 @@ def test_the_learned_term_cuts_the_error_of_the_same_law_on_held_out_motions(sma
         assert (ci.high if plant in ("certain", "uncertain") else ci.value) < 1.0, (plant, ci)
 
 
-def test_online_law_learns_within_the_run_and_stays_in_its_bound():
-    """With its tuned gain, on the undisturbed held-out sinusoids the online term's error against
-    the plant's B + C + friction is lower in the last second than in the first, on both joints;
-    under the torque noise |tau_fuzzy| never exceeds the bound (the activations sum to 1)."""
+def test_the_tuned_online_law_stays_in_its_bound():
+    """With its tuned gain, undisturbed and under the torque noise, |tau_fuzzy| never exceeds the
+    projection's bound (the activations sum to 1, so |Theta zeta| <= max |theta|). That the law
+    learns B + C at a moderate gain is tests/test_estimate.py's; the tuned gain makes it a
+    learned feedback, which claim 3 reports."""
     from fuzzyarm import sim
 
     doc = tracking.load_table()[tracking.ONLINE]
     _, plant = experiment.plants()["certain"]
-    for name in ("sine h1", "sine h2"):
+    for name in ("sine h1", "sine h2", "quintic h"):
         motion = tracking.HELD_OUT_MOTIONS[name]
         q0, qd0 = motion.initial_state()
-        sigma = motion.disturbance_sigma(plant, tracking.DURATION)
-        for noise in (0.0, sigma):
+        for noise in (0.0, motion.disturbance_sigma(plant, tracking.DURATION)):
             ctl = tracking.build_controller(tracking.ONLINE, doc, "certain")
             res = sim.simulate(
                 plant,
@@ -213,41 +220,85 @@ def test_online_law_learns_within_the_run_and_stays_in_its_bound():
                 disturbance_sigma=noise,
                 seed=5,
             )
-            q, qd, tf = (np.asarray(getattr(res, k)) for k in ("q", "qd", "fuzzy_torque"))
-            assert np.abs(tf).max() <= tracking.ONLINE_BOUND + 1e-9
-            if noise is sigma:
-                continue
-            terms = plant.dynamics_terms_batch(q, qd, np.zeros_like(qd))
-            err = tf - (terms["coriolis_centrifugal"] + terms["friction"])
-            first, last = _rms(err[:1000]), _rms(err[-1000:])
-            assert np.all(last < first), (name, first, last)
+            tf = np.asarray(res.fuzzy_torque)
+            assert np.isfinite(tf).all() and np.abs(tf).max() <= tracking.ONLINE_BOUND + 1e-9, name
+            assert np.abs(tf).max() > 0.1  # it did adapt
 
 
-def test_claims_have_verdicts_from_intervals(small_run):
+def test_claims_have_verdicts_from_motion_level_intervals(small_run):
+    from fuzzyarm import stats
+
     _, rows = small_run
     items = tracking.claims(rows)
     assert len(items) == 4
     for it in items:
         assert it["verdict"] in {"holds", "fails", "inconclusive", "mixed", "-"}, it
-        assert "paired runs" in it["evidence"] or "[" in it["evidence"], it
-        assert "nan" not in it["evidence"] and "inf" not in it["evidence"], it
-    # the gap claim: within 10 % of computed torque on the certain plant, in both conditions
-    verdicts = []
-    for dist in ("none", "torque"):
-        ci = experiment.paired_ratio(
-            rows,
-            tracking.OFFLINE,
-            "CTC",
-            "itae_per_unit",
-            group="tracking",
-            plant="certain",
-            disturbance=dist,
+        assert re.search(r"\d \[[-\d.e+]+, [-\d.e+]+\]", it["evidence"]), it  # intervals printed
+        assert not re.search(r"\b(never|nan|inf)\b|[:,(] -[ ,;.)]", it["evidence"]), it  # no undefined value
+    ratio = lambda a, b, plants: tracking.motion_ratio(rows, a, b, plants=plants)  # noqa: E731
+    # 1: within 10 % of computed torque on the certain plant, undisturbed and under noise
+    gap = [
+        stats.verdict_within(
+            tracking.motion_ratio(rows, tracking.OFFLINE, "CTC", plants=("certain",), disturbance=d)
         )
-        verdicts.append("holds" if ci.high <= 1.1 else "fails" if ci.low > 1.1 else "inconclusive")
-    assert items[0]["verdict"] == (verdicts[0] if verdicts[0] == verdicts[1] else "mixed")
+        for d in ("none", "torque")
+    ]
+    assert items[0]["verdict"] == stats.combined_verdict(gap)
+    # 2: better than the Mamdani term on every plant
+    better = [stats.verdict(ratio(tracking.OFFLINE, tracking.PROPOSED, (p,))) for p in tracking.PLANTS]
+    assert items[1]["verdict"] == stats.combined_verdict(better)
+    # 3: online within 10 % of offline on every plant
+    online = [stats.verdict_within(ratio(tracking.ONLINE, tracking.OFFLINE, (p,))) for p in tracking.PLANTS]
+    assert items[2]["verdict"] == stats.combined_verdict(online)
     text = tracking.markdown(rows, tracking.load_table(), "ours", 3)
-    for label in tracking.CONTROLLERS:
+    for label in tracking.LABELS:
         assert f"| {label} |" in text
+    with pytest.raises(ValueError, match="missing: .*CTC"):
+        tracking.claims([r for r in rows if r["controller"] != "CTC"])
+
+
+def test_motion_ratio_takes_the_motion_as_its_unit():
+    """Synthetic rows: a / b is 2 on every draw of half the motions and 1/2 on the others, so the
+    geometric mean is 1 and the interval over motions is wide, however many draws there are."""
+    motions = list(tracking.HELD_OUT_MOTIONS)
+    rows = []
+    for k, m in enumerate(motions):
+        for seed in range(50):
+            for c, v in (("a", 2.0 if k % 2 else 0.5), ("b", 1.0)):
+                rows.append(
+                    {
+                        "group": "tracking",
+                        "step": m,
+                        "plant": "certain",
+                        "disturbance": "torque",
+                        "reading": "amplitude",
+                        "Tn": 1e-3,
+                        "seed": seed,
+                        "effort_weight": 0.0,
+                        "controller": c,
+                        "itae_per_unit": v * (1 + 0.01 * seed),
+                    }
+                )
+    ci = tracking.motion_ratio(rows, "a", "b", plants=("certain",))
+    assert ci.n == len(motions) and ci.value == pytest.approx(1.0)
+    assert ci.low < 0.6 and ci.high > 1.6  # over motions, not over the 300 draws
+
+
+def test_bad_arguments_are_named():
+    with pytest.raises(ValueError, match="motion kind is 'spline'"):
+        tracking.Motion("spline", ())
+    with pytest.raises(ValueError, match=r"a quintic motion takes \['duration', 'q0', 'q_f'\]"):
+        tracking.Motion("quintic", (("q0", (0, 0)),))
+    with pytest.raises(ValueError, match="unknown plant 'moon'"):
+        tracking.fit_for("moon")
+    with pytest.raises(ValueError, match="unknown integrator 'bullet'"):
+        tracking.fit_for("certain", "bullet")
+    with pytest.raises(ValueError, match="seeds must be an integer >= 0"):
+        tracking.build_cases(-1)
+    with pytest.raises(ValueError, match=r"unknown tracking controller\(s\) \['LQR'\]"):
+        tracking.build_cases(1, ["LQR"])
+    with pytest.raises(ValueError, match=re.escape("unknown tracking controller(s) ['PD+G ']")):
+        tracking.tune_all("/nonexistent", only=["PD+G "])
 
 
 def test_mujoco_tracking_rows_agree_with_ours():

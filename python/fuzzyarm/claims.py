@@ -54,8 +54,7 @@ def _per_condition(rows: Sequence[dict], a: str, b: str, metric: str, disturbanc
         v = stats.verdict(ci)
         verdicts.append(v)
         parts.append(f"{step} step, {plant}: {fmt_interval(ci)} ({v})")
-    overall = verdicts[0] if len(set(verdicts)) == 1 else "mixed"
-    return overall, "; ".join(parts)
+    return stats.combined_verdict(verdicts), "; ".join(parts)
 
 
 def _pooled(
@@ -169,7 +168,7 @@ def claims(rows: Sequence[dict], diags: Sequence[dict], table: dict) -> list:
     # model-free
     ci_ctc = _pooled(rows, PROPOSED, "CTC", "itae", CERTAIN + UNCERTAIN)
     mf = _pooled(rows, "Fuzzy MPD+G (7), M^ = I", PROPOSED, "itae", CERTAIN + UNCERTAIN, ("none",))
-    verdict = "holds" if ci_ctc.high <= 1.1 else "fails" if ci_ctc.low > 1.1 else "inconclusive"
+    verdict = stats.verdict_within(ci_ctc, 1.1)
     add(
         "Partly model-free: without a Coriolis model it does as well as computed torque, which has the whole model.",
         verdict,
@@ -215,7 +214,7 @@ def claims(rows: Sequence[dict], diags: Sequence[dict], table: dict) -> list:
     add(
         "(Not claimed by the paper.) Tuned under the same effort weight, the proposed controller is still more "
         "accurate than PD + gravity.",
-        "-" if not verdicts else verdicts[0] if len(set(verdicts)) == 1 else "mixed",
+        "-" if not verdicts else stats.combined_verdict(verdicts),
         "Ratios proposed / PD + gravity over the paired held-out runs of the Pareto sweep (no disturbance and "
         f"{min(SEEDS, PARETO_SEEDS)} torque-disturbance draws per step): "
         + ("; ".join(parts) or "not run on this plant")

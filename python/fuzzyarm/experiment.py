@@ -68,9 +68,11 @@ class Case:
     Parameters
     ----------
     group : str
-        ``"paper"``, ``"held-out"``, ``"readings"`` or ``"pareto"`` (see :mod:`fuzzyarm.reproduce`).
+        ``"paper"``, ``"held-out"``, ``"readings"``, ``"pareto"`` or ``"tracking"`` (see
+        :mod:`fuzzyarm.reproduce`).
     step : str
-        A key of :data:`STEPS` or :data:`HELD_OUT_STEPS` (the target: :func:`q_target`).
+        A key of :data:`STEPS` or :data:`HELD_OUT_STEPS` (the target: :func:`q_target`); in the
+        ``tracking`` group, a motion of :data:`fuzzyarm.tracking.HELD_OUT_MOTIONS`.
     plant : str
         A key of :func:`plants`.
     disturbance : str

@@ -2,7 +2,8 @@
 
 On the Pelican, steps from home (q = 0, hanging down) for every controller of the paper,
 each tuned alike (:mod:`fuzzyarm.gains`: same tuner, cost, cases, budget and bound widths),
-plus ablations of the proposed controller. Four groups of runs, all in one C++ batch:
+plus ablations of the proposed controller. Five groups of runs, the first four in one C++ batch
+(chunked), the fifth in another:
 
 * ``paper``: the tuner's two steps on the certain and the uncertain plant (in-sample steps
   and plants; 3 s instead of the tuner's 2 s; noise seeds the tuner never saw), without

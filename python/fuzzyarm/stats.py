@@ -17,7 +17,15 @@ import dataclasses
 import math
 from collections.abc import Sequence
 
-__all__ = ["t_quantile", "Interval", "mean_interval", "ratio_interval", "verdict"]
+__all__ = [
+    "t_quantile",
+    "Interval",
+    "mean_interval",
+    "ratio_interval",
+    "verdict",
+    "verdict_within",
+    "combined_verdict",
+]
 
 
 def _betacf(a: float, b: float, x: float) -> float:
@@ -239,3 +247,45 @@ def verdict(ratio: Interval, lower_is_claimed: bool = True) -> str:
     if lower_is_claimed:
         return "holds" if below else "fails" if above else "inconclusive"
     return "holds" if above else "fails" if below else "inconclusive"
+
+
+def verdict_within(ratio: Interval, limit: float = 1.1) -> str:
+    """The verdict on a claim that ``a`` does as well as ``b`` (within ``limit`` of it, or better).
+
+    Parameters
+    ----------
+    ratio : fuzzyarm.stats.Interval
+        The ratio a / b with its interval (lower is better).
+    limit : float, optional
+        How far above 1 still counts as "as well". Default: ``1.1`` (within 10 %).
+
+    Returns
+    -------
+    str
+        ``"holds"`` when the whole interval is at or below ``limit``, ``"fails"`` when it is
+        wholly above it, else ``"inconclusive"``.
+    """
+    return "holds" if ratio.high <= limit else "fails" if ratio.low > limit else "inconclusive"
+
+
+def combined_verdict(verdicts: Sequence[str]) -> str:
+    """One verdict for a claim tested in several conditions: theirs when they agree, else ``"mixed"``.
+
+    Parameters
+    ----------
+    verdicts : collections.abc.Sequence of str
+        The verdict in each condition, at least one.
+
+    Returns
+    -------
+    str
+        The common verdict, or ``"mixed"``.
+
+    Raises
+    ------
+    ValueError
+        If ``verdicts`` is empty.
+    """
+    if not verdicts:
+        raise ValueError("combined_verdict needs at least one verdict")
+    return verdicts[0] if len(set(verdicts)) == 1 else "mixed"

@@ -3,8 +3,7 @@
 The paper's steps barely excite the Coriolis/centrifugal torques B + C (under 0.006 N m), so
 they cannot tell whether a fuzzy term that estimates B + C (eqs. 27-29) is worth having. This
 group asks it on fast sinusoids and quintic point-to-point moves of the Pelican, where B + C is
-a real share of the torque (``bc_share`` in ``tracking.md``: about 10-45 % of the RMS torque of
-joint 2 and up to 20 % of joint 1 under computed torque).
+a real share of the torque (``tracking.md`` prints the share on each motion and plant).
 
 What is compared, every controller tuned alike on the same tracking cases (:func:`tune_all`:
 same cost, cases, budget and bounds as the step tuning of :mod:`fuzzyarm.gains`):
@@ -19,7 +18,13 @@ same cost, cases, budget and bounds as the step tuning of :mod:`fuzzyarm.gains`)
   whatever of the plant's mismatch the inputs can explain);
 * ``Basis MPD+G, online``: the same grid with Theta = 0 at the start, adapted online
   (``theta_i,r += Ts gamma zeta_r s_i``, projected onto ``|theta| <= ONLINE_BOUND``); gamma is
-  tuned with the rest.
+  tuned with the rest;
+* ``Basis MPD+G, offline gains, no term`` (an ablation, not tuned): the offline controller's
+  tuned gains with its term removed, so what the learned term earns at those gains shows apart
+  from what the gains earn.
+
+The learned term is the only part that gets data from the plant it is tested on (its own log,
+the held-out payload plant's too): that is what an estimator is for, and the claims say so.
 
 The tuner sees :data:`TRAIN_MOTIONS` on the certain plant, the uncertain plant and the certain
 plant under the 40 % torque disturbance (seeds 1, 2), 2 s each, as the step tuning does. The
@@ -27,6 +32,11 @@ experiment runs :data:`HELD_OUT_MOTIONS` (motions neither the tuner nor the fit 
 the certain and the uncertain plant and with 3 kg at the tip (a plant the tuner never saw),
 undisturbed and under the torque disturbance over the seeds of ``reproduce``. Each plant's
 basis term is fitted from that plant's own log (on MuJoCo: from MuJoCo's log).
+
+Intervals: the unit is the motion. Under noise, each (motion, plant) first gets the geometric
+mean of its paired ratios over the noise draws; the 95 % interval is then over the motions (and
+plants, when pooled), so it says how far a ratio carries to other fast motions, not only how
+well 20 draws pin down these six.
 
 Choices where the issue is silent: sinusoids start on the trajectory (q, qd = q_d(0),
 qd_d(0)) so the error measures tracking, not a start-up transient; a quintic starts at rest.
@@ -90,6 +100,11 @@ __all__ = [
     "TUNE_SEEDS",
     "ADAPTATION_GAIN",
     "DEFAULT_ADAPTATION_GAIN",
+    "motion_ratio",
+    "ABLATIONS",
+    "LABELS",
+    "NO_TERM_AT_OFFLINE_GAINS",
+    "INTEGRATORS",
 ]
 
 
@@ -108,6 +123,17 @@ class Motion:
 
     kind: str
     params: tuple
+
+    def __post_init__(self):
+        need = {
+            "sinusoid": {"offset", "amplitude", "frequency", "phase"},
+            "quintic": {"q0", "q_f", "duration"},
+        }
+        if self.kind not in need:
+            raise ValueError(f"motion kind is {self.kind!r}; choose sinusoid or quintic")
+        names = {k for k, _ in self.params}
+        if names != need[self.kind]:
+            raise ValueError(f"a {self.kind} motion takes {sorted(need[self.kind])}; got {sorted(names)}")
 
     @property
     def keywords(self) -> dict:
@@ -262,14 +288,30 @@ _KEYS = {
     ONLINE: "basis-online",
 }
 DATA_DIR = "gains/tracking"  # inside the package's data folder
-ADAPTATION_GAIN = tuning.Param("adaptation_gain", 0.1, 1e4, log=True)
+ADAPTATION_GAIN = tuning.Param("adaptation_gain", 0.1, 1e6, log=True)
+# Ablations, not tuned: label -> (the tuned label whose gains they take, parameters changed).
+NO_TERM_AT_OFFLINE_GAINS = "Basis MPD+G, offline gains, no term"
+ABLATIONS: dict[str, tuple[str, dict[str, Any]]] = {NO_TERM_AT_OFFLINE_GAINS: (OFFLINE, {"theta": 0})}
+LABELS = (*CONTROLLERS, *ABLATIONS)  # the rows of the group
+
+
+INTEGRATORS = ("ours", "mujoco")
 
 
 def _plant_pair(plant: str):
     """(controller model, plant) of a plant label; ``disturbed`` is the certain plant."""
     from .experiment import plants
 
-    return plants()["certain" if plant == "disturbed" else plant]
+    arms = plants()
+    key = "certain" if plant == "disturbed" else plant
+    if key not in arms:
+        raise ValueError(f"unknown plant {plant!r}; choose one of {', '.join([*arms, 'disturbed'])}")
+    return arms[key]
+
+
+def _check_integrator(integrator: str) -> None:
+    if integrator not in INTEGRATORS:
+        raise ValueError(f"unknown integrator {integrator!r}; choose one of {', '.join(INTEGRATORS)}")
 
 
 # --------------------------------------------------------------------------- the basis term
@@ -299,7 +341,8 @@ def fit_for(plant: str, integrator: str = "ours") -> estimate.BasisFit:
     fuzzyarm.estimate.BasisFit
         The fitted term.
     """
-    model, arm = _plant_pair(plant)
+    _check_integrator(integrator)
+    model, arm = _plant_pair("certain" if plant == "disturbed" else plant)
     collector = gains.load_spec("PD+G").build(model)
     jobs = []
     for motion in (*TRAIN_MOTIONS.values(), *EXCITATION_MOTIONS.values()):
@@ -329,9 +372,10 @@ def build_controller(label: str, doc: dict, plant: str, integrator: str = "ours"
     Parameters
     ----------
     label : str
-        A key of :data:`CONTROLLERS`.
+        A key of :data:`CONTROLLERS` or :data:`ABLATIONS`.
     doc : dict
-        Its gains (``{"controller", "params", "basis"...}``, as :func:`load_table` returns).
+        Its gains (``{"controller", "params", "basis"...}``, as :func:`load_table` returns); an
+        ablation takes the document of the label it ablates.
     plant : str
         The plant label (the basis term is that plant's, :func:`fit_for`).
     integrator : str, optional
@@ -342,9 +386,14 @@ def build_controller(label: str, doc: dict, plant: str, integrator: str = "ours"
     fuzzyarm.control.Controller
         The controller on the plant's controller model.
     """
-    name, _, mode = CONTROLLERS[label]
+    if label in ABLATIONS:
+        source, changes = ABLATIONS[label]
+        name, _, mode = CONTROLLERS[source][0], None, None
+        spec = ControllerSpec(name, {**doc["params"], **changes})
+    else:
+        name, _, mode = CONTROLLERS[label]
+        spec = ControllerSpec(name, doc["params"])
     model, _ = _plant_pair(plant)
-    spec = ControllerSpec(name, doc["params"])
     if mode is None:
         return spec.build(model)
     gain = float(doc.get("basis", {}).get("adaptation_gain", 0.0))
@@ -383,7 +432,10 @@ def free_params(label: str) -> list:
 
 
 def _decode(label: str, free: Sequence[tuning.Param], x: np.ndarray) -> dict:
-    """(params, basis) of a search point: the controller's defaults with the free values set."""
+    """The gains document of a search point: the controller's defaults with the free values set
+    (as :meth:`fuzzyarm.tuning.TuningProblem.decode`, plus the online law's gain)."""
+    if len(x) != len(free):
+        raise ValueError(f"x has {len(x)} coordinates; expected {len(free)} for {[p.label for p in free]}")
     name, fixed, mode = CONTROLLERS[label]
     params = control.default_params(name, _plant_pair("certain")[0], validate=False, **fixed)
     basis: dict = {}
@@ -524,11 +576,11 @@ def tune(
     free = free_params(label)
     lo = np.array([p.search_bounds[0] for p in free])
     hi = np.array([p.search_bounds[1] for p in free])
-    # the first particle at the controller's defaults (the online gain at its lower bound)
+    # the first particle at the controller's defaults (the online gain: DEFAULT_ADAPTATION_GAIN)
     defaults = _decode(label, [], np.zeros(0))["params"]
     x_def = []
     for p in free:
-        v = ADAPTATION_GAIN.lower if p is ADAPTATION_GAIN else defaults[p.name]
+        v = DEFAULT_ADAPTATION_GAIN if p is ADAPTATION_GAIN else defaults[p.name]
         v = v[0 if p.joint is None else p.joint] if isinstance(v, list) else float(v)
         x_def.append(p.to_search(v) if not (p.log and v <= 0) else p.search_bounds[0])
     x0 = np.clip(np.array(x_def), lo, hi)
@@ -596,7 +648,10 @@ def tune_all(
     """
     from . import outputs
 
-    folder = Path(out_dir) / "tracking"
+    unknown = [label for label in (only or ()) if label not in CONTROLLERS]
+    if unknown:
+        raise ValueError(f"unknown tracking controller(s) {unknown}; known: {', '.join(CONTROLLERS)}")
+    folder = Path(out_dir).expanduser() / "tracking"
     folder.mkdir(parents=True, exist_ok=True)
     files = []
     for label in CONTROLLERS:
@@ -667,7 +722,7 @@ def load_table(sources: Sequence[str | os.PathLike] = ()) -> dict:
 # --------------------------------------------------------------------------- the experiment
 
 
-def build_cases(seeds: int, controllers: Sequence[str] = tuple(CONTROLLERS)) -> list:
+def build_cases(seeds: int, controllers: Sequence[str] = LABELS) -> list:
     """The ``tracking`` cases: each held-out motion on each plant of :data:`PLANTS`,
     undisturbed and under the torque disturbance for each seed (``SEED_BASE``, ...).
 
@@ -676,7 +731,7 @@ def build_cases(seeds: int, controllers: Sequence[str] = tuple(CONTROLLERS)) -> 
     seeds : int
         Noise draws per disturbed case.
     controllers : collections.abc.Sequence of str, optional
-        Labels of :data:`CONTROLLERS`. Default: all.
+        Labels of :data:`CONTROLLERS` and :data:`ABLATIONS`. Default: all (:data:`LABELS`).
 
     Returns
     -------
@@ -685,6 +740,11 @@ def build_cases(seeds: int, controllers: Sequence[str] = tuple(CONTROLLERS)) -> 
     """
     from .experiment import DEFAULT_TN, SEED_BASE
 
+    if isinstance(seeds, bool) or int(seeds) != seeds or seeds < 0:
+        raise ValueError(f"seeds must be an integer >= 0, got {seeds!r}")
+    unknown = [c for c in controllers if c not in LABELS]
+    if unknown:
+        raise ValueError(f"unknown tracking controller(s) {unknown}; known: {', '.join(LABELS)}")
     cases = []
     for c in controllers:
         for motion in HELD_OUT_MOTIONS:
@@ -692,9 +752,13 @@ def build_cases(seeds: int, controllers: Sequence[str] = tuple(CONTROLLERS)) -> 
                 cases.append(Case("tracking", motion, plant, "none", "-", DEFAULT_TN, None, c))
                 cases += [
                     Case("tracking", motion, plant, "torque", "amplitude", DEFAULT_TN, SEED_BASE + k, c)
-                    for k in range(seeds)
+                    for k in range(int(seeds))
                 ]
     return cases
+
+
+def _controller_name(label: str) -> str:
+    return CONTROLLERS[ABLATIONS[label][0] if label in ABLATIONS else label][0]
 
 
 def run_row(case: Case, result, plant) -> dict:
@@ -715,11 +779,13 @@ def run_row(case: Case, result, plant) -> dict:
         The fields of ``case``, then ``itae`` (sum over joints), ``itae_per_unit`` (sum_j
         ITAE_j / amplitude_j, the tuning cost's measure), ``rms_error`` [rad] (root-sum-square
         over joints of the RMS error), ``effort`` (sum_j RMS tau_j / tau_max_j),
-        ``saturated_pct`` [%], ``diverged``, per joint j ``bc_share_j`` (RMS of the plant's
-        B + C / RMS tau_j) and, for a controller with a fuzzy term, ``estimate_error_j``
-        (RMS(tau_fuzzy - (B + C + friction)) / RMS(B + C + friction), the plant's true terms;
-        NaN otherwise) with its two parts ``estimate_rms_diff_j`` and ``estimate_rms_truth_j``
-        [N m].
+        ``saturated_pct`` [%], ``torque_variation`` [1/s] (sum_j sum_k ``|tau_j,k+1 - tau_j,k|`` /
+        tau_max_j per second: how much the torque chatters), ``diverged``, per joint j
+        ``bc_share_j`` (RMS of the plant's B + C / RMS tau_j) and, for a ``fuzzy-pd-gravity``
+        controller, ``estimate_error_j`` (RMS(tau_fuzzy - (B + C + friction)) / RMS(B + C +
+        friction), the plant's true terms; 1 for the law without a term, NaN for the other
+        controllers or where the result has no ``fuzzy_torque``) with its two parts
+        ``estimate_rms_diff_j`` and ``estimate_rms_truth_j`` [N m].
     """
     t, q, qd, q_ref, tau = (
         np.asarray(getattr(result, k), dtype=float) for k in ("t", "q", "qd", "q_ref", "torque")
@@ -732,13 +798,16 @@ def run_row(case: Case, result, plant) -> dict:
     rms = lambda x: np.sqrt(np.mean(x * x, axis=0))  # noqa: E731
     row = dataclasses.asdict(case)
     row["itae"] = float(np.sum(itae))
-    row["itae_per_unit"] = float(np.sum(itae / HELD_OUT_MOTIONS[case.step].scale()))
+    amp = HELD_OUT_MOTIONS[case.step].scale()
+    row["itae_per_unit"] = float(np.sum(itae / np.where(amp > 0, amp, 1.0)))  # as tuning.run_cost
     row["rms_error"] = float(np.sqrt(np.sum(rms(q_ref - q) ** 2)))
     row["effort"] = float(np.sum(rms(tau) / tau_max))
     row["saturated_pct"] = 100.0 * result.saturated_samples / max(1, result.samples)
+    duration = max(float(t[-1] - t[0]), 1e-3) if len(t) > 1 else 1e-3
+    row["torque_variation"] = float(np.sum(np.sum(np.abs(np.diff(tau, axis=0)), axis=0) / tau_max) / duration)
     row["diverged"] = bool(result.diverged)
     tf = getattr(result, "fuzzy_torque", None)
-    tf = None if tf is None or not CONTROLLERS[case.controller][0].startswith("fuzzy") else np.asarray(tf)
+    tf = None if tf is None or _controller_name(case.controller) != "fuzzy-pd-gravity" else np.asarray(tf)
     for j in range(q.shape[1]):
         row[f"bc_share_{j + 1}"] = float(rms(bc[:, j]) / rms(tau[:, j])) if rms(tau[:, j]) > 0 else 0.0
         diff = float(rms(tf[:, j] - truth[:, j])) if tf is not None else float("nan")
@@ -774,6 +843,7 @@ def simulate_cases(
     """
     from .experiment import _simulate
 
+    _check_integrator(integrator)
     built: dict = {}
     jobs = []
     for case in cases:
@@ -781,7 +851,8 @@ def simulate_cases(
         _, arm = _plant_pair(case.plant)
         key = (case.controller, case.plant)
         if key not in built:
-            built[key] = build_controller(case.controller, table[case.controller], case.plant, integrator)
+            source = ABLATIONS[case.controller][0] if case.controller in ABLATIONS else case.controller
+            built[key] = build_controller(case.controller, table[source], case.plant, integrator)
         q0, qd0 = motion.initial_state()
         sigma = 0.0 if case.disturbance == "none" else motion.disturbance_sigma(arm, DURATION)
         jobs.append(
@@ -818,6 +889,7 @@ ROW_COLUMNS = (
     "rms_error",
     "effort",
     "saturated_pct",
+    "torque_variation",
     "diverged",
     "bc_share_1",
     "bc_share_2",
@@ -830,13 +902,11 @@ ROW_COLUMNS = (
 )
 
 
-def _ratio(rows, a, b, metric="itae_per_unit", **match) -> stats.Interval:
-    return paired_ratio(rows, a, b, metric, group="tracking", **match)
-
-
 def summary_table(rows: Sequence[dict]) -> list:
-    """Markdown lines: per controller, mean ITAE per unit amplitude with its 95 % interval over
-    the disturbed runs, undisturbed, effort and saturation, plant by plant.
+    """Markdown lines: per controller and plant, the ITAE per unit amplitude under the torque
+    noise (each motion's mean over its draws, then their geometric mean with its 95 % interval
+    over the motions, :func:`motion_ratio`'s unit) and undisturbed (the geometric mean over the
+    motions), then effort, saturation and torque variation over every run.
 
     Parameters
     ----------
@@ -850,41 +920,83 @@ def summary_table(rows: Sequence[dict]) -> list:
     """
     header = ["controller"]
     for plant in PLANTS:
-        header += [f"{plant}: ITAE/unit, torque noise", f"{plant}: undisturbed", f"{plant}: effort"]
-    header.append("saturated %")
+        header += [f"{plant}: ITAE/unit, torque noise", f"{plant}: undisturbed"]
+    header += ["effort", "saturated %", "torque variation [1/s]", "diverged"]
     body = []
-    for c in CONTROLLERS:
+    for c in LABELS:
+        mine = select_rows(rows, controller=c)
+        if not mine:
+            continue
         cells = [c]
         for plant in PLANTS:
-            noisy = [
-                r["itae_per_unit"] for r in select_rows(rows, controller=c, plant=plant, disturbance="torque")
+            per_motion = [
+                mean_of_runs(
+                    [r["itae_per_unit"] for r in select_rows(mine, step=m, plant=plant, disturbance="torque")]
+                )
+                for m in HELD_OUT_MOTIONS
             ]
-            calm = [
-                r["itae_per_unit"] for r in select_rows(rows, controller=c, plant=plant, disturbance="none")
-            ]
-            eff = [r["effort"] for r in select_rows(rows, controller=c, plant=plant)]
+            per_motion = [v for v in per_motion if not math.isnan(v)]
+            calm = [r["itae_per_unit"] for r in select_rows(mine, plant=plant, disturbance="none")]
+            # geometric: the motions' values span decades, and an ITAE interval must stay positive
             cells += [
-                fmt_interval(stats.mean_interval(noisy)) if len(noisy) > 1 else fmt(mean_of_runs(noisy)),
-                fmt(mean_of_runs(calm)),
-                fmt(mean_of_runs(eff)),
+                fmt_interval(stats.ratio_interval(per_motion, [1.0] * len(per_motion)))
+                if len(per_motion) > 1
+                else fmt(mean_of_runs(per_motion)),
+                fmt(stats.ratio_interval(calm, [1.0] * len(calm)).value) if calm else "-",
             ]
-        cells.append(fmt(mean_of_runs([r["saturated_pct"] for r in select_rows(rows, controller=c)])))
+        cells += [
+            fmt(mean_of_runs([r[k] for r in mine])) for k in ("effort", "saturated_pct", "torque_variation")
+        ]
+        cells.append(str(sum(bool(r["diverged"]) for r in mine)))
         body.append(cells)
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     return lines + ["| " + " | ".join(row) + " |" for row in body] + [""]
 
 
+def motion_ratio(
+    rows: Sequence[dict],
+    a: str,
+    b: str,
+    metric: str = "itae_per_unit",
+    plants: Sequence[str] = PLANTS,
+    disturbance: str = "torque",
+) -> stats.Interval:
+    """a / b with the motion as the unit: per (motion, plant), the geometric mean of the paired
+    ratios over its noise draws (one run undisturbed); then their geometric mean with the 95 %
+    Student-t interval over the motions and plants.
+
+    Parameters
+    ----------
+    rows : collections.abc.Sequence of dict
+        Rows of :func:`run_row`.
+    a, b : str
+        The two labels.
+    metric : str, optional
+        The row field compared (positive). Default: ``"itae_per_unit"``.
+    plants : collections.abc.Sequence of str, optional
+        The plants pooled. Default: :data:`PLANTS`.
+    disturbance : str, optional
+        ``"torque"`` or ``"none"``. Default: ``"torque"``.
+
+    Returns
+    -------
+    fuzzyarm.stats.Interval
+        The ratio, its interval and ``n`` = motions x plants.
+
+    Raises
+    ------
+    ValueError
+        A motion and plant with no shared runs of ``a`` and ``b``.
+    """
+    per = [
+        paired_ratio(rows, a, b, metric, group="tracking", step=m, plant=p, disturbance=disturbance).value
+        for m in HELD_OUT_MOTIONS
+        for p in plants
+    ]
+    return stats.ratio_interval(per, [1.0] * len(per))
+
+
 MISMATCHED = ("uncertain", "payload 3 kg")  # plants whose model (computed torque's too) is wrong
-
-
-def _within(ci: stats.Interval, limit: float = 1.1) -> str:
-    """Verdict on "a does as well as b": the ratio's interval wholly below ``limit`` (within 10 %
-    or better), wholly above it, or neither."""
-    return "holds" if ci.high <= limit else "fails" if ci.low > limit else "inconclusive"
-
-
-def _combined(verdicts: Sequence[str]) -> str:
-    return verdicts[0] if len(set(verdicts)) == 1 else "mixed"
 
 
 def _pooled_estimate_error(rows: Sequence[dict], controller: str, joint: int) -> float:
@@ -897,100 +1009,136 @@ def _pooled_estimate_error(rows: Sequence[dict], controller: str, joint: int) ->
     return math.sqrt(math.fsum(d * d for d in diff) / math.fsum(t * t for t in truth))
 
 
+def _gap_text(start: stats.Interval, learned: stats.Interval, name: str) -> str:
+    """The share of the log-gap start / computed torque that the learned term removes."""
+    if start.value <= 1.0:
+        return (
+            f"{name} is not behind computed torque here ({fmt_interval(start)}), so there is no gap to close"
+        )
+    share = 100 * math.log(start.value / learned.value) / math.log(start.value)
+    words = (
+        f"goes past computed torque ({fmt(share)} % of the log-gap)"
+        if share > 100
+        else f"widens the gap ({fmt(share)} %)"
+        if share < 0
+        else f"closes {fmt(share)} % of the log-gap"
+    )
+    return f"{name} / computed torque {fmt_interval(start)}: the learned term {words}"
+
+
 def claims(rows: Sequence[dict]) -> list:
     """The verdicts of the tracking group (the same form as :func:`fuzzyarm.claims.claims`).
 
-    Ratios are geometric means over paired runs (same motion, plant and noise draw) of the
-    ITAE per unit amplitude, with 95 % intervals; undisturbed runs are deterministic, so their
-    interval is over the three held-out motions. "Does as well as" holds where the interval
-    stays below 1.1 (the rule of the "partly model-free" claim); a claim tested in several
-    conditions holds only where it holds in each ("mixed" otherwise).
+    Every ratio is :func:`motion_ratio` of the ITAE per unit amplitude: the motion is the unit,
+    the interval is over the held-out motions. "Does as well as" holds where the interval stays
+    at or below 1.1 (:func:`fuzzyarm.stats.verdict_within`, the rule of the "partly model-free"
+    claim); a claim tested in several conditions holds only where it holds in each
+    (:func:`fuzzyarm.stats.combined_verdict`, "mixed" otherwise).
 
     Parameters
     ----------
     rows : collections.abc.Sequence of dict
-        Rows of :func:`run_row`.
+        Rows of :func:`run_row`, for every label of :data:`LABELS` on every plant of
+        :data:`PLANTS`, undisturbed and under the torque noise.
 
     Returns
     -------
     list of dict
         ``{"claim", "verdict", "evidence"}`` each.
+
+    Raises
+    ------
+    ValueError
+        ``rows`` lacks a label or a plant the claims compare.
     """
+    missing = [c for c in LABELS if not select_rows(rows, controller=c)]
+    missing += [p for p in PLANTS if not select_rows(rows, plant=p)]
+    if missing:
+        raise ValueError(f"the tracking claims need runs of every label and plant; missing: {missing}")
     out = []
 
     def add(claim: str, verdict: str, evidence: str) -> None:
         out.append({"claim": claim, "verdict": verdict, "evidence": evidence})
 
+    n = len(HELD_OUT_MOTIONS)
     calm = select_rows(rows, controller="CTC", plant="certain", disturbance="none")
     share = {j: [r[f"bc_share_{j}"] for r in calm] for j in (1, 2)}
     share_text = (
         "Under computed torque on the certain plant, B + C is "
         + " and ".join(f"{fmt(min(v))} to {fmt(max(v))} of joint {j}'s RMS torque" for j, v in share.items())
-        + " on the held-out motions (tracking.md has every plant)"
+        + f" on the {n} held-out motions (tracking.md has every plant)"
     )
-    conditions = (
-        ("none", f"undisturbed (interval over the {len(HELD_OUT_MOTIONS)} held-out motions)"),
-        ("torque", "under the 40 % torque noise"),
-    )
+    conditions = (("none", "undisturbed"), ("torque", "under the 40 % torque noise"))
 
-    # 1. the gap between PD + G and computed torque, where computed torque's B + C is exact
+    def chatter(c: str, **match) -> str:
+        rs = select_rows(rows, controller=c, **match)
+        return (
+            f"saturated {fmt(mean_of_runs([r['saturated_pct'] for r in rs]))} % of the samples, torque "
+            f"variation {fmt(mean_of_runs([r['torque_variation'] for r in rs]))}/s"
+        )
+
+    # 1. the gap to computed torque on the plant where computed torque's B + C is exact
     parts, verdicts = [], []
     for dist, words in conditions:
-        pd_ct = _ratio(rows, "PD+G", "CTC", plant="certain", disturbance=dist)
-        off_ct = _ratio(rows, OFFLINE, "CTC", plant="certain", disturbance=dist)
-        verdicts.append(_within(off_ct))
-        closed = ""
-        if pd_ct.value > 1.0:  # the share of log(PD + G / CT) the learned term removes
-            share_closed = 100 * math.log(pd_ct.value / off_ct.value) / math.log(pd_ct.value)
-            closed = f"; it closes {fmt(share_closed)} % of the gap on the log scale" + (
-                " (it goes past computed torque)" if share_closed > 100 else ""
-            )
+        off_ct = motion_ratio(rows, OFFLINE, "CTC", plants=("certain",), disturbance=dist)
+        verdicts.append(stats.verdict_within(off_ct))
+        no_term = motion_ratio(rows, NO_TERM, "CTC", plants=("certain",), disturbance=dist)
+        pd = motion_ratio(rows, "PD+G", "CTC", plants=("certain",), disturbance=dist)
         parts.append(
-            f"{words}: PD + gravity / computed torque {fmt_interval(pd_ct)}, learned / computed torque "
-            f"{fmt_interval(off_ct)} ({verdicts[-1]}){closed}"
+            f"{words}: learned / computed torque {fmt_interval(off_ct)} ({verdicts[-1]}); "
+            f"{_gap_text(no_term, off_ct, 'the same law without a term')} (that gap is B + C); "
+            f"{_gap_text(pd, off_ct, 'PD + gravity')} (that gap is also the inertial feedforward M^ qdd_d); "
+            f"learned: {chatter(OFFLINE, plant='certain', disturbance=dist)}, computed torque: "
+            f"{chatter('CTC', plant='certain', disturbance=dist)}"
         )
-    mism = [
-        f"{p}: PD + gravity / computed torque {fmt_interval(_ratio(rows, 'PD+G', 'CTC', plant=p, disturbance='torque'))}, "
-        f"learned / computed torque {fmt_interval(_ratio(rows, OFFLINE, 'CTC', plant=p, disturbance='torque'))}"
+    mism = "; ".join(
+        f"{p}: learned / computed torque {fmt_interval(motion_ratio(rows, OFFLINE, 'CTC', plants=(p,)))}"
         for p in MISMATCHED
-    ]
-    add(
-        "(Issue 12) On fast motions, the learned fuzzy term (offline) closes the gap between PD + gravity and "
-        "computed torque, which knows B + C exactly.",
-        _combined(verdicts),
-        f"{share_text}. ITAE per unit amplitude on the certain plant, "
-        + "; ".join(parts)
-        + " (holds where the learned term's interval stays below 1.1). Where computed torque's model is wrong "
-        "too, under the torque noise: " + "; ".join(mism) + ".",
     )
-    # 2. the learned term against the Mamdani term, plant by plant
+    add(
+        "(Issue 12) On fast motions, the learned fuzzy term (offline) closes the gap to computed torque, which "
+        "knows B + C exactly.",
+        stats.combined_verdict(verdicts),
+        f"{share_text}. Ratios of the ITAE per unit amplitude on the certain plant, intervals over the {n} "
+        "held-out motions (under noise each motion is first averaged over its 20 paired draws): "
+        + "; ".join(parts)
+        + ". Holds where the learned term's interval stays at or below 1.1. Where computed torque's model is wrong "
+        f"too, under the torque noise: {mism}. The learned term is the only part given data from the plant it "
+        "is tested on (its own log, the held-out 3 kg plant's too).",
+    )
+    # 2. the learned term against the Mamdani term, plant by plant; and what it earns at its gains
     parts, verdicts = [], []
     for p in PLANTS:
-        ci = _ratio(rows, OFFLINE, PROPOSED, plant=p, disturbance="torque")
+        ci = motion_ratio(rows, OFFLINE, PROPOSED, plants=(p,))
         verdicts.append(stats.verdict(ci))
         parts.append(f"{p}: {fmt_interval(ci)} ({verdicts[-1]})")
     earns = "; ".join(
-        f"{p}: learned {fmt_interval(_ratio(rows, OFFLINE, NO_TERM, plant=p, disturbance='torque'))}, "
-        f"Mamdani {fmt_interval(_ratio(rows, PROPOSED, NO_TERM, plant=p, disturbance='torque'))}"
+        f"{p}: learned {fmt_interval(motion_ratio(rows, OFFLINE, NO_TERM, plants=(p,)))}, Mamdani "
+        f"{fmt_interval(motion_ratio(rows, PROPOSED, NO_TERM, plants=(p,)))}"
+        for p in PLANTS
+    )
+    at_gains = "; ".join(
+        f"{p}: {fmt_interval(motion_ratio(rows, OFFLINE, NO_TERM_AT_OFFLINE_GAINS, plants=(p,)))}"
         for p in PLANTS
     )
     add(
         "(Issue 12) The learned term tracks better than the Mamdani term of the proposed controller.",
-        _combined(verdicts),
+        stats.combined_verdict(verdicts),
         "Learned / Mamdani under the torque noise: "
         + "; ".join(parts)
-        + ". What each term earns over the same law without a term (theta = 0, tuned on its own): "
+        + ". Each against the same law without a term (theta = 0, tuned on its own): "
         + earns
-        + ". The fit's target tau - M^ qdd - G^ also holds the model's mismatch on the payload plants, which "
-        "(q2, qd1, qd2) cannot express; the Mamdani term, a bounded sliding-mode-like feedback, rejects it.",
+        + ". The learned controller against its own tuned gains with the term removed (what the term itself "
+        f"earns): {at_gains}. On the payload plants the fit's target tau - M^ qdd - G^ also holds the model's "
+        "inertia and gravity errors, which depend on q1 and qdd, neither among the term's inputs (q2, qd1, qd2).",
     )
     # 3. online against offline
     parts, verdicts = [], []
     for p in PLANTS:
-        ci = _ratio(rows, ONLINE, OFFLINE, plant=p, disturbance="torque")
-        verdicts.append(_within(ci))
+        ci = motion_ratio(rows, ONLINE, OFFLINE, plants=(p,))
+        verdicts.append(stats.verdict_within(ci))
         parts.append(f"{p}: {fmt_interval(ci)} ({verdicts[-1]})")
-    on_none = _ratio(rows, ONLINE, NO_TERM, disturbance="torque")
+    on_none = motion_ratio(rows, ONLINE, NO_TERM)
     errors = {c: [_pooled_estimate_error(rows, c, j) for j in (1, 2)] for c in (OFFLINE, ONLINE, PROPOSED)}
     if all(not math.isnan(v) for vs in errors.values() for v in vs):
         est_text = (
@@ -1005,24 +1153,27 @@ def claims(rows: Sequence[dict]) -> list:
         est_text = "This plant does not record tau_fuzzy, so the estimate itself is not measured here"
     add(
         "(Issue 12) Adapted online from Theta = 0 within one 3 s run, the term does as well as the offline fit.",
-        _combined(verdicts),
+        stats.combined_verdict(verdicts),
         "Online / offline under the torque noise: "
         + "; ".join(parts)
-        + f" (holds where the interval stays below 1.1); online / no term, pooled: {fmt_interval(on_none)}. "
-        f"{est_text}.",
+        + f" (holds where the interval stays at or below 1.1); online / the law without a term, every plant: "
+        f"{fmt_interval(on_none)}. {est_text}.",
     )
-    # 4. effort beside accuracy
+    # 4. effort and chatter beside accuracy
     eff = []
     for c in ("PD+G", PROPOSED, OFFLINE, ONLINE):
-        cert = _ratio(rows, c, "CTC", "effort", plant="certain", disturbance="torque")
-        other = _ratio(rows, c, "CTC", "effort", disturbance="torque", plant=MISMATCHED[0])
-        eff.append(f"{c}: certain {fmt_interval(cert)}, uncertain {fmt_interval(other)}")
+        e = {
+            p: fmt_interval(motion_ratio(rows, c, "CTC", "effort", plants=(p,)))
+            for p in ("certain", "uncertain")
+        }
+        eff.append(f"{c}: effort {e['certain']} (certain), {e['uncertain']} (uncertain), {chatter(c)}")
+    diverged = sum(bool(r["diverged"]) for r in rows)
     add(
         "(Issue 12) The price: torque beside accuracy.",
         "-",
-        "Effort (sum over joints of RMS torque / torque limit) ratio to computed torque under the torque noise: "
-        + "; ".join(eff)
-        + ".",
+        "Under the torque noise, ratio to computed torque of the effort (sum over joints of RMS torque / torque "
+        f"limit), and each controller's saturation and torque variation over all its runs (computed torque: "
+        f"{chatter('CTC')}): " + "; ".join(eff) + f". Runs that diverged: {diverged} of {len(rows)}.",
     )
     return out
 
@@ -1070,10 +1221,11 @@ def readme_excerpt(rows: Sequence[dict]) -> str:
         "",
         "### Tracking error and effort on the held-out motions",
         "",
-        "ITAE per unit amplitude (sum_j ITAE_j / amplitude_j): mean [95 % interval] over the disturbed runs of "
-        f"the {len(HELD_OUT_MOTIONS)} held-out motions, and the mean of their undisturbed runs; effort: sum over "
-        "joints of RMS torque / torque limit, mean over every run on the plant; saturated: share of samples "
-        "with a joint at its torque limit, every run.",
+        "ITAE per unit amplitude (sum_j ITAE_j / amplitude_j), geometric mean over the "
+        f"{len(HELD_OUT_MOTIONS)} held-out motions: under the torque noise with its 95 % interval over the motions "
+        "(each motion first averaged over its draws), and undisturbed. Over every run of the controller: effort "
+        "(sum over joints of RMS torque / torque limit), saturated share of samples, torque variation (sum over "
+        "joints of the total variation of tau / torque limit, per second) and diverged runs.",
         "",
     ]
     lines += summary_table(rows)
