@@ -1106,12 +1106,18 @@ def claims(rows: Sequence[dict]) -> list:
         f"too, under the torque noise: {mism}. The learned term is the only part given data from the plant it "
         "is tested on (its own log, the held-out 3 kg plant's too).",
     )
+
+    def per_plant(a: str, b: str, judge: Callable[[stats.Interval], str]) -> tuple[str, str]:
+        """a / b under the noise on each plant: (the combined verdict, the text)."""
+        parts, verdicts = [], []
+        for p in PLANTS:
+            ci = motion_ratio(rows, a, b, plants=(p,))
+            verdicts.append(judge(ci))
+            parts.append(f"{p}: {fmt_interval(ci)} ({verdicts[-1]})")
+        return stats.combined_verdict(verdicts), "; ".join(parts)
+
     # 2. the learned term against the Mamdani term, plant by plant; and what it earns at its gains
-    parts, verdicts = [], []
-    for p in PLANTS:
-        ci = motion_ratio(rows, OFFLINE, PROPOSED, plants=(p,))
-        verdicts.append(stats.verdict(ci))
-        parts.append(f"{p}: {fmt_interval(ci)} ({verdicts[-1]})")
+    verdict, text = per_plant(OFFLINE, PROPOSED, stats.verdict)
     earns = "; ".join(
         f"{p}: learned {fmt_interval(motion_ratio(rows, OFFLINE, NO_TERM, plants=(p,)))}, Mamdani "
         f"{fmt_interval(motion_ratio(rows, PROPOSED, NO_TERM, plants=(p,)))}"
@@ -1123,21 +1129,15 @@ def claims(rows: Sequence[dict]) -> list:
     )
     add(
         "(Issue 12) The learned term tracks better than the Mamdani term of the proposed controller.",
-        stats.combined_verdict(verdicts),
-        "Learned / Mamdani under the torque noise: "
-        + "; ".join(parts)
-        + ". Each against the same law without a term (theta = 0, tuned on its own): "
+        verdict,
+        f"Learned / Mamdani under the torque noise: {text}. Each against the same law without a term (theta = 0, tuned on its own): "
         + earns
         + ". The learned controller against its own tuned gains with the term removed (what the term itself "
         f"earns): {at_gains}. On the payload plants the fit's target tau - M^ qdd - G^ also holds the model's "
         "inertia and gravity errors, which depend on q1 and qdd, neither among the term's inputs (q2, qd1, qd2).",
     )
     # 3. online against offline
-    parts, verdicts = [], []
-    for p in PLANTS:
-        ci = motion_ratio(rows, ONLINE, OFFLINE, plants=(p,))
-        verdicts.append(stats.verdict_within(ci))
-        parts.append(f"{p}: {fmt_interval(ci)} ({verdicts[-1]})")
+    verdict, text = per_plant(ONLINE, OFFLINE, stats.verdict_within)
     on_none = motion_ratio(rows, ONLINE, NO_TERM)
     errors = {c: [_pooled_estimate_error(rows, c, j) for j in (1, 2)] for c in (OFFLINE, ONLINE, PROPOSED)}
     if all(not math.isnan(v) for vs in errors.values() for v in vs):
@@ -1153,11 +1153,9 @@ def claims(rows: Sequence[dict]) -> list:
         est_text = "This plant does not record tau_fuzzy, so the estimate itself is not measured here"
     add(
         "(Issue 12) Adapted online from Theta = 0 within one 3 s run, the term does as well as the offline fit.",
-        stats.combined_verdict(verdicts),
-        "Online / offline under the torque noise: "
-        + "; ".join(parts)
-        + f" (holds where the interval stays at or below 1.1); online / the law without a term, every plant: "
-        f"{fmt_interval(on_none)}. {est_text}.",
+        verdict,
+        f"Online / offline under the torque noise: {text} (holds where the interval stays at or below 1.1); "
+        f"online / the law without a term, every plant: {fmt_interval(on_none)}. {est_text}.",
     )
     # 4. effort and chatter beside accuracy
     eff = []

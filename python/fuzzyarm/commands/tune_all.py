@@ -12,46 +12,47 @@ TRACKING_LABELS = tuple(tracking.CONTROLLERS)
 
 
 def run(args) -> int:
-    from .. import outputs
-
     only = args.only or None
     if args.tracking:
-        return _run_tracking(args, only)
+        if only is not None and any(label not in TRACKING_LABELS for label in only):
+            raise UsageError(f"--tracking --only takes a tracking label: {choices_text(TRACKING_LABELS)}")
+        # the files tracking.tune_all writes, in its order
+        paths = [
+            Path(args.out) / "tracking" / tracking.file_name(label)
+            for label in TRACKING_LABELS
+            if only is None or label in only
+        ]
+        count = _tune_with_progress(
+            paths, lambda progress: tracking.tune_all(args.out, only=only, progress=progress)
+        )
+        print(f"wrote {count} tracking gains files to {Path(args.out) / 'tracking'}")
+        return 0
     if only is not None and any(label not in LABELS for label in only):
         raise UsageError(f"--only takes a step label ({choices_text(LABELS)}); the others need --tracking")
     # the files gains.tune_all writes, in its order (one progress message each, as it starts one)
-    planned = [(label, w) for label, w in gains.entries() if only is None or label in only]
-    try:  # every file before the first tuning: a bad --out must not cost minutes
-        for label, w in planned:
-            outputs.check_writable(Path(args.out) / gains.file_name(label, w), make_parents=True)
-    except outputs.OutputError as exc:
-        raise UsageError(str(exc)) from None
-    with Progress("tune-all", len(planned), "files") as bar:
-        started = 0
-
-        def progress(message: str) -> None:  # the message names the file it starts
-            nonlocal started
-            bar.update(started, message)
-            started += 1
-
-        files = gains.tune_all(args.out, only=only, progress=progress)
-        bar.update(len(files))
-    print(f"wrote {len(files)} gains files to {args.out}")
+    paths = [
+        Path(args.out) / gains.file_name(label, w)
+        for label, w in gains.entries()
+        if only is None or label in only
+    ]
+    count = _tune_with_progress(
+        paths, lambda progress: gains.tune_all(args.out, only=only, progress=progress)
+    )
+    print(f"wrote {count} gains files to {args.out}")
     return 0
 
 
-def _run_tracking(args, only) -> int:
+def _tune_with_progress(paths: list, tune) -> int:
+    """Checks every file before the first tuning (a bad --out must not cost minutes), then runs
+    ``tune(progress)``, whose progress message names each file as it starts; returns the count."""
     from .. import outputs
 
-    if only is not None and any(label not in TRACKING_LABELS for label in only):
-        raise UsageError(f"--tracking --only takes a tracking label: {choices_text(TRACKING_LABELS)}")
-    planned = [label for label in TRACKING_LABELS if only is None or label in only]
     try:
-        for label in planned:
-            outputs.check_writable(Path(args.out) / "tracking" / tracking.file_name(label), make_parents=True)
+        for path in paths:
+            outputs.check_writable(path, make_parents=True)
     except outputs.OutputError as exc:
         raise UsageError(str(exc)) from None
-    with Progress("tune-all", len(planned), "files") as bar:
+    with Progress("tune-all", len(paths), "files") as bar:
         started = 0
 
         def progress(message: str) -> None:
@@ -59,10 +60,9 @@ def _run_tracking(args, only) -> int:
             bar.update(started, message)
             started += 1
 
-        files = tracking.tune_all(args.out, only=only, progress=progress)
+        files = tune(progress)
         bar.update(len(files))
-    print(f"wrote {len(files)} tracking gains files to {Path(args.out) / 'tracking'}")
-    return 0
+    return len(files)
 
 
 def register(commands) -> None:
