@@ -14,7 +14,8 @@ Every arm is a ``fuzzyarm._core.Arm2`` or ``Arm6``: immutable, with numpy in and
 * ``rk4_step(q, qd, tau, dt)`` -> ``(q, qd)`` one fixed RK4 step under constant torque
 * ``with_tip_payload(mass)``, ``with_scaled_inertia(scale)``, ``with_friction(list)``
 
-To rebuild an arm in another tool (MuJoCo, Pinocchio) read ``dh_rows`` (standard DH,
+:func:`to_urdf` writes an arm as URDF (Pinocchio, yourdfpy and ROS tools read it). To rebuild an
+arm in another tool by hand, read ``dh_rows`` (standard DH,
 eqs. 5-10; joint ``i`` moves about ``z_{i-1}``), ``links`` (mass, centre of mass and inertia
 about it in the link's DH frame), ``gravity_vector``, ``torque_limits``, ``joint_friction`` and,
 for the closed form, ``two_link_parameters``.
@@ -25,8 +26,12 @@ sequence) naming the field and its value.
 
 from __future__ import annotations
 
+import math
+import xml.etree.ElementTree as ET
 from collections.abc import Mapping, Sequence
 from typing import Any, Union
+
+import numpy as np
 
 from . import _checks, _core
 from ._core import Arm2, Arm6, DHParameters, JointFriction, JointType, LinkInertia, TwoLinkParameters
@@ -48,6 +53,10 @@ __all__ = [
     "two_link",
     "puma560",
     "serial_chain",
+    "to_urdf",
+    "REVOLUTE_RANGE",
+    "PRISMATIC_RANGE",
+    "VELOCITY_LIMIT",
 ]
 
 
@@ -299,3 +308,130 @@ def serial_chain(
         _checks.floats(torque_limits, "torque_limits"),
         fr,
     )
+
+
+# --------------------------------------------------------------------------- URDF out
+
+REVOLUTE_RANGE = 2 * math.pi  # [rad]: +- the position limits written for a revolute joint
+PRISMATIC_RANGE = 10.0  # [m]: +- those of a prismatic joint (the model carries no position limits)
+VELOCITY_LIMIT = 1e3  # [rad/s or m/s]: the velocity limit written (URDF requires one; unused here)
+
+
+def _dh_placement(row: DHParameters) -> tuple[np.ndarray, np.ndarray]:
+    """(R, p) of Rz(theta_offset) Tz(d) Tx(a) Rx(alpha): DH frame i seen from joint i's moving frame."""
+    ct, st = math.cos(row.theta_offset), math.sin(row.theta_offset)
+    ca, sa = math.cos(row.alpha), math.sin(row.alpha)
+    rot = np.array([[ct, -st * ca, st * sa], [st, ct * ca, -ct * sa], [0.0, sa, ca]])
+    return rot, np.array([row.a * ct, row.a * st, row.d])
+
+
+def _rpy(rot: np.ndarray) -> tuple[float, float, float]:
+    """URDF's roll, pitch, yaw of a rotation matrix: R = Rz(yaw) Ry(pitch) Rx(roll)."""
+    pitch = math.atan2(-rot[2, 0], math.hypot(rot[0, 0], rot[1, 0]))
+    if math.hypot(rot[0, 0], rot[1, 0]) > 1e-12:
+        return math.atan2(rot[2, 1], rot[2, 2]), pitch, math.atan2(rot[1, 0], rot[0, 0])
+    return math.atan2(-rot[1, 2], rot[1, 1]), pitch, 0.0  # gimbal lock: the yaw folds into the roll
+
+
+def _numbers(values) -> str:
+    return " ".join(repr(float(v) + 0.0) for v in values)  # repr reads back exactly; + 0.0: no "-0.0"
+
+
+def _origin(parent: ET.Element, rot: np.ndarray, pos: np.ndarray) -> None:
+    ET.SubElement(parent, "origin", xyz=_numbers(pos), rpy=_numbers(_rpy(rot)))
+
+
+def to_urdf(arm: Arm, name: str = "fuzzyarm_arm") -> str:
+    """The arm as URDF text: a check against Pinocchio is then three lines.
+
+    ::
+
+        model = pinocchio.buildModelFromXML(models.to_urdf(arm))
+        model.gravity.linear = arm.gravity_vector  # URDF has no gravity
+        data = model.createData()
+
+    The chain is ``base_link``, then ``joint<i>`` / ``link<i>`` for each DH row, then a fixed
+    ``tool_joint`` to a massless ``tool`` link: the last DH frame (``end_effector_pose``). Joint
+    ``i`` turns (or slides) about the z axis of its parent link's frame, which is DH frame
+    ``i - 1``; its origin is the fixed part of row ``i - 1``, Rz(theta_offset) Tz(d) Tx(a)
+    Rx(alpha). Link ``i``'s inertial origin is its centre of mass, with its inertia axes those of
+    DH frame ``i``. Written beside the dynamics, since URDF requires them: effort limits are the
+    torque limits; the model has no position or velocity limits, so +- :data:`REVOLUTE_RANGE`
+    (+- :data:`PRISMATIC_RANGE` for a prismatic joint) and :data:`VELOCITY_LIMIT` are written;
+    viscous friction is URDF's ``damping`` and Coulomb friction its ``friction`` (the smoothing
+    ``velocity_scale`` has no URDF field and is left out). Numbers are written with ``repr``, so
+    they read back exactly.
+
+    Parameters
+    ----------
+    arm : fuzzyarm.models.Arm2 or fuzzyarm.models.Arm6
+        The arm (closed form or DH chain: both expose ``dh_rows`` and ``links``).
+    name : str, optional
+        The robot's name (XML-escaped). Default: ``"fuzzyarm_arm"``.
+
+    Returns
+    -------
+    str
+        The URDF document.
+
+    Raises
+    ------
+    TypeError
+        ``arm`` is not a fuzzyarm arm, or ``name`` is not a string.
+    """
+    if not isinstance(arm, (Arm2, Arm6)):
+        raise TypeError(f"arm must be a fuzzyarm Arm2 or Arm6, got {type(arm).__name__}")
+    if not isinstance(name, str):
+        raise TypeError(f"name must be a string, got {name!r}")
+    robot = ET.Element("robot", name=name)
+    ET.SubElement(robot, "link", name="base_link")
+    parent = "base_link"
+    placement = (np.eye(3), np.zeros(3))
+    frictions = arm.joint_friction
+    limits = np.asarray(arm.torque_limits, dtype=float)
+    for i, (row, link) in enumerate(zip(arm.dh_rows, arm.links), start=1):
+        revolute = row.type == JointType.Revolute
+        joint = ET.SubElement(robot, "joint", name=f"joint{i}", type="revolute" if revolute else "prismatic")
+        ET.SubElement(joint, "parent", link=parent)
+        ET.SubElement(joint, "child", link=f"link{i}")
+        _origin(joint, *placement)
+        ET.SubElement(joint, "axis", xyz="0 0 1")
+        span = REVOLUTE_RANGE if revolute else PRISMATIC_RANGE
+        ET.SubElement(
+            joint,
+            "limit",
+            effort=repr(float(limits[i - 1])),
+            velocity=repr(VELOCITY_LIMIT),
+            lower=repr(-span),
+            upper=repr(span),
+        )
+        f = frictions[i - 1]
+        if f.viscous or f.coulomb:
+            ET.SubElement(joint, "dynamics", damping=repr(float(f.viscous)), friction=repr(float(f.coulomb)))
+        body = ET.SubElement(robot, "link", name=f"link{i}")
+        rot, pos = _dh_placement(row)
+        inertia = np.asarray(link.inertia, dtype=float)
+        if link.mass > 0 or np.any(inertia):  # a massless link may still have rotational inertia (PUMA 560)
+            inertial = ET.SubElement(body, "inertial")
+            _origin(inertial, rot, rot @ np.asarray(link.com, dtype=float) + pos)
+            ET.SubElement(inertial, "mass", value=repr(float(link.mass)))
+            entries = {f"i{a}{b}": repr(float(inertia[r, c])) for a, b, r, c in _INERTIA_ENTRIES}
+            ET.SubElement(inertial, "inertia", entries)
+        parent, placement = f"link{i}", (rot, pos)
+    tool = ET.SubElement(robot, "joint", name="tool_joint", type="fixed")
+    ET.SubElement(tool, "parent", link=parent)
+    ET.SubElement(tool, "child", link="tool")
+    _origin(tool, *placement)
+    ET.SubElement(robot, "link", name="tool")
+    ET.indent(robot)
+    return '<?xml version="1.0"?>\n' + ET.tostring(robot, encoding="unicode") + "\n"
+
+
+_INERTIA_ENTRIES = (
+    ("x", "x", 0, 0),
+    ("x", "y", 0, 1),
+    ("x", "z", 0, 2),
+    ("y", "y", 1, 1),
+    ("y", "z", 1, 2),
+    ("z", "z", 2, 2),
+)
