@@ -413,6 +413,21 @@ def test_tune_all_counts_its_files(monkeypatch, capsys, tmp_path):
     assert lines[-1].startswith("[tune-all] 5/5 files (100%)")
 
 
+def test_tune_all_reads_only_once_and_refuses_unknown_labels(monkeypatch, tmp_path):
+    # a generator as `only` was used up by its first `in` check: only the first label was tuned
+    calls = []
+    monkeypatch.setattr(cli, "main", lambda argv: calls.append(argv) or 0)  # no tuning runs
+    files = gains.tune_all(tmp_path, only=(label for label in ("CTC", "PID")), weights=(0.0,))
+    assert files == [tmp_path / gains.file_name("PID"), tmp_path / gains.file_name("CTC")]
+    assert [argv[argv.index("--controller") + 1] for argv in calls] == ["pid", "computed-torque"]
+    calls.clear()
+    with pytest.raises(ValueError, match="unknown controller label 'PD'"):
+        gains.tune_all(tmp_path, only=["PID", "PD"])
+    with pytest.raises(TypeError, match="not the string 'PID'"):
+        gains.tune_all(tmp_path, only="PID")
+    assert calls == []  # refused before any run
+
+
 # ---- Ctrl-C (tests/test_reliability.py runs it for real) ---------------------------------------
 
 

@@ -300,6 +300,43 @@ def test_gradient_tuning_takes_its_step_options():
     assert res.method == "gradient" and np.isfinite(res.cost)
 
 
+def tiny_problem(controller="pd-gravity"):
+    # one undisturbed step, 0.5 s: one simulation per candidate
+    return tuning.pelican_problem(TARGETS[:1], ("certain",), (1,), controller=controller, duration=0.5)
+
+
+def test_evaluate_spec_refuses_a_spec_of_another_controller():
+    p = tiny_problem()
+    with pytest.raises(ValueError, match="controller 'pid', the problem tunes 'pd-gravity'"):
+        tuning.evaluate_spec(p, {"controller": "pid", "params": {}})
+    # a spec of its own controller, and bare parameters, are costed as before (two simulations)
+    cost = p.evaluate_params([p.base_params()])[0]
+    assert tuning.evaluate_spec(p, {"controller": "pd-gravity", "params": {}}) == cost
+    assert tuning.evaluate_spec(p, {}) == cost
+
+
+def test_gradient_tuning_refuses_pso_options():
+    p = tiny_problem()
+    with pytest.raises(ValueError, match=r"PSO options.*got seed=3$"):
+        tuning.tune(p, method="gradient", seed=3, iterations=0)
+    with pytest.raises(ValueError, match=r"PSO options.*got seed=0, swarm=16"):
+        tuning.tune(p, method="gradient", seed=0, swarm=16, iterations=0)  # the old defaults too
+    res = tuning.tune(p, method="gradient", iterations=0)  # the start point: one simulation
+    assert res.method == "gradient" and res.simulations == 1
+
+
+def test_cli_tune_with_the_gradient_method(tmp_path):
+    # the CLI always has a --seed and a --swarm; it passes neither to the gradient method
+    from fuzzyarm import cli
+
+    out = tmp_path / "g.json"
+    argv = ["tune", "--controller", "pd-gravity", "--method", "gradient", "--scenario", "certain"]
+    argv += ["--target", "pi/10,pi/30", "--duration", "0.5", "--iterations", "0", "--quiet"]
+    assert cli.main(argv + ["--out", str(out)]) == 0
+    doc = json.loads(out.read_text())
+    assert doc["budget"]["method"] == "gradient" and doc["budget"]["simulations"] == 1
+
+
 def test_tuning_improves_itae_on_held_out_seeds():
     p = small_problem()
     res = tuning.tune(p, method="pso", seed=0, swarm=8, iterations=4)

@@ -571,7 +571,16 @@ def fuzzy_diagnostics(case: Case, result) -> dict | None:
     return out
 
 
+_PLANTS = ("ours", "mujoco")  # the integrators of the plant (fuzzyarm.reproduce.PLANTS)
+
+
+def _check_plant(plant: str) -> None:
+    if plant not in _PLANTS:
+        raise ValueError(f"unknown plant {plant!r}; choose one of {', '.join(_PLANTS)}")
+
+
 def _simulate(jobs: Sequence, plant: str) -> list:
+    _check_plant(plant)
     if plant == "ours":
         return sim.simulate_batch(jobs)
     from . import mujoco as fmj
@@ -627,7 +636,7 @@ def simulate_cases(
         Run the controllers on their documented defaults (see :func:`controller_spec`).
         Default: ``False``.
     plant : str, optional
-        ``"ours"``: the C++ simulator (:func:`fuzzyarm.sim.simulate_batch`); any other value:
+        ``"ours"``: the C++ simulator (:func:`fuzzyarm.sim.simulate_batch`); ``"mujoco"``:
         MuJoCo (``fuzzyarm.mujoco.simulate_mujoco``, one run at a time). Default: ``"ours"``.
     chunk : int, optional
         Cases per batch, >= 1. Default: ``512``.
@@ -641,7 +650,13 @@ def simulate_cases(
         the :func:`fuzzy_diagnostics` of the undisturbed ``paper`` cases of the fuzzy controllers;
         a dict from :class:`Case` to the result of the runs the figures use (``paper`` group,
         the tuned and untuned controllers, seed None or :data:`SEED_BASE`, amplitude reading).
+
+    Raises
+    ------
+    ValueError
+        ``plant`` is neither ``"ours"`` nor ``"mujoco"`` (checked before any run).
     """
+    _check_plant(plant)
     tau_max = np.asarray(plants()["certain"][0].torque_limits, dtype=float)
     rows, diags, kept = [], [], {}
     for start in range(0, len(cases), chunk):
@@ -678,9 +693,11 @@ SUMMARY_METRICS = (
 
 
 def mean_of_runs(values: Sequence[float]) -> float:
-    """Mean over runs; inf (never rose / settled) if any run is inf, NaN if all are NaN.
+    """Mean over runs; inf (never rose / settled) if a run is inf (by sign), NaN if all are NaN.
 
-    NaN values (not defined) are left out of the mean.
+    NaN values (not defined) are left out of the mean. Infinite values decide the mean by
+    their sign: ``+inf`` if they are all ``+inf``, ``-inf`` if they are all ``-inf``, NaN if
+    both occur.
 
     Parameters
     ----------
@@ -690,13 +707,17 @@ def mean_of_runs(values: Sequence[float]) -> float:
     Returns
     -------
     float
-        The mean of the values that are not NaN; ``inf`` if any of them is infinite; NaN if
+        The mean of the values that are not NaN; if any of them is infinite, ``+inf`` or
+        ``-inf`` when all the infinite ones have that sign, NaN when both signs occur; NaN if
         none is left.
     """
     vals = [v for v in values if not math.isnan(v)]
     if not vals:
         return float("nan")
-    return float("inf") if any(math.isinf(v) for v in vals) else math.fsum(vals) / len(vals)
+    infinite = {v for v in vals if math.isinf(v)}  # a subset of {inf, -inf}
+    if infinite:
+        return float(infinite.pop()) if len(infinite) == 1 else float("nan")
+    return math.fsum(vals) / len(vals)
 
 
 def summarize(rows: Sequence[dict]) -> list:

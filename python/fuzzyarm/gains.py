@@ -289,8 +289,9 @@ def tune_all(
     ----------
     out_dir : str or pathlib.Path
         The folder to write the gains files into; created (with its parents) if missing.
-    only : collections.abc.Collection of str or None, optional
-        The labels to tune (tested with ``in``); ``None`` tunes them all. Default: ``None``.
+    only : collections.abc.Iterable of str or None, optional
+        The labels to tune (keys of :data:`TUNED` or :data:`ABLATION_RETUNED`; read once, so a
+        generator will do); ``None`` tunes them all. Default: ``None``.
     weights : collections.abc.Iterable of float, optional
         The effort weights of the controllers of :data:`TUNED`; the retuned ablation is tuned at
         ``w = 0`` only, whatever ``weights``. Default: :data:`EFFORT_WEIGHTS`.
@@ -305,12 +306,23 @@ def tune_all(
 
     Raises
     ------
+    TypeError
+        If ``only`` is a single string rather than an iterable of labels.
+    ValueError
+        If a label in ``only`` is not a known controller label (checked before any run).
     RuntimeError
         If a ``fuzzyarm tune`` run exits with a nonzero status (the files written so far are
         kept).
     """
     from . import cli
 
+    if only is not None:
+        if isinstance(only, str):
+            raise TypeError(f"only must be an iterable of labels, not the string {only!r}")
+        labels = tuple(only)  # read once: a generator is used up by its first pass
+        for label in labels:
+            _entry(label)  # ValueError naming an unknown label
+        only = frozenset(labels)
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     files = []

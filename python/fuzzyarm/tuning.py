@@ -1380,8 +1380,8 @@ def pelican_problem(
 def tune(
     problem: TuningProblem,
     method: str = "pso",
-    seed: int = 0,
-    swarm: int = 16,
+    seed: int | None = None,
+    swarm: int | None = None,
     iterations: int = 20,
     polish: int = 0,
     include_defaults: bool = True,
@@ -1404,10 +1404,10 @@ def tune(
         The problem.
     method : str, optional
         ``"pso"`` (aliases ``"gdo"``, ``"gdoa"``) or ``"gradient"``. Default: ``"pso"``.
-    seed : int, optional
-        Seed of the swarm (unused by ``gradient``). Default: ``0``.
-    swarm : int, optional
-        Number of particles (unused by ``gradient``). Default: ``16``.
+    seed : int or None, optional
+        Seed of the swarm (``pso`` only). Default: ``None``, the PSO default ``0``.
+    swarm : int or None, optional
+        Number of particles (``pso`` only). Default: ``None``, the PSO default ``16``.
     iterations : int, optional
         PSO generations after the initial one, or the gradient method's ``max_iterations``.
         Default: ``20``.
@@ -1438,11 +1438,19 @@ def tune(
     Raises
     ------
     ValueError
-        If ``method`` is unknown, or an optimizer's argument is invalid.
+        If ``method`` is unknown, ``seed`` or ``swarm`` is given with ``method="gradient"``, or
+        an optimizer's argument is invalid.
     """
     method = {"gdo": "pso", "gdoa": "pso"}.get(method, method)
     if method not in ("pso", "gradient"):
         raise ValueError(f"method is {method!r}; choose pso (alias gdo) or gradient")
+    if method == "gradient":
+        given = {k: v for k, v in (("seed", seed), ("swarm", swarm)) if v is not None}
+        if given:
+            raise ValueError(
+                "seed and swarm are PSO options; method='gradient' does not take them, got "
+                + ", ".join(f"{k}={v!r}" for k, v in given.items())
+            )
     f = problem.cost_function(executor=executor, chunks=chunks, threads=threads)
     t0 = time.perf_counter()
     x_def = problem.encode(problem.base_params())
@@ -1450,9 +1458,9 @@ def tune(
         res = pso(
             f,
             problem.bounds,
-            swarm=swarm,
+            swarm=16 if swarm is None else swarm,
             iterations=iterations,
-            seed=seed,
+            seed=0 if seed is None else seed,
             init=x_def[None, :] if include_defaults else None,
             callback=callback,
             **options,
@@ -1495,9 +1503,9 @@ def evaluate_spec(problem: TuningProblem, spec_or_params: dict, threads: int = 0
         The problem.
     spec_or_params : dict
         Parameters by name, or a spec dict (it has a ``controller`` entry) whose ``params`` are
-        taken; its ``controller`` is not checked against ``problem.controller``. The parameters
-        override :meth:`TuningProblem.base_params`, so a partial dict is completed with the
-        defaults and ``fixed``.
+        taken; its ``controller`` must be ``problem.controller``. The parameters override
+        :meth:`TuningProblem.base_params`, so a partial dict is completed with the defaults and
+        ``fixed``.
     threads : int, optional
         Threads of the simulate_batch (``0``: all cores). Default: ``0``.
 
@@ -1505,7 +1513,17 @@ def evaluate_spec(problem: TuningProblem, spec_or_params: dict, threads: int = 0
     -------
     float
         The cost (module documentation).
+
+    Raises
+    ------
+    ValueError
+        If ``spec_or_params`` is a spec dict of another controller than ``problem.controller``.
     """
+    if "controller" in spec_or_params and spec_or_params["controller"] != problem.controller:
+        raise ValueError(
+            f"the spec is for controller {spec_or_params['controller']!r}, the problem tunes "
+            f"{problem.controller!r}"
+        )
     params = (
         spec_or_params.get("params", spec_or_params) if "controller" in spec_or_params else spec_or_params
     )

@@ -342,8 +342,9 @@ def run(args: argparse.Namespace) -> int:
         res = tuning.tune(
             problem,
             method=args.method,
-            seed=args.seed,
-            swarm=args.swarm,
+            # PSO options: tuning.tune refuses them with the gradient method
+            seed=None if args.method == "gradient" else args.seed,
+            swarm=None if args.method == "gradient" else args.swarm,
             iterations=args.iterations,
             polish=args.polish,
             include_defaults=not args.no_defaults,
