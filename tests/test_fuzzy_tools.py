@@ -219,6 +219,27 @@ def test_ruleview_rows_are_the_firing_rules_and_it_marks_evaluate(tmp_path, sour
         fuzzyplot.ruleview(fs, x, rules=[99])
 
 
+def test_ruleview_all_says_when_it_caps_the_rules():
+    """rules="all" draws at most the first 30 rules; the title says so when it does."""
+    fs = fuzzy.pd_rule_base()  # 49 rules
+    x = random_inputs(fs, 1)[0]
+    fired = int((fs.explain(x)["strengths"] > 0).sum())
+    cols = fs.num_inputs + fs.num_outputs
+    fig = fuzzyplot.ruleview(fs, x, rules="all")
+    assert len(fig.axes) == (30 + 1) * cols
+    title = fig._suptitle.get_text()
+    assert title == f"{fs.name}: {fired} of 49 rules fire (first 30 of 49 rules shown)"
+    texts = [t.get_text() for t in fig.findobj(lambda a: hasattr(a, "get_text"))]
+    assert any("first 30 of 49 rules" in t for t in texts)
+    # Not capped: no such note (the tipper's 3 rules; 31 indices, drawn in full).
+    tipper = fuzzy.load_fis(TIPPER)
+    assert "first" not in fuzzyplot.ruleview(tipper, [3, 8], rules="all")._suptitle.get_text()
+    indices = np.arange(31)
+    fig = fuzzyplot.ruleview(fs, x, rules=indices)
+    assert len(fig.axes) == (31 + 1) * cols and "first" not in fig._suptitle.get_text()
+    assert "first" not in fuzzyplot.ruleview(fs, x)._suptitle.get_text()  # the few fired rules
+
+
 def test_controller_surface_is_what_the_controller_computes_along_a_run(tmp_path):
     """The trajectory drawn on the surface is (e, de_f) as the controller computed them: the
     surface's function evaluated there equals the fuzzy torque the simulation recorded."""

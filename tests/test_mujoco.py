@@ -255,3 +255,45 @@ def test_rejects_bad_options():
         fmj.run_mujoco(arm, c, r, 1.0, q0=[0.0, 0.0, 0.0])
     with pytest.raises(ValueError, match="timestep must be positive"):
         fmj.mjcf(arm, timestep=-1e-4)
+
+
+def test_model_name_is_escaped_in_the_xml():
+    """A name with quotes, markup, an ampersand or a line break reads back exactly."""
+    import xml.etree.ElementTree as ET
+
+    arm = fm.pelican()
+    for name in ('a "b" <c> & d\'e', "x\ny\tz", "</mujoco><!--", "fuzzyarm"):
+        xml = fmj.mjcf(arm, name=name)
+        assert ET.fromstring(xml).get("model") == name
+        model = mujoco.MjModel.from_xml_string(xml)
+        assert bytes(model.names).split(b"\0")[0].decode("utf-8") == name
+    assert fmj.mjcf(arm).startswith('<mujoco model="fuzzyarm">\n')  # the default is unchanged
+    with pytest.raises(ValueError, match=r"name 'a\\x00b' holds '\\x00'"):
+        fmj.mjcf(arm, name="a\x00b")
+    with pytest.raises(TypeError, match="name must be a str, got int 3"):
+        fmj.mjcf(arm, name=3)
+
+
+def test_one_sample_run_has_the_rms_torque_of_its_sample():
+    arm = fm.pelican()
+    res = fmj.run_mujoco(arm, fc.PDGravity(arm), fs.step(Q_D), 1e-3)
+    assert res.samples == 1
+    assert np.all(np.abs(res.torque[0]) > 0)
+    np.testing.assert_array_equal(res.rms_torque, np.abs(res.torque[0]))
+    # Two samples and more: the trapezoid over the span, as before.
+    res = fmj.run_mujoco(arm, fc.PDGravity(arm), fs.step(Q_D), 3e-3)
+    tau2 = res.torque**2
+    trapz = 0.5 * 1e-3 * (tau2[:-1] + tau2[1:]).sum(axis=0)
+    np.testing.assert_allclose(res.rms_torque, np.sqrt(trapz / 2e-3), rtol=1e-15)
+
+
+def test_fault_is_uint8_as_our_simulators():
+    """q0 beyond the controller's position bounds: every sample is rejected, flagged 1."""
+    arm = fm.pelican()
+    controller, reference = fc.PDGravity(arm), fs.step(Q_D)
+    ours = fs.simulate(arm, controller, reference, 3e-3, q0=(500.0, 0.0))
+    theirs = fmj.run_mujoco(arm, controller, reference, 3e-3, q0=(500.0, 0.0))
+    assert np.asarray(ours.fault).dtype == theirs.fault.dtype == np.uint8
+    np.testing.assert_array_equal(theirs.fault, [1, 1, 1])
+    np.testing.assert_array_equal(theirs.fault, ours.fault)
+    assert theirs.fault_samples == ours.fault_samples == 3

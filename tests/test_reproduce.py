@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import json
+import math
 import re
 import shutil
 import subprocess
@@ -253,6 +254,28 @@ def test_power_reading_of_the_disturbance():
     power = experiment.disturbance_sigma(plant, q, "torque", "power", 1e-2)
     assert amp == pytest.approx(0.4 * U)
     assert power**2 * 1e-2 == pytest.approx(0.4 * U**2)  # variance = Simulink power / Tn
+
+
+def test_an_unknown_plant_is_refused_not_run_on_mujoco():
+    # any plant but "ours" used to run MuJoCo
+    with pytest.raises(ValueError, match="unknown plant 'bullet'; choose one of ours, mujoco"):
+        experiment._simulate([], "bullet")
+    case = experiment.Case("paper", "small", "certain", "none", "-", experiment.DEFAULT_TN, None, "PD+G")
+    with pytest.raises(ValueError, match="unknown plant 'bullet'"):
+        experiment.simulate_cases([case], experiment.load_gains(), plant="bullet")
+    with pytest.raises(ValueError, match="unknown plant 'Ours'"):
+        experiment.simulate_cases([], {}, plant="Ours")  # refused even with nothing to run
+
+
+def test_mean_of_runs_keeps_the_sign_of_infinite_runs():
+    inf, nan = float("inf"), float("nan")
+    assert experiment.mean_of_runs([-inf]) == -inf  # was +inf
+    assert experiment.mean_of_runs([-inf, 2.0, nan, -inf]) == -inf
+    assert experiment.mean_of_runs([inf, 2.0, nan]) == inf
+    assert math.isnan(experiment.mean_of_runs([inf, -inf, 1.0]))
+    # the rest as before: NaN left out, NaN when nothing is left
+    assert experiment.mean_of_runs([1.0, nan, 2.0]) == 1.5
+    assert math.isnan(experiment.mean_of_runs([nan])) and math.isnan(experiment.mean_of_runs([]))
 
 
 def test_formatting_for_people():

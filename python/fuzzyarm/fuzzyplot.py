@@ -36,6 +36,8 @@ __all__ = [
 VALUE_GID = "value"
 OUTPUT_GID = "output"
 
+_RULEVIEW_MAX_RULES = 30  # rule rows ruleview draws for rules="fired" or "all"
+
 
 def _figure(width: float, height: float):
     from matplotlib.figure import Figure
@@ -254,8 +256,10 @@ def ruleview(system, x, rules: str | Sequence[int] = "fired", points: int = 201,
     x : array_like
         The input vector, one value per input.
     rules : str or list of int, optional
-        ``"fired"`` (the rules that fire), ``"all"`` (every rule), each at most the first 30, or
-        a list of rule indices (0-based, all shown). Default: ``"fired"``.
+        ``"fired"`` (the rules that fire) or ``"all"`` (every rule), each capped at the first
+        30 rules, and the title then says so (``"(first 30 shown)"`` of the fired rules,
+        ``"(first 30 of 49 rules shown)"``); or a list of rule indices (0-based, all shown).
+        Default: ``"fired"``.
     points : int, optional
         Grid points over each variable's range. Default: ``201``.
     path : str or path-like or None, optional
@@ -278,7 +282,8 @@ def ruleview(system, x, rules: str | Sequence[int] = "fired", points: int = 201,
     if isinstance(rules, str):
         if rules not in ("fired", "all"):
             raise ValueError(f"rules must be 'fired', 'all' or a list of rule indices, got {rules!r}")
-        shown = [r for r in range(system.num_rules) if rules == "all" or strengths[r] > 0][:30]
+        shown = [r for r in range(system.num_rules) if rules == "all" or strengths[r] > 0]
+        shown = shown[:_RULEVIEW_MAX_RULES]
     else:
         shown = [int(r) for r in rules]
         for r in shown:
@@ -338,11 +343,14 @@ def ruleview(system, x, rules: str | Sequence[int] = "fired", points: int = 201,
     for i, name in enumerate(ins + outs):
         axes[0, i].set_title(name, fontsize=9)
     fired = int((strengths > 0).sum())
-    fig.suptitle(
-        f"{system.name}: {fired} of {system.num_rules} rules fire"
-        + ("" if len(shown) == fired or rules != "fired" else f" (first {len(shown)} shown)"),
-        fontsize=10,
-    )
+    mode = rules if isinstance(rules, str) else "indices"  # rules may be a numpy array
+    if mode == "fired" and len(shown) < fired:
+        capped = f" (first {len(shown)} shown)"
+    elif mode == "all" and len(shown) < system.num_rules:
+        capped = f" (first {len(shown)} of {system.num_rules} rules shown)"
+    else:
+        capped = ""
+    fig.suptitle(f"{system.name}: {fired} of {system.num_rules} rules fire{capped}", fontsize=10)
     return _finish(fig, path)
 
 

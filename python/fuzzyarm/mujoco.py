@@ -36,8 +36,10 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import re
 from collections.abc import Iterable, Sequence
 from typing import Any
+from xml.sax.saxutils import quoteattr
 
 import mujoco
 import numpy as np
@@ -194,6 +196,10 @@ def _chain_bodies(arm, damping: list[float]) -> tuple[list[str], list[str], np.n
     return opens, closes, np.asarray(arm.gravity_vector, dtype=float)
 
 
+# Characters XML 1.0 cannot hold at all, not even as a character reference (and lone surrogates).
+_NOT_XML = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\ud800-\udfff\ufffe\uffff]")
+
+
 def _rot_z(t: float) -> np.ndarray:
     c, s = math.cos(t), math.sin(t)
     return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
@@ -213,7 +219,9 @@ def mjcf(arm, timestep: float = 1e-4, name: str = "fuzzyarm") -> str:
         MuJoCo's integration step [s] (our ``Ts / substeps``), positive and finite. Default:
         ``1e-4``.
     name : str, optional
-        The model's name (``<mujoco model="...">``). Default: ``"fuzzyarm"``.
+        The model's name (``<mujoco model="...">``), written as an XML attribute value with
+        ``&``, ``<``, ``>``, quotes, tabs and line breaks escaped, so MuJoCo reads back exactly
+        ``name``. Default: ``"fuzzyarm"``.
 
     Returns
     -------
@@ -227,10 +235,19 @@ def mjcf(arm, timestep: float = 1e-4, name: str = "fuzzyarm") -> str:
         non-finite viscous friction, a singular inertia of a spatially rotating link (or a zero
         moment about the axis of a link that rotates about one), non-positive mass or inertia
         of a closed-form link, a negative or non-finite mass of a chain link; or a
-        ``timestep`` that is not positive and finite.
+        ``timestep`` that is not positive and finite; or a ``name`` holding a character that
+        XML cannot represent (a control character other than tab, line feed and carriage return,
+        a lone surrogate, U+FFFE or U+FFFF).
+    TypeError
+        ``name`` is not a str.
     """
     if not (math.isfinite(timestep) and timestep > 0.0):
         raise ValueError(f"timestep must be positive and finite, got {timestep}")
+    if not isinstance(name, str):
+        raise TypeError(f"name must be a str, got {type(name).__name__} {name!r}")
+    bad = _NOT_XML.search(name)
+    if bad:
+        raise ValueError(f"name {name!r} holds {bad.group()!r}, a character XML cannot represent")
     damping = _check_friction(arm)
     if getattr(arm, "is_closed_form", False):
         opens, closes, gravity = _closed_form_bodies(arm, damping)
@@ -239,7 +256,7 @@ def mjcf(arm, timestep: float = 1e-4, name: str = "fuzzyarm") -> str:
     n = len(opens)
     motors = "".join(f'<motor name="motor{i + 1}" joint="joint{i + 1}" gear="1"/>' for i in range(n))
     return (
-        f'<mujoco model="{name}">\n'
+        f"<mujoco model={quoteattr(name)}>\n"
         f'  <compiler angle="radian" inertiafromgeom="false" balanceinertia="false" autolimits="true"/>\n'
         f'  <option integrator="RK4" timestep="{_f(timestep)}" gravity="{_vec_str(gravity)}">\n'
         f'    <flag contact="disable" constraint="disable" gravity="enable"/>\n'
@@ -302,7 +319,8 @@ class MujocoResult:
     saturated_mask : numpy.ndarray
         The controller's saturation bit mask per sample, shape ``(samples,)``, ``uint32``.
     fault : numpy.ndarray
-        The controller's fault flag per sample, shape ``(samples,)``, ``bool``.
+        The controller's fault flag per sample, shape ``(samples,)``, ``uint8`` as the C++
+        simulator's result: 1 when the controller reported a fault at that sample, else 0.
     fuzzy_no_rule : numpy.ndarray
         The controller's ``fuzzy_no_rule`` status per sample, shape ``(samples,)``, ``int32``.
     samples : int
@@ -319,8 +337,8 @@ class MujocoResult:
     peak_torque : numpy.ndarray
         The largest ``|torque|`` [N m] per joint, shape ``(dof,)``.
     rms_torque : numpy.ndarray
-        The RMS torque [N m] (trapezoid over the samples' span; NaN for a single sample), shape
-        ``(dof,)``.
+        The RMS torque [N m], shape ``(dof,)``: ``sqrt(trapz(tau^2) / span)`` over the samples'
+        span; for a single sample (no span), that sample's ``|tau|``.
     torque_total_variation : numpy.ndarray
         The sum of ``|torque_{k+1} - torque_k|`` [N m] per joint, shape ``(dof,)``.
     saturated_samples : int
@@ -514,7 +532,7 @@ def run_mujoco(
         k: np.zeros((steps, n)) for k in ("q", "qd", "q_ref", "qd_ref", "qdd_ref", "torque", "disturbance")
     }
     sat = np.zeros(steps, dtype=np.uint32)
-    fault = np.zeros(steps, dtype=bool)
+    fault = np.zeros(steps, dtype=np.uint8)
     no_rule = np.zeros(steps, dtype=np.int32)
     samples, diverged = 0, False
     for k in range(steps):
@@ -545,10 +563,11 @@ def run_mujoco(
     t_rec = times[:samples]
     abs_err = np.abs(rec["q_ref"] - rec["q"])
     tau_rec = rec["torque"]
-    span = t_rec[-1] - t_rec[0] if samples > 1 else 0.0
     final_q, final_qd = data.qpos.copy(), data.qvel.copy()
-    with np.errstate(invalid="ignore", divide="ignore"):
-        rms_torque = np.sqrt(_trapz(t_rec, tau_rec**2) / span)
+    if samples > 1:
+        rms_torque = np.sqrt(_trapz(t_rec, tau_rec**2) / (t_rec[-1] - t_rec[0]))
+    else:  # one sample, no span to average over: its RMS is its own |tau|
+        rms_torque = np.sqrt(np.sum(tau_rec**2, axis=0))
     return MujocoResult(
         t=t_rec,
         **rec,

@@ -259,8 +259,11 @@ def verify_manifest(folder: str | os.PathLike, name: str = "manifest.json") -> l
     Returns
     -------
     list of str
-        One message per problem: no manifest, an unreadable manifest, or a file missing or whose
-        size or SHA-256 differs from the manifest's; empty when the set is complete.
+        One message per problem: no manifest, an unreadable manifest, a malformed one (not a
+        JSON object, no ``files`` list, or an entry of ``files`` that is not an object, lacks
+        ``path``, ``bytes`` or ``sha256``, or has a ``path`` that is not a string; the message
+        names the key and the manifest's path), or a file missing or whose size or SHA-256
+        differs from the manifest's; empty when the set is complete.
     """
     root = Path(folder)
     path = root / name
@@ -270,8 +273,25 @@ def verify_manifest(folder: str | os.PathLike, name: str = "manifest.json") -> l
         manifest = json.loads(path.read_text(encoding="utf-8"))
     except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
         return [f"{name} is unreadable: {exc}"]
+    where = f"{name} is malformed ({str(path)!r})"
+    if not isinstance(manifest, dict):
+        return [f"{where}: not a JSON object"]
+    if "files" not in manifest:
+        return [f"{where}: missing key 'files'"]
+    if not isinstance(manifest["files"], list):
+        return [f"{where}: key 'files' is not a list"]
     problems = []
-    for entry in manifest.get("files", []):
+    for i, entry in enumerate(manifest["files"]):
+        if not isinstance(entry, dict):
+            problems.append(f"{where}: files[{i}] is not an object")
+            continue
+        missing = [k for k in ("path", "bytes", "sha256") if k not in entry]
+        if missing:
+            problems.append(f"{where}: files[{i}] is missing key {', '.join(map(repr, missing))}")
+            continue
+        if not isinstance(entry["path"], str):
+            problems.append(f"{where}: files[{i}] key 'path' is not a string")
+            continue
         f = root / entry["path"]
         if not f.is_file():
             problems.append(f"{entry['path']}: missing")
@@ -280,7 +300,30 @@ def verify_manifest(folder: str | os.PathLike, name: str = "manifest.json") -> l
     return problems
 
 
+_PROC_STATUS = "/proc/self/status"
+
+
 def _umask() -> int:
+    """The process's umask, without changing it where the system allows.
+
+    ``os.umask`` can only read the mask by setting a new one, and the mask is process-wide: a
+    file another thread creates between the two calls would get the temporary mask. So the mask
+    is read from the ``Umask:`` line of ``/proc/self/status`` (Linux 4.7 and later), which
+    changes nothing. Elsewhere (no such file or line) it falls back to setting and restoring
+    it with ``os.umask``, which is not safe against files created by other threads meanwhile.
+
+    Returns
+    -------
+    int
+        The umask, e.g. ``0o022``.
+    """
+    try:
+        with open(_PROC_STATUS, encoding="utf-8", errors="replace") as f:  # Name: may be any bytes
+            for line in f:
+                if line.startswith("Umask:"):
+                    return int(line.split()[1], 8)
+    except (OSError, ValueError, IndexError):
+        pass
     mask = os.umask(0o022)
     os.umask(mask)
     return mask

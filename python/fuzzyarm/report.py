@@ -6,6 +6,7 @@ from __future__ import annotations
 import csv
 import io
 import math
+import re
 from collections.abc import Sequence
 from typing import Any
 
@@ -277,22 +278,33 @@ def pareto_table(points: dict) -> list:
     return _md_table(header, body)
 
 
+_RMS_FUZZY_KEY = re.compile(r"rms_fuzzy_([1-9][0-9]*)")
+_DIAGNOSTIC_VALUES = ("rms_fuzzy", "rms_bc", "rms_diff", "relative_error", "correlation", "bc_share")
+
+
 def diagnostics_table(diags: Sequence[dict]) -> list:
     """What the fuzzy term does (eq. 29): tau_fuzzy against the plant's true B + C.
 
     One row per diagnostic of the proposed controller and of ``Fuzzy MPD+G (49)`` (the other
-    labels are left out) and per joint (1 and 2): the RMS values, the relative error, the
+    labels are left out) and per joint, in joint order (every joint ``j`` with a
+    ``rms_fuzzy_j`` key in the diagnostic): the RMS values, the relative error, the
     correlation and the share of B + C in the torque.
 
     Parameters
     ----------
     diags : collections.abc.Sequence of dict
-        Rows of :func:`fuzzyarm.experiment.fuzzy_diagnostics` (two-joint runs).
+        Rows of :func:`fuzzyarm.experiment.fuzzy_diagnostics` (runs of any number of joints).
 
     Returns
     -------
     list of str
         The Markdown table's lines, the last one empty.
+
+    Raises
+    ------
+    ValueError
+        A shown diagnostic without a ``rms_fuzzy_j`` key, or without one of the other five
+        values of a joint it has.
     """
     header = (
         "controller",
@@ -310,14 +322,21 @@ def diagnostics_table(diags: Sequence[dict]) -> list:
     for d in diags:
         if d["controller"] not in (PROPOSED, "Fuzzy MPD+G (49)"):
             continue
-        for j in (1, 2):
-            body.append(
-                [d["controller"], d["step"], d["plant"], str(j)]
-                + [
-                    fmt(d[f"{k}_{j}"])
-                    for k in ("rms_fuzzy", "rms_bc", "rms_diff", "relative_error", "correlation", "bc_share")
-                ]
+        joints = sorted(int(m.group(1)) for m in map(_RMS_FUZZY_KEY.fullmatch, d) if m)
+        if not joints:
+            raise ValueError(
+                f"diagnostic of {d['controller']!r}, step {d['step']!r}, plant {d['plant']!r} "
+                f"has no rms_fuzzy_<joint> key"
             )
+        for j in joints:
+            keys = [f"{k}_{j}" for k in _DIAGNOSTIC_VALUES]
+            missing = [k for k in keys if k not in d]
+            if missing:
+                raise ValueError(
+                    f"diagnostic of {d['controller']!r}, step {d['step']!r}, plant {d['plant']!r} "
+                    f"has no {', '.join(missing)}"
+                )
+            body.append([d["controller"], d["step"], d["plant"], str(j)] + [fmt(d[k]) for k in keys])
     return _md_table(header, body)
 
 
