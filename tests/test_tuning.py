@@ -501,3 +501,15 @@ def test_shipped_gains():
         path = pathlib.Path(tempfile.mkdtemp()) / "bad.json"
         path.write_text(json.dumps(bad))
         tuning.load_gains(path)
+
+
+def test_the_polish_reports_its_progress():
+    calls = []
+    res = tuning.tune(tiny_problem(), swarm=2, iterations=1, polish=2, callback=lambda *a: calls.append(a))
+    steps = [c[0] for c in calls]
+    assert steps[:2] == [0, 1] and max(steps) > 1, calls  # the PSO's generations, then the polish's
+    assert all(b >= a for a, b in zip(steps, steps[1:]))
+    best = [c[1] for c in calls]
+    assert all(b <= a for a, b in zip(best, best[1:])) and best[-1] == pytest.approx(res.cost)
+    evaluations = [c[2] for c in calls]
+    assert evaluations == sorted(evaluations) and evaluations[-1] <= res.evaluations

@@ -1423,7 +1423,9 @@ def tune(
     threads : int, optional
         Threads of each simulate_batch (``0``: all cores). Default: ``0``.
     callback : callable or None, optional
-        Passed to :func:`pso` or :func:`gradient_descent` (not to the polish). Default: ``None``.
+        ``callback(step, best_cost, evaluations)``, passed to :func:`pso` or
+        :func:`gradient_descent`; the polish reports on it too, its iteration ``k`` as step
+        ``iterations + k`` and its evaluations added to the PSO's. Default: ``None``.
     **options
         Further keyword arguments of :func:`pso` or :func:`gradient_descent` (for the latter,
         not ``fd_step`` or ``initial_step``, which it already sets).
@@ -1477,8 +1479,20 @@ def tune(
             **gradient_options,
         )
     if polish and method == "pso":
+        pso_res = res
+
+        def polish_progress(k: int, cost: float, evaluations: int) -> None:
+            if callback is not None:
+                callback(iterations + k, min(cost, pso_res.cost), pso_res.evaluations + evaluations)
+
         g = gradient_descent(
-            f, problem.bounds, x0=res.x, max_iterations=polish, fd_step=1e-3, initial_step=0.05
+            f,
+            problem.bounds,
+            x0=res.x,
+            max_iterations=polish,
+            fd_step=1e-3,
+            initial_step=0.05,
+            callback=polish_progress,
         )
         hist = res.history + g.history[1:]
         if g.cost < res.cost:

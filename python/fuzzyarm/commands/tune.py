@@ -331,7 +331,8 @@ def run(args: argparse.Namespace) -> int:
     per = problem.simulations_per_candidate
     t0 = time.perf_counter()
     unit = "iterations" if args.method == "gradient" else "generations"
-    bar = Progress("tune", args.iterations, unit, quiet=args.quiet)
+    steps = args.iterations + (args.polish if args.method != "gradient" else 0)  # the polish reports too
+    bar = Progress("tune", steps, unit, quiet=args.quiet)
 
     def progress(gen: int, best: float, evaluations: int) -> None:
         dt = time.perf_counter() - t0
