@@ -91,6 +91,9 @@ def test_fuzzy_defaults_depend_on_the_arm_and_are_documented():
             "parameter 'tuning_mode' must be one of bounded, literal, off, got 'paper'",
         ),
         ({"alpha_max": "big"}, "parameter 'alpha_max' has the wrong type"),
+        # strict booleans: 1 or 0.5 is not read as a truth value
+        ({"derivative_kick": 1}, "parameter 'derivative_kick' must be True or False, got 1"),
+        ({"derivative_kick": 0.5}, "parameter 'derivative_kick' must be True or False, got 0.5"),
     ],
 )
 def test_bad_fields_are_named(change, match):

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <functional>
 #include <string>
+#include <type_traits>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -125,6 +126,13 @@ struct FieldTable {
                 doc,
                 [access](const Params& p) { return py::cast(access(const_cast<Params&>(p))); },
                 [access, label = label_of(name)](Params& p, py::handle value) {
+                  if constexpr (std::is_same_v<T, bool>) {
+                    // strict: True/False (or a numpy bool), not 1, 0.5 or "yes" read as truth values
+                    const bool numpy_bool = py::isinstance(value, py::module_::import("numpy").attr("bool_"));
+                    if (!py::isinstance<py::bool_>(value) && !numpy_bool)
+                      throw py::value_error(label + " must be True or False, got " +
+                                            py::repr(value).cast<std::string>());
+                  }
                   try {
                     access(p) = value.cast<T>();
                   } catch (const py::cast_error&) {
