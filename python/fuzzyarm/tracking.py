@@ -14,7 +14,7 @@ same cost, cases, budget and bounds as the step tuning of :mod:`fuzzyarm.gains`)
 * ``Basis MPD+G, offline``: eq. 26 with the fuzzy basis-function term Theta zeta(q2, qd1, qd2)
   (:mod:`fuzzyarm.estimate`) fitted from a log of the plant itself: the tuned step gains of
   PD+G (:mod:`fuzzyarm.gains`, a controller without any B + C model) drive the plant along the
-  training motions, and Theta is fitted to ``tau - M^(q) qdd - G^(q)`` (B + C, friction and
+  training and excitation motions, and Theta is fitted to ``tau - M^(q) qdd - G^(q)`` (B + C, friction and
   whatever of the plant's mismatch the inputs can explain);
 * ``Basis MPD+G, online``: the same grid with Theta = 0 at the start, adapted online
   (``theta_i,r += Ts gamma zeta_r s_i``, projected onto ``|theta| <= ONLINE_BOUND``); gamma is
