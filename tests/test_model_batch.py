@@ -88,3 +88,13 @@ def test_a_singular_row_of_a_forward_dynamics_stack_is_named():
         arm.forward_dynamics(q, np.zeros((4, 2)), np.ones((4, 2)))
     with pytest.raises(ValueError, match="forward_dynamics: row 0: the acceleration is not finite"):
         models.pelican().forward_dynamics(np.zeros((1, 2)), np.full((1, 2), 1e200), np.full((1, 2), 1e308))
+
+
+def test_dynamics_terms_batch_names_a_non_finite_value():
+    arm = models.pelican()
+    qd = np.zeros((4, 2))
+    qd[2, 0] = np.nan
+    with pytest.raises(ValueError, match=r"qd\[2, 0\] is nan"):
+        arm.dynamics_terms_batch(np.zeros((4, 2)), qd, np.zeros((4, 2)))
+    terms = arm.dynamics_terms_batch(np.zeros((4, 2)), np.zeros((4, 2)), np.ones((4, 2)))
+    np.testing.assert_array_equal(terms["inertial"], arm.mass_matrix(np.zeros((4, 2))) @ np.ones(2))

@@ -278,7 +278,11 @@ void bind_arm(py::module_& m, const char* name) {
             require(q, "q");
             require(qd, "qd");
             require(qdd, "qdd");
-            check_memory(4.0 * static_cast<double>(n) * N * 8.0, "dynamics_terms_batch");
+            stack_arg(q, "q", N, n);  // every value finite, the first bad one named
+            stack_arg(qd, "qd", N, n);
+            stack_arg(qdd, "qdd", N, n);
+            check_memory(4.0 * static_cast<double>(n) * N * 8.0, "dynamics_terms_batch",
+                         "pass fewer samples");
             py::array_t<double> inertial({n, static_cast<py::ssize_t>(N)}),
                 cc({n, static_cast<py::ssize_t>(N)}), grav({n, static_cast<py::ssize_t>(N)}),
                 fric({n, static_cast<py::ssize_t>(N)});
