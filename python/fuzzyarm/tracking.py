@@ -303,10 +303,15 @@ def _plant_pair(plant: str):
     from .experiment import plants
 
     arms = plants()
-    key = "certain" if plant == "disturbed" else plant
+    key = _model_plant(plant)
     if key not in arms:
         raise ValueError(f"unknown plant {plant!r}; choose one of {', '.join([*arms, 'disturbed'])}")
     return arms[key]
+
+
+def _model_plant(plant: str) -> str:
+    """The plant a label stands for: ``disturbed`` is the certain plant (with noise added)."""
+    return "certain" if plant == "disturbed" else plant
 
 
 def _check_integrator(integrator: str) -> None:
@@ -342,7 +347,7 @@ def fit_for(plant: str, integrator: str = "ours") -> estimate.BasisFit:
         The fitted term.
     """
     _check_integrator(integrator)
-    model, arm = _plant_pair("certain" if plant == "disturbed" else plant)
+    model, arm = _plant_pair(plant)
     collector = gains.load_spec("PD+G").build(model)
     jobs = []
     for motion in (*TRAIN_MOTIONS.values(), *EXCITATION_MOTIONS.values()):
@@ -358,7 +363,7 @@ def fit_for(plant: str, integrator: str = "ours") -> estimate.BasisFit:
 
 def _term(mode: str, plant: str, integrator: str, adaptation_gain: float) -> estimate.BasisTerm:
     if mode == "offline":
-        return fit_for(plant, integrator).term()
+        return fit_for(_model_plant(plant), integrator).term()  # one cached fit per plant model
     from .fuzzy import BasisExpansion
 
     # the same grid with Theta = 0: the online law starts knowing nothing of B + C
@@ -495,21 +500,28 @@ def tuning_cost(label: str, docs: Sequence[dict], threads: int = 0) -> list:
         One cost per document.
     """
     cases = _tuning_cases()
-    jobs, owners = [], []
+    # what a case runs does not depend on the candidate: the reference, start and noise once
+    setups = []
+    for motion_name, plant, seeds in cases:
+        motion = TRAIN_MOTIONS[motion_name]
+        _, arm = _plant_pair(plant)
+        disturbed = plant == "disturbed"
+        sigma = motion.disturbance_sigma(arm, TUNE_DURATION) if disturbed else 0.0
+        setups.append(
+            (_model_plant(plant), arm, motion.reference(), *motion.initial_state(), disturbed, sigma, seeds)
+        )
+    jobs = []
     for doc in docs:
-        for motion_name, plant, seeds in cases:
-            motion = TRAIN_MOTIONS[motion_name]
-            _, arm = _plant_pair(plant)
-            ctl = build_controller(label, doc, plant)
-            q0, qd0 = motion.initial_state()
-            disturbed = plant == "disturbed"
-            sigma = motion.disturbance_sigma(arm, TUNE_DURATION) if disturbed else 0.0
+        built: dict = {}  # one controller per plant model of this candidate (the jobs copy it)
+        for plant, arm, reference, q0, qd0, disturbed, sigma, seeds in setups:
+            if plant not in built:
+                built[plant] = build_controller(label, doc, plant)
             for seed in seeds:
                 jobs.append(
                     sim.Job(
                         arm,
-                        ctl,
-                        motion.reference(),
+                        built[plant],
+                        reference,
                         TUNE_DURATION,
                         injection="torque" if disturbed else "none",
                         disturbance_sigma=sigma,
@@ -519,7 +531,6 @@ def tuning_cost(label: str, docs: Sequence[dict], threads: int = 0) -> list:
                         qd0=qd0,
                     )
                 )
-                owners.append(motion_name)
     results = sim.simulate_batch(jobs, threads=threads)
     tau_max = np.asarray(_plant_pair("certain")[0].torque_limits, dtype=float)
     expected = int(round(TUNE_DURATION / 1e-3))
@@ -845,6 +856,7 @@ def simulate_cases(
 
     _check_integrator(integrator)
     built: dict = {}
+    sigmas: dict = {}
     jobs = []
     for case in cases:
         motion = HELD_OUT_MOTIONS[case.step]
@@ -854,7 +866,12 @@ def simulate_cases(
             source = ABLATIONS[case.controller][0] if case.controller in ABLATIONS else case.controller
             built[key] = build_controller(case.controller, table[source], case.plant, integrator)
         q0, qd0 = motion.initial_state()
-        sigma = 0.0 if case.disturbance == "none" else motion.disturbance_sigma(arm, DURATION)
+        if case.disturbance == "none":
+            sigma = 0.0
+        else:  # the same for every controller and seed of a motion and plant
+            if (case.step, case.plant) not in sigmas:
+                sigmas[(case.step, case.plant)] = motion.disturbance_sigma(arm, DURATION)
+            sigma = sigmas[(case.step, case.plant)]
         jobs.append(
             sim.Job(
                 arm,
