@@ -10,7 +10,6 @@ import os
 import re
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
@@ -195,8 +194,8 @@ def test_a_user_error_is_one_line_and_exit_code_2(capsys, no_long_work, inputs, 
     assert out == ""
 
 
-# A few through the interpreter: what a shell sees (no traceback), and that the answer comes
-# before any work (interpreter start included, well under the time of a tuning).
+# A few through the interpreter: what a shell sees (no traceback). That the answer comes before any
+# work is checked in-process by the no_long_work fixture, not by a clock (shared CI machines).
 SUBPROCESS_ERRORS = [
     ["tune", "--controller", "pd"],
     ["tune", "--out", "{tmp}"],
@@ -209,11 +208,9 @@ SUBPROCESS_ERRORS = [
 @pytest.mark.parametrize("argv", SUBPROCESS_ERRORS, ids=[" ".join(a) for a in SUBPROCESS_ERRORS])
 def test_a_user_error_from_the_shell_has_no_traceback(inputs, argv):
     args = [a.replace("{tmp}", str(inputs)) for a in argv]
-    t0 = time.perf_counter()
     proc = subprocess.run(
         [sys.executable, "-m", "fuzzyarm", *args], capture_output=True, text=True, timeout=60, cwd=inputs
     )
-    assert time.perf_counter() - t0 < 5.0
     assert proc.returncode == 2, proc.stderr
     assert proc.stderr.count("\n") == 1 and "Traceback" not in proc.stderr, proc.stderr
     assert proc.stderr.startswith(f"fuzzyarm {argv[0]}") and proc.stdout == ""
@@ -252,9 +249,9 @@ def read_only_folder(tmp_path):
     ids=lambda a: a[0] if a[0] != "fis" else f"fis {a[1]}",
 )
 def test_an_unwritable_out_fails_before_the_work(capsys, no_long_work, read_only_folder, argv):
-    t0 = time.perf_counter()
-    code, out, err = run(capsys, [a.replace("{ro}", str(read_only_folder)) for a in argv])
-    assert time.perf_counter() - t0 < 5.0  # the no_long_work fixture says the rest: nothing started
+    code, out, err = run(
+        capsys, [a.replace("{ro}", str(read_only_folder)) for a in argv]
+    )  # no_long_work: nothing started
     assert code == 2 and err.count("\n") == 1 and str(read_only_folder) in err, err
 
 

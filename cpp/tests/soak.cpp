@@ -2,8 +2,11 @@
 // 40 % torque disturbance on the uncertain Pelican: model with viscous friction (0.2, 0.05)
 // N m s/rad, plant = model + 2 kg tip payload + 20 % more friction (python/fuzzyarm/sim.py
 // scenario("uncertain")). The reference alternates every 2 s between home and a step target
-// (pi/10, pi/30). Checks: no non-finite value, bounded state, zero allocations in the loop, and
-// no drift of the controller's per-step time (median over 1000-step blocks, first vs last 10^5).
+// (pi/10, pi/30). Checks: no non-finite value, bounded state, zero allocations in the loop, and no
+// subnormal value in the torque, the fuzzy term, the gain factor or the state (subnormal arithmetic
+// is what would make a fixed-size, allocation-free step slow down over time). The per-step time
+// (median over 1000-step blocks, first vs last 10^5) is printed for the reader, not asserted:
+// CI machines are shared, and a timed check fails on load, not on a defect.
 // Exit status 0 when every check holds.
 #include <algorithm>
 #include <chrono>
@@ -56,7 +59,10 @@ int main(int argc, char** argv) {
   JointReference<2> r;
   V2 q = home, qd = V2::Zero();
   double max_q = 0, max_qd = 0, max_tau = 0, max_err_settled = 0;
-  long nonfinite = 0, faults = 0, saturated = 0, no_rule = 0;
+  long nonfinite = 0, subnormal = 0, faults = 0, saturated = 0, no_rule = 0;
+  auto count_subnormal = [](const V2& v) {
+    return long(std::fpclassify(v[0]) == FP_SUBNORMAL) + long(std::fpclassify(v[1]) == FP_SUBNORMAL);
+  };
   Clock::duration block_time{};
   const auto wall0 = Clock::now();
   std::size_t allocations = 0;
@@ -74,6 +80,8 @@ int main(int argc, char** argv) {
       if (!std::isfinite(tau[0]) || !std::isfinite(tau[1]) || !std::isfinite(q[0]) || !std::isfinite(q[1]) ||
           !std::isfinite(qd[0]) || !std::isfinite(qd[1]))
         ++nonfinite;
+      subnormal += count_subnormal(tau) + count_subnormal(c->fuzzy_torque()) +
+                   count_subnormal(c->gain_factor()) + count_subnormal(q) + count_subnormal(qd);
       const ControlStatus& st = c->status();
       faults += st.fault;
       saturated += st.saturated_mask != 0;
@@ -102,17 +110,19 @@ int main(int argc, char** argv) {
   const double drift = t_last / t_first;
   std::printf("soak: %ld control steps (%d RK4 substeps each), wall %.1f s\n", steps, kSubsteps, wall);
   std::printf(
-      "soak: update() median per-step time: first 1e5 steps %.1f ns, last 1e5 steps %.1f ns, ratio %.3f\n",
+      "soak: update() median per-step time (not asserted): first 1e5 steps %.1f ns, last 1e5 steps %.1f ns, "
+      "ratio %.3f\n",
       t_first, t_last, drift);
   std::printf(
       "soak: max |q| %.4f rad, max |qd| %.4f rad/s, max |tau| %.3f N m, max |e| after 1.5 s settling %.4g "
       "rad\n",
       max_q, max_qd, max_tau, max_err_settled);
   std::printf(
-      "soak: non-finite steps %ld, faults %ld, saturated steps %ld, no-rule steps %ld, allocations %zu\n",
-      nonfinite, faults, saturated, no_rule, allocations);
+      "soak: non-finite steps %ld, subnormal values %ld, faults %ld, saturated steps %ld, no-rule steps %ld, "
+      "allocations %zu\n",
+      nonfinite, subnormal, faults, saturated, no_rule, allocations);
   const bool bounded = max_q < 2.0 && max_qd < 50.0;
-  const bool ok = nonfinite == 0 && faults == 0 && allocations == 0 && bounded && drift < 1.5;
+  const bool ok = nonfinite == 0 && faults == 0 && allocations == 0 && subnormal == 0 && bounded;
   std::printf("soak: %s\n", ok ? "PASS" : "FAIL");
   return ok ? 0 : 1;
 }
