@@ -99,7 +99,7 @@ def test_the_urdf_is_well_formed_and_the_name_is_escaped():
     assert root.tag == "robot" and root.get("name") == 'arm "one" <&>'
     assert [j.get("name") for j in root.iter("joint")] == ["joint1", "joint2", "tool_joint"]
     assert "-0.0" not in text
-    with pytest.raises(TypeError, match="arm must be a fuzzyarm Arm2 or Arm6"):
+    with pytest.raises(TypeError, match="arm must be an arm model"):
         models.to_urdf("pelican.urdf")
     with pytest.raises(TypeError, match="name must be a string"):
         models.to_urdf(models.pelican(), name=3)

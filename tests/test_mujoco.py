@@ -63,6 +63,8 @@ ARMS = {
     "pelican_payload": lambda: fm.pelican().with_tip_payload(2.0),
     "spatial_chain": lambda: spatial_chain(11),
     "spatial_prismatic": lambda: spatial_chain(12, "prismatic"),
+    "ur5_urdf": fm.ur5,  # joint chains (from_urdf): bodies from joint_placements
+    "panda_urdf": lambda: fm.panda().with_friction([{}] * 7),
 }
 
 

@@ -13,17 +13,23 @@ import numpy as np
 
 from . import _core
 
-ArmModel = Union[_core.Arm2, _core.Arm6]
+ArmModel = Union[_core.Arm2, _core.Arm6, _core.Arm7]
+# The joint counts the extension is compiled for, and their arm classes.
+BOUND_DOFS: tuple[int, ...] = tuple(_core.BOUND_DOFS)
+ARM_CLASSES: dict[int, Any] = {n: getattr(_core, f"Arm{n}") for n in BOUND_DOFS}
+BOUND_TEXT = ", ".join(map(str, BOUND_DOFS[:-1])) + f" and {BOUND_DOFS[-1]}"  # "2, 6 and 7"
 
 
 def dof_of(arm: Any, name: str = "arm") -> int:
     """The joint count of an arm model; TypeError naming ``name`` for anything else."""
-    if not isinstance(arm, (_core.Arm2, _core.Arm6)):
+    if not isinstance(arm, tuple(ARM_CLASSES.values())):
+        names = ", ".join(f"Arm{n}" for n in BOUND_DOFS)
         raise TypeError(
-            f"{name} must be an arm model (fuzzyarm.models.Arm2 or Arm6, e.g. models.pelican()), "
+            f"{name} must be an arm model (fuzzyarm.models {names}, e.g. models.pelican()), "
             f"got {type(arm).__name__}"
         )
-    return int(arm.dof)
+    model: Any = arm  # isinstance against a tuple of Any narrows to object
+    return int(model.dof)
 
 
 def number(x: Any, name: str) -> float:

@@ -108,7 +108,7 @@ def _cls(base: str, arm: Any):
     try:
         return getattr(_cc, f"{base}{dof}")
     except AttributeError:
-        raise ValueError(f"{base} is bound for 2 and 6 joints only; the arm has {dof}") from None
+        raise ValueError(f"{base} is bound for {_checks.BOUND_TEXT} joints only; the arm has {dof}") from None
 
 
 def _base_of(name: str) -> str:
@@ -126,7 +126,7 @@ def params_class(name: str, arm):
     name : str
         The controller's name (``pid``, ``pd-gravity``, ``computed-torque``,
         ``modified-pd-gravity``, ``fuzzy-pd-gravity``).
-    arm : fuzzyarm.models.Arm2 or fuzzyarm.models.Arm6
+    arm : fuzzyarm.models.Arm
         The arm model; only its number of joints matters.
 
     Returns
@@ -156,7 +156,7 @@ def default_params(name: str, arm, validate: bool = True, **fixed) -> dict:
     ----------
     name : str
         The controller's name (``pid``, ``pd-gravity``...), as in :func:`make`.
-    arm : fuzzyarm.models.Arm2 or fuzzyarm.models.Arm6
+    arm : fuzzyarm.models.Arm
         The controller's arm model (FuzzyPDGravity's default theta depends on it).
     validate : bool, optional
         Check the values too, as the controller's constructor does. Default: ``True``.
@@ -198,7 +198,7 @@ class Controller(abc.ABC):
 
     Parameters
     ----------
-    arm : fuzzyarm.models.Arm2 or fuzzyarm.models.Arm6
+    arm : fuzzyarm.models.Arm
         The controller's own arm model (it may differ from the simulated plant).
     **params : dict
         The controller's parameters by keyword, over the arm's defaults (each subclass documents
@@ -342,7 +342,7 @@ def _describe(cls: Any, summary: str, extra: Sequence[str] = ()) -> None:
     pelican = P2.for_arm(_core.pelican()).to_dict()
     sig = [inspect.Parameter("arm", inspect.Parameter.POSITIONAL_OR_KEYWORD)]
     lines = [
-        "arm : fuzzyarm.models.Arm2 or fuzzyarm.models.Arm6",
+        "arm : fuzzyarm.models.Arm",
         "    The controller's own arm model (it may differ from the simulated plant); two or six joints.",
         *extra,
     ]
@@ -478,7 +478,7 @@ each joint's torque limit.""",
 
 for _c in (PID, PDGravity, ComputedTorque, ModifiedPDGravity, FuzzyPDGravity):
     _c.name = getattr(_cc, f"{_c._base}2").name
-    for _dof in (2, 6):
+    for _dof in _checks.BOUND_DOFS:
         _c.register(getattr(_cc, f"{_c._base}{_dof}"))
 del _c, _dof
 
@@ -495,7 +495,7 @@ def make(name: str, arm, **params):
     name : str
         ``pid``, ``pd-gravity``, ``computed-torque``, ``modified-pd-gravity`` or
         ``fuzzy-pd-gravity`` (the keys of :data:`CONTROLLERS`).
-    arm : fuzzyarm.models.Arm2 or fuzzyarm.models.Arm6
+    arm : fuzzyarm.models.Arm
         The controller's own arm model.
     **params : dict
         The controller's parameters by keyword (``fuzzy_system`` too, for ``fuzzy-pd-gravity``),
@@ -548,7 +548,7 @@ def from_spec(spec: dict, arm):
     spec : dict
         ``{"controller": name, "params": {...}}``; ``params`` may hold any subset of the
         parameters (the others take the arm's defaults).
-    arm : fuzzyarm.models.Arm2 or fuzzyarm.models.Arm6
+    arm : fuzzyarm.models.Arm
         The controller's own arm model.
 
     Returns

@@ -71,7 +71,7 @@ def default_inputs(arm: Any) -> list[str]:
 
     Parameters
     ----------
-    arm : fuzzyarm.models.Arm2 or fuzzyarm.models.Arm6
+    arm : fuzzyarm.models.Arm
         The arm (only its joint count matters).
 
     Returns
@@ -195,7 +195,7 @@ def targets(model: Any, q: Any, qd: Any, qdd: Any, tau: Any) -> np.ndarray:
 
     Parameters
     ----------
-    model : fuzzyarm.models.Arm2 or fuzzyarm.models.Arm6
+    model : fuzzyarm.models.Arm
         The controller's model (``M^``, ``G^``); its friction is not used.
     q, qd, qdd, tau : array_like
         Samples, shape ``(n, N)`` each.
@@ -355,7 +355,7 @@ def fit(
 
     Parameters
     ----------
-    model : fuzzyarm.models.Arm2 or fuzzyarm.models.Arm6
+    model : fuzzyarm.models.Arm
         The controller's model (``M^``, ``G^`` of the target, see :func:`targets`).
     samples : dict
         ``q``, ``qd``, ``qdd``, ``tau`` arrays of shape ``(n, N)`` (:func:`samples_from_log`).

@@ -196,6 +196,56 @@ def _chain_bodies(arm, damping: list[float]) -> tuple[list[str], list[str], np.n
     return opens, closes, np.asarray(arm.gravity_vector, dtype=float)
 
 
+def _quat(rot: np.ndarray) -> np.ndarray:
+    out = np.zeros(4)
+    mujoco.mju_mat2Quat(out, np.ascontiguousarray(rot, dtype=float).ravel())
+    return out
+
+
+def _joint_chain_bodies(arm, damping: list[float]) -> tuple[list[str], list[str], np.ndarray]:
+    """A joint chain (``from_urdf``): body i is joint i's frame, placed as ``joint_placements``."""
+    placements = np.asarray(arm.joint_placements, dtype=float)
+    revolute = _core.JointType.Revolute
+    opens, closes = [], []
+    axes_world: list[np.ndarray] = []  # as in _chain_bodies: the revolute axes so far, at q = 0
+    R_body = np.eye(3)
+    for i, (kind, link) in enumerate(zip(arm.joint_types, arm.joint_inertias)):
+        R_body = R_body @ placements[i, :3, :3]
+        if kind == revolute:
+            axes_world.append(R_body[:, 2])
+        inertia = np.asarray(link.inertia, dtype=float)
+        inertia = 0.5 * (inertia + inertia.T)
+        single_axis = bool(axes_world) and all(
+            np.linalg.norm(np.cross(axes_world[0], a)) < 1e-12 for a in axes_world
+        )
+        try:
+            _check_inertia(inertia, i)
+        except ValueError:
+            if not single_axis:
+                raise
+            n = R_body.T @ axes_world[0]
+            izz = float(n @ inertia @ n)
+            if not izz > 0.0:
+                raise ValueError(
+                    f"links[{i}] has zero moment of inertia about its rotation axis ({izz}); "
+                    f"MuJoCo needs a positive inertia on every moving body"
+                ) from None
+            inertia = izz * np.eye(3)
+        full = (inertia[0, 0], inertia[1, 1], inertia[2, 2], inertia[0, 1], inertia[0, 2], inertia[1, 2])
+        next_pos = placements[i + 1, :3, 3] if i + 1 < len(placements) else np.asarray(arm.tool_pose)[:3, 3]
+        opens.append(
+            f'<body name="link{i + 1}" pos="{_vec_str(placements[i, :3, 3])}" quat="{_vec_str(_quat(placements[i, :3, :3]))}">'
+            f'<joint name="joint{i + 1}" type="{"hinge" if kind == revolute else "slide"}" axis="0 0 1" '
+            f'pos="0 0 0" damping="{_f(damping[i])}" armature="0"/>'
+            f'<inertial pos="{_vec_str(link.com)}" mass="{_f(link.mass)}" fullinertia="{_vec_str(full)}"/>'
+            + _geom((0.0, 0.0, 0.0), [float(x) for x in next_pos])
+        )
+        closes.append("</body>")
+    tool = np.asarray(arm.tool_pose, dtype=float)
+    opens[-1] += f'<site name="tip" pos="{_vec_str(tool[:3, 3])}" quat="{_vec_str(_quat(tool[:3, :3]))}"/>'
+    return opens, closes, np.asarray(arm.gravity_vector, dtype=float)
+
+
 # Characters XML 1.0 cannot hold at all, not even as a character reference (and lone surrogates).
 _NOT_XML = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\ud800-\udfff\ufffe\uffff]")
 
@@ -213,8 +263,10 @@ def mjcf(arm, timestep: float = 1e-4, name: str = "fuzzyarm") -> str:
 
     Parameters
     ----------
-    arm : fuzzyarm.models.Arm2 or fuzzyarm.models.Arm6
-        The arm: closed form (``arm.is_closed_form``) or a standard-DH chain.
+    arm : fuzzyarm.models.Arm
+        The arm: closed form (``arm.is_closed_form``), a standard-DH chain, or a joint chain
+        (:func:`fuzzyarm.models.from_urdf`; its bodies are the joint frames of
+        ``joint_placements``).
     timestep : float, optional
         MuJoCo's integration step [s] (our ``Ts / substeps``), positive and finite. Default:
         ``1e-4``.
@@ -251,6 +303,8 @@ def mjcf(arm, timestep: float = 1e-4, name: str = "fuzzyarm") -> str:
     damping = _check_friction(arm)
     if getattr(arm, "is_closed_form", False):
         opens, closes, gravity = _closed_form_bodies(arm, damping)
+    elif arm.dh_rows is None:
+        opens, closes, gravity = _joint_chain_bodies(arm, damping)
     else:
         opens, closes, gravity = _chain_bodies(arm, damping)
     n = len(opens)
@@ -273,7 +327,7 @@ def build_model(arm, timestep: float = 1e-4) -> mujoco.MjModel:
 
     Parameters
     ----------
-    arm : fuzzyarm.models.Arm2 or fuzzyarm.models.Arm6
+    arm : fuzzyarm.models.Arm
         The arm (see :func:`mjcf`).
     timestep : float, optional
         MuJoCo's integration step [s]. Default: ``1e-4``.
@@ -427,7 +481,7 @@ def run_mujoco(
 
     Parameters
     ----------
-    arm : fuzzyarm.models.Arm2 or fuzzyarm.models.Arm6
+    arm : fuzzyarm.models.Arm
         The plant, as MuJoCo models it (see :func:`mjcf`).
     controller : fuzzyarm.control.Controller
         The controller, for as many joints as ``arm``.
@@ -601,7 +655,7 @@ def simulate_mujoco(plant, controller, reference, duration: float = 3.0, **optio
 
     Parameters
     ----------
-    plant : fuzzyarm.models.Arm2 or fuzzyarm.models.Arm6
+    plant : fuzzyarm.models.Arm
         The plant, as MuJoCo models it (see :func:`mjcf`).
     controller : fuzzyarm.control.Controller
         The controller, for as many joints as ``plant``.

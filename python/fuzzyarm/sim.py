@@ -71,10 +71,12 @@ def _vec(x, n: int, name: str) -> np.ndarray:
 
 
 def _target(q_target: Any, name: str = "q_target") -> np.ndarray:
-    """A joint-space target for 2 or 6 joints (the bound references)."""
+    """A joint-space target for a bound joint count (the bound references)."""
     qf = _checks.vector(q_target, name)
-    if qf.shape[0] not in (2, 6):
-        raise ValueError(f"{name} has {qf.shape[0]} joints; references are bound for 2 and 6 joints")
+    if qf.shape[0] not in _checks.BOUND_DOFS:
+        raise ValueError(
+            f"{name} has {qf.shape[0]} joints; references are bound for {_checks.BOUND_TEXT} joints"
+        )
     return qf
 
 
@@ -87,7 +89,7 @@ def step(q_target: Sequence[float], q0: Sequence[float] | None = None):
     Parameters
     ----------
     q_target : array_like
-        Target joint positions [rad], shape ``(dof,)`` with 2 or 6 joints.
+        Target joint positions [rad], shape ``(dof,)`` with a bound joint count (2, 6 or 7).
     q0 : array_like or None, optional
         Joint positions before the step [rad], shape ``(dof,)`` or one number for every joint.
         Default: ``None``, home (zeros).
@@ -101,7 +103,7 @@ def step(q_target: Sequence[float], q0: Sequence[float] | None = None):
     Raises
     ------
     ValueError
-        ``q_target`` does not have 2 or 6 joints, or ``q0`` does not have as many.
+        ``q_target`` does not have a bound joint count (2, 6 or 7), or ``q0`` does not have as many.
     TypeError
         An argument is not numbers.
     """
@@ -118,7 +120,7 @@ def quintic(q0: Sequence[float], q_target: Sequence[float], duration: float):
     q0 : array_like
         Start joint positions [rad], shape ``(dof,)`` or one number for every joint.
     q_target : array_like
-        End joint positions [rad], shape ``(dof,)`` with 2 or 6 joints.
+        End joint positions [rad], shape ``(dof,)`` with a bound joint count (2, 6 or 7).
     duration : float
         Time of the move [s], from t = 0; the reference holds ``q_target`` after it.
 
@@ -130,7 +132,7 @@ def quintic(q0: Sequence[float], q_target: Sequence[float], duration: float):
     Raises
     ------
     ValueError
-        ``q_target`` does not have 2 or 6 joints, or ``q0`` does not have as many.
+        ``q_target`` does not have a bound joint count (2, 6 or 7), or ``q0`` does not have as many.
     TypeError
         An argument is not numbers.
     """
@@ -146,7 +148,7 @@ def sinusoid(offset, amplitude, frequency, phase=0.0):
     Parameters
     ----------
     offset : array_like
-        Centre of the motion [rad], shape ``(dof,)`` with 2 or 6 joints.
+        Centre of the motion [rad], shape ``(dof,)`` with a bound joint count (2, 6 or 7).
     amplitude : float or array_like
         Amplitude [rad], shape ``(dof,)`` or one number for every joint.
     frequency : float or array_like
@@ -162,7 +164,7 @@ def sinusoid(offset, amplitude, frequency, phase=0.0):
     Raises
     ------
     ValueError
-        ``offset`` does not have 2 or 6 joints, or another argument does not have as many.
+        ``offset`` does not have a bound joint count (2, 6 or 7), or another argument does not have as many.
     TypeError
         An argument is not numbers.
     """
@@ -411,12 +413,12 @@ def paper_disturbance(
 
 
 def options_class(dof: int):
-    """The bound SimulationOptions class for ``dof`` joints (2 or 6).
+    """The bound SimulationOptions class for ``dof`` joints (2, 6 or 7).
 
     Parameters
     ----------
     dof : int
-        The number of joints, 2 or 6.
+        The number of joints, 2, 6 or 7.
 
     Returns
     -------
@@ -428,12 +430,14 @@ def options_class(dof: int):
     ValueError
         ``dof`` is neither 2 nor 6.
     """
-    if dof not in (2, 6) or isinstance(dof, bool):
-        raise ValueError(f"simulations are bound for 2 and 6 joints only; the plant has {dof!r}")
+    if dof not in _checks.BOUND_DOFS or isinstance(dof, bool):
+        raise ValueError(f"simulations are bound for {_checks.BOUND_TEXT} joints only; the plant has {dof!r}")
     try:
         return getattr(_cs, f"SimulationOptions{int(dof)}")
     except AttributeError:
-        raise ValueError(f"simulations are bound for 2 and 6 joints only; the plant has {dof}") from None
+        raise ValueError(
+            f"simulations are bound for {_checks.BOUND_TEXT} joints only; the plant has {dof}"
+        ) from None
 
 
 @dataclasses.dataclass
@@ -521,7 +525,7 @@ def simulate(plant, controller, reference, duration: float = 3.0, **options):
     Parameters
     ----------
     plant : fuzzyarm.models.Arm
-        The simulated arm, 2 or 6 joints.
+        The simulated arm, 2, 6 or 7 joints.
     controller : fuzzyarm.control.Controller
         The controller, for as many joints; its sample time must equal ``Ts``.
     reference : ``fuzzyarm._core.simulator.Reference2`` or ``Reference6``
@@ -620,7 +624,7 @@ def write_csv(result, path: str | os.PathLike) -> Path:
     Parameters
     ----------
     result : fuzzyarm._core.simulator.SimulationResult2
-        A recorded result of :func:`simulate` (2 or 6 joints).
+        A recorded result of :func:`simulate` (2, 6 or 7 joints).
     path : str or os.PathLike
         The file to (over)write.
 

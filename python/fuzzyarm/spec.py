@@ -153,7 +153,7 @@ class ControllerSpec:
 
         Parameters
         ----------
-        arm : fuzzyarm.models.Arm2 or fuzzyarm.models.Arm6
+        arm : fuzzyarm.models.Arm
             The controller's arm model.
 
         Returns
@@ -177,7 +177,7 @@ class ControllerSpec:
 
         Parameters
         ----------
-        arm : fuzzyarm.models.Arm2 or fuzzyarm.models.Arm6
+        arm : fuzzyarm.models.Arm
             The controller's own arm model.
         fuzzy_system : fuzzyarm.fuzzy.System or None, optional
             The fuzzy system of a ``fuzzy-pd-gravity`` controller. Default: ``None``, the built-in

@@ -439,9 +439,8 @@ BoundaryDerivative<1> make_filter(double Kf, double A, double Ts, const std::str
 }  // namespace
 
 void bind_control(py::module_& root) {
-  py::module_ m = root.def_submodule("control", "Controllers (C++), N = 2 and N = 6");
-  bind_dof<2>(m);
-  bind_dof<6>(m);
+  py::module_ m = root.def_submodule("control", "Controllers (C++), one class per bound joint count N");
+  for_each_bound_dof([&m](auto n) { bind_dof<decltype(n)::value>(m); });
   m.attr("DISCRETIZATIONS") = discretizations().names();
   m.attr("RULE_BASES") = rule_bases().names();
   m.attr("INERTIA_ESTIMATES") = inertia_estimates().names();

@@ -93,6 +93,27 @@ std::array<LinkInertia<double>, N> link_rows(const std::vector<LinkInertia<doubl
   for (int i = 0; i < N; ++i) out[i] = rows[i];
   return out;
 }
+// A homogeneous transform (4, 4) with a last row (0, 0, 0, 1); the rotation is checked by the arm.
+RigidTransform<double> transform_arg(const py::handle& obj, const std::string& name) {
+  const auto a = as_array(obj, name);
+  if (a.ndim() != 2 || a.shape(0) != 4 || a.shape(1) != 4)
+    throw py::value_error(name + " must have shape (4, 4), got " + shape_of(a));
+  RigidTransform<double> t;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) {
+      const double v = a.at(r, c);
+      if (!std::isfinite(v))
+        throw py::value_error(name + "[" + std::to_string(r) + ", " + std::to_string(c) + "] is " +
+                              std::to_string(v));
+      if (r == 3 && v != (c == 3 ? 1.0 : 0.0))
+        throw py::value_error(name + " must have a last row (0, 0, 0, 1); [3, " + std::to_string(c) +
+                              "] is " + py::repr(py::float_(v)).cast<std::string>());
+      if (r < 3 && c < 3) t.rotation(r, c) = v;
+      if (r < 3 && c == 3) t.translation[r] = v;
+    }
+  return t;
+}
+
 // One joint's friction: a JointFriction or a mapping with its fields (as models.serial_chain takes).
 JointFriction<double> friction_entry(py::handle entry, const std::string& where) {
   if (py::isinstance<JointFriction<double>>(entry)) return entry.cast<JointFriction<double>>();
@@ -214,12 +235,12 @@ py::array_t<double> as_numpy(const M& m) {
 }
 
 template <int N>
-void bind_arm(py::module_& m, const char* name) {
+void bind_arm(py::module_& m, const std::string& name) {
   using A = Arm<N, double>;
   using V = typename A::Vector;
   const std::string n = std::to_string(N);
   py::class_<A> cls(
-      m, name,
+      m, name.c_str(),
       ("Immutable " + n +
        "-joint arm: M(q) qdd + N(q, qd) = tau (eq. 1). Vectors are float arrays of "
        "shape (" +
@@ -237,6 +258,40 @@ void bind_arm(py::module_& m, const char* name) {
          "General standard-DH chain (eqs. 5-10): recursive Newton-Euler for N(q, qd) and tau, composite "
          "rigid "
          "bodies for M(q). gravity: gravitational acceleration in the base frame, shape (3,).")
+      .def_static(
+          "from_joints",
+          [n](const py::object& placements, const py::object& axes, const std::vector<JointType>& types,
+              const py::object& tool, const std::vector<LinkInertia<double>>& links,
+              const py::object& gravity, const py::object& torque_limits, const py::object& friction) {
+            const auto p = as_array(placements, "placements");
+            if (p.ndim() != 3 || p.shape(0) != N || p.shape(1) != 4 || p.shape(2) != 4)
+              throw py::value_error("placements must have shape (" + n + ", 4, 4), got " + shape_of(p));
+            const auto ax = as_array(axes, "axes");
+            if (ax.ndim() != 2 || ax.shape(0) != N || ax.shape(1) != 3)
+              throw py::value_error("axes must have shape (" + n + ", 3), got " + shape_of(ax));
+            if (types.size() != static_cast<std::size_t>(N))
+              throw py::value_error("types has " + std::to_string(types.size()) +
+                                    " entries; this arm needs " + n);
+            typename A::Joints joints;
+            for (int i = 0; i < N; ++i) {
+              const std::string where = "placements[" + std::to_string(i) + "]";
+              const RigidTransform<double> t = transform_arg(p[py::int_(i)], where);
+              joints[i].rotation = t.rotation;
+              joints[i].translation = t.translation;
+              joints[i].axis = vec<3>(ax[py::int_(i)], "axes[" + std::to_string(i) + "]");
+              joints[i].type = types[i];
+            }
+            return unwrap(A::from_joints(joints, transform_arg(tool, "tool"), link_rows<N>(links),
+                                         vec<3>(gravity, "gravity"), vec<N>(torque_limits, "torque_limits"),
+                                         friction_rows<N>(friction)));
+          },
+          py::arg("placements"), py::arg("axes"), py::arg("types"), py::arg("tool"), py::arg("links"),
+          py::arg("gravity"), py::arg("torque_limits"), py::arg("friction") = py::none(),
+          "Chain of URDF-style joints: placements (N, 4, 4), joint i's frame in link i-1's (the base's "
+          "for i = 0) at q = 0 (a URDF <origin>); axes (N, 3), each joint's axis in its own frame (any "
+          "non-zero length); types, JointType per joint; tool (4, 4), the tool frame in the last link's "
+          "frame; links, each link's inertia in its joint's frame. No fixed joints: merge them first "
+          "(fuzzyarm.models.from_urdf does).")
       .def_property_readonly_static("dof", [](const py::object&) { return N; })
       .def(
           "mass_matrix",
@@ -503,7 +558,38 @@ void bind_arm(py::module_& m, const char* name) {
       .def_property_readonly("is_closed_form", &A::is_closed_form)
       .def_property_readonly(
           "dh_rows",
-          [](const A& a) { return std::vector<DHParameters<double>>(a.dh().begin(), a.dh().end()); })
+          [](const A& a) -> py::object {
+            if (!a.has_dh()) return py::none();
+            return py::cast(std::vector<DHParameters<double>>(a.dh().begin(), a.dh().end()));
+          },
+          "The DH rows the arm was built from, or None for an arm built from joints (from_joints).")
+      .def_property_readonly(
+          "joint_placements",
+          [](const A& a) {
+            py::array_t<double> out({N, 4, 4});
+            for (int i = 0; i < N; ++i) write_row_major(a.joint_placement(i).matrix(), out.mutable_data(i));
+            return out;
+          },
+          "(N, 4, 4): joint i's frame in joint i-1's (the base's for i = 0) at q = 0, as the dynamics "
+          "hold it: every joint turns about or slides along its local +z. With joint_types, "
+          "joint_inertias and tool_pose, the whole chain (what to_urdf writes).")
+      .def_property_readonly("joint_types",
+                             [](const A& a) {
+                               std::vector<JointType> t(N);
+                               for (int i = 0; i < N; ++i) t[i] = a.joint_type(i);
+                               return t;
+                             })
+      .def_property_readonly(
+          "joint_inertias",
+          [](const A& a) {
+            std::vector<LinkInertia<double>> out(N);
+            for (int i = 0; i < N; ++i) out[i] = a.joint_inertia(i);
+            return out;
+          },
+          "Each link's inertia in its joint's frame (the frames of joint_placements).")
+      .def_property_readonly(
+          "tool_pose", [](const A& a) { return Eigen::Matrix4d(a.tool().matrix()); },
+          "(4, 4): the tool frame (end_effector_pose's) in the last joint's frame of joint_placements.")
       .def_property_readonly(
           "links",
           [](const A& a) { return std::vector<LinkInertia<double>>(a.links().begin(), a.links().end()); })
@@ -514,7 +600,11 @@ void bind_arm(py::module_& m, const char* name) {
                                                                          a.joint_friction().end());
                              })
       .def("__repr__", [name](const A& a) {
-        return std::string(name) + "(" + (a.is_closed_form() ? "closed form" : "DH chain") + ")";
+        return std::string(name) + "(" +
+               (a.is_closed_form() ? "closed form"
+                : a.has_dh()       ? "DH chain"
+                                   : "joint chain") +
+               ")";
       });
   if constexpr (N == 2) {
     cls.def_static(
@@ -632,8 +722,7 @@ void bind_model(py::module_& m) {
         return std::vector<JointFriction<double>>(p.friction.begin(), p.friction.end());
       });
 
-  bind_arm<2>(m, "Arm2");
-  bind_arm<6>(m, "Arm6");
+  for_each_bound_dof([&m](auto n) { bind_arm<decltype(n)::value>(m, "Arm" + std::to_string(n())); });
 
   m.def(
       "pelican", [] { return unwrap(pelican<double>()); },

@@ -267,8 +267,7 @@ void bind_dof(py::module_& m) {
 
 void bind_simulator(py::module_& root) {
   py::module_ m = root.def_submodule("simulator", "Closed-loop simulation (C++)");
-  bind_dof<2>(m);
-  bind_dof<6>(m);
+  for_each_bound_dof([&m](auto n) { bind_dof<decltype(n)::value>(m); });
   m.attr("INJECTIONS") = injections().names();
 }
 

@@ -21,6 +21,21 @@
 namespace fuzzyarm_py {
 namespace py = pybind11;
 
+// The joint counts the extension is compiled for (arms, controllers, simulator); each also needs
+// its python/src/kernels/sim_kernels_<N>.cpp. Exposed as fuzzyarm._core.BOUND_DOFS. A joint count
+// costs about 2.5 minutes of compiler time (bind_control, bind_simulator, its kernel, bind_model).
+using BoundDofs = std::integer_sequence<int, 2, 6, 7>;
+
+// f(std::integral_constant<int, N>{}) for every bound N.
+template <class F, int... N>
+void for_each_bound_dof(F&& f, std::integer_sequence<int, N...>) {
+  (f(std::integral_constant<int, N>{}), ...);
+}
+template <class F>
+void for_each_bound_dof(F&& f) {
+  for_each_bound_dof(f, BoundDofs{});
+}
+
 void bind_model(py::module_& m);
 void bind_fuzzy(py::module_& m);
 void bind_basis(py::module_& m);  // fuzzyarm._core.fuzzy.BasisExpansion

@@ -4,14 +4,20 @@
 //   N(q, qd) = B(q)[qd qd] + C(q)[qd^2] + G(q) + F(qd)        (eq. 2, plus joint friction F)
 //   qdd = M(q)^-1 (tau - N(q, qd))                            (eq. 3, solved by LDLT)
 //
-// Two evaluation paths, chosen once at creation:
-// - serial_chain(): any standard-DH chain. Recursive Newton-Euler (written in base coordinates)
-//   for N, G and inverse dynamics; the composite-rigid-body algorithm for M.
+// Every chain is held one way: per joint, its placement on the previous joint's frame (a rigid
+// transform at q = 0, with the joint axis along the local z, as Pinocchio and URDF do), its type,
+// and its link's inertia in that joint frame, plus a tool frame on the last link. Three factories
+// build it:
+// - serial_chain(): standard DH rows (dh.hpp). Row i becomes the placement of joint i + 1.
+// - from_joints(): URDF-style joints (joint.hpp), each with its own axis; fixed joints are merged
+//   by the caller (fuzzyarm.models.from_urdf).
 // - two_link(): the planar two-link arm of Kelly, Santibanez and Loria, "Control of Robot
 //   Manipulators in Joint Space" (Springer 2005), with M, B, C, G written out in closed form.
 //   Convention: q = 0 hangs straight down, gravity points along +x of the base frame, both joints
 //   turn about +z. The same object holds the equivalent DH chain (a_i = l_i, alpha_i = d_i = 0)
 //   for kinematics and for rebuilding the arm in other tools.
+// Chains are evaluated by recursive Newton-Euler (written in base coordinates) for N, G and
+// inverse dynamics and by the composite-rigid-body algorithm for M.
 //
 // An Arm is immutable once made. Every per-step method is const noexcept and allocation-free.
 // Torque limits are stored for controllers and simulators; the dynamics never saturate.
@@ -26,6 +32,7 @@
 
 #include "../core/result.hpp"
 #include "dh.hpp"
+#include "joint.hpp"
 #include "link.hpp"
 
 namespace fuzzyarm {
@@ -81,6 +88,8 @@ class Arm {
   using DHTable = std::array<DHParameters<S>, N>;
   using Links = std::array<LinkInertia<S>, N>;
   using Frictions = std::array<JointFriction<S>, N>;
+  using Joints = std::array<JointPlacement<S>, N>;
+  using Transform = RigidTransform<S>;
 
   // ---- factories ---------------------------------------------------------------------------
 
@@ -89,10 +98,22 @@ class Arm {
   static Result<Arm> serial_chain(const DHTable& dh, const Links& links, const Vector3& gravity_in_base,
                                   const Vector& torque_limits,
                                   const Frictions& friction = Frictions{}) noexcept {
-    Arm arm(dh, links, gravity_in_base, torque_limits, friction);
-    const Status s = arm.validate();
-    if (!s) return s.error();
-    return arm;
+    Arm arm(links, gravity_in_base, torque_limits, friction);
+    arm.has_dh_ = true;
+    arm.dh_ = dh;
+    return finish(arm);
+  }
+
+  // A chain of URDF-style joints (joint.hpp): joint i placed on link i-1 (the base for i = 0),
+  // link i's inertia in joint i's frame, the tool frame given in the last link's frame.
+  // gravity_in_base as for serial_chain.
+  static Result<Arm> from_joints(const Joints& joints, const Transform& tool, const Links& links,
+                                 const Vector3& gravity_in_base, const Vector& torque_limits,
+                                 const Frictions& friction = Frictions{}) noexcept {
+    Arm arm(links, gravity_in_base, torque_limits, friction);
+    arm.joints_ = joints;
+    arm.tool_given_ = tool;
+    return finish(arm);
   }
 
   // The closed-form planar two-link arm (eq. 2 written out). Only for N == 2.
@@ -108,8 +129,8 @@ class Arm {
 
   // ---- variations (the plant differs from the controller's model) ---------------------------
 
-  // A point mass at the tip of the last link, i.e. at the origin of the last DH frame. The closed
-  // form stays closed: m2, lc2, I2 are recomputed exactly (parallel-axis theorem).
+  // A point mass at the tool frame's origin (for a DH chain the origin of the last DH frame). The
+  // closed form stays closed: m2, lc2, I2 are recomputed exactly (parallel-axis theorem).
   Result<Arm> with_tip_payload(S mass) const noexcept {
     if (!detail::finite(mass) || mass < S(0))
       return Error::make("tip payload mass is ", mass, " kg; must be finite and >= 0");
@@ -126,13 +147,14 @@ class Arm {
     }
     Links links = links_;
     LinkInertia<S>& last = links[N - 1];
+    const Vector3 tip = (link_frame_[N - 1].inverse() * tool_).translation;  // in link N's frame
     const S m = last.mass + mass;
-    const Vector3 com = m > S(0) ? Vector3((last.mass * last.com) / m) : last.com;
+    const Vector3 com = m > S(0) ? Vector3((last.mass * last.com + mass * tip) / m) : last.com;
     last.inertia = last.inertia + last.mass * detail::point_inertia<S>(last.com - com) +
-                   mass * detail::point_inertia<S>(-com);
+                   mass * detail::point_inertia<S>(tip - com);
     last.mass = m;
     last.com = com;
-    return serial_chain(dh_, links, gravity_, torque_limits_, friction_);
+    return rebuilt(links, friction_);
   }
 
   // All masses and inertia tensors multiplied by mass_scale > 0 (centres of mass unchanged).
@@ -154,7 +176,7 @@ class Arm {
       l.mass *= mass_scale;
       l.inertia *= mass_scale;
     }
-    return serial_chain(dh_, links, gravity_, torque_limits_, friction_);
+    return rebuilt(links, friction_);
   }
 
   Result<Arm> with_friction(const Frictions& friction) const noexcept {
@@ -165,25 +187,33 @@ class Arm {
         return two_link(p);
       }
     }
-    return serial_chain(dh_, links_, gravity_, torque_limits_, friction);
+    return rebuilt(links_, friction);
   }
 
   // The same arm in another scalar type (e.g. float for an embedded controller). Not re-validated:
   // a valid double arm stays valid when rounded.
   template <class T>
   Arm<N, T> cast() const noexcept {
-    typename Arm<N, T>::DHTable dh;
     typename Arm<N, T>::Links links;
     typename Arm<N, T>::Frictions fr;
     for (int i = 0; i < N; ++i) {
-      dh[i] = DHParameters<T>{T(dh_[i].theta_offset), T(dh_[i].d), T(dh_[i].a), T(dh_[i].alpha), dh_[i].type};
       links[i].mass = T(links_[i].mass);
       links[i].com = links_[i].com.template cast<T>();
       links[i].inertia = links_[i].inertia.template cast<T>();
       fr[i] =
           JointFriction<T>{T(friction_[i].viscous), T(friction_[i].coulomb), T(friction_[i].velocity_scale)};
     }
-    Arm<N, T> out(dh, links, gravity_.template cast<T>(), torque_limits_.template cast<T>(), fr);
+    Arm<N, T> out(links, gravity_.template cast<T>(), torque_limits_.template cast<T>(), fr);
+    out.has_dh_ = has_dh_;
+    for (int i = 0; i < N; ++i) {
+      out.dh_[i] =
+          DHParameters<T>{T(dh_[i].theta_offset), T(dh_[i].d), T(dh_[i].a), T(dh_[i].alpha), dh_[i].type};
+      out.joints_[i] =
+          JointPlacement<T>{joints_[i].rotation.template cast<T>(), joints_[i].translation.template cast<T>(),
+                            joints_[i].axis.template cast<T>(), joints_[i].type};
+    }
+    out.tool_given_ = tool_given_.template cast<T>();
+    out.derive();
     out.closed_ = closed_;
     const TwoLinkParameters<S>& p = two_link_;
     TwoLinkParameters<T>& c = out.two_link_;
@@ -313,37 +343,41 @@ class Arm {
     Frames f;
     frames(q, f);
     S u = S(0);
-    for (int i = 0; i < N; ++i) u -= links_[i].mass * gravity_.dot(f.o[i] + f.R[i] * links_[i].com);
+    for (int i = 0; i < N; ++i) u -= body_[i].mass * gravity_.dot(f.o[i] + f.R[i] * body_[i].com);
     return u;
   }
 
   // ---- kinematics (eqs. 5-10) --------------------------------------------------------------
 
-  // T_N^0 of eq. 10: the last DH frame in the base frame. It is the solution X(q) of the
-  // kinematic relation Psi(X, q) = 0 of eq. 4 for a serial chain.
+  // The tool frame in the base frame; for a DH chain T_N^0 of eq. 10, the last DH frame. It is
+  // the solution X(q) of the kinematic relation Psi(X, q) = 0 of eq. 4 for a serial chain.
   Pose end_effector_pose(const Vector& q) const noexcept {
     Frames f;
     frames(q, f);
-    return to_pose(f.R[N - 1], f.o[N - 1]);
+    return to_pose(f.R[N - 1] * tool_.rotation, f.o[N - 1] + f.R[N - 1] * tool_.translation);
   }
 
-  // out[i] = T_{i+1}^0, the DH frame of link i+1 (1-based link numbering) in the base frame.
+  // out[i] = the frame of link i+1 (1-based link numbering) in the base frame, the one its
+  // LinkInertia is given in: for a DH chain T_{i+1}^0, the DH frame; for from_joints, joint i's.
   void link_poses(const Vector& q, std::array<Pose, N>& out) const noexcept {
     Frames f;
     frames(q, f);
-    for (int i = 0; i < N; ++i) out[i] = to_pose(f.R[i], f.o[i]);
+    for (int i = 0; i < N; ++i) {
+      const Transform& l = link_frame_[i];
+      out[i] = to_pose(f.R[i] * l.rotation, f.o[i] + f.R[i] * l.translation);
+    }
   }
 
-  // Geometric Jacobian of the last DH frame's origin in the base frame: linear velocity in rows
+  // Geometric Jacobian of the tool frame's origin in the base frame: linear velocity in rows
   // 0-2, angular velocity in rows 3-5.
   Jacobian jacobian(const Vector& q) const noexcept {
     Frames f;
     frames(q, f);
     Jacobian j;
-    const Vector3 pe = f.o[N - 1];
+    const Vector3 pe = f.o[N - 1] + f.R[N - 1] * tool_.translation;
     for (int i = 0; i < N; ++i) {
       const Vector3 z = axis(f, i);
-      if (dh_[i].type == JointType::Revolute) {
+      if (type_[i] == JointType::Revolute) {
         j.template block<3, 1>(0, i) = z.cross(pe - origin(f, i));
         j.template block<3, 1>(3, i) = z;
       } else {
@@ -357,8 +391,12 @@ class Arm {
   // ---- accessors ---------------------------------------------------------------------------
   const Vector& torque_limits() const noexcept { return torque_limits_; }
   bool is_closed_form() const noexcept { return closed_; }
+  // Whether the arm was built from DH rows (serial_chain, two_link); dh() is meaningful only then.
+  bool has_dh() const noexcept { return has_dh_; }
   const DHTable& dh() const noexcept { return dh_; }
   const DHParameters<S>& dh_row(int i) const noexcept { return dh_[i]; }
+  // The links as given to the factory: each in its DH frame (serial_chain, two_link) or its joint
+  // frame (from_joints).
   const Links& links() const noexcept { return links_; }
   const LinkInertia<S>& link(int i) const noexcept { return links_[i]; }
   const Vector3& gravity_vector() const noexcept { return gravity_; }
@@ -366,18 +404,89 @@ class Arm {
   // Meaningful only when is_closed_form().
   const TwoLinkParameters<S>& two_link_parameters() const noexcept { return two_link_; }
 
+  // The chain as the algorithms hold it, for export (URDF, MuJoCo, Pinocchio): joint i's frame
+  // in joint i-1's (the base's for i = 0) at q = 0, its axis the local +z; link i's inertia in
+  // that frame; the tool frame in joint N's frame; the link frame (links()) in joint i's frame.
+  const Transform& joint_placement(int i) const noexcept { return placement_[i]; }
+  JointType joint_type(int i) const noexcept { return type_[i]; }
+  const LinkInertia<S>& joint_inertia(int i) const noexcept { return body_[i]; }
+  const Transform& tool() const noexcept { return tool_; }
+  const Transform& link_frame(int i) const noexcept { return link_frame_[i]; }
+
  private:
   template <int, class>
   friend class Arm;
 
   struct Frames {
-    std::array<Matrix3, N> R;  // R[i]: orientation of DH frame i+1 in the base
-    std::array<Vector3, N> o;  // o[i]: origin of DH frame i+1 in the base
+    std::array<Matrix3, N> R;  // R[i]: orientation of joint i's frame in the base (axis: column 2)
+    std::array<Vector3, N> o;  // o[i]: origin of joint i's frame in the base (a point on its axis)
   };
 
-  Arm(const DHTable& dh, const Links& links, const Vector3& gravity, const Vector& limits,
-      const Frictions& friction) noexcept
-      : dh_(dh), links_(links), gravity_(gravity), torque_limits_(limits), friction_(friction) {}
+  Arm(const Links& links, const Vector3& gravity, const Vector& limits, const Frictions& friction) noexcept
+      : links_(links), gravity_(gravity), torque_limits_(limits), friction_(friction) {}
+
+  // Checks the description, derives the chain from it, then checks the dynamics.
+  static Result<Arm> finish(Arm& arm) noexcept {
+    if (Status s = arm.check_description(); !s) return s.error();
+    arm.derive();
+    if (Status s = arm.validate(); !s) return s.error();
+    return arm;
+  }
+
+  Result<Arm> rebuilt(const Links& links, const Frictions& friction) const noexcept {
+    if (has_dh_) return serial_chain(dh_, links, gravity_, torque_limits_, friction);
+    return from_joints(joints_, tool_given_, links, gravity_, torque_limits_, friction);
+  }
+
+  // A rotation taking +z to the unit vector a: the identity for +z itself (so a chain whose axes
+  // are all +z is held exactly as given), Rodrigues' formula otherwise, and for a within 90
+  // degrees of -z, Rodrigues' to -a composed with a half turn about x (no division near 0).
+  static Matrix3 rotation_from_z(const Vector3& a) noexcept {
+    const Vector3 z = Vector3::UnitZ();
+    if (a == z) return Matrix3::Identity();
+    auto rodrigues = [&](const Vector3& b) {  // z to b, for b . z >= 0
+      const Vector3 v = z.cross(b);
+      Matrix3 k;
+      k << S(0), -v[2], v[1], v[2], S(0), -v[0], -v[1], v[0], S(0);
+      return Matrix3(Matrix3::Identity() + k + k * k / (S(1) + z.dot(b)));
+    };
+    if (a[2] >= S(0)) return rodrigues(a);
+    return rodrigues(-a) * Vector3(S(1), S(-1), S(-1)).asDiagonal();
+  }
+
+  // The chain the algorithms run on, from the description (dh_ or joints_ and tool_given_).
+  void derive() noexcept {
+    if (has_dh_) {
+      // Joint i+1 moves DH frame i by Rz(q) or Tz(q) before row i+1's fixed transform (joint.hpp),
+      // so the fixed transform of row i places joint i+1 and carries link i's DH frame.
+      for (int i = 0; i < N; ++i) {
+        const Transform fixed = dh_fixed_transform(dh_[i]);
+        placement_[i] = i == 0 ? Transform{} : dh_fixed_transform(dh_[i - 1]);
+        type_[i] = dh_[i].type;
+        link_frame_[i] = fixed;
+      }
+      tool_ = link_frame_[N - 1];
+    } else {
+      // Joint i's frame is turned by A_i (A_i z = axis_i) so that it moves about its local z.
+      Matrix3 previous = Matrix3::Identity();  // A_{i-1}
+      for (int i = 0; i < N; ++i) {
+        const JointPlacement<S>& j = joints_[i];
+        const Matrix3 a = rotation_from_z(j.axis / j.axis.norm());
+        placement_[i] =
+            Transform{previous.transpose() * j.rotation * a, previous.transpose() * j.translation};
+        type_[i] = j.type;
+        link_frame_[i] = Transform{a.transpose(), Vector3::Zero()};
+        previous = a;
+      }
+      tool_ = Transform{previous.transpose(), Vector3::Zero()} * tool_given_;
+    }
+    for (int i = 0; i < N; ++i) {
+      const Transform& l = link_frame_[i];
+      body_[i].mass = links_[i].mass;
+      body_[i].com = l.rotation * links_[i].com + l.translation;
+      body_[i].inertia = l.rotation * links_[i].inertia * l.rotation.transpose();
+    }
+  }
 
   static Pose to_pose(const Matrix3& r, const Vector3& o) noexcept {
     Pose t = Pose::Identity();
@@ -386,26 +495,33 @@ class Arm {
     return t;
   }
 
-  // R_n^0 of eq. 8 (the product of the U V) and d_n^0 of eq. 9, accumulated link by link.
+  // The joint frames in the base at q: R_n^0 of eq. 8 and d_n^0 of eq. 9 for a DH chain (there
+  // the product of the U V), accumulated joint by joint: the placement, then Rz(q) or Tz(q).
   void frames(const Vector& q, Frames& f) const noexcept {
+    using std::cos;
+    using std::sin;
     Matrix3 r = Matrix3::Identity();
     Vector3 o = Vector3::Zero();
     for (int i = 0; i < N; ++i) {
-      S theta, d;
-      dh_joint_values(dh_[i], q[i], theta, d);
-      o += r * dh_displacement(theta, dh_[i].a, d);
-      r = r * dh_rotation(theta, dh_[i].alpha);
+      const Transform& p = placement_[i];
+      o += r * p.translation;
+      const Matrix3 rp = r * p.rotation;
+      if (type_[i] == JointType::Revolute) {
+        const S c = cos(q[i]), s = sin(q[i]);  // r = rp Rz(q), column by column
+        r.col(0) = c * rp.col(0) + s * rp.col(1);
+        r.col(1) = c * rp.col(1) - s * rp.col(0);
+        r.col(2) = rp.col(2);
+      } else {
+        r = rp;
+        o += rp.col(2) * q[i];
+      }
       f.R[i] = r;
       f.o[i] = o;
     }
   }
-  // Joint i (0-based) moves about / along z of the previous frame, through its origin.
-  static Vector3 axis(const Frames& f, int i) noexcept {
-    return i == 0 ? Vector3(Vector3::UnitZ()) : Vector3(f.R[i - 1].col(2));
-  }
-  static Vector3 origin(const Frames& f, int i) noexcept {
-    return i == 0 ? Vector3(Vector3::Zero()) : f.o[i - 1];
-  }
+  // Joint i (0-based) moves about / along z of its own frame, through its origin.
+  static Vector3 axis(const Frames& f, int i) noexcept { return f.R[i].col(2); }
+  static const Vector3& origin(const Frames& f, int i) noexcept { return f.o[i]; }
 
   // Recursive Newton-Euler in base coordinates. base_acc is the acceleration given to the base:
   // -gravity includes gravity (the usual trick), zero leaves it out. Friction is not included.
@@ -416,18 +532,20 @@ class Arm {
   }
   Vector rnea(const Frames& f, const Vector& qd, const Vector& qdd, const Vector3& base_acc) const noexcept {
     std::array<Vector3, N> force, moment, com;
-    Vector3 w = Vector3::Zero(), wd = Vector3::Zero(), acc = base_acc;  // of link i-1, at o_{i-1}
+    // w, wd: angular velocity and acceleration of link i-1; acc: acceleration of its point at o_prev.
+    Vector3 w = Vector3::Zero(), wd = Vector3::Zero(), acc = base_acc, o_prev = Vector3::Zero();
     for (int i = 0; i < N; ++i) {
       const Vector3 z = axis(f, i);
-      const Vector3 p = f.o[i] - origin(f, i);
-      if (dh_[i].type == JointType::Revolute) {
+      const Vector3 p = f.o[i] - o_prev;
+      acc = acc + wd.cross(p) + w.cross(w.cross(p));  // link i-1's point at o_i
+      if (type_[i] == JointType::Revolute) {
         wd = wd + z * qdd[i] + w.cross(z * qd[i]);
         w = w + z * qd[i];
-        acc = acc + wd.cross(p) + w.cross(w.cross(p));
       } else {
-        acc = acc + wd.cross(p) + w.cross(w.cross(p)) + S(2) * w.cross(z * qd[i]) + z * qdd[i];
+        acc = acc + S(2) * w.cross(z * qd[i]) + z * qdd[i];  // Coriolis and sliding terms
       }
-      const LinkInertia<S>& l = links_[i];
+      o_prev = f.o[i];
+      const LinkInertia<S>& l = body_[i];
       const Vector3 rc = f.R[i] * l.com;
       const Vector3 acc_c = acc + wd.cross(rc) + w.cross(w.cross(rc));
       const Matrix3 iw = f.R[i] * l.inertia * f.R[i].transpose();
@@ -436,13 +554,15 @@ class Arm {
       com[i] = f.o[i] + rc;
     }
     Vector tau;
-    Vector3 f_next = Vector3::Zero(), n_next = Vector3::Zero();  // on link i+1 from link i, about o_i
+    // f_next, n_next: on link i+1 from link i, the moment about o_{i+1}.
+    Vector3 f_next = Vector3::Zero(), n_next = Vector3::Zero(), o_next = Vector3::Zero();
     for (int i = N - 1; i >= 0; --i) {
-      const Vector3 op = origin(f, i);
+      const Vector3& op = origin(f, i);
       const Vector3 fi = force[i] + f_next;
-      const Vector3 ni = moment[i] + (com[i] - op).cross(force[i]) + n_next + (f.o[i] - op).cross(f_next);
+      const Vector3 ni = moment[i] + (com[i] - op).cross(force[i]) + n_next + (o_next - op).cross(f_next);
       const Vector3 z = axis(f, i);
-      tau[i] = dh_[i].type == JointType::Revolute ? z.dot(ni) : z.dot(fi);
+      tau[i] = type_[i] == JointType::Revolute ? z.dot(ni) : z.dot(fi);
+      o_next = op;
       f_next = fi;
       n_next = ni;
     }
@@ -463,15 +583,15 @@ class Arm {
     Vector3 hc = Vector3::Zero();
     Matrix3 jc = Matrix3::Zero();
     for (int i = N - 1; i >= 0; --i) {
-      const LinkInertia<S>& l = links_[i];
+      const LinkInertia<S>& l = body_[i];
       const Vector3 c = f.o[i] + f.R[i] * l.com;
       mc += l.mass;
       hc += l.mass * c;
       jc += f.R[i] * l.inertia * f.R[i].transpose() + l.mass * detail::point_inertia<S>(c);
       const Vector3 z = axis(f, i);
       Vector3 lin, ang0;  // linear momentum; angular momentum about the base origin
-      if (dh_[i].type == JointType::Revolute) {
-        const Vector3 op = origin(f, i);
+      if (type_[i] == JointType::Revolute) {
+        const Vector3& op = origin(f, i);
         lin = z.cross(hc - mc * op);
         ang0 = jc * z - hc.cross(z.cross(op));
       } else {
@@ -480,7 +600,7 @@ class Arm {
       }
       for (int j = 0; j <= i; ++j) {
         const Vector3 zj = axis(f, j);
-        const S v = dh_[j].type == JointType::Revolute ? zj.dot(ang0 - origin(f, j).cross(lin)) : zj.dot(lin);
+        const S v = type_[j] == JointType::Revolute ? zj.dot(ang0 - origin(f, j).cross(lin)) : zj.dot(lin);
         m(j, i) = v;
         m(i, j) = v;
       }
@@ -568,7 +688,10 @@ class Arm {
     links[1].mass = p.m2;
     links[1].com = Vector3(p.lc2 - p.l2, S(0), S(0));
     links[1].inertia = Vector3(S(0), p.I2, p.I2).asDiagonal();
-    Arm arm(dh, links, Vector3(p.g, S(0), S(0)), p.torque_limits, p.friction);
+    Arm arm(links, Vector3(p.g, S(0), S(0)), p.torque_limits, p.friction);
+    arm.has_dh_ = true;
+    arm.dh_ = dh;
+    arm.derive();
     arm.closed_ = true;
     arm.two_link_ = p;
     return arm;
@@ -600,7 +723,39 @@ class Arm {
     return Status::success();
   }
 
-  Status validate() const noexcept {
+  // |R^T R - I| and det R of a matrix that should be a rotation: max entry within this of I.
+  static constexpr double kRotationTolerance = std::is_same<S, float>::value ? 1e-4 : 1e-8;
+  static bool is_rotation(const Matrix3& r) noexcept {
+    return detail::all_finite(r) &&
+           (r.transpose() * r - Matrix3::Identity()).cwiseAbs().maxCoeff() <= S(kRotationTolerance) &&
+           r.determinant() > S(0);
+  }
+
+  // The description (DH rows or joints and tool), before derive() uses it.
+  Status check_description() const noexcept {
+    if (!has_dh_) {
+      for (int i = 0; i < N; ++i) {
+        const JointPlacement<S>& j = joints_[i];
+        const int k = i + 1;
+        if (!is_rotation(j.rotation))
+          return Error::make("joint ", k, " rotation is not a rotation matrix (orthonormal, det +1)");
+        for (int c = 0; c < 3; ++c)
+          if (!detail::finite(j.translation[c]))
+            return Error::make("joint ", k, " translation[", c, "] is ", j.translation[c]);
+        if (!detail::all_finite(j.axis) || !(j.axis.norm() > S(0)))
+          return Error::make("joint ", k, " axis is (", j.axis[0], ", ", j.axis[1], ", ", j.axis[2],
+                             "); must be finite and non-zero");
+        if (j.type != JointType::Revolute && j.type != JointType::Prismatic)
+          return Error::make("joint ", k, " type is ", static_cast<int>(j.type),
+                             "; must be Revolute or Prismatic");
+      }
+      if (!is_rotation(tool_given_.rotation))
+        return Error::make("tool rotation is not a rotation matrix (orthonormal, det +1)");
+      for (int c = 0; c < 3; ++c)
+        if (!detail::finite(tool_given_.translation[c]))
+          return Error::make("tool translation[", c, "] is ", tool_given_.translation[c]);
+      return Status::success();
+    }
     for (int i = 0; i < N; ++i) {
       const DHParameters<S>& r = dh_[i];
       const int k = i + 1;
@@ -613,6 +768,11 @@ class Arm {
         return Error::make("dh row ", k, " type is ", static_cast<int>(r.type),
                            "; must be Revolute or Prismatic");
     }
+    return Status::success();
+  }
+
+  // Everything else, on the derived chain.
+  Status validate() const noexcept {
     for (int i = 0; i < N; ++i) {
       const LinkInertia<S>& l = links_[i];
       const int k = i + 1;
@@ -684,9 +844,13 @@ class Arm {
                          " (larger values overflow the dynamics)");
     };
     for (int i = 0; i < N; ++i) {
-      const DHParameters<S>& r = dh_[i];
-      for (S v : {r.theta_offset, r.d, r.a, r.alpha})
-        if (big(v)) return say("a parameter of dh row ", i + 1, v);
+      if (has_dh_) {
+        const DHParameters<S>& r = dh_[i];
+        for (S v : {r.theta_offset, r.d, r.a, r.alpha})
+          if (big(v)) return say("a parameter of dh row ", i + 1, v);
+      } else if (big(joints_[i].translation.cwiseAbs().maxCoeff())) {
+        return say("a translation coordinate of joint ", i + 1, joints_[i].translation.cwiseAbs().maxCoeff());
+      }
       const LinkInertia<S>& l = links_[i];
       if (big(l.mass)) return say("the mass of link ", i + 1, l.mass);
       if (big(l.com.cwiseAbs().maxCoeff()))
@@ -700,16 +864,30 @@ class Arm {
     }
     for (int c = 0; c < 3; ++c)
       if (big(gravity_[c])) return say("gravity[", c, gravity_[c]);
+    if (!has_dh_ && big(tool_given_.translation.cwiseAbs().maxCoeff()))
+      return Error::make("a translation coordinate of the tool is ",
+                         tool_given_.translation.cwiseAbs().maxCoeff(), "; its magnitude must be at most ",
+                         kMaxMagnitude);
     return Status::success();
   }
 
-  DHTable dh_;
+  // The description, as given (one of dh_ or joints_ + tool_given_).
+  bool has_dh_ = false;
+  DHTable dh_{};
+  Joints joints_{};
+  Transform tool_given_{};
   Links links_;
   Vector3 gravity_;
   Vector torque_limits_;
   Frictions friction_;
   bool closed_ = false;
   TwoLinkParameters<S> two_link_{};
+  // The chain the algorithms run on (derive()).
+  std::array<Transform, N> placement_{};
+  std::array<JointType, N> type_{};
+  std::array<Transform, N> link_frame_{};
+  Transform tool_{};
+  Links body_{};
 };
 
 }  // namespace fuzzyarm
