@@ -23,6 +23,7 @@ from __future__ import annotations
 import argparse
 import datetime
 import importlib.util
+import itertools
 import json
 import os
 import platform
@@ -575,14 +576,19 @@ def targets(
                 "met" if fit_s < 1.0 else f"missed ({fit_s:.2f} s)",
             )
         )
-    for n, arm, lim in ((2, "pelican", 1000.0), (6, "puma560", 3000.0)):
+    for n, arm, lim in (
+        (2, "pelican", 1000.0),
+        (6, "puma560", 3000.0),
+        (6, "ur5", 3000.0),
+        (7, "panda", 3000.0),
+    ):
         t = cpp_value(cpp, f"controller/FuzzyPDGravity7/{arm}")
         t49 = cpp_value(cpp, f"controller/FuzzyPDGravity49/{arm}")
         if t is not None:
             ok = t < lim and (t49 is None or t49 < lim)
             rows.append(
                 (
-                    f"FuzzyPDGravity::update < {lim / 1000:g} us for N = {n}",
+                    f"FuzzyPDGravity::update < {lim / 1000:g} us for N = {n} ({arm})",
                     f"7 rules {fmt_ns(t)}, 49 rules {fmt_ns(t49) if t49 else '?'}",
                     "met" if ok else "missed",
                 )
@@ -617,15 +623,21 @@ def targets(
                     "met" if ips >= 5e5 else f"missed ({5e5 / ips:.2f}x short)",
                 )
             )
-    for what in ("rnea (inverse dynamics)", "crba (mass matrix)", "aba (forward dynamics)"):
+    arms = (("puma560", "PUMA 560"), ("ur5", "UR5 (URDF)"), ("panda", "Panda (URDF)"))
+    for (arm, label), what in itertools.product(
+        arms, ("rnea (inverse dynamics)", "crba (mass matrix)", "aba (forward dynamics)")
+    ):
         r = ratio_from(
             pin_lines,
-            r"puma560 \(recursive\) " + re.escape(what) + r": fuzzyarm .* fuzzyarm/pinocchio ([\d.]+)x",
+            re.escape(arm)
+            + r" \(recursive\) "
+            + re.escape(what)
+            + r": fuzzyarm .* fuzzyarm/pinocchio ([\d.]+)x",
         )
         if r is not None:
             rows.append(
                 (
-                    f"PUMA 560 {what} no slower than Pinocchio",
+                    f"{label} {what} no slower than Pinocchio",
                     f"fuzzyarm/pinocchio = {r:.2f}x",
                     "met" if r <= 1.0 else f"missed ({r:.2f}x slower)",
                 )

@@ -4,6 +4,7 @@
 //   fuzzyarm-bench [--smoke] [--latency-steps=N] [--no-latency] [Google Benchmark flags...]
 //
 // --smoke: --benchmark_min_time=0.01 and a 10^5-step latency loop (CI, well under a minute).
+// Arms: pelican, pelican_chain, puma560, and ur5 / panda (7 joints) from bench/generated/.
 // Cases: fuzzy/<7|49>/<double|float|fixed>/<defuzz>/<integration>, controller/<name>/<arm>,
 // model/<quantity>/<arm>, sim/<arm>/<controller>/record=<0|1> (items/s = control steps/s).
 // The peers (fuzzylite 6, Pinocchio) are the sibling executables fuzzyarm-bench-fuzzylite and
@@ -30,6 +31,8 @@
 #include "fuzzyarm/fuzzy/system.hpp"
 #include "fuzzyarm/model/models.hpp"
 #include "fuzzyarm/sim/simulator.hpp"
+#include "generated/panda.hpp"  // the UR5 and Panda of the shipped URDFs (fuzzyarm.models.to_header)
+#include "generated/ur5.hpp"
 
 namespace fb = fuzzyarm_bench;
 namespace fz = fuzzyarm::fuzzy;
@@ -307,6 +310,8 @@ int main(int argc, char** argv) {
   const auto pelican = fuzzyarm::pelican<double>().value();
   const auto pelican_chain = fuzzyarm::pelican_chain<double>().value();
   const auto puma = fuzzyarm::puma560<double>().value();
+  const auto ur5 = fuzzyarm_generated::ur5::make<double>().value();
+  const auto panda = fuzzyarm_generated::panda::make<double>().value();
 
   int skipped =
       register_fuzzy<double>("double") + register_fuzzy<float>("float") + register_fuzzy<fz::Fixed>("fixed");
@@ -315,9 +320,13 @@ int main(int argc, char** argv) {
   register_basis<fz::Fixed>("fixed");
   register_controllers(pelican, "pelican");
   register_controllers(puma, "puma560");
+  register_controllers(ur5, "ur5");
+  register_controllers(panda, "panda");
   register_model(pelican, "pelican");
   register_model(pelican_chain, "pelican_chain");
   register_model(puma, "puma560");
+  register_model(ur5, "ur5");
+  register_model(panda, "panda");
   {
     using namespace fuzzyarm;
     register_sim(pelican, "pelican", "FuzzyPDGravity7",
@@ -339,6 +348,7 @@ int main(int argc, char** argv) {
     latency(pelican, "pelican", fuzzyarm::FuzzyRuleBase::SevenRules, latency_steps);
     latency(pelican, "pelican", fuzzyarm::FuzzyRuleBase::FortyNineRules, latency_steps);
     latency(puma, "puma560", fuzzyarm::FuzzyRuleBase::SevenRules, latency_steps);
+    latency(panda, "panda", fuzzyarm::FuzzyRuleBase::SevenRules, latency_steps);
   }
   std::fflush(stdout);
   return 0;

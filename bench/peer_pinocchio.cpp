@@ -1,8 +1,12 @@
 // fuzzyarm-bench-pinocchio: our rigid-body dynamics against Pinocchio's RNEA, CRBA, ABA, non-
-// linear effects and generalized gravity on the same PUMA 560 and Pelican. Pinocchio's model is
-// built here from our DH rows and link inertias, the construction of tests/test_model_pinocchio.py:
-// joint i sits at DH frame i-1 and turns about its z axis, the body inertia given in DH frame i is
-// moved into the joint frame. Results are compared on every state before anything is timed.
+// linear effects and generalized gravity on the same arms: the PUMA 560, the Pelican, and the UR5
+// and Franka Panda of example-robot-data (bench/generated/*.hpp, written by
+// fuzzyarm.models.to_header from the shipped URDFs; tests/test_model_header.py checks they are
+// current). Pinocchio's model is built here from our joint chain, the shape both hold: joint i
+// placed on joint i-1 (joint_placement), turning about or sliding along its z axis, its body
+// inertia in that frame (joint_inertia). tests/test_model_from_urdf.py checks the same arms
+// against Pinocchio's own URDF parser. Results are compared on every state before anything is
+// timed.
 //
 //   fuzzyarm-bench-pinocchio [--smoke]
 //
@@ -20,6 +24,8 @@
 #include <vector>
 
 #include "fuzzyarm/model/models.hpp"
+#include "generated/panda.hpp"
+#include "generated/ur5.hpp"
 
 namespace fb = fuzzyarm_bench;
 namespace pin = pinocchio;
@@ -31,24 +37,16 @@ pin::Model pinocchio_model(const fuzzyarm::Arm<N, double>& arm) {
   pin::Model model;
   model.gravity.linear(arm.gravity_vector());
   pin::JointIndex parent = 0;
-  pin::SE3 placement = pin::SE3::Identity();
   for (int i = 0; i < N; ++i) {
-    const auto& row = arm.dh_row(i);
-    const auto& link = arm.link(i);
-    const double ct = std::cos(row.theta_offset), st = std::sin(row.theta_offset);
-    const double ca = std::cos(row.alpha), sa = std::sin(row.alpha);
-    Eigen::Matrix3d rz, rx;
-    rz << ct, -st, 0, st, ct, 0, 0, 0, 1;
-    rx << 1, 0, 0, 0, ca, -sa, 0, sa, ca;
-    const pin::SE3 to_dh(rz * rx, rz * Eigen::Vector3d(row.a, 0, row.d));
+    const auto& p = arm.joint_placement(i);
+    const auto& body = arm.joint_inertia(i);
     const std::string name = "joint" + std::to_string(i + 1);
-    const pin::JointIndex jid = row.type == fuzzyarm::JointType::Revolute
+    const pin::SE3 placement(p.rotation, p.translation);
+    const pin::JointIndex jid = arm.joint_type(i) == fuzzyarm::JointType::Revolute
                                     ? model.addJoint(parent, pin::JointModelRZ(), placement, name)
                                     : model.addJoint(parent, pin::JointModelPZ(), placement, name);
-    const pin::Inertia body(link.mass, link.com, link.inertia);
-    model.appendBodyToJoint(jid, to_dh.act(body), pin::SE3::Identity());
+    model.appendBodyToJoint(jid, pin::Inertia(body.mass, body.com, body.inertia), pin::SE3::Identity());
     parent = jid;
-    placement = to_dh;
   }
   return model;
 }
@@ -60,8 +58,10 @@ struct Row {
 };
 
 template <int N>
-bool compare(const fuzzyarm::Arm<N, double>& arm, const char* arm_name, long calls, int repeats) {
+bool compare(const fuzzyarm::Arm<N, double>& with_friction, const char* arm_name, long calls, int repeats) {
   using V = Eigen::Matrix<double, N, 1>;
+  // Pinocchio's algorithms have no joint friction (the Panda's URDF gives 0.003 N m s/rad).
+  const fuzzyarm::Arm<N, double> arm = with_friction.with_friction({}).value();
   const pin::Model model = pinocchio_model(arm);
   pin::Data data(model);
   constexpr int kStates = 1024;
@@ -148,5 +148,7 @@ int main(int argc, char** argv) {
   ok = compare(fuzzyarm::puma560<double>().value(), "puma560", calls, repeats) && ok;
   ok = compare(fuzzyarm::pelican<double>().value(), "pelican", calls, repeats) && ok;
   ok = compare(fuzzyarm::pelican_chain<double>().value(), "pelican", calls, repeats) && ok;
+  ok = compare(fuzzyarm_generated::ur5::make<double>().value(), "ur5", calls, repeats) && ok;
+  ok = compare(fuzzyarm_generated::panda::make<double>().value(), "panda", calls, repeats) && ok;
   return ok ? 0 : 2;
 }

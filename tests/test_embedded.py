@@ -13,6 +13,7 @@ import struct
 import subprocess
 from pathlib import Path
 
+import numpy as np
 import pytest
 from conftest import ROOT, run
 
@@ -132,6 +133,16 @@ def test_generated_headers_are_current(host_reference, tmp_path):
         )
 
 
+def test_the_ur5_model_header_is_current():
+    """The committed model header equals what models.to_header writes from the shipped UR5 URDF."""
+    from fuzzyarm import models
+
+    assert models.to_header(models.ur5(), "ur5_model") == (FW / "generated" / "ur5_model.hpp").read_text(), (
+        "examples/firmware/generated/ur5_model.hpp is stale: write it again with "
+        "fuzzyarm.models.to_header(fuzzyarm.models.ur5(), 'ur5_model')"
+    )
+
+
 @pytest.mark.parametrize("cpu", list(BUILDS))
 def test_firmware_matches_host(cpu, firmware, host_lines):
     machine, with_controller = BUILDS[cpu]
@@ -162,6 +173,19 @@ def test_firmware_matches_host(cpu, firmware, host_lines):
             worst = max(worst, rel)
             assert rel <= 1e-5, f"step {g[1]}: firmware {a!r} vs host {b!r}"
     print(f"{cpu}: controller worst relative difference {worst:.3g}")
+    # The UR5 from its generated model header (a URDF arm, no parser on the target): torques
+    # and joint angles of 21 samples against the host, relative to each column's scale.
+    got_ur5 = [l.split() for l in lines if l.startswith("ur5")]
+    want_ur5 = [l.split() for l in host_lines if l.startswith("ur5")]
+    assert len(got_ur5) == len(want_ur5) == 21
+    got = np.array([[as_float(h) for h in g[2:-1]] for g in got_ur5])
+    want = np.array([[as_float(h) for h in w[2:-1]] for w in want_ur5])
+    assert [g[1] for g in got_ur5] == [w[1] for w in want_ur5] and all(g[-1] == "0" for g in got_ur5)
+    scale = np.maximum(np.abs(want).max(axis=0), 1e-3)
+    worst_ur5 = float((np.abs(got - want) / scale).max())
+    print(f"{cpu}: UR5 controller worst difference {worst_ur5:.3g} of each column's scale")
+    assert worst_ur5 <= 1e-4
+    assert np.abs(want[-1, 6:] - want[0, 6:]).max() > 0.01  # the arm moved
 
 
 @pytest.mark.parametrize("cpu", list(BUILDS))

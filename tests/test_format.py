@@ -17,7 +17,7 @@ ROOT = Path(__file__).resolve().parent.parent
 CPP_ROOTS = ("cpp", "python/src", "bench", "examples", "tests")
 CPP_SUFFIXES = {".cpp", ".hpp", ".h", ".cc"}
 # Files a generator writes: compared byte for byte with the generator's output by their own tests.
-GENERATED = ("examples/firmware/generated/",)
+GENERATED = ("examples/firmware/generated/", "bench/generated/")
 
 
 def _tool(name: str) -> str:

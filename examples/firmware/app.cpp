@@ -4,7 +4,9 @@
 //       and a fuzzy basis-function expansion (eqs. 27-28) in Q16.16 from its generated header
 //       (fuzzyarm::fuzzy::basis_header_source), evaluated through the non-owning BasisView;
 //   (b) FWARE_CONTROLLER (hard-float builds): FuzzyPDGravity in float on the Pelican against the
-//       float plant (rk4_step), 200 steps of 1 ms.
+//       float plant (rk4_step), 200 steps of 1 ms; and the same on a 6-joint URDF arm, the UR5,
+//       from its generated model header (ur5_model.hpp: fuzzyarm.models.to_header; no URDF
+//       parser on the target).
 // The host program host_reference.cpp prints the same lines from the owning host containers;
 // tests/test_embedded.py compares them.
 #include <cstdint>
@@ -20,6 +22,7 @@
 #include <fuzzyarm/model/models.hpp>
 
 #include "pd7_float.hpp"
+#include "ur5_model.hpp"
 #endif
 
 namespace {
@@ -188,6 +191,56 @@ int run_controller() {
   }
   return 0;
 }
+
+using Controller6 = fuzzyarm::FuzzyPDGravity<6, float, View>;
+using Vec6 = Eigen::Matrix<float, 6, 1>;
+
+__attribute__((noinline)) Vec6 control_step6(Controller6& c, const fuzzyarm::ArmState<6, float>& x,
+                                             const fuzzyarm::JointReference<6, float>& r) {
+  return c.update(x, r);
+}
+
+int run_urdf_controller() {
+  auto arm = fuzzyarm_generated::ur5_model::make<float>();
+  if (!arm) {
+    out.str("error ur5 model ");
+    out.str(arm.error().message());
+    out.end();
+    return 1;
+  }
+  auto c = Controller6::create(*arm, Controller6::defaults_for(*arm), fuzzyarm_generated::pd7_float::view);
+  if (!c) {
+    out.str("error ur5 controller ");
+    out.str(c.error().message());
+    out.end();
+    return 1;
+  }
+  Vec6 q, qd = Vec6::Zero();
+  fuzzyarm::JointReference<6, float> r;
+  for (int i = 0; i < 6; ++i) q[i] = fw::kUr5Start[i], r.q[i] = fw::kUr5Start[i] + fw::kUr5Step[i];
+  fuzzyarm::ArmState<6, float> x;
+  x.q = q;
+  x.qd = qd;
+  Controller6 probe = *c;
+  out.str("stack control_step ur5");
+  out.i32(stack_bytes([&] { control_step6(probe, x, r); }));
+  out.end();
+  for (int k = 0; k < fw::kControlSteps; ++k) {
+    x.q = q;
+    x.qd = qd;
+    const Vec6 tau = control_step6(*c, x, r);
+    for (int j = 0; j < fw::kSubsteps; ++j) fuzzyarm::rk4_step(*arm, q, qd, tau, fw::kSubstep);
+    if (k % fw::kControlPrintEvery == 0 || k == fw::kControlSteps - 1) {
+      out.str("ur5");
+      out.i32(k);
+      for (int i = 0; i < 6; ++i) out.hex32(bits(tau[i]));
+      for (int i = 0; i < 6; ++i) out.hex32(bits(q[i]));
+      out.i32(c->status().fault ? 1 : 0);
+      out.end();
+    }
+  }
+  return 0;
+}
 #endif
 
 }  // namespace
@@ -199,6 +252,7 @@ int main() {
   int rc = 0;
 #if FWARE_CONTROLLER
   rc = run_controller();
+  if (rc == 0) rc = run_urdf_controller();
 #endif
   out.str(rc == 0 ? "done\n" : "failed\n");
   return rc;

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "generated/ur5_model.hpp"
 #include "vectors.hpp"
 
 namespace {
@@ -139,6 +140,30 @@ int main(int argc, char** argv) {
       out.hex32(bits(c->fuzzy_torque()[0]));
       out.hex32(bits(c->fuzzy_torque()[1]));
       out.i32(c->status().fault ? 1 : 0);
+      out.end();
+    }
+  }
+  // The URDF arm (app.cpp run_urdf_controller): the UR5 from its generated model header.
+  using Vec6 = Eigen::Matrix<float, 6, 1>;
+  auto ur5 = fuzzyarm_generated::ur5_model::make<float>();
+  if (!ur5) return std::fprintf(stderr, "ur5 model: %s\n", ur5.error().message()), 1;
+  auto c6 = FuzzyPDGravity<6, float>::create(*ur5, FuzzyPDGravity<6, float>::defaults_for(*ur5));
+  if (!c6) return std::fprintf(stderr, "ur5 controller: %s\n", c6.error().message()), 1;
+  Vec6 q6, qd6 = Vec6::Zero();
+  JointReference<6, float> r6;
+  for (int i = 0; i < 6; ++i) q6[i] = fw::kUr5Start[i], r6.q[i] = fw::kUr5Start[i] + fw::kUr5Step[i];
+  ArmState<6, float> x6;
+  for (int k = 0; k < fw::kControlSteps; ++k) {
+    x6.q = q6;
+    x6.qd = qd6;
+    const Vec6 tau = c6->update(x6, r6);
+    for (int j = 0; j < fw::kSubsteps; ++j) rk4_step(*ur5, q6, qd6, tau, fw::kSubstep);
+    if (k % fw::kControlPrintEvery == 0 || k == fw::kControlSteps - 1) {
+      out.str("ur5");
+      out.i32(k);
+      for (int i = 0; i < 6; ++i) out.hex32(bits(tau[i]));
+      for (int i = 0; i < 6; ++i) out.hex32(bits(q6[i]));
+      out.i32(c6->status().fault ? 1 : 0);
       out.end();
     }
   }

@@ -41,6 +41,10 @@ constexpr int kControlPrintEvery = 10;
 constexpr int kSubsteps = 10;
 constexpr float kQ1Target = 0.31415927f, kQ2Target = 0.10471976f;
 constexpr float kSubstep = 1e-4f;
+// The URDF arm run (generated/ur5_model.hpp, fuzzyarm.models.to_header of models.ur5()): a step
+// of every joint from the UR5's upright pose, 0.05 rad (and -0.05 on joints 2, 4, 6).
+constexpr float kUr5Start[6] = {0.0f, -1.5707964f, 0.0f, -1.5707964f, 0.0f, 0.0f};
+constexpr float kUr5Step[6] = {0.05f, -0.05f, 0.05f, -0.05f, 0.05f, -0.05f};
 
 // Output: "<tag> <k> <field> ..." lines, integers in decimal and floats as their IEEE-754 bits
 // in hex (exact on both sides), then "done".

@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <fuzzyarm/model/model_header.hpp>
 #include <fuzzyarm/model/models.hpp>
 #include <initializer_list>
 #include <string>
@@ -587,6 +588,13 @@ void bind_arm(py::module_& m, const std::string& name) {
             return out;
           },
           "Each link's inertia in its joint's frame (the frames of joint_placements).")
+      .def(
+          "header_source",
+          [](const A& a, const std::string& ident) { return unwrap(model_header_source(a, ident)); },
+          py::arg("ident"),
+          "C++ header that rebuilds this arm with Arm::from_joints (namespace "
+          "fuzzyarm_generated::<ident>, make<S>()), for builds with no URDF parser; see "
+          "fuzzyarm.models.to_header.")
       .def_property_readonly(
           "tool_pose", [](const A& a) { return Eigen::Matrix4d(a.tool().matrix()); },
           "(4, 4): the tool frame (end_effector_pose's) in the last joint's frame of joint_placements.")
