@@ -202,6 +202,10 @@ class Arm2:
         """
         G(q) of eq. 2, shape (N,): the torque that holds the arm still; a stack (k, N) gives (k, N).
         """
+    def header_source(self, ident: str) -> str:
+        """
+        C++ header that rebuilds this arm with Arm::from_joints (namespace fuzzyarm_generated::<ident>, make<S>()), for builds with no URDF parser; see fuzzyarm.models.to_header.
+        """
     def inverse_dynamics(self, q: typing.Any, qd: typing.Any, qdd: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
         """
         tau = M(q) qdd + N(q, qd) (eq. 1), shape (N,); stacks (k, N) give (k, N), looped in C++ without the GIL (like the Robotics Toolbox's rne(Q, QD, QDD)).
@@ -336,6 +340,10 @@ class Arm6:
         """
         G(q) of eq. 2, shape (N,): the torque that holds the arm still; a stack (k, N) gives (k, N).
         """
+    def header_source(self, ident: str) -> str:
+        """
+        C++ header that rebuilds this arm with Arm::from_joints (namespace fuzzyarm_generated::<ident>, make<S>()), for builds with no URDF parser; see fuzzyarm.models.to_header.
+        """
     def inverse_dynamics(self, q: typing.Any, qd: typing.Any, qdd: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
         """
         tau = M(q) qdd + N(q, qd) (eq. 1), shape (N,); stacks (k, N) give (k, N), looped in C++ without the GIL (like the Robotics Toolbox's rne(Q, QD, QDD)).
@@ -466,6 +474,10 @@ class Arm7:
     def gravity(self, q: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
         """
         G(q) of eq. 2, shape (N,): the torque that holds the arm still; a stack (k, N) gives (k, N).
+        """
+    def header_source(self, ident: str) -> str:
+        """
+        C++ header that rebuilds this arm with Arm::from_joints (namespace fuzzyarm_generated::<ident>, make<S>()), for builds with no URDF parser; see fuzzyarm.models.to_header.
         """
     def inverse_dynamics(self, q: typing.Any, qd: typing.Any, qdd: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
         """
