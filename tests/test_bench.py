@@ -84,7 +84,9 @@ def test_bench_smoke(bench_dir: Path):
         "fuzzy/49/double/coa/matlab",
         "fuzzy/7/fixed/coa/midpoint",
         "controller/FuzzyPDGravity7/puma560",
+        "controller/FuzzyPDGravity7/panda",  # 7 joints, from bench/generated/panda.hpp
         "model/forward_dynamics/pelican_chain",
+        "model/M/ur5",
         "sim/pelican/FuzzyPDGravity7/rk4x10/record=1",
     ):
         assert case in out, f"missing case {case}"
@@ -93,9 +95,9 @@ def test_bench_smoke(bench_dir: Path):
         out,
         re.M,
     )
-    assert len(latency) == 3 and all(int(n) > 0 for n in latency), out[-2000:]
+    assert len(latency) == 4 and all(int(n) > 0 for n in latency), out[-2000:]
     allocs = re.findall(r"^allocations FuzzyPDGravity\d+/\w+: (\d+) in (\d+) updates", out, re.M)
-    assert len(allocs) == 3, out[-2000:]
+    assert len(allocs) == 4, out[-2000:]
     assert all(a == "0" for a, _ in allocs), f"heap allocations in the control loop: {allocs}"
 
 
@@ -124,7 +126,8 @@ def test_pinocchio_peer_agrees(bench_dir: Path):
     r = subprocess.run([str(exe), "--smoke"], capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stdout + r.stderr
     assert "DISAGREE" not in r.stdout
-    for what in ("rnea", "crba", "aba"):
-        assert re.search(rf"^peer pinocchio puma560 \(recursive\) {what} .*\(agree\)", r.stdout, re.M), (
-            r.stdout
-        )
+    for arm in ("puma560", "ur5", "panda"):
+        for what in ("rnea", "crba", "aba"):
+            assert re.search(rf"^peer pinocchio {arm} \(recursive\) {what} .*\(agree\)", r.stdout, re.M), (
+                r.stdout
+            )

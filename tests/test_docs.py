@@ -35,6 +35,7 @@ MODULES = (
     "reproduce",
     "experiment",
     "tracking",
+    "industrial",
     "claims",
     "stats",
     "report",

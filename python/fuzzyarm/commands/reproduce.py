@@ -42,7 +42,58 @@ def progress_of_runs(bar: Progress):
     return report
 
 
+def _run_arm(args: argparse.Namespace) -> int:
+    """``reproduce --arm``: the industrial-arm experiment (fuzzyarm.industrial) alone."""
+    import json
+    import time
+
+    from .. import industrial, outputs
+
+    for flag, given in (("--gains", args.gains), ("--default-gains", args.default_gains)):
+        if given:
+            raise UsageError(f"--arm runs its own tuned gains; it takes no {flag}")
+    if args.plant != "ours":
+        raise UsageError("--arm runs on our integrator only (--plant ours)")
+    try:
+        arm = industrial.setup(args.arm, tip=args.tip)
+        outputs.check_writable(Path(args.out) / f"arm_{arm.name}.md", make_parents=True)
+    except (ValueError, OSError) as exc:
+        raise UsageError(str(exc)) from None
+    t0 = time.perf_counter()
+    shipped = industrial.gains_dir(arm.name) if arm.source in industrial.ARMS else None
+    with Progress("reproduce", 0, "steps") as bar:
+        if shipped is not None:
+            table = industrial.load_table(shipped)
+        else:
+            bar.message(
+                f"no shipped gains for {arm.name}: tuning every controller alike first "
+                f"({industrial.BUDGET['swarm']} x {industrial.BUDGET['iterations'] + 1} evaluations each), "
+                f"into {Path(args.out) / 'gains'}"
+            )
+            table = industrial.tune_all(arm, Path(args.out) / "gains", progress=bar.message)
+        bar.message(
+            f"{arm.name}: running {len(industrial.CONTROLLERS) + 1} controllers x 2 plants x {args.seeds + 1} runs"
+        )
+        rows = industrial.run(arm, table, seeds=args.seeds)
+    text = industrial.markdown(arm, rows, table)
+    files = [
+        outputs.write_atomic(Path(args.out) / f"arm_{arm.name}.md", text),
+        outputs.write_atomic(
+            Path(args.out) / f"arm_{arm.name}.json", json.dumps({"rows": rows}, indent=1) + "\n"
+        ),
+    ]
+    for c in industrial.claims(rows):
+        print(f"- {c['claim']}. Verdict: {c['verdict']}.")
+    print(f"wrote {', '.join(str(f) for f in files)}")
+    print(f"{len(rows)} runs in {time.perf_counter() - t0:.1f} s")
+    return 0
+
+
 def run(args: argparse.Namespace) -> int:
+    if args.arm:
+        return _run_arm(args)
+    if args.tip:
+        raise UsageError("--tip goes with --arm PATH.urdf")
     _check_arguments(args)
     with Progress("reproduce", 0, "runs") as bar:
         try:
@@ -97,4 +148,12 @@ def register(commands) -> None:
         help=f"noise draws per disturbed case, at least 2 (default {reproduce.SEEDS})",
     )
     p.add_argument("--no-plots", action="store_true", help="tables only")
+    p.add_argument(
+        "--arm",
+        default=None,
+        metavar="ARM",
+        help="run the experiment on an industrial arm instead: ur5, panda, puma560 (shipped gains) or "
+        "PATH.urdf (tuned first, minutes); writes OUT/arm_<name>.md and .json",
+    )
+    p.add_argument("--tip", default=None, metavar="LINK", help="with --arm PATH.urdf: the chain's tip link")
     p.set_defaults(handler=run)

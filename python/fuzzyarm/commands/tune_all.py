@@ -11,7 +11,48 @@ LABELS = (*gains.TUNED, *gains.ABLATION_RETUNED)
 TRACKING_LABELS = tuple(tracking.CONTROLLERS)
 
 
+def _run_arm(args) -> int:
+    import shlex
+
+    from .. import industrial, outputs
+
+    if args.only or args.tracking:
+        raise UsageError(
+            "--arm tunes every controller of the industrial-arm experiment; it takes no --only or --tracking"
+        )
+    try:
+        arm = industrial.setup(args.arm, tip=args.tip)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
+    folder = Path(args.out) / "arms" / arm.name
+    try:
+        outputs.check_writable(folder / "probe.json", make_parents=True)
+    except outputs.OutputError as exc:
+        raise UsageError(str(exc)) from None
+    command = f"fuzzyarm tune-all --arm {shlex.quote(args.arm)}" + (
+        f" --tip {shlex.quote(args.tip)}" if args.tip else ""
+    )
+    command += f" --out {shlex.quote(str(args.out))}"
+    with Progress("tune-all", len(industrial.CONTROLLERS), "controllers") as bar:
+        done = 0
+
+        def progress(message: str) -> None:
+            nonlocal done
+            if message.startswith(f"{arm.name}: tuning "):
+                bar.update(done, message)
+                done += 1
+
+        industrial.tune_all(arm, folder, command=command, progress=progress)
+        bar.update(len(industrial.CONTROLLERS))
+    print(f"wrote {len(industrial.CONTROLLERS)} gains files to {folder}")
+    return 0
+
+
 def run(args) -> int:
+    if args.arm:
+        return _run_arm(args)
+    if args.tip:
+        raise UsageError("--tip goes with --arm PATH.urdf")
     only = args.only or None
     if args.tracking:
         if only is not None and any(label not in TRACKING_LABELS for label in only):
@@ -90,4 +131,12 @@ def register(commands) -> None:
         action="store_true",
         help="tune the controllers of the fast-tracking group instead (fuzzyarm.tracking), into OUT/tracking/",
     )
+    p.add_argument(
+        "--arm",
+        default=None,
+        metavar="ARM",
+        help="tune the controllers of the industrial-arm experiment (fuzzyarm.industrial) on ur5, panda, "
+        "puma560 or a URDF file, into OUT/arms/<name>/",
+    )
+    p.add_argument("--tip", default=None, metavar="LINK", help="with --arm PATH.urdf: the chain's tip link")
     p.set_defaults(handler=run)
