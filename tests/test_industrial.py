@@ -113,7 +113,26 @@ def test_reproduce_arm_with_a_urdf_file_tunes_first(tmp_path, monkeypatch, capsy
     assert sorted(p.name for p in (out / "gains").iterdir()) == sorted(
         f"{k}.json" for k in industrial._KEYS.values()
     )
-    assert (out / "arm_edge.md").read_text().startswith("# The paper's experiment on the edge")
+    report = (out / "arm_edge.md").read_text()
+    assert report.startswith("# The paper's experiment on the edge")
+    capsys.readouterr()
+    # Those gains again (--gains): no tuning, the same report.
+    monkeypatch.setattr(industrial, "tune_all", lambda *a, **k: pytest.fail("tuned again"))
+    again = tmp_path / "again"
+    argv = ["reproduce", "--arm", str(path), "--tip", "tool0", "--seeds", "2", "--gains", str(out / "gains")]
+    assert main([*argv, "--out", str(again)]) == 0
+    assert (again / "arm_edge.md").read_text() == report
+
+
+def test_a_file_is_not_a_shipped_arm_by_its_name(tmp_path):
+    """A Panda URDF saved as ur5.urdf is a 7-joint arm homed at the middle of its limits."""
+    copy = tmp_path / "ur5.urdf"
+    copy.write_text(models.ROBOT_URDFS["panda"].read_text())
+    arm = industrial.setup(copy, tip="panda_hand_tcp")
+    assert arm.model.dof == 7
+    np.testing.assert_allclose(arm.home, 0.5 * (arm.lower + arm.upper))
+    with pytest.raises(ValueError, match="--tip goes with --arm PATH.urdf"):
+        industrial.setup("ur5", tip="wrist_1_link")
 
 
 @pytest.mark.parametrize(
@@ -121,6 +140,8 @@ def test_reproduce_arm_with_a_urdf_file_tunes_first(tmp_path, monkeypatch, capsy
     [
         (["reproduce", "--arm", "nowhere"], "is neither ur5, panda, puma560 nor a URDF file"),
         (["reproduce", "--arm", "ur5", "--default-gains"], "takes no --default-gains"),
+        (["reproduce", "--arm", "ur5", "--tip", "tool0"], "--tip goes with --arm PATH.urdf"),
+        (["reproduce", "--arm", "ur5", "--gains", "a", "--gains", "b"], "--arm takes one --gains"),
         (["reproduce", "--tip", "tool0"], "--tip goes with --arm"),
         (["tune-all", "--arm", "ur5", "--tracking"], "takes no --only or --tracking"),
         (["tune-all", "--tip", "x"], "--tip goes with --arm"),

@@ -304,6 +304,8 @@ BROKEN = [
         "link 'l3' has an inertia that is not positive semidefinite",
     ),
     (_edit('<axis xyz="1 1 0"/>', '<axis xyz="0 0 0"/>'), "joint 'j2' has axis [0.0, 0.0, 0.0]"),
+    (_edit('effort="80"', 'effort="-5"'), "torque limit of joint 'j1' is -5"),  # Arm's check, URDF names
+    (_edit('<dynamics damping="0.5"', '<dynamics damping="-1"'), "friction of joint 'j1': viscous is -1"),
     (_edit('name="j2" type="prismatic"', 'name="j2" type="floating"'), "joint 'j2' is floating"),
     (
         _edit('<limit effort="80" lower="-2" upper="2" velocity="3"/>', ""),
@@ -347,3 +349,13 @@ def test_bad_arguments_name_themselves(tmp_path):
     )
     np.testing.assert_array_equal(arm.torque_limits, [1, 2])
     assert arm.joint_friction[0].viscous == 0.0
+
+
+def test_an_axis_of_any_length_is_its_direction():
+    """1e200 and 1e-200 would overflow / underflow a plain norm (a silent z axis once)."""
+    reference = models.from_urdf(_edit('<axis xyz="1 1 0"/>', '<axis xyz="1 1 0"/>'), tip="tool0")
+    q = np.array([0.4, 0.1])
+    for scale in ("1e200", "1e-200"):
+        arm = models.from_urdf(_edit('<axis xyz="1 1 0"/>', f'<axis xyz="{scale} {scale} 0"/>'), tip="tool0")
+        np.testing.assert_allclose(arm.end_effector_pose(q), reference.end_effector_pose(q), atol=1e-12)
+        np.testing.assert_allclose(arm.mass_matrix(q), reference.mass_matrix(q), rtol=1e-12)

@@ -343,7 +343,7 @@ def _describe(cls: Any, summary: str, extra: Sequence[str] = ()) -> None:
     sig = [inspect.Parameter("arm", inspect.Parameter.POSITIONAL_OR_KEYWORD)]
     lines = [
         "arm : fuzzyarm.models.Arm",
-        "    The controller's own arm model (it may differ from the simulated plant); two or six joints.",
+        "    The controller's own arm model (it may differ from the simulated plant); a bound joint count (fuzzyarm._core.BOUND_DOFS: 2, 6 or 7).",
         *extra,
     ]
     if extra:

@@ -6,9 +6,9 @@ a 6- or 7-joint arm read from a URDF (:func:`fuzzyarm.models.from_urdf`) or the 
 
 * **The arm** (:func:`setup`): ``ur5``, ``panda`` (the shipped URDFs), ``puma560``, or a URDF
   path. Torque limits are the file's efforts; viscous friction the file's ``damping`` where it
-  is positive, else :data:`DEFAULT_VISCOUS_PER_TORQUE` times the joint's torque limit (per rad/s;
-  no shipped URDF gives one but the Panda's, 0.003 N m s/rad, which the default replaces only
-  where it is zero).
+  is positive, else :data:`DEFAULT_VISCOUS_PER_TORQUE` times the joint's torque limit (per
+  rad/s). Of the shipped URDFs only the Panda's gives a damping, 0.003 N m s/rad, which is kept:
+  the Panda runs with far less friction than the UR5 (1.5 N m s/rad on its large joints).
 * **The step** (one per arm): from a home pose (:data:`HOMES`; for another URDF the middle of each
   joint's limits, 0 where unlimited) by ``delta_j`` on every joint at once, ``delta_j`` =
   :data:`STEP_FRACTION` of the joint's range, at most :data:`STEP_MAX` (the paper's largest step
@@ -22,12 +22,15 @@ a 6- or 7-joint arm read from a URDF (:func:`fuzzyarm.models.from_urdf`) or the 
   (:func:`fuzzyarm.tuning.run_cost`: ITAE per unit step + 10 x saturated share), the same cases
   (the step on the certain plant, the uncertain plant and the certain plant under the 40 %
   torque noise with seeds 1 and 2, :data:`TUNE_DURATION` s) and bounds of the same width as the
-  Pelican's (:func:`free_params`: the Pelican's spans, the per-joint ones in N m scaled by each
-  joint's torque limit). The budget is smaller than the Pelican's (a 6-joint simulation costs
+  Pelican's (:func:`free_params`: the Pelican's spans; the per-joint ones in N m scaled by each
+  joint's torque limit relative to joint 1's, as the Pelican's joint 2 is a tenth of its joint 1,
+  so joint 1 keeps the Pelican's joint-1 span whatever its own limit). The budget is smaller than the Pelican's (a 6-joint simulation costs
   about 20 times a Pelican one); it is the same for every controller.
 * **The runs**: :data:`DURATION` s on both plants, undisturbed and over ``seeds`` draws of the
   noise (seeds 1001...: none of them the tuner's). Ratios are paired (same plant, same draw) and
-  their intervals are over the draws (:func:`fuzzyarm.stats.ratio_interval`).
+  their intervals are over the draws (:func:`fuzzyarm.stats.ratio_interval`). A run that
+  diverges ends early, so its ITAE would be small: it counts as :data:`DIVERGED_ITAE` x (2 - the
+  share of the run done), as in the tuning cost (:func:`fuzzyarm.tuning.run_cost`).
 """
 
 from __future__ import annotations
@@ -62,6 +65,7 @@ __all__ = [
     "TUNE_SEEDS",
     "TUNE_PLANTS",
     "DURATION",
+    "DIVERGED_ITAE",
     "PLANTS",
     "ArmSetup",
     "setup",
@@ -97,6 +101,7 @@ TUNE_SEEDS = (1, 2)
 TUNE_DURATION = 2.0  # [s]
 DURATION = 3.0  # [s]
 FRACTION = 0.40
+DIVERGED_ITAE = 1e3  # ITAE per unit of a diverged run, times (2 - share done): worse than any bounded run
 EXPERIMENT_SEED0 = 1001  # noise draws of the runs: 1001, 1002, ... (the tuner saw 1 and 2)
 BUDGET = {"method": "pso", "seed": 0, "swarm": 12, "iterations": 15}
 
@@ -222,6 +227,8 @@ def setup(arm: str | os.PathLike, tip: str | None = None) -> ArmSetup:
     if key in _SETUPS:
         return _SETUPS[key]
     name = os.fspath(arm)
+    if name in ARMS and tip is not None:
+        raise ValueError(f"--tip goes with --arm PATH.urdf; {name} has its own tip")
     if name == "puma560":
         model = models.puma560()
         lower = np.full(model.dof, -PUMA_RANGE / 2)
@@ -241,8 +248,8 @@ def setup(arm: str | os.PathLike, tip: str | None = None) -> ArmSetup:
         model, lower, upper = chain.arm, chain.lower, chain.upper
     model = _with_default_friction(model)
     finite = np.isfinite(lower) & np.isfinite(upper)
-    if name in HOMES:
-        home = np.array(HOMES[name])
+    if source in HOMES:  # a shipped arm (a file named ur5.urdf is not the UR5)
+        home = np.array(HOMES[source])
     else:
         home = np.where(finite, 0.5 * (np.where(finite, lower, 0) + np.where(finite, upper, 0)), 0.0)
     span = np.where(finite, upper - lower, 2 * math.pi)
@@ -582,13 +589,17 @@ def run(arm_setup: ArmSetup, table: dict, seeds: int = 20, threads: int = 0) -> 
     results = sim.simulate_batch(jobs, threads=threads)
     limits = np.asarray(arm_setup.model.torque_limits, dtype=float)
     rows = []
+    expected = int(round(DURATION / 1e-3))
     for (label, plant, seed), r in zip(keys, results):
+        itae = _itae_per_unit(r, arm_setup.step)
+        if r.diverged or not math.isfinite(itae):
+            itae = DIVERGED_ITAE * (2.0 - min(1.0, r.samples / expected))
         rows.append(
             {
                 "controller": label,
                 "plant": plant,
                 "seed": seed,
-                "itae_per_unit": _itae_per_unit(r, arm_setup.step),
+                "itae_per_unit": itae,
                 "rms_torque_share": float(np.mean(np.asarray(r.rms_torque) / limits)),
                 "saturation": r.saturated_samples / max(1, r.samples),
                 "final_error": float(np.abs(np.asarray(r.final_error)).max()),

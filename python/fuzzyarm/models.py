@@ -35,6 +35,7 @@ import io
 import logging
 import math
 import os
+import re
 import xml.etree.ElementTree as ET
 from collections.abc import Mapping, Sequence
 from pathlib import Path
@@ -276,7 +277,7 @@ def serial_chain(
     """A general standard-DH arm (eqs. 5-10) evaluated by recursive Newton-Euler and the
     composite-rigid-body algorithm.
 
-    Only N = 2 (Arm2) and N = 6 (Arm6) joints are bound.
+    Only the bound joint counts (Arm2, Arm6, Arm7: ``fuzzyarm._core.BOUND_DOFS``).
 
     Parameters
     ----------
@@ -685,6 +686,7 @@ def read_urdf(
     types: list[JointType] = []
     bodies: list[LinkInertia] = []
     names: list[str] = []
+    child_links: list[str] = []  # each movable joint's child: the chain link its inertia starts from
     merged: list[str] = []
     lower, upper, velocity, efforts, damping = [], [], [], [], []
     acc: list = [0.0, np.zeros(3), np.zeros((3, 3))]
@@ -732,7 +734,7 @@ def read_urdf(
         if names:
             bodies.append(_body_of(acc))
         axis = np.array([1.0, 0.0, 0.0]) if joint.axis is None else np.asarray(joint.axis, dtype=float)
-        if not np.all(np.isfinite(axis)) or not np.linalg.norm(axis) > 0:
+        if not np.all(np.isfinite(axis)) or not np.any(axis != 0):  # no norm: 1e-200 would underflow
             raise ValueError(
                 f"{where}: joint {joint.name!r} has axis {axis.tolist()}; must be finite and non-zero"
             )
@@ -740,6 +742,7 @@ def read_urdf(
         axes.append(axis)
         types.append(_MOVABLE[joint.type])
         names.append(joint.name)
+        child_links.append(joint.child)
         limit = joint.limit
         continuous = joint.type == "continuous"
         lo = None if limit is None or continuous else limit.lower
@@ -776,9 +779,12 @@ def read_urdf(
         torque_limits = efforts
     if friction is None:
         friction = [JointFriction(viscous=d, coulomb=c) for d, c in damping]
-    arm = _ARMS[n].from_joints(
-        np.array(placements), np.array(axes), types, pose, bodies, gravity, torque_limits, friction
-    )
+    try:
+        arm = _ARMS[n].from_joints(
+            np.array(placements), np.array(axes), types, pose, bodies, gravity, torque_limits, friction
+        )
+    except ValueError as err:  # the chain's numbering -> the file's names
+        raise ValueError(f"{where}: {_named(str(err), names, child_links)}") from None
     return UrdfChain(
         arm=arm,
         joint_names=tuple(names),
@@ -789,6 +795,17 @@ def read_urdf(
         velocity=np.array(velocity),
         merged=tuple(merged),
     )
+
+
+def _named(message: str, joints: list[str], links: list[str]) -> str:
+    """An Arm error with the chain's numbers (joint 2, link 2: 1-based; placements[1]: 0-based)
+    replaced by the URDF's joint and link names."""
+    message = re.sub(r"\b(placements|axes)\[(\d+)\]", lambda m: f"joint {joints[int(m[2])]!r}", message)
+    message = re.sub(r"\bjoint (\d+)\b", lambda m: f"joint {joints[int(m[1]) - 1]!r}", message)
+    message = re.sub(
+        r"\blink (\d+)\b", lambda m: f"link {links[int(m[1]) - 1]!r} (with what is merged into it)", message
+    )
+    return message + ("" if "joint '" in message or "link '" in message else f" (joints {', '.join(joints)})")
 
 
 _TOOL_NAMES = ("tool0", "tool", "tcp")  # ROS-Industrial's tool frame first (REP 199)
@@ -866,7 +883,7 @@ def from_urdf(
     Returns
     -------
     fuzzyarm.models.Arm
-        ``Arm2`` or ``Arm6`` (the joint counts bound today); ``dh_rows`` is None.
+        ``Arm2``, ``Arm6`` or ``Arm7`` (the joint counts bound); ``dh_rows`` is None.
 
     Raises
     ------

@@ -428,7 +428,7 @@ def options_class(dof: int):
     Raises
     ------
     ValueError
-        ``dof`` is neither 2 nor 6.
+        ``dof`` is not a bound joint count (2, 6, 7).
     """
     if dof not in _checks.BOUND_DOFS or isinstance(dof, bool):
         raise ValueError(f"simulations are bound for {_checks.BOUND_TEXT} joints only; the plant has {dof!r}")

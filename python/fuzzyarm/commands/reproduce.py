@@ -49,9 +49,12 @@ def _run_arm(args: argparse.Namespace) -> int:
 
     from .. import industrial, outputs
 
-    for flag, given in (("--gains", args.gains), ("--default-gains", args.default_gains)):
-        if given:
-            raise UsageError(f"--arm runs its own tuned gains; it takes no {flag}")
+    if args.default_gains:
+        raise UsageError("--arm runs tuned gains; it takes no --default-gains")
+    if args.gains and len(args.gains) != 1:
+        raise UsageError(
+            "--arm takes one --gains: a folder `fuzzyarm tune-all --arm` wrote (OUT/arms/<name>)"
+        )
     if args.plant != "ours":
         raise UsageError("--arm runs on our integrator only (--plant ours)")
     try:
@@ -61,8 +64,16 @@ def _run_arm(args: argparse.Namespace) -> int:
         raise UsageError(str(exc)) from None
     t0 = time.perf_counter()
     shipped = industrial.gains_dir(arm.name) if arm.source in industrial.ARMS else None
+    given = None
+    if args.gains:
+        try:
+            given = industrial.load_table(args.gains[0])
+        except ValueError as exc:
+            raise UsageError(str(exc)) from None
     with Progress("reproduce", 0, "steps") as bar:
-        if shipped is not None:
+        if given is not None:
+            table = given
+        elif shipped is not None:
             table = industrial.load_table(shipped)
         else:
             bar.message(
@@ -75,13 +86,14 @@ def _run_arm(args: argparse.Namespace) -> int:
             f"{arm.name}: running {len(industrial.CONTROLLERS) + 1} controllers x 2 plants x {args.seeds + 1} runs"
         )
         rows = industrial.run(arm, table, seeds=args.seeds)
-    text = industrial.markdown(arm, rows, table)
-    files = [
-        outputs.write_atomic(Path(args.out) / f"arm_{arm.name}.md", text),
+    files = [  # the rows first: a report that fails to format loses no run
         outputs.write_atomic(
             Path(args.out) / f"arm_{arm.name}.json", json.dumps({"rows": rows}, indent=1) + "\n"
-        ),
+        )
     ]
+    files.append(
+        outputs.write_atomic(Path(args.out) / f"arm_{arm.name}.md", industrial.markdown(arm, rows, table))
+    )
     for c in industrial.claims(rows):
         print(f"- {c['claim']}. Verdict: {c['verdict']}.")
     print(f"wrote {', '.join(str(f) for f in files)}")

@@ -438,7 +438,8 @@ class Arm {
     return from_joints(joints_, tool_given_, links, gravity_, torque_limits_, friction);
   }
 
-  // A rotation taking +z to the unit vector a: the identity for +z itself (so a chain whose axes
+  // A rotation taking +z to the unit vector a (normalized by stableNorm, which neither overflows
+  // for an axis of 1e200 nor underflows for 1e-200): the identity for +z itself (so a chain whose axes
   // are all +z is held exactly as given), Rodrigues' formula otherwise, and for a within 90
   // degrees of -z, Rodrigues' to -a composed with a half turn about x (no division near 0).
   static Matrix3 rotation_from_z(const Vector3& a) noexcept {
@@ -471,7 +472,7 @@ class Arm {
       Matrix3 previous = Matrix3::Identity();  // A_{i-1}
       for (int i = 0; i < N; ++i) {
         const JointPlacement<S>& j = joints_[i];
-        const Matrix3 a = rotation_from_z(j.axis / j.axis.norm());
+        const Matrix3 a = rotation_from_z(j.axis / j.axis.stableNorm());
         placement_[i] =
             Transform{previous.transpose() * j.rotation * a, previous.transpose() * j.translation};
         type_[i] = j.type;
@@ -742,7 +743,7 @@ class Arm {
         for (int c = 0; c < 3; ++c)
           if (!detail::finite(j.translation[c]))
             return Error::make("joint ", k, " translation[", c, "] is ", j.translation[c]);
-        if (!detail::all_finite(j.axis) || !(j.axis.norm() > S(0)))
+        if (!detail::all_finite(j.axis) || !(j.axis.stableNorm() > S(0)))
           return Error::make("joint ", k, " axis is (", j.axis[0], ", ", j.axis[1], ", ", j.axis[2],
                              "); must be finite and non-zero");
         if (j.type != JointType::Revolute && j.type != JointType::Prismatic)

@@ -5,8 +5,9 @@
 // The header holds the chain as the dynamics run on it (joint_placement, joint_type,
 // joint_inertia, tool), so every arm can be written, whatever it was built from; a closed-form
 // arm is written as its equivalent chain. Numbers are written with 17 significant digits, so a
-// double build reads back exactly the arm that was written, and make<float>() rounds each
-// number once, as Arm::cast<float>() does.
+// double build reads back exactly the arm that was written; make<float>() rounds each number of
+// that derived chain once (Arm::cast<float>() instead rounds the description and derives the
+// chain again in float: the two agree to float rounding, not bit for bit).
 #pragma once
 
 #include <cstdio>
@@ -31,6 +32,11 @@ std::string model_literals(const Eigen::MatrixBase<Derived>& m) {  // row by row
 }
 inline bool is_identifier(const std::string& s) {
   if (s.empty() || (s[0] >= '0' && s[0] <= '9')) return false;
+  // The keywords a namespace name could plausibly collide with (not the whole list).
+  for (const char* k : {"int", "float", "double", "char", "bool", "void", "auto", "class", "struct", "namespace",
+                        "template", "typename", "return", "const", "static", "inline", "new", "delete", "this",
+                        "true", "false", "default", "operator", "register", "union", "enum", "long", "short"})
+    if (s == k) return false;
   for (char ch : s)
     if (!((ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_'))
       return false;
