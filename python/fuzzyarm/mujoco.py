@@ -101,6 +101,34 @@ def _check_inertia(inertia: np.ndarray, i: int) -> None:
         )
 
 
+def _body_inertia(inertia: np.ndarray, i: int, R_body: np.ndarray, axes_world: list) -> np.ndarray:
+    """The inertia MuJoCo gets for link i (in its body frame, oriented R_body at q = 0).
+
+    A tensor MuJoCo cannot take (not positive, or A + B < C) is refused, unless every revolute
+    axis so far is parallel at q = 0: they then stay parallel in every configuration (rotations
+    about parallel axes keep them parallel), the link only ever spins about that axis, and its
+    moment about the axis alone stands in for the tensor.
+    """
+    inertia = 0.5 * (inertia + inertia.T)
+    single_axis = bool(axes_world) and all(
+        np.linalg.norm(np.cross(axes_world[0], a)) < 1e-12 for a in axes_world
+    )
+    try:
+        _check_inertia(inertia, i)
+    except ValueError:
+        if not single_axis:
+            raise
+        n = R_body.T @ axes_world[0]
+        izz = float(n @ inertia @ n)
+        if not izz > 0.0:
+            raise ValueError(
+                f"links[{i}] has zero moment of inertia about its rotation axis ({izz}); "
+                f"MuJoCo needs a positive inertia on every moving body"
+            ) from None
+        inertia = izz * np.eye(3)
+    return inertia
+
+
 def _geom(frm: Sequence[float], to: Sequence[float]) -> str:
     if np.allclose(frm, to):
         return ""
@@ -156,25 +184,7 @@ def _chain_bodies(arm, damping: list[float]) -> tuple[list[str], list[str], np.n
         R_dh = _rot_x(row.alpha)
         com = np.array([row.a, 0.0, row.d]) + R_dh @ np.asarray(link.com, dtype=float)
         inertia = R_dh @ np.asarray(link.inertia, dtype=float) @ R_dh.T
-        inertia = 0.5 * (inertia + inertia.T)
-        # Revolute axes parallel at q = 0 stay parallel in every configuration (rotations about
-        # parallel axes keep them parallel), and then the link only ever spins about that axis.
-        single_axis = bool(axes_world) and all(
-            np.linalg.norm(np.cross(axes_world[0], a)) < 1e-12 for a in axes_world
-        )
-        try:
-            _check_inertia(inertia, i)
-        except ValueError:
-            if not single_axis:
-                raise
-            n = R_body.T @ axes_world[0]
-            izz = float(n @ inertia @ n)
-            if not izz > 0.0:
-                raise ValueError(
-                    f"links[{i}] has zero moment of inertia about its rotation axis ({izz}); "
-                    f"MuJoCo needs a positive inertia on every moving body"
-                ) from None
-            inertia = izz * np.eye(3)
+        inertia = _body_inertia(inertia, i, R_body, axes_world)
         if not (math.isfinite(link.mass) and link.mass >= 0.0):
             raise ValueError(f"links[{i}].mass is {link.mass}")
         full = (inertia[0, 0], inertia[1, 1], inertia[2, 2], inertia[0, 1], inertia[0, 2], inertia[1, 2])
@@ -214,23 +224,7 @@ def _joint_chain_bodies(arm, damping: list[float]) -> tuple[list[str], list[str]
         if kind == revolute:
             axes_world.append(R_body[:, 2])
         inertia = np.asarray(link.inertia, dtype=float)
-        inertia = 0.5 * (inertia + inertia.T)
-        single_axis = bool(axes_world) and all(
-            np.linalg.norm(np.cross(axes_world[0], a)) < 1e-12 for a in axes_world
-        )
-        try:
-            _check_inertia(inertia, i)
-        except ValueError:
-            if not single_axis:
-                raise
-            n = R_body.T @ axes_world[0]
-            izz = float(n @ inertia @ n)
-            if not izz > 0.0:
-                raise ValueError(
-                    f"links[{i}] has zero moment of inertia about its rotation axis ({izz}); "
-                    f"MuJoCo needs a positive inertia on every moving body"
-                ) from None
-            inertia = izz * np.eye(3)
+        inertia = _body_inertia(inertia, i, R_body, axes_world)
         full = (inertia[0, 0], inertia[1, 1], inertia[2, 2], inertia[0, 1], inertia[0, 2], inertia[1, 2])
         next_pos = placements[i + 1, :3, 3] if i + 1 < len(placements) else np.asarray(arm.tool_pose)[:3, 3]
         opens.append(
