@@ -23,10 +23,11 @@ BOUND_TEXT = ", ".join(map(str, BOUND_DOFS[:-1])) + f" and {BOUND_DOFS[-1]}"  # 
 def dof_of(arm: Any, name: str = "arm") -> int:
     """The joint count of an arm model; TypeError naming ``name`` for anything else."""
     if not isinstance(arm, tuple(ARM_CLASSES.values())):
-        names = ", ".join(f"Arm{n}" for n in BOUND_DOFS)
+        names = (
+            "fuzzyarm.models." + ", ".join(f"Arm{n}" for n in BOUND_DOFS[:-1]) + f" or Arm{BOUND_DOFS[-1]}"
+        )
         raise TypeError(
-            f"{name} must be an arm model (fuzzyarm.models {names}, e.g. models.pelican()), "
-            f"got {type(arm).__name__}"
+            f"{name} must be an arm model ({names}, e.g. models.pelican()), got {type(arm).__name__}"
         )
     model: Any = arm  # isinstance against a tuple of Any narrows to object
     return int(model.dof)

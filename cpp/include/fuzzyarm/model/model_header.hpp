@@ -33,9 +33,10 @@ std::string model_literals(const Eigen::MatrixBase<Derived>& m) {  // row by row
 inline bool is_identifier(const std::string& s) {
   if (s.empty() || (s[0] >= '0' && s[0] <= '9')) return false;
   // The keywords a namespace name could plausibly collide with (not the whole list).
-  for (const char* k : {"int", "float", "double", "char", "bool", "void", "auto", "class", "struct", "namespace",
-                        "template", "typename", "return", "const", "static", "inline", "new", "delete", "this",
-                        "true", "false", "default", "operator", "register", "union", "enum", "long", "short"})
+  for (const char* k : {"int",     "float",    "double",    "char",     "bool",     "void",   "auto",
+                        "class",   "struct",   "namespace", "template", "typename", "return", "const",
+                        "static",  "inline",   "new",       "delete",   "this",     "true",   "false",
+                        "default", "operator", "register",  "union",    "enum",     "long",   "short"})
     if (s == k) return false;
   for (char ch : s)
     if (!((ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_'))
