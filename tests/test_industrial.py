@@ -43,8 +43,14 @@ def test_on_the_pelican_the_bounds_are_the_pelican_tunings():
     fake = industrial.ArmSetup("pelican", "pelican", pel, -np.ones(2), np.ones(2), np.zeros(2), np.ones(2))
     for label, (name, fixed) in industrial.CONTROLLERS.items():
         ours = sorted((p.label, p.lower, p.upper, p.log) for p in industrial.free_params(label, fake))
-        theirs = tuning.default_free_params(name, fixed.get("rule_base", "7"), fixed)
-        assert ours == pytest.approx(sorted((p.label, p.lower, p.upper, p.log) for p in theirs)), label
+        theirs = sorted(
+            (p.label, p.lower, p.upper, p.log)
+            for p in tuning.default_free_params(name, fixed.get("rule_base", "7"), fixed)
+        )
+        assert [(a, g) for a, _, _, g in ours] == [(a, g) for a, _, _, g in theirs], label
+        np.testing.assert_allclose(
+            [(lo, hi) for _, lo, hi, _ in ours], [(lo, hi) for _, lo, hi, _ in theirs], rtol=1e-12
+        )
 
 
 @pytest.mark.parametrize("name", industrial.ARMS)

@@ -103,7 +103,7 @@ DURATION = 3.0  # [s]
 FRACTION = 0.40
 DIVERGED_ITAE = 1e3  # ITAE per unit of a diverged run, times (2 - share done): worse than any bounded run
 EXPERIMENT_SEED0 = 1001  # noise draws of the runs: 1001, 1002, ... (the tuner saw 1 and 2)
-BUDGET = {"method": "pso", "seed": 0, "swarm": 12, "iterations": 15}
+BUDGET: dict[str, Any] = {"method": "pso", "seed": 0, "swarm": 12, "iterations": 15}
 
 PROPOSED = "Fuzzy MPD+G (7)"
 # label -> (controller name, fixed parameters)
@@ -320,7 +320,7 @@ def _decode(label: str, arm_setup: ArmSetup, free: Sequence[tuning.Param], x) ->
 def _jobs(arm_setup: ArmSetup, doc: dict, plant: str, duration: float, seeds: Sequence[int]) -> list:
     model, simulated = arm_setup.plants()["certain" if plant == "disturbed" else plant]
     ctl = ControllerSpec(doc["controller"], doc["params"]).build(model)
-    ref = sim.step(arm_setup.target, q0=arm_setup.home)
+    ref = sim.step(arm_setup.target.tolist(), q0=arm_setup.home.tolist())
     noisy = plant == "disturbed" or bool(seeds)
     sigma = sim.paper_disturbance(simulated, arm_setup.target, "torque", FRACTION, q_home=arm_setup.home)
     return [
@@ -641,7 +641,7 @@ def claims(rows: Sequence[dict]) -> list:
         ("CTC", "better than computed torque"),
         (ABLATION, "better than its own tuned gains with theta = 0 (what its fuzzy term earns)"),
     ):
-        per = {}
+        per: dict[str, dict[str, Any]] = {}
         for plant in PLANTS:
             ratio = _paired(rows, PROPOSED, other, plant)
             per[plant] = {"ratio": ratio.to_dict(), "verdict": stats.verdict(ratio)}
