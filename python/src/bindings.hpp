@@ -22,9 +22,9 @@ namespace fuzzyarm_py {
 namespace py = pybind11;
 
 // The joint counts the extension is compiled for (arms, controllers, simulator); each also needs
-// its python/src/kernels/sim_kernels_<N>.cpp. Exposed as fuzzyarm._core.BOUND_DOFS. Adding 7 cost
-// about 30 s of compiler CPU time, on a loaded machine (bind_control +13 s, its kernel 14 s,
-// bind_model +3 s), against about 310 s for the whole extension.
+// its python/src/kernels/sim_kernels_<N>.cpp. Exposed as fuzzyarm._core.BOUND_DOFS. Adding 7 (with
+// the joint-chain model of the same change) cost about 58 s of compiler CPU time, +19 %: its
+// kernel 15 s, bind_control 47 -> 67 s, bind_model 39 -> 54 s, bind_simulator 25 -> 33 s.
 using BoundDofs = std::integer_sequence<int, 2, 6, 7>;
 
 // f(std::integral_constant<int, N>{}) for every bound N.
