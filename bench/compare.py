@@ -625,7 +625,13 @@ def targets(
             )
     arms = (("puma560", "PUMA 560"), ("ur5", "UR5 (URDF)"), ("panda", "Panda (URDF)"))
     for (arm, label), what in itertools.product(
-        arms, ("rnea (inverse dynamics)", "crba (mass matrix)", "aba (forward dynamics)")
+        arms,
+        (
+            "rnea (inverse dynamics)",
+            "crba (mass matrix)",
+            "fd (forward dynamics, fuzzyarm by LDLT)",
+            "aba (forward dynamics, fuzzyarm by articulated bodies)",
+        ),
     ):
         r = ratio_from(
             pin_lines,
@@ -640,6 +646,16 @@ def targets(
                     f"{label} {what} no slower than Pinocchio",
                     f"fuzzyarm/pinocchio = {r:.2f}x",
                     "met" if r <= 1.0 else f"missed ({r:.2f}x slower)",
+                )
+            )
+    for arm, label in arms:
+        r = ratio_from(pin_lines, re.escape(arm) + r" \(recursive\) forward dynamics: .* aba/ldlt ([\d.]+)x")
+        if r is not None:
+            rows.append(
+                (
+                    f"{label} forward dynamics: LDLT of CRBA (what Arm uses) no slower than our ABA",
+                    f"fuzzyarm aba/ldlt = {r:.2f}x",
+                    "met (LDLT)" if r >= 1.0 else "missed (ABA is faster here)",
                 )
             )
     return rows

@@ -1,12 +1,12 @@
 // fuzzyarm-bench-pinocchio: our rigid-body dynamics against Pinocchio's RNEA, CRBA, ABA, non-
-// linear effects and generalized gravity on the same arms: the PUMA 560, the Pelican, and the UR5
-// and Franka Panda of example-robot-data (bench/generated/*.hpp, written by
-// fuzzyarm.models.to_header from the shipped URDFs; tests/test_model_header.py checks they are
-// current). Pinocchio's model is built here from our joint chain, the shape both hold: joint i
-// placed on joint i-1 (joint_placement), turning about or sliding along its z axis, its body
-// inertia in that frame (joint_inertia). tests/test_model_from_urdf.py checks the same arms
-// against Pinocchio's own URDF parser. Results are compared on every state before anything is
-// timed.
+// linear effects and generalized gravity on the same arms (our forward dynamics both by LDLT of
+// CRBA, what Arm uses, and by our articulated-body algorithm, aba.hpp): the PUMA 560, the Pelican, and the
+// UR5 and Franka Panda of example-robot-data (bench/generated/*.hpp, written by fuzzyarm.models.to_header
+// from the shipped URDFs; tests/test_model_header.py checks they are current). Pinocchio's model is built
+// here from our joint chain, the shape both hold: joint i placed on joint i-1 (joint_placement), turning
+// about or sliding along its z axis, its body inertia in that frame (joint_inertia).
+// tests/test_model_from_urdf.py checks the same arms against Pinocchio's own URDF parser. Results are
+// compared on every state before anything is timed.
 //
 //   fuzzyarm-bench-pinocchio [--smoke]
 //
@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "fuzzyarm/model/aba.hpp"
 #include "fuzzyarm/model/models.hpp"
 #include "generated/panda.hpp"
 #include "generated/ur5.hpp"
@@ -109,12 +110,24 @@ bool compare(const fuzzyarm::Arm<N, double>& with_friction, const char* arm_name
       "gravity (G(q))", [&](int k) { return arm.gravity(q[k])[0]; },
       [&](int k) { return pin::computeGeneralizedGravity(model, data, q[k])[0]; },
       [&](int k) { return rel(arm.gravity(q[k]), V(pin::computeGeneralizedGravity(model, data, q[k]))); });
+  // Forward dynamics two ways, each against Pinocchio's ABA: Arm::forward_dynamics (LDLT of CRBA,
+  // what the simulator calls) and our articulated-body algorithm (aba.hpp). qdd[k] is the torque.
   add(
-      "aba (forward dynamics)", [&](int k) { return arm.forward_dynamics(q[k], qd[k], qdd[k])[0]; },
+      "fd (forward dynamics, fuzzyarm by LDLT)",
+      [&](int k) { return arm.forward_dynamics(q[k], qd[k], qdd[k])[0]; },
       [&](int k) { return pin::aba(model, data, q[k], qd[k], qdd[k])[0]; },
       [&](int k) {
         return rel(arm.forward_dynamics(q[k], qd[k], qdd[k]), V(pin::aba(model, data, q[k], qd[k], qdd[k])));
       });
+  auto our_aba = [&](int k) {
+    fuzzyarm::ChainData<N, double> d;
+    fuzzyarm::forward_kinematics(arm.chain(), q[k], d);
+    return V(fuzzyarm::aba(arm.chain(), d, qd[k], qdd[k]));
+  };
+  add(
+      "aba (forward dynamics, fuzzyarm by articulated bodies)", [&](int k) { return our_aba(k)[0]; },
+      [&](int k) { return pin::aba(model, data, q[k], qd[k], qdd[k])[0]; },
+      [&](int k) { return rel(our_aba(k), V(pin::aba(model, data, q[k], qd[k], qdd[k]))); });
   bool ok = true;
   const char* path = arm.is_closed_form() ? "closed form" : "recursive";
   for (const Row& r : rows) {
@@ -127,6 +140,13 @@ bool compare(const fuzzyarm::Arm<N, double>& with_friction, const char* arm_name
         "CPU time, median of %d)\n",
         arm_name, path, r.what, r.ours_ns, r.theirs_ns, r.ours_ns / r.theirs_ns, repeats);
   }
+  const Row& by_ldlt = rows[rows.size() - 2];
+  const Row& by_aba = rows[rows.size() - 1];
+  if (!arm.is_closed_form())  // for the closed form "fd" is its one-pass solve, not LDLT
+    std::printf(
+        "peer pinocchio %s (%s) forward dynamics: fuzzyarm aba %.1f ns, fuzzyarm ldlt %.1f ns, aba/ldlt "
+        "%.2fx\n",
+        arm_name, path, by_aba.ours_ns, by_ldlt.ours_ns, by_aba.ours_ns / by_ldlt.ours_ns);
   return ok;
 }
 

@@ -127,7 +127,10 @@ def test_pinocchio_peer_agrees(bench_dir: Path):
     assert r.returncode == 0, r.stdout + r.stderr
     assert "DISAGREE" not in r.stdout
     for arm in ("puma560", "ur5", "panda"):
-        for what in ("rnea", "crba", "aba"):
+        for what in ("rnea", "crba", "fd", "aba"):
             assert re.search(rf"^peer pinocchio {arm} \(recursive\) {what} .*\(agree\)", r.stdout, re.M), (
                 r.stdout
             )
+        assert re.search(
+            rf"^peer pinocchio {arm} \(recursive\) forward dynamics: .* aba/ldlt [\d.]+x", r.stdout, re.M
+        ), r.stdout

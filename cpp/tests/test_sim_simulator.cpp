@@ -3,9 +3,11 @@
 #include <cmath>
 #include <fuzzyarm/control/computed_torque.hpp>
 #include <fuzzyarm/control/fuzzy_pd_gravity.hpp>
+#include <fuzzyarm/control/modified_pd_gravity.hpp>
 #include <fuzzyarm/control/pd_gravity.hpp>
 #include <fuzzyarm/model/models.hpp>
 #include <fuzzyarm/sim/simulator.hpp>
+#include <string>
 #include <variant>
 #include "engine_once.hpp"
 
@@ -183,4 +185,66 @@ TEST_CASE("simulate: a cancel request stops the run at the next poll") {
   auto full = simulate(*arm, *c, step_to(V2(0.1, 0.1)), o);
   CHECK_FALSE(full->cancelled);
   CHECK(full->samples == 10000);
+}
+
+TEST_CASE("the closed-form two-link arm is a model type: controllers and the simulator run on it alone") {
+  // TwoLinkClosedForm (model/two_link.hpp) as model and plant, against Arm<2>::two_link (which
+  // holds the same closed form) and against the equivalent DH chain (a different algorithm).
+  auto form = TwoLinkClosedForm<double>::create(pelican_parameters<double>());
+  REQUIRE(form.ok());
+  auto arm = pelican<double>();
+  auto chain = pelican_chain<double>();
+  REQUIRE(arm.ok());
+  REQUIRE(chain.ok());
+  SimulationOptions<2> o;
+  o.duration = 1.0;
+  o.injection = DisturbanceInjection::Torque;
+  o.disturbance_sigma = 0.4 * disturbance_scale(*form, V2(V2::Zero()), V2(0.3, 0.1), o.injection);
+  o.seed = 3;
+  CHECK(o.disturbance_sigma == 0.4 * disturbance_scale(*arm, V2(V2::Zero()), V2(0.3, 0.1), o.injection));
+  auto check = [&](const auto& on_form, const auto& on_arm, const auto& on_chain) {
+    REQUIRE(on_form.ok());
+    REQUIRE(on_arm.ok());
+    REQUIRE(on_chain.ok());
+    auto a = simulate(*form, *on_form, step_to(V2(0.3, 0.1)), o);
+    auto b = simulate(*arm, *on_arm, step_to(V2(0.3, 0.1)), o);
+    auto c = simulate(*chain, *on_chain, step_to(V2(0.3, 0.1)), o);
+    REQUIRE(a.ok());
+    REQUIRE(b.ok());
+    REQUIRE(c.ok());
+    CHECK((a->q - b->q).cwiseAbs().maxCoeff() == 0.0);  // the same closed form, bit for bit
+    CHECK((a->torque - b->torque).cwiseAbs().maxCoeff() == 0.0);
+    CHECK((a->q - c->q).cwiseAbs().maxCoeff() < 1e-9);  // the chain's RNEA/CRBA agree
+  };
+  check(PDGravity<2, double, TwoLinkClosedForm<double>>::create(*form, {}), PDGravity<2>::create(*arm, {}),
+        PDGravity<2>::create(*chain, {}));
+  check(ComputedTorque<2, double, TwoLinkClosedForm<double>>::create(*form, {}),
+        ComputedTorque<2>::create(*arm, {}), ComputedTorque<2>::create(*chain, {}));
+  check(FuzzyPDGravity<2, double, fuzzy::System<double>, TwoLinkClosedForm<double>>::create(*form, {}),
+        FuzzyPDGravity<2>::create(*arm, {}), FuzzyPDGravity<2>::create(*chain, {}));
+  check(ModifiedPDGravity<2, double, TwoLinkClosedForm<double>>::create(*form, {}),
+        ModifiedPDGravity<2>::create(*arm, {}), ModifiedPDGravity<2>::create(*chain, {}));
+  // Its validation names the bad parameter, torque limits and friction included.
+  auto rejects = [](TwoLinkParameters<double> bad, const char* what) {
+    auto r = TwoLinkClosedForm<double>::create(bad);
+    REQUIRE_FALSE(r.ok());
+    CHECK(std::string(r.error().message()).find(what) != std::string::npos);
+  };
+  TwoLinkParameters<double> bad = pelican_parameters<double>();
+  bad.l2 = -0.1;
+  rejects(bad, "l2 is -0.1");
+  bad = pelican_parameters<double>();
+  bad.torque_limits[1] = -1.0;
+  rejects(bad, "torque limit of joint 2 is -1");
+  bad = pelican_parameters<double>();
+  bad.friction[0].velocity_scale = 0.0;
+  rejects(bad, "velocity_scale is 0");
+  CHECK_FALSE(form->with_tip_payload(-1.0).ok());
+  CHECK_FALSE(form->with_scaled_inertia(std::nan("")).ok());
+  // Its variations are Arm's: a payload of 2 kg, the same forward dynamics.
+  auto heavier = form->with_tip_payload(2.0);
+  REQUIRE(heavier.ok());
+  const V2 q(0.3, -0.7), qd(1.0, 2.0), tau(5.0, -1.0);
+  CHECK((heavier->forward_dynamics(q, qd, tau) - arm->with_tip_payload(2.0)->forward_dynamics(q, qd, tau))
+            .norm() == 0.0);
 }

@@ -17,9 +17,11 @@ struct ComputedTorqueParams {
 };
 
 // tau = M^(q) (qdd_d + Kv de + Kp e) + N^(q, qd), with e = q_d - q and de = qd_d - qd (eq. 13).
-template <int N, class S = double>
-class ComputedTorque : public ControllerBase<ComputedTorque<N, S>, N, S, ComputedTorqueParams<N, S>> {
-  using Base = ControllerBase<ComputedTorque<N, S>, N, S, ComputedTorqueParams<N, S>>;
+// Model: any model with Arm's calls (Arm<N, S>, or TwoLinkClosedForm<S> for N = 2).
+template <int N, class S = double, class ModelT = Arm<N, S>>
+class ComputedTorque
+    : public ControllerBase<ComputedTorque<N, S, ModelT>, N, S, ComputedTorqueParams<N, S>, ModelT> {
+  using Base = ControllerBase<ComputedTorque<N, S, ModelT>, N, S, ComputedTorqueParams<N, S>, ModelT>;
   friend Base;
 
  public:

@@ -48,6 +48,14 @@ Status check_pd_gains(const Params& p) noexcept {
 // The Model of a controller that needs no arm model (PID): only torque limits.
 struct NoModel {};
 
+namespace detail {
+// Whether Model has N joints and scalar S (NoModel fits every controller).
+template <class Model, int N, class S>
+struct model_fits : std::bool_constant<Model::dof == N && std::is_same<typename Model::Scalar, S>::value> {};
+template <int N, class S>
+struct model_fits<NoModel, N, S> : std::true_type {};
+}  // namespace detail
+
 // Derived: the controller; Params: its parameters (with a `settings` member of type
 // ControllerSettings<N, S>); Model: the arm model it computes with, or NoModel.
 template <class Derived, int N, class S, class ParamsT, class ModelT = Arm<N, S>>
@@ -59,6 +67,8 @@ class ControllerBase {
   using Reference = JointReference<N, S>;
   using Params = ParamsT;
   using Model = ModelT;
+  static_assert(detail::model_fits<Model, N, S>::value,
+                "the model's joint count and scalar must be the controller's");
 
   // The default factory: Derived::validate(model, params) (a static hook returning Status),
   // then Derived::configure_internal(params) (builds filters or tuners; may fail), then the

@@ -60,10 +60,12 @@ struct FuzzyPDGravityParams {
 // (control/basis_term.hpp, eqs. 27-29 read as Wang and Mendel's expansion): create(model, params,
 // basis) replaces theta F(.) by Theta zeta(q, qd), adapted online when its gamma > 0 (s uses
 // lambda). theta, E, dE and S_scale then have no effect; the Mamdani system is kept but unused.
-template <int N, class S = double, class FuzzySystem = fuzzy::System<S>>
-class FuzzyPDGravity
-    : public ControllerBase<FuzzyPDGravity<N, S, FuzzySystem>, N, S, FuzzyPDGravityParams<N, S>> {
-  using Base = ControllerBase<FuzzyPDGravity<N, S, FuzzySystem>, N, S, FuzzyPDGravityParams<N, S>>;
+// Model: any model with Arm's calls (Arm<N, S>, or TwoLinkClosedForm<S> for N = 2).
+template <int N, class S = double, class FuzzySystem = fuzzy::System<S>, class ModelT = Arm<N, S>>
+class FuzzyPDGravity : public ControllerBase<FuzzyPDGravity<N, S, FuzzySystem, ModelT>, N, S,
+                                             FuzzyPDGravityParams<N, S>, ModelT> {
+  using Base =
+      ControllerBase<FuzzyPDGravity<N, S, FuzzySystem, ModelT>, N, S, FuzzyPDGravityParams<N, S>, ModelT>;
   friend Base;
 
  public:

@@ -19,10 +19,11 @@ struct ModifiedPDGravityParams {
 };
 
 // tau = Kp e + Kv de_f + G^(q) (eq. 25), de_f = Kf s / (100 s + A) e (eq. 24), e = q_d - q.
-template <int N, class S = double>
+// Model: any model with Arm's calls (Arm<N, S>, or TwoLinkClosedForm<S> for N = 2).
+template <int N, class S = double, class ModelT = Arm<N, S>>
 class ModifiedPDGravity
-    : public ControllerBase<ModifiedPDGravity<N, S>, N, S, ModifiedPDGravityParams<N, S>> {
-  using Base = ControllerBase<ModifiedPDGravity<N, S>, N, S, ModifiedPDGravityParams<N, S>>;
+    : public ControllerBase<ModifiedPDGravity<N, S, ModelT>, N, S, ModifiedPDGravityParams<N, S>, ModelT> {
+  using Base = ControllerBase<ModifiedPDGravity<N, S, ModelT>, N, S, ModifiedPDGravityParams<N, S>, ModelT>;
   friend Base;
 
  public:

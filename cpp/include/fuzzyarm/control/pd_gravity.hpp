@@ -17,9 +17,10 @@ struct PDGravityParams {
 };
 
 // tau = Kp e + Kv de + G^(q), e = q_d - q, de = qd_d - qd, G^ from the controller's own model.
-template <int N, class S = double>
-class PDGravity : public ControllerBase<PDGravity<N, S>, N, S, PDGravityParams<N, S>> {
-  using Base = ControllerBase<PDGravity<N, S>, N, S, PDGravityParams<N, S>>;
+// Model: any model with Arm's calls (Arm<N, S>, or TwoLinkClosedForm<S> for N = 2).
+template <int N, class S = double, class ModelT = Arm<N, S>>
+class PDGravity : public ControllerBase<PDGravity<N, S, ModelT>, N, S, PDGravityParams<N, S>, ModelT> {
+  using Base = ControllerBase<PDGravity<N, S, ModelT>, N, S, PDGravityParams<N, S>, ModelT>;
   friend Base;
 
  public:

@@ -2,7 +2,7 @@
 //
 //   M(q) qdd + N(q, qd) = tau                                 (eq. 1)
 //   N(q, qd) = B(q)[qd qd] + C(q)[qd^2] + G(q) + F(qd)        (eq. 2, plus joint friction F)
-//   qdd = M(q)^-1 (tau - N(q, qd))                            (eq. 3, solved by LDLT)
+//   qdd = M(q)^-1 (tau - N(q, qd))                            (eq. 3, solved by LDLT of M)
 //
 // Every chain is held one way: per joint, its placement on the previous joint's frame (a rigid
 // transform at q = 0, with the joint axis along the local z, as Pinocchio and URDF do), its type,
@@ -16,8 +16,11 @@
 //   Convention: q = 0 hangs straight down, gravity points along +x of the base frame, both joints
 //   turn about +z. The same object holds the equivalent DH chain (a_i = l_i, alpha_i = d_i = 0)
 //   for kinematics and for rebuilding the arm in other tools.
-// Chains are evaluated by recursive Newton-Euler (written in base coordinates) for N, G and
-// inverse dynamics and by the composite-rigid-body algorithm for M.
+// The chain itself is a Chain (chain.hpp), Pinocchio's Model; the algorithms are free functions
+// over (chain, workspace), one header each: kinematics.hpp, rnea.hpp (N, G, inverse dynamics),
+// crba.hpp (M), forward_dynamics.hpp (eq. 3 by LDLT), aba.hpp (eq. 3 by the articulated-body
+// algorithm), energy.hpp. Arm builds and validates the chain and calls them. The closed form of
+// two_link() is its own model type, TwoLinkClosedForm (two_link.hpp), which Arm<2> calls instead.
 //
 // An Arm is immutable once made. Every per-step method is const noexcept and allocation-free.
 // Torque limits are stored for controllers and simulators; the dynamics never saturate.
@@ -31,23 +34,19 @@
 #include <type_traits>
 
 #include "../core/result.hpp"
+#include "chain.hpp"
+#include "checks.hpp"
+#include "crba.hpp"
 #include "dh.hpp"
+#include "energy.hpp"
+#include "forward_dynamics.hpp"
 #include "joint.hpp"
+#include "kinematics.hpp"
 #include "link.hpp"
+#include "rnea.hpp"
+#include "two_link.hpp"
 
 namespace fuzzyarm {
-
-// The closed-form planar arm (Kelly, Santibanez, Loria 2005, ch. 3; the Pelican of sec. 5.3).
-// Link i has length l_i, mass m_i, centre of mass at distance lc_i from joint i along the link and
-// inertia I_i about an axis through its centre of mass parallel to the joint axes. g is the
-// gravitational acceleration (m/s^2), acting along +x of the base frame.
-template <class S = double>
-struct TwoLinkParameters {
-  S m1 = S(0), m2 = S(0), l1 = S(0), l2 = S(0), lc1 = S(0), lc2 = S(0), I1 = S(0), I2 = S(0);
-  S g = S(9.81);
-  Eigen::Matrix<S, 2, 1> torque_limits = Eigen::Matrix<S, 2, 1>::Constant(S(1));
-  std::array<JointFriction<S>, 2> friction{};
-};
 
 namespace detail {
 template <class S>
@@ -61,11 +60,6 @@ inline bool all_finite(const Eigen::MatrixBase<Derived>& m) noexcept {
     for (Eigen::Index c = 0; c < m.cols(); ++c)
       if (!finite(m(r, c))) return false;
   return true;
-}
-// |v|^2 E - v v^T: the inertia of a unit point mass at v about the origin (parallel axis term).
-template <class S>
-inline Eigen::Matrix<S, 3, 3> point_inertia(const Eigen::Matrix<S, 3, 1>& v) noexcept {
-  return v.squaredNorm() * Eigen::Matrix<S, 3, 3>::Identity() - v * v.transpose();
 }
 }  // namespace detail
 
@@ -90,6 +84,8 @@ class Arm {
   using Frictions = std::array<JointFriction<S>, N>;
   using Joints = std::array<JointPlacement<S>, N>;
   using Transform = RigidTransform<S>;
+  using Model = Chain<N, S>;
+  using Data = ChainData<N, S>;
 
   // ---- factories ---------------------------------------------------------------------------
 
@@ -119,7 +115,7 @@ class Arm {
   // The closed-form planar two-link arm (eq. 2 written out). Only for N == 2.
   template <int M = N, std::enable_if_t<M == 2, int> = 0>
   static Result<Arm> two_link(const TwoLinkParameters<S>& p) noexcept {
-    const Status s = validate_two_link(p);
+    const Status s = TwoLinkClosedForm<S>::validate(p);
     if (!s) return s.error();
     Arm arm = from_two_link(p);
     const Status s2 = arm.validate();
@@ -135,26 +131,18 @@ class Arm {
     if (!detail::finite(mass) || mass < S(0))
       return Error::make("tip payload mass is ", mass, " kg; must be finite and >= 0");
     if (closed_) {
-      if constexpr (N == 2) {
-        TwoLinkParameters<S> p = two_link_;
-        const S m = p.m2 + mass;
-        const S lc = m > S(0) ? (p.m2 * p.lc2 + mass * p.l2) / m : p.lc2;
-        p.I2 = p.I2 + p.m2 * (p.lc2 - lc) * (p.lc2 - lc) + mass * (p.l2 - lc) * (p.l2 - lc);
-        p.m2 = m;
-        p.lc2 = lc;
-        return two_link(p);
-      }
+      if constexpr (N == 2) return two_link(closed_form_.with_tip_payload_parameters(mass));
     }
     Links links = links_;
     LinkInertia<S>& last = links[N - 1];
-    const Vector3 tip = (link_frame_[N - 1].inverse() * tool_).translation;  // in link N's frame
+    const Vector3 tip = (chain_.link_frame[N - 1].inverse() * chain_.tool).translation;  // in link N's frame
     const S m = last.mass + mass;
     const Vector3 com = m > S(0) ? Vector3((last.mass * last.com + mass * tip) / m) : last.com;
     last.inertia = last.inertia + last.mass * detail::point_inertia<S>(last.com - com) +
                    mass * detail::point_inertia<S>(tip - com);
     last.mass = m;
     last.com = com;
-    return rebuilt(links, friction_);
+    return rebuilt(links, chain_.friction);
   }
 
   // All masses and inertia tensors multiplied by mass_scale > 0 (centres of mass unchanged).
@@ -162,27 +150,20 @@ class Arm {
     if (!detail::finite(mass_scale) || !(mass_scale > S(0)))
       return Error::make("mass_scale is ", mass_scale, "; must be finite and > 0");
     if (closed_) {
-      if constexpr (N == 2) {
-        TwoLinkParameters<S> p = two_link_;
-        p.m1 *= mass_scale;
-        p.m2 *= mass_scale;
-        p.I1 *= mass_scale;
-        p.I2 *= mass_scale;
-        return two_link(p);
-      }
+      if constexpr (N == 2) return two_link(closed_form_.with_scaled_inertia_parameters(mass_scale));
     }
     Links links = links_;
     for (auto& l : links) {
       l.mass *= mass_scale;
       l.inertia *= mass_scale;
     }
-    return rebuilt(links, friction_);
+    return rebuilt(links, chain_.friction);
   }
 
   Result<Arm> with_friction(const Frictions& friction) const noexcept {
     if (closed_) {
       if constexpr (N == 2) {
-        TwoLinkParameters<S> p = two_link_;
+        TwoLinkParameters<S> p = closed_form_.parameters();
         p.friction = friction;
         return two_link(p);
       }
@@ -196,14 +177,14 @@ class Arm {
   Arm<N, T> cast() const noexcept {
     typename Arm<N, T>::Links links;
     typename Arm<N, T>::Frictions fr;
+    const Frictions& f = chain_.friction;
     for (int i = 0; i < N; ++i) {
       links[i].mass = T(links_[i].mass);
       links[i].com = links_[i].com.template cast<T>();
       links[i].inertia = links_[i].inertia.template cast<T>();
-      fr[i] =
-          JointFriction<T>{T(friction_[i].viscous), T(friction_[i].coulomb), T(friction_[i].velocity_scale)};
+      fr[i] = JointFriction<T>{T(f[i].viscous), T(f[i].coulomb), T(f[i].velocity_scale)};
     }
-    Arm<N, T> out(links, gravity_.template cast<T>(), torque_limits_.template cast<T>(), fr);
+    Arm<N, T> out(links, chain_.gravity.template cast<T>(), torque_limits_.template cast<T>(), fr);
     out.has_dh_ = has_dh_;
     for (int i = 0; i < N; ++i) {
       out.dh_[i] =
@@ -215,21 +196,7 @@ class Arm {
     out.tool_given_ = tool_given_.template cast<T>();
     out.derive();
     out.closed_ = closed_;
-    const TwoLinkParameters<S>& p = two_link_;
-    TwoLinkParameters<T>& c = out.two_link_;
-    c.m1 = T(p.m1);
-    c.m2 = T(p.m2);
-    c.l1 = T(p.l1);
-    c.l2 = T(p.l2);
-    c.lc1 = T(p.lc1);
-    c.lc2 = T(p.lc2);
-    c.I1 = T(p.I1);
-    c.I2 = T(p.I2);
-    c.g = T(p.g);
-    c.torque_limits = p.torque_limits.template cast<T>();
-    for (int i = 0; i < 2; ++i)
-      c.friction[i] = JointFriction<T>{T(p.friction[i].viscous), T(p.friction[i].coulomb),
-                                       T(p.friction[i].velocity_scale)};
+    out.closed_form_ = closed_form_.template cast<T>();
     return out;
   }
 
@@ -238,63 +205,66 @@ class Arm {
   // M(q) of eq. 1: symmetric positive definite.
   Matrix mass_matrix(const Vector& q) const noexcept {
     if constexpr (N == 2) {
-      if (closed_) return closed_mass_matrix(q);
+      if (closed_) return closed_form_.mass_matrix(q);
     }
-    return crba(q);
+    Data d;
+    forward_kinematics(chain_, q, d);
+    return crba(chain_, d);
   }
 
   // B(q)[qd qd] + C(q)[qd^2] of eq. 2: Coriolis and centrifugal torques (no gravity, no friction).
   Vector coriolis_centrifugal(const Vector& q, const Vector& qd) const noexcept {
     if constexpr (N == 2) {
-      if (closed_) return closed_coriolis(q, qd);
+      if (closed_) return closed_form_.coriolis_centrifugal(q, qd);
     }
-    return rnea(q, qd, Vector::Zero(), Vector3::Zero());
+    Data d;
+    forward_kinematics(chain_, q, d);
+    return rnea(chain_, d, qd, Vector::Zero(), Vector3::Zero());
   }
 
   // G(q) of eq. 2: the torque that holds the arm still against gravity.
   Vector gravity(const Vector& q) const noexcept {
     if constexpr (N == 2) {
-      if (closed_) return closed_gravity(q);
+      if (closed_) return closed_form_.gravity(q);
     }
-    return rnea(q, Vector::Zero(), Vector::Zero(), -gravity_);
+    Data d;
+    forward_kinematics(chain_, q, d);
+    return rnea(chain_, d, Vector::Zero(), Vector::Zero(), -chain_.gravity);
   }
 
   // Joint friction torques F(qd), see JointFriction. Zero unless friction was set.
-  Vector friction(const Vector& qd) const noexcept {
-    Vector f;
-    for (int i = 0; i < N; ++i) f[i] = friction_torque(friction_[i], qd[i]);
-    return f;
-  }
+  Vector friction(const Vector& qd) const noexcept { return chain_.friction_torques(qd); }
 
   // N(q, qd) of eq. 1 = B[qd qd] + C[qd^2] + G + friction (friction is included; zero unless set).
   Vector nonlinear_effects(const Vector& q, const Vector& qd) const noexcept {
     if constexpr (N == 2) {
-      if (closed_) return closed_coriolis(q, qd) + closed_gravity(q) + friction(qd);
+      if (closed_) return closed_form_.nonlinear_effects(q, qd);
     }
-    return rnea(q, qd, Vector::Zero(), -gravity_) + friction(qd);
+    Data d;
+    forward_kinematics(chain_, q, d);
+    return rnea(chain_, d, qd, Vector::Zero(), -chain_.gravity) + friction(qd);
   }
 
   // tau = M(q) qdd + N(q, qd), eq. 1 (friction included).
   Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd) const noexcept {
     if constexpr (N == 2) {
-      if (closed_)
-        return closed_mass_matrix(q) * qdd + closed_coriolis(q, qd) + closed_gravity(q) + friction(qd);
+      if (closed_) return closed_form_.inverse_dynamics(q, qd, qdd);
     }
-    return rnea(q, qd, qdd, -gravity_) + friction(qd);
+    Data d;
+    forward_kinematics(chain_, q, d);
+    return rnea(chain_, d, qd, qdd, -chain_.gravity) + friction(qd);
   }
 
-  // qdd = M(q)^-1 (tau - N(q, qd)), eq. 3: for a chain by an LDLT solve (no explicit inverse),
-  // computing the link frames once for M and N; for the closed form see closed_forward_dynamics.
+  // qdd = M(q)^-1 (tau - N(q, qd)), eq. 3: for a chain by LDLT of CRBA (forward_dynamics.hpp),
+  // which is faster here than the articulated-body algorithm (aba.hpp) for every arm we bench
+  // (bench/peer_pinocchio.cpp times both); for the closed form TwoLinkClosedForm's one pass.
   Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau) const noexcept {
     if constexpr (N == 2) {
-      if (closed_) return closed_forward_dynamics(q, qd, tau);
+      if (closed_) return closed_form_.forward_dynamics(q, qd, tau);
     }
-    Frames f;
-    frames(q, f);
-    const Matrix m = crba(f);
-    const Vector rhs = tau - (rnea(f, qd, Vector::Zero(), -gravity_) + friction(qd));
-    const Eigen::LDLT<Matrix> ldlt(m);
-    return ldlt.solve(rhs);
+    Data d;
+    forward_kinematics(chain_, q, d);
+    return forward_dynamics_ldlt(chain_, d, qd, tau);
   }
 
   // Whether M(q) is safely invertible: every LDLT pivot above 1e-10 of M's largest diagonal
@@ -340,11 +310,9 @@ class Arm {
 
   // -sum_i m_i g . c_i(q): zero with every centre of mass at the base origin.
   S potential_energy(const Vector& q) const noexcept {
-    Frames f;
-    frames(q, f);
-    S u = S(0);
-    for (int i = 0; i < N; ++i) u -= body_[i].mass * gravity_.dot(f.o[i] + f.R[i] * body_[i].com);
-    return u;
+    Data d;
+    forward_kinematics(chain_, q, d);
+    return fuzzyarm::potential_energy(chain_, d);
   }
 
   // ---- kinematics (eqs. 5-10) --------------------------------------------------------------
@@ -352,40 +320,25 @@ class Arm {
   // The tool frame in the base frame; for a DH chain T_N^0 of eq. 10, the last DH frame. It is
   // the solution X(q) of the kinematic relation Psi(X, q) = 0 of eq. 4 for a serial chain.
   Pose end_effector_pose(const Vector& q) const noexcept {
-    Frames f;
-    frames(q, f);
-    return to_pose(f.R[N - 1] * tool_.rotation, f.o[N - 1] + f.R[N - 1] * tool_.translation);
+    Data d;
+    forward_kinematics(chain_, q, d);
+    return tool_pose(chain_, d);
   }
 
   // out[i] = the frame of link i+1 (1-based link numbering) in the base frame, the one its
   // LinkInertia is given in: for a DH chain T_{i+1}^0, the DH frame; for from_joints, joint i's.
   void link_poses(const Vector& q, std::array<Pose, N>& out) const noexcept {
-    Frames f;
-    frames(q, f);
-    for (int i = 0; i < N; ++i) {
-      const Transform& l = link_frame_[i];
-      out[i] = to_pose(f.R[i] * l.rotation, f.o[i] + f.R[i] * l.translation);
-    }
+    Data d;
+    forward_kinematics(chain_, q, d);
+    for (int i = 0; i < N; ++i) out[i] = link_pose(chain_, d, i);
   }
 
   // Geometric Jacobian of the tool frame's origin in the base frame: linear velocity in rows
   // 0-2, angular velocity in rows 3-5.
   Jacobian jacobian(const Vector& q) const noexcept {
-    Frames f;
-    frames(q, f);
-    Jacobian j;
-    const Vector3 pe = f.o[N - 1] + f.R[N - 1] * tool_.translation;
-    for (int i = 0; i < N; ++i) {
-      const Vector3 z = axis(f, i);
-      if (type_[i] == JointType::Revolute) {
-        j.template block<3, 1>(0, i) = z.cross(pe - origin(f, i));
-        j.template block<3, 1>(3, i) = z;
-      } else {
-        j.template block<3, 1>(0, i) = z;
-        j.template block<3, 1>(3, i) = Vector3::Zero();
-      }
-    }
-    return j;
+    Data d;
+    forward_kinematics(chain_, q, d);
+    return tool_jacobian(chain_, d);
   }
 
   // ---- accessors ---------------------------------------------------------------------------
@@ -399,31 +352,34 @@ class Arm {
   // frame (from_joints).
   const Links& links() const noexcept { return links_; }
   const LinkInertia<S>& link(int i) const noexcept { return links_[i]; }
-  const Vector3& gravity_vector() const noexcept { return gravity_; }
-  const Frictions& joint_friction() const noexcept { return friction_; }
+  const Vector3& gravity_vector() const noexcept { return chain_.gravity; }
+  const Frictions& joint_friction() const noexcept { return chain_.friction; }
   // Meaningful only when is_closed_form().
-  const TwoLinkParameters<S>& two_link_parameters() const noexcept { return two_link_; }
+  const TwoLinkParameters<S>& two_link_parameters() const noexcept { return closed_form_.parameters(); }
+  // Meaningful only when is_closed_form() (otherwise an empty placeholder, M = 0).
+  const TwoLinkClosedForm<S>& closed_form() const noexcept { return closed_form_; }
+  // The chain the algorithms run on, for calling them directly (chain.hpp); for the closed form,
+  // the equivalent DH chain.
+  const Model& chain() const noexcept { return chain_; }
 
   // The chain as the algorithms hold it, for export (URDF, MuJoCo, Pinocchio): joint i's frame
   // in joint i-1's (the base's for i = 0) at q = 0, its axis the local +z; link i's inertia in
   // that frame; the tool frame in joint N's frame; the link frame (links()) in joint i's frame.
-  const Transform& joint_placement(int i) const noexcept { return placement_[i]; }
-  JointType joint_type(int i) const noexcept { return type_[i]; }
-  const LinkInertia<S>& joint_inertia(int i) const noexcept { return body_[i]; }
-  const Transform& tool() const noexcept { return tool_; }
-  const Transform& link_frame(int i) const noexcept { return link_frame_[i]; }
+  const Transform& joint_placement(int i) const noexcept { return chain_.placement[i]; }
+  JointType joint_type(int i) const noexcept { return chain_.type[i]; }
+  const LinkInertia<S>& joint_inertia(int i) const noexcept { return chain_.body[i]; }
+  const Transform& tool() const noexcept { return chain_.tool; }
+  const Transform& link_frame(int i) const noexcept { return chain_.link_frame[i]; }
 
  private:
   template <int, class>
   friend class Arm;
 
-  struct Frames {
-    std::array<Matrix3, N> R;  // R[i]: orientation of joint i's frame in the base (axis: column 2)
-    std::array<Vector3, N> o;  // o[i]: origin of joint i's frame in the base (a point on its axis)
-  };
-
   Arm(const Links& links, const Vector3& gravity, const Vector& limits, const Frictions& friction) noexcept
-      : links_(links), gravity_(gravity), torque_limits_(limits), friction_(friction) {}
+      : links_(links), torque_limits_(limits) {
+    chain_.gravity = gravity;
+    chain_.friction = friction;
+  }
 
   // Checks the description, derives the chain from it, then checks the dynamics.
   static Result<Arm> finish(Arm& arm) noexcept {
@@ -434,8 +390,8 @@ class Arm {
   }
 
   Result<Arm> rebuilt(const Links& links, const Frictions& friction) const noexcept {
-    if (has_dh_) return serial_chain(dh_, links, gravity_, torque_limits_, friction);
-    return from_joints(joints_, tool_given_, links, gravity_, torque_limits_, friction);
+    if (has_dh_) return serial_chain(dh_, links, chain_.gravity, torque_limits_, friction);
+    return from_joints(joints_, tool_given_, links, chain_.gravity, torque_limits_, friction);
   }
 
   // A rotation taking +z to the unit vector a (normalized by stableNorm, which neither overflows
@@ -462,216 +418,31 @@ class Arm {
       // so the fixed transform of row i places joint i+1 and carries link i's DH frame.
       for (int i = 0; i < N; ++i) {
         const Transform fixed = dh_fixed_transform(dh_[i]);
-        placement_[i] = i == 0 ? Transform{} : dh_fixed_transform(dh_[i - 1]);
-        type_[i] = dh_[i].type;
-        link_frame_[i] = fixed;
+        chain_.placement[i] = i == 0 ? Transform{} : dh_fixed_transform(dh_[i - 1]);
+        chain_.type[i] = dh_[i].type;
+        chain_.link_frame[i] = fixed;
       }
-      tool_ = link_frame_[N - 1];
+      chain_.tool = chain_.link_frame[N - 1];
     } else {
       // Joint i's frame is turned by A_i (A_i z = axis_i) so that it moves about its local z.
       Matrix3 previous = Matrix3::Identity();  // A_{i-1}
       for (int i = 0; i < N; ++i) {
         const JointPlacement<S>& j = joints_[i];
         const Matrix3 a = rotation_from_z(j.axis / j.axis.stableNorm());
-        placement_[i] =
+        chain_.placement[i] =
             Transform{previous.transpose() * j.rotation * a, previous.transpose() * j.translation};
-        type_[i] = j.type;
-        link_frame_[i] = Transform{a.transpose(), Vector3::Zero()};
+        chain_.type[i] = j.type;
+        chain_.link_frame[i] = Transform{a.transpose(), Vector3::Zero()};
         previous = a;
       }
-      tool_ = Transform{previous.transpose(), Vector3::Zero()} * tool_given_;
+      chain_.tool = Transform{previous.transpose(), Vector3::Zero()} * tool_given_;
     }
     for (int i = 0; i < N; ++i) {
-      const Transform& l = link_frame_[i];
-      body_[i].mass = links_[i].mass;
-      body_[i].com = l.rotation * links_[i].com + l.translation;
-      body_[i].inertia = l.rotation * links_[i].inertia * l.rotation.transpose();
+      const Transform& l = chain_.link_frame[i];
+      chain_.body[i].mass = links_[i].mass;
+      chain_.body[i].com = l.rotation * links_[i].com + l.translation;
+      chain_.body[i].inertia = l.rotation * links_[i].inertia * l.rotation.transpose();
     }
-  }
-
-  static Pose to_pose(const Matrix3& r, const Vector3& o) noexcept {
-    Pose t = Pose::Identity();
-    t.template topLeftCorner<3, 3>() = r;
-    t.template topRightCorner<3, 1>() = o;
-    return t;
-  }
-
-  // The joint frames in the base at q: R_n^0 of eq. 8 and d_n^0 of eq. 9 for a DH chain (there
-  // the product of the U V), accumulated joint by joint: the placement, then Rz(q) or Tz(q).
-  void frames(const Vector& q, Frames& f) const noexcept {
-    using std::cos;
-    using std::sin;
-    Matrix3 r = Matrix3::Identity();
-    Vector3 o = Vector3::Zero();
-    for (int i = 0; i < N; ++i) {
-      const Transform& p = placement_[i];
-      o += r * p.translation;
-      const Matrix3 rp = r * p.rotation;
-      if (type_[i] == JointType::Revolute) {
-        const S c = cos(q[i]), s = sin(q[i]);  // r = rp Rz(q), column by column
-        r.col(0) = c * rp.col(0) + s * rp.col(1);
-        r.col(1) = c * rp.col(1) - s * rp.col(0);
-        r.col(2) = rp.col(2);
-      } else {
-        r = rp;
-        o += rp.col(2) * q[i];
-      }
-      f.R[i] = r;
-      f.o[i] = o;
-    }
-  }
-  // Joint i (0-based) moves about / along z of its own frame, through its origin.
-  static Vector3 axis(const Frames& f, int i) noexcept { return f.R[i].col(2); }
-  static const Vector3& origin(const Frames& f, int i) noexcept { return f.o[i]; }
-
-  // Recursive Newton-Euler in base coordinates. base_acc is the acceleration given to the base:
-  // -gravity includes gravity (the usual trick), zero leaves it out. Friction is not included.
-  Vector rnea(const Vector& q, const Vector& qd, const Vector& qdd, const Vector3& base_acc) const noexcept {
-    Frames f;
-    frames(q, f);
-    return rnea(f, qd, qdd, base_acc);
-  }
-  Vector rnea(const Frames& f, const Vector& qd, const Vector& qdd, const Vector3& base_acc) const noexcept {
-    std::array<Vector3, N> force, moment, com;
-    // w, wd: angular velocity and acceleration of link i-1; acc: acceleration of its point at o_prev.
-    Vector3 w = Vector3::Zero(), wd = Vector3::Zero(), acc = base_acc, o_prev = Vector3::Zero();
-    for (int i = 0; i < N; ++i) {
-      const Vector3 z = axis(f, i);
-      const Vector3 p = f.o[i] - o_prev;
-      acc = acc + wd.cross(p) + w.cross(w.cross(p));  // link i-1's point at o_i
-      if (type_[i] == JointType::Revolute) {
-        wd = wd + z * qdd[i] + w.cross(z * qd[i]);
-        w = w + z * qd[i];
-      } else {
-        acc = acc + S(2) * w.cross(z * qd[i]) + z * qdd[i];  // Coriolis and sliding terms
-      }
-      o_prev = f.o[i];
-      const LinkInertia<S>& l = body_[i];
-      const Vector3 rc = f.R[i] * l.com;
-      const Vector3 acc_c = acc + wd.cross(rc) + w.cross(w.cross(rc));
-      const Matrix3 iw = f.R[i] * l.inertia * f.R[i].transpose();
-      force[i] = l.mass * acc_c;
-      moment[i] = iw * wd + w.cross(iw * w);
-      com[i] = f.o[i] + rc;
-    }
-    Vector tau;
-    // f_next, n_next: on link i+1 from link i, the moment about o_{i+1}.
-    Vector3 f_next = Vector3::Zero(), n_next = Vector3::Zero(), o_next = Vector3::Zero();
-    for (int i = N - 1; i >= 0; --i) {
-      const Vector3& op = origin(f, i);
-      const Vector3 fi = force[i] + f_next;
-      const Vector3 ni = moment[i] + (com[i] - op).cross(force[i]) + n_next + (o_next - op).cross(f_next);
-      const Vector3 z = axis(f, i);
-      tau[i] = type_[i] == JointType::Revolute ? z.dot(ni) : z.dot(fi);
-      o_next = op;
-      f_next = fi;
-      n_next = ni;
-    }
-    return tau;
-  }
-
-  // Composite rigid bodies, accumulated from the tip about the base origin: mass, first moment
-  // sum m c and second moment sum (I + m (|c|^2 E - c c^T)). Column i of M is the generalized
-  // momentum of the composite i..N moved by a unit rate of joint i.
-  Matrix crba(const Vector& q) const noexcept {
-    Frames f;
-    frames(q, f);
-    return crba(f);
-  }
-  Matrix crba(const Frames& f) const noexcept {
-    Matrix m;
-    S mc = S(0);
-    Vector3 hc = Vector3::Zero();
-    Matrix3 jc = Matrix3::Zero();
-    for (int i = N - 1; i >= 0; --i) {
-      const LinkInertia<S>& l = body_[i];
-      const Vector3 c = f.o[i] + f.R[i] * l.com;
-      mc += l.mass;
-      hc += l.mass * c;
-      jc += f.R[i] * l.inertia * f.R[i].transpose() + l.mass * detail::point_inertia<S>(c);
-      const Vector3 z = axis(f, i);
-      Vector3 lin, ang0;  // linear momentum; angular momentum about the base origin
-      if (type_[i] == JointType::Revolute) {
-        const Vector3& op = origin(f, i);
-        lin = z.cross(hc - mc * op);
-        ang0 = jc * z - hc.cross(z.cross(op));
-      } else {
-        lin = mc * z;
-        ang0 = hc.cross(z);
-      }
-      for (int j = 0; j <= i; ++j) {
-        const Vector3 zj = axis(f, j);
-        const S v = type_[j] == JointType::Revolute ? zj.dot(ang0 - origin(f, j).cross(lin)) : zj.dot(lin);
-        m(j, i) = v;
-        m(i, j) = v;
-      }
-    }
-    return m;
-  }
-
-  // ---- the closed form of the planar two-link arm (Kelly, Santibanez, Loria 2005) -----------
-  // Each term is written once, as scalars from the sines and cosines it needs, so that forward
-  // dynamics can share one sin/cos per joint among M, C and G (scalars, not Eigen temporaries:
-  // packing them into 2-vectors made forward dynamics 27 ns instead of 14 ns per call here).
-  struct ClosedMass {
-    S m11, m12, m22;
-  };
-  ClosedMass closed_mass_at(S c2) const noexcept {
-    const TwoLinkParameters<S>& p = two_link_;
-    return {
-        p.m1 * p.lc1 * p.lc1 + p.m2 * (p.l1 * p.l1 + p.lc2 * p.lc2 + S(2) * p.l1 * p.lc2 * c2) + p.I1 + p.I2,
-        p.m2 * (p.lc2 * p.lc2 + p.l1 * p.lc2 * c2) + p.I2, p.m2 * p.lc2 * p.lc2 + p.I2};
-  }
-  struct JointPair {
-    S j1, j2;
-  };  // a torque per joint
-  // B(q)[qd qd] + C(q)[qd^2] with h = m2 l1 lc2 sin q2: B = (-2h, 0)^T, C = [[0, -h], [h, 0]].
-  JointPair closed_coriolis_at(S s2, const Vector& qd) const noexcept {
-    const S h = two_link_.m2 * two_link_.l1 * two_link_.lc2 * s2;
-    return {-h * (S(2) * qd[0] * qd[1] + qd[1] * qd[1]), h * qd[0] * qd[0]};
-  }
-  // G(q) from sin q1 and sin(q1 + q2).
-  JointPair closed_gravity_at(S s1, S s12) const noexcept {
-    const TwoLinkParameters<S>& p = two_link_;
-    return {(p.m1 * p.lc1 + p.m2 * p.l1) * p.g * s1 + p.m2 * p.lc2 * p.g * s12, p.m2 * p.lc2 * p.g * s12};
-  }
-  Matrix closed_mass_matrix(const Vector& q) const noexcept {
-    using std::cos;
-    const ClosedMass c = closed_mass_at(cos(q[1]));
-    Matrix m;
-    m << c.m11, c.m12, c.m12, c.m22;
-    return m;
-  }
-  Vector closed_coriolis(const Vector& q, const Vector& qd) const noexcept {
-    using std::sin;
-    const JointPair c = closed_coriolis_at(sin(q[1]), qd);
-    return Vector(c.j1, c.j2);
-  }
-  Vector closed_gravity(const Vector& q) const noexcept {
-    using std::sin;
-    const JointPair g = closed_gravity_at(sin(q[0]), sin(q[0] + q[1]));
-    return Vector(g.j1, g.j2);
-  }
-
-  // eq. 3 for the closed form in one pass, the simulator's inner call (4 per RK4 step): one
-  // sin/cos pair per joint angle, sin(q1 + q2) by the addition formula, and M = L D L^T written
-  // out for 2 x 2 (no explicit inverse). M is symmetric positive definite for every parameter set
-  // two_link() accepts, so d1 = M11 > 0 and d2 = det M / M11 > 0 and the solve needs no pivoting.
-  Vector closed_forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau) const noexcept {
-    using std::cos;
-    using std::sin;
-    const S s1 = sin(q[0]), c1 = cos(q[0]), s2 = sin(q[1]), c2 = cos(q[1]);
-    const ClosedMass m = closed_mass_at(c2);
-    const JointPair c = closed_coriolis_at(s2, qd);
-    const JointPair g = closed_gravity_at(s1, s1 * c2 + c1 * s2);
-    const S r1 = tau[0] - (c.j1 + g.j1 + friction_torque(friction_[0], qd[0]));
-    const S r2 = tau[1] - (c.j2 + g.j2 + friction_torque(friction_[1], qd[1]));
-    const S l21 = m.m12 / m.m11;
-    const S d2 = m.m22 - l21 * m.m12;
-    Vector qdd;
-    qdd[1] = (r2 - l21 * r1) / d2;
-    qdd[0] = r1 / m.m11 - l21 * qdd[1];
-    return qdd;
   }
 
   // The equivalent DH chain: frame i at the far end of link i with x_i along the link, so the
@@ -694,34 +465,8 @@ class Arm {
     arm.dh_ = dh;
     arm.derive();
     arm.closed_ = true;
-    arm.two_link_ = p;
+    arm.closed_form_ = TwoLinkClosedForm<S>(p);  // validated by two_link()
     return arm;
-  }
-
-  static Status validate_two_link(const TwoLinkParameters<S>& p) noexcept {
-    const char* names[] = {"m1", "m2", "l1", "l2", "lc1", "lc2", "I1", "I2", "g"};
-    const S values[] = {p.m1, p.m2, p.l1, p.l2, p.lc1, p.lc2, p.I1, p.I2, p.g};
-    for (int i = 0; i < 9; ++i) {
-      if (!detail::finite(values[i]))
-        return Error::make("two_link: ", names[i], " is ", values[i], "; must be finite");
-      if (!(std::abs(static_cast<double>(values[i])) <= kMaxMagnitude))
-        return Error::make("two_link: ", names[i], " is ", values[i], "; its magnitude must be at most ",
-                           kMaxMagnitude, " (larger values overflow the dynamics)");
-    }
-    if (p.m1 < S(0)) return Error::make("two_link: m1 is ", p.m1, " kg; must be >= 0");
-    if (p.m2 < S(0)) return Error::make("two_link: m2 is ", p.m2, " kg; must be >= 0");
-    if (p.I1 < S(0)) return Error::make("two_link: I1 is ", p.I1, " kg m^2; must be >= 0");
-    if (p.I2 < S(0)) return Error::make("two_link: I2 is ", p.I2, " kg m^2; must be >= 0");
-    if (!(p.l1 > S(0))) return Error::make("two_link: l1 is ", p.l1, " m; must be > 0");
-    if (!(p.l2 > S(0))) return Error::make("two_link: l2 is ", p.l2, " m; must be > 0");
-    // det M >= (m1 lc1^2 + I1) M22 > 0 for every q iff both factors are positive.
-    if (!(p.m1 * p.lc1 * p.lc1 + p.I1 > S(0)))
-      return Error::make("two_link: m1*lc1^2 + I1 is ", p.m1 * p.lc1 * p.lc1 + p.I1,
-                         "; must be > 0 (M(q) singular)");
-    if (!(p.m2 * p.lc2 * p.lc2 + p.I2 > S(0)))
-      return Error::make("two_link: m2*lc2^2 + I2 is ", p.m2 * p.lc2 * p.lc2 + p.I2,
-                         "; must be > 0 (M(q) singular)");
-    return Status::success();
   }
 
   // |R^T R - I| and det R of a matrix that should be a rotation: max entry within this of I.
@@ -802,26 +547,13 @@ class Arm {
                            " kg m^2");
     }
     for (int c = 0; c < 3; ++c)
-      if (!detail::finite(gravity_[c])) return Error::make("gravity[", c, "] is ", gravity_[c]);
-    for (int i = 0; i < N; ++i)
-      if (!detail::finite(torque_limits_[i]) || !(torque_limits_[i] > S(0)))
-        return Error::make("torque limit of joint ", i + 1, " is ", torque_limits_[i],
-                           "; must be finite and > 0");
-    for (int i = 0; i < N; ++i) {
-      const JointFriction<S>& fr = friction_[i];
-      if (!detail::finite(fr.viscous) || fr.viscous < S(0))
-        return Error::make("friction of joint ", i + 1, ": viscous is ", fr.viscous,
-                           "; must be finite and >= 0");
-      if (!detail::finite(fr.coulomb) || fr.coulomb < S(0))
-        return Error::make("friction of joint ", i + 1, ": coulomb is ", fr.coulomb,
-                           "; must be finite and >= 0");
-      if (!detail::finite(fr.velocity_scale) || !(fr.velocity_scale > S(0)))
-        return Error::make("friction of joint ", i + 1, ": velocity_scale is ", fr.velocity_scale,
-                           "; must be finite and > 0");
-    }
+      if (!detail::finite(chain_.gravity[c])) return Error::make("gravity[", c, "] is ", chain_.gravity[c]);
+    if (Status s = detail::check_limits_and_friction<N, S>(torque_limits_, chain_.friction); !s) return s;
     if (Status m = check_magnitudes(); !m) return m;
     // Every joint must move some inertia: M(0) positive definite.
-    const Matrix m0 = crba(Vector::Zero());
+    Data d0;
+    forward_kinematics(chain_, Vector::Zero(), d0);
+    const Matrix m0 = crba(chain_, d0);
     const Eigen::LDLT<Matrix> ldlt(m0);
     const S mscale = m0.diagonal().cwiseAbs().maxCoeff();
     if (ldlt.info() != Eigen::Success || !(mscale > S(0)))
@@ -835,7 +567,7 @@ class Arm {
 
   // Every model number must be small enough that the dynamics' products of a few of them stay
   // finite: a mass of 1e300 would make M, N and the RNEA overflow to inf or NaN at run time.
-  static constexpr double kMaxMagnitude = std::is_same<S, float>::value ? 1e15 : 1e100;
+  static constexpr double kMaxMagnitude = detail::max_model_magnitude<S>();
 
   Status check_magnitudes() const noexcept {
     using std::abs;
@@ -858,13 +590,9 @@ class Arm {
         return say("a com coordinate of link ", i + 1, l.com.cwiseAbs().maxCoeff());
       if (big(l.inertia.cwiseAbs().maxCoeff()))
         return say("an inertia element of link ", i + 1, l.inertia.cwiseAbs().maxCoeff());
-      if (big(torque_limits_[i])) return say("the torque limit of joint ", i + 1, torque_limits_[i]);
-      const JointFriction<S>& fr = friction_[i];
-      for (S v : {fr.viscous, fr.coulomb, fr.velocity_scale})
-        if (big(v)) return say("a friction parameter of joint ", i + 1, v);
     }
     for (int c = 0; c < 3; ++c)
-      if (big(gravity_[c])) return say("gravity[", c, gravity_[c]);
+      if (big(chain_.gravity[c])) return say("gravity[", c, chain_.gravity[c]);
     if (!has_dh_ && big(tool_given_.translation.cwiseAbs().maxCoeff()))
       return Error::make("a translation coordinate of the tool is ",
                          tool_given_.translation.cwiseAbs().maxCoeff(), "; its magnitude must be at most ",
@@ -878,17 +606,12 @@ class Arm {
   Joints joints_{};
   Transform tool_given_{};
   Links links_;
-  Vector3 gravity_;
   Vector torque_limits_;
-  Frictions friction_;
+  // The chain the algorithms run on (derive(); gravity and friction set at construction).
+  Model chain_{};
+  // two_link(): the closed form, which the dynamics call instead of the chain.
   bool closed_ = false;
-  TwoLinkParameters<S> two_link_{};
-  // The chain the algorithms run on (derive()).
-  std::array<Transform, N> placement_{};
-  std::array<JointType, N> type_{};
-  std::array<Transform, N> link_frame_{};
-  Transform tool_{};
-  Links body_{};
+  TwoLinkClosedForm<S> closed_form_{};
 };
 
 }  // namespace fuzzyarm

@@ -9,10 +9,12 @@
 namespace fuzzyarm {
 
 // Advances (q, qd) by dt in place. Allocation-free: four forward_dynamics calls on the stack.
-template <int N, class S>
-void rk4_step(const Arm<N, S>& arm, Eigen::Matrix<S, N, 1>& q, Eigen::Matrix<S, N, 1>& qd,
-              const Eigen::Matrix<S, N, 1>& tau, typename Arm<N, S>::Scalar dt) noexcept {
-  using V = Eigen::Matrix<S, N, 1>;
+// Model: Arm<N, S>, TwoLinkClosedForm<S>, or any type with Scalar, Vector and forward_dynamics.
+template <class Model>
+void rk4_step(const Model& arm, typename Model::Vector& q, typename Model::Vector& qd,
+              const typename Model::Vector& tau, typename Model::Scalar dt) noexcept {
+  using V = typename Model::Vector;
+  using S = typename Model::Scalar;
   const S half = dt / S(2);
   const V a1 = arm.forward_dynamics(q, qd, tau);
   const V q2 = q + half * qd, v2 = qd + half * a1;

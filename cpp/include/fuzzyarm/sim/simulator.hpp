@@ -148,13 +148,12 @@ struct SimulationResult {
 };
 
 // U_i of the paper's "40 %" for a step to q_d (see DisturbanceInjection).
-template <int N, class S>
-Eigen::Matrix<double, N, 1> disturbance_scale(const Arm<N, S>& plant,
-                                              const Eigen::Matrix<double, N, 1>& q_home,
+template <int N, class Plant>
+Eigen::Matrix<double, N, 1> disturbance_scale(const Plant& plant, const Eigen::Matrix<double, N, 1>& q_home,
                                               const Eigen::Matrix<double, N, 1>& q_target,
                                               DisturbanceInjection injection) noexcept {
   if (injection == DisturbanceInjection::Torque)
-    return plant.gravity(q_target.template cast<S>()).template cast<double>().cwiseAbs();
+    return plant.gravity(q_target.template cast<typename Plant::Scalar>()).template cast<double>().cwiseAbs();
   if (injection == DisturbanceInjection::Reference) return (q_target - q_home).cwiseAbs();
   return Eigen::Matrix<double, N, 1>::Zero();
 }
@@ -185,10 +184,12 @@ void resize_record(SimulationResult<N>& out, long rows, bool keep) {
   fit(out.fuzzy_no_rule);
 }
 
-template <int N, class S, class Controller, class Reference>
-void run_loop(const Arm<N, S>& plant, Controller& controller, const Reference& reference,
+template <int N, class Plant, class Controller, class Reference>
+void run_loop(const Plant& plant, Controller& controller, const Reference& reference,
               const SimulationOptions<N>& o, const Eigen::Matrix<double, N, 1>& q0,
               const Eigen::Matrix<double, N, 1>& qd0, SimulationResult<N>& out) noexcept {
+  static_assert(Plant::dof == N, "the plant's joint count is the simulation's");
+  using S = typename Plant::Scalar;
   using Vector = Eigen::Matrix<double, N, 1>;
   using SVector = Eigen::Matrix<S, N, 1>;
   const long steps = sample_count(o);
@@ -284,11 +285,13 @@ void allocate_record(const SimulationOptions<N>& o, SimulationResult<N>& out) {
 }
 
 // One closed-loop run from (q0, qd0). The controller is copied, so the caller's stays as is.
+// Plant: Arm<N, S>, or any model with its calls (Scalar, dof, Vector, forward_dynamics, and
+// coriolis_centrifugal for the record), such as TwoLinkClosedForm<S>.
 // The controller's sample time must be the simulation's control period: a controller
 // designed for another Ts (its filters, integrators, tuning law) would run silently wrong.
-template <int N, class S, class Controller>
+template <int N, class Plant, class Controller>
 Result<SimulationResult<N>> simulate(
-    const Arm<N, S>& plant, const Controller& controller, const AnyReference<N>& reference,
+    const Plant& plant, const Controller& controller, const AnyReference<N>& reference,
     const SimulationOptions<N>& options,
     const Eigen::Matrix<double, N, 1>& q0 = Eigen::Matrix<double, N, 1>::Zero(),
     const Eigen::Matrix<double, N, 1>& qd0 = Eigen::Matrix<double, N, 1>::Zero()) {
