@@ -69,12 +69,14 @@ class Arm {
   static_assert(std::is_floating_point_v<S>, "Arm needs a floating-point scalar");
 
  public:
+  using Model = Chain<N, S>;  // the chain the algorithms run on; its types are the arm's
+  using Data = ChainData<N, S>;
   using Scalar = S;
   static constexpr int dof = N;
-  using Vector = Eigen::Matrix<S, N, 1>;
-  using Matrix = Eigen::Matrix<S, N, N>;
-  using Vector3 = Eigen::Matrix<S, 3, 1>;
-  using Matrix3 = Eigen::Matrix<S, 3, 3>;
+  using Vector = typename Model::Vector;
+  using Matrix = typename Model::Matrix;
+  using Vector3 = typename Model::Vector3;
+  using Matrix3 = typename Model::Matrix3;
   using Pose = Eigen::Matrix<S, 4, 4>;
   using Jacobian = Eigen::Matrix<S, 6, N>;
   static constexpr int kPairs = N * (N - 1) / 2;
@@ -83,9 +85,7 @@ class Arm {
   using Links = std::array<LinkInertia<S>, N>;
   using Frictions = std::array<JointFriction<S>, N>;
   using Joints = std::array<JointPlacement<S>, N>;
-  using Transform = RigidTransform<S>;
-  using Model = Chain<N, S>;
-  using Data = ChainData<N, S>;
+  using Transform = typename Model::Transform;
 
   // ---- factories ---------------------------------------------------------------------------
 
