@@ -134,3 +134,73 @@ def test_pinocchio_peer_agrees(bench_dir: Path):
         assert re.search(
             rf"^peer pinocchio {arm} \(recursive\) forward dynamics: .* aba/ldlt [\d.]+x", r.stdout, re.M
         ), r.stdout
+
+
+# A README figure, as written there: "513 000", "1.60", "5.6e-16", "25,000".
+_README_NUMBER = re.compile(r"\d{1,3}(?:[ ,]\d{3})+(?![\d.])|\d+(?:\.\d+)?(?:e[-+]?\d+)?")
+_RESULTS_NUMBER = re.compile(r"\d{1,3}(?:,\d{3})+(?:\.\d+)?|\d+(?:\.\d+)?(?:e[-+]?\d+)?")
+
+
+def _value_and_half_unit(text: str) -> tuple[float, float]:
+    """The number and half a unit of its last written digit (trailing zeros of an integer are not
+    digits: "513 000" is 513 thousand to three figures)."""
+    digits = text.replace(" ", "").replace(",", "")
+    mantissa, _, exponent = digits.partition("e")
+    exp = int(exponent) if exponent else 0
+    if "." in mantissa:
+        unit = 10.0 ** (exp - len(mantissa.split(".")[1]))
+    else:
+        stripped = mantissa.rstrip("0")
+        unit = 10.0 ** (exp + len(mantissa) - len(stripped)) if stripped else 1.0
+    return float(digits), unit / 2
+
+
+def _readme_figures() -> list[str]:
+    """The measured cells of the README's performance table, the pyswarms table's figures and the
+    Python-peers paragraph: what bench/compare.py wrote into bench/results.md."""
+    lines = (ROOT / "README.md").read_text(encoding="utf-8").splitlines()
+    start = lines.index("## Performance")
+    texts = []
+    perf = []
+    for l in lines[start + 1 :]:
+        if l.startswith("|"):
+            perf.append(l)
+        elif perf:
+            break
+    texts += [row.split("|")[2] for row in perf[2:]]  # the "measured" column, not targets or verdicts
+    peers = next(i for i, l in enumerate(lines) if l.startswith("- **Python peers.**"))
+    texts.append(" ".join(lines[peers : peers + 3]))
+    tuning = lines.index("| | ours | pyswarms |")
+    texts += ["|".join(row.split("|")[2:]) for row in lines[tuning + 2 : tuning + 5]]
+    assert len(perf) > 4, "the README's performance table was not found"
+    return texts
+
+
+def test_the_readme_performance_figures_are_those_of_bench_results():
+    """Every figure the README quotes from the benchmarks is in bench/results.md (to the digits
+    the README shows), so a rerun of bench/compare.py without a README update fails here."""
+    results = (ROOT / "bench" / "results.md").read_text(encoding="utf-8")
+    measured = [float(m.replace(",", "")) for m in _RESULTS_NUMBER.findall(results)]
+    missing = []
+    for text in _readme_figures():
+        for figure in _README_NUMBER.findall(text):
+            value, half = _value_and_half_unit(figure)
+            if not any(abs(x - value) <= half * (1 + 1e-9) for x in measured):
+                missing.append(f"{figure} (in: {text.strip()[:80]})")
+    assert not missing, "README figures not in bench/results.md: " + "; ".join(missing)
+
+
+def test_a_readme_figure_matches_only_to_its_written_digits():
+    assert _value_and_half_unit("513 000") == (513000.0, 500.0)
+    value, half = _value_and_half_unit("1.60")
+    assert value == 1.6 and abs(half - 0.005) < 1e-15
+    value, half = _value_and_half_unit("5.6e-16")
+    assert value == 5.6e-16 and abs(half - 5e-18) < 1e-30
+    assert _README_NUMBER.findall("313 ns / 1.60 µs; 25,000× and 653 000, N = 2 / 6") == [
+        "313",
+        "1.60",
+        "25,000",
+        "653 000",
+        "2",
+        "6",
+    ]
