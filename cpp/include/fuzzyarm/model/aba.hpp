@@ -50,24 +50,25 @@ inline Eigen::Matrix<S, 3, 3> skew(const Eigen::Matrix<S, 3, 1>& v) noexcept {
 
 // Reads the frames of forward_kinematics(chain, q, data). Its scratch (per joint: the motion
 // subspace s, bias acceleration c, articulated inertia IA and bias force pA, U = IA s, D = s^T U,
-// u = tau - F(qd) - s^T pA) is on the stack: 62 N scalars.
+// u = tau - F(qd) - s^T pA) is on the stack: 62 scalars per joint of capacity.
 template <int N, class S>
-inline Eigen::Matrix<S, N, 1> aba(const Chain<N, S>& chain, const ChainData<N, S>& data,
-                                  const typename Chain<N, S>::Vector& qd,
-                                  const typename Chain<N, S>::Vector& tau) noexcept {
+inline typename Chain<N, S>::Vector aba(const Chain<N, S>& chain, const ChainData<N, S>& data,
+                                        const typename Chain<N, S>::Vector& qd,
+                                        const typename Chain<N, S>::Vector& tau) noexcept {
   using Vector3 = Eigen::Matrix<S, 3, 1>;
   using Matrix3 = Eigen::Matrix<S, 3, 3>;
   using Motion = detail::Motion6<S>;
   struct Scratch {
-    std::array<Motion, N> s, c, pA, U;
-    std::array<Eigen::Matrix<S, 6, 6>, N> IA;
-    std::array<S, N> D, u;
+    JointArray<Motion, N> s, c, pA, U;
+    JointArray<Eigen::Matrix<S, 6, 6>, N> IA;
+    JointArray<S, N> D, u;
   } w;
+  const int n = chain.joint_count();
   // Pass 1, base to tip: velocities, bias accelerations c = v x (s qd) (s is fixed in the parent,
   // so its rate is v x s), and each body's spatial inertia about the base origin with its bias
   // force v x* (I v).
   Motion v = Motion::Zero();
-  for (int i = 0; i < N; ++i) {
+  for (int i = 0; i < n; ++i) {
     const Vector3 z = data.R[i].col(2);
     Motion& s = w.s[i];
     // Assigned by halves: a comma initializer of two float 3-vectors trips GCC 12's -Warray-bounds.
@@ -93,7 +94,7 @@ inline Eigen::Matrix<S, N, 1> aba(const Chain<N, S>& chain, const ChainData<N, S
     w.pA[i] = detail::force_cross<S>(v, Motion(ia * v));
   }
   // Pass 2, tip to base: articulated inertias and bias forces, each handed to its parent.
-  for (int i = N - 1; i >= 0; --i) {
+  for (int i = n - 1; i >= 0; --i) {
     w.U[i] = w.IA[i] * w.s[i];
     w.D[i] = w.s[i].dot(w.U[i]);
     w.u[i] = tau[i] - friction_torque(chain.friction[i], qd[i]) - w.s[i].dot(w.pA[i]);
@@ -107,8 +108,8 @@ inline Eigen::Matrix<S, N, 1> aba(const Chain<N, S>& chain, const ChainData<N, S
   Motion a;
   a.template head<3>().setZero();
   a.template tail<3>() = -chain.gravity;
-  Eigen::Matrix<S, N, 1> qdd;
-  for (int i = 0; i < N; ++i) {
+  typename Chain<N, S>::Vector qdd(n);
+  for (int i = 0; i < n; ++i) {
     a += w.c[i];
     qdd[i] = (w.u[i] - w.U[i].dot(a)) / w.D[i];
     a += w.s[i] * qdd[i];

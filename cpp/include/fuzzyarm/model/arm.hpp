@@ -65,32 +65,34 @@ inline bool all_finite(const Eigen::MatrixBase<Derived>& m) noexcept {
 
 template <int N, class S = double>
 class Arm {
-  static_assert(N >= 1, "an arm has at least one joint");
+  static_assert(valid_joint_count<N>, "an arm has at least one joint");
   static_assert(std::is_floating_point_v<S>, "Arm needs a floating-point scalar");
 
  public:
   using Model = Chain<N, S>;  // the chain the algorithms run on; its types are the arm's
   using Data = ChainData<N, S>;
   using Scalar = S;
-  static constexpr int dof = N;
+  static constexpr int dof = N;  // kAnyJoints: counted at run time (joint_count())
   using Vector = typename Model::Vector;
   using Matrix = typename Model::Matrix;
   using Vector3 = typename Model::Vector3;
   using Matrix3 = typename Model::Matrix3;
   using Pose = Eigen::Matrix<S, 4, 4>;
-  using Jacobian = Eigen::Matrix<S, 6, N>;
-  static constexpr int kPairs = N * (N - 1) / 2;
-  using CoriolisMatrix = Eigen::Matrix<S, N, kPairs>;  // B(q) of eq. 2
-  using DHTable = std::array<DHParameters<S>, N>;
-  using Links = std::array<LinkInertia<S>, N>;
-  using Frictions = std::array<JointFriction<S>, N>;
-  using Joints = std::array<JointPlacement<S>, N>;
+  using Jacobian = CappedMatrix<S, 6, N, 6, joint_capacity<N>>;
+  static constexpr int kPairs = N == kAnyJoints ? Eigen::Dynamic : N * (N - 1) / 2;
+  static constexpr int kMaxPairs = joint_capacity<N> * (joint_capacity<N> - 1) / 2;
+  using CoriolisMatrix = CappedMatrix<S, N, kPairs, joint_capacity<N>, kMaxPairs>;  // B(q) of eq. 2
+  // One entry per joint; for kAnyJoints the first joint_count() are the arm's.
+  using DHTable = JointArray<DHParameters<S>, N>;
+  using Links = JointArray<LinkInertia<S>, N>;
+  using Frictions = JointArray<JointFriction<S>, N>;
+  using Joints = JointArray<JointPlacement<S>, N>;
   using Transform = typename Model::Transform;
 
   // ---- factories ---------------------------------------------------------------------------
 
   // A general standard-DH chain. gravity_in_base is the gravitational acceleration vector in the
-  // base frame (e.g. (0, 0, -9.81)).
+  // base frame (e.g. (0, 0, -9.81)). For kAnyJoints the joint count is torque_limits.size().
   static Result<Arm> serial_chain(const DHTable& dh, const Links& links, const Vector3& gravity_in_base,
                                   const Vector& torque_limits,
                                   const Frictions& friction = Frictions{}) noexcept {
@@ -134,8 +136,9 @@ class Arm {
       if constexpr (N == 2) return two_link(closed_form_.with_tip_payload_parameters(mass));
     }
     Links links = links_;
-    LinkInertia<S>& last = links[N - 1];
-    const Vector3 tip = (chain_.link_frame[N - 1].inverse() * chain_.tool).translation;  // in link N's frame
+    const int n = joint_count();
+    LinkInertia<S>& last = links[n - 1];
+    const Vector3 tip = (chain_.link_frame[n - 1].inverse() * chain_.tool).translation;  // in link n's frame
     const S m = last.mass + mass;
     const Vector3 com = m > S(0) ? Vector3((last.mass * last.com + mass * tip) / m) : last.com;
     last.inertia = last.inertia + last.mass * detail::point_inertia<S>(last.com - com) +
@@ -178,7 +181,7 @@ class Arm {
     typename Arm<N, T>::Links links;
     typename Arm<N, T>::Frictions fr;
     const Frictions& f = chain_.friction;
-    for (int i = 0; i < N; ++i) {
+    for (int i = 0; i < joint_count(); ++i) {
       links[i].mass = T(links_[i].mass);
       links[i].com = links_[i].com.template cast<T>();
       links[i].inertia = links_[i].inertia.template cast<T>();
@@ -186,7 +189,7 @@ class Arm {
     }
     Arm<N, T> out(links, chain_.gravity.template cast<T>(), torque_limits_.template cast<T>(), fr);
     out.has_dh_ = has_dh_;
-    for (int i = 0; i < N; ++i) {
+    for (int i = 0; i < joint_count(); ++i) {
       out.dh_[i] =
           DHParameters<T>{T(dh_[i].theta_offset), T(dh_[i].d), T(dh_[i].a), T(dh_[i].alpha), dh_[i].type};
       out.joints_[i] =
@@ -198,6 +201,35 @@ class Arm {
     out.closed_ = closed_;
     out.closed_form_ = closed_form_.template cast<T>();
     return out;
+  }
+
+  // The same arm held with another compile-time joint count: Arm<kAnyJoints> from a fixed one
+  // (what Python's any-count arm is made of), or back to the fixed N equal to joint_count().
+  // Rebuilt from its description and validated again; a closed-form two-link arm becomes its DH
+  // chain (the closed form is an Arm<2> only).
+  template <int M>
+  Result<Arm<M, S>> with_joint_count() const noexcept {
+    const int n = joint_count();
+    if (M != kAnyJoints && M != n)
+      return Error::make("an arm of ", n, " joints cannot be held as one of ", M);
+    if (n > joint_capacity<M>)
+      return Error::make("an arm of ", n, " joints exceeds the capacity ", joint_capacity<M>);
+    typename Arm<M, S>::Links links{};
+    typename Arm<M, S>::Frictions friction{};
+    typename Arm<M, S>::Vector limits(n);
+    for (int i = 0; i < n; ++i) {
+      links[i] = links_[i];
+      friction[i] = chain_.friction[i];
+      limits[i] = torque_limits_[i];
+    }
+    if (has_dh_) {
+      typename Arm<M, S>::DHTable dh{};
+      for (int i = 0; i < n; ++i) dh[i] = dh_[i];
+      return Arm<M, S>::serial_chain(dh, links, chain_.gravity, limits, friction);
+    }
+    typename Arm<M, S>::Joints joints{};
+    for (int i = 0; i < n; ++i) joints[i] = joints_[i];
+    return Arm<M, S>::from_joints(joints, tool_given_, links, chain_.gravity, limits, friction);
   }
 
   // ---- dynamics ----------------------------------------------------------------------------
@@ -219,7 +251,7 @@ class Arm {
     }
     Data d;
     forward_kinematics(chain_, q, d);
-    return rnea(chain_, d, qd, Vector::Zero(), Vector3::Zero());
+    return rnea(chain_, d, qd, Vector::Zero(joint_count()), Vector3::Zero());
   }
 
   // G(q) of eq. 2: the torque that holds the arm still against gravity.
@@ -229,7 +261,7 @@ class Arm {
     }
     Data d;
     forward_kinematics(chain_, q, d);
-    return rnea(chain_, d, Vector::Zero(), Vector::Zero(), -chain_.gravity);
+    return rnea(chain_, d, Vector::Zero(joint_count()), Vector::Zero(joint_count()), -chain_.gravity);
   }
 
   // Joint friction torques F(qd), see JointFriction. Zero unless friction was set.
@@ -242,7 +274,7 @@ class Arm {
     }
     Data d;
     forward_kinematics(chain_, q, d);
-    return rnea(chain_, d, qd, Vector::Zero(), -chain_.gravity) + friction(qd);
+    return rnea(chain_, d, qd, Vector::Zero(joint_count()), -chain_.gravity) + friction(qd);
   }
 
   // tau = M(q) qdd + N(q, qd), eq. 1 (friction included).
@@ -283,14 +315,15 @@ class Arm {
   // B(q) of eq. 2 (N x N(N-1)/2): column (j,k), j < k in row-major pair order
   // (1,2), (1,3), ..., (N-1,N), multiplies qd_j qd_k.
   CoriolisMatrix coriolis_matrix(const Vector& q) const noexcept {
-    CoriolisMatrix b;
-    if constexpr (kPairs > 0) {
+    const int n = joint_count();
+    CoriolisMatrix b(n, n * (n - 1) / 2);
+    if constexpr (kPairs != 0) {  // a fixed single joint has no pairs (and a 1 x 0 B)
       int col = 0;
-      for (int j = 0; j < N; ++j)
-        for (int k = j + 1; k < N; ++k) {
-          const Vector hj = coriolis_centrifugal(q, Vector::Unit(j));
-          const Vector hk = coriolis_centrifugal(q, Vector::Unit(k));
-          const Vector hjk = coriolis_centrifugal(q, Vector::Unit(j) + Vector::Unit(k));
+      for (int j = 0; j < n; ++j)
+        for (int k = j + 1; k < n; ++k) {
+          const Vector hj = coriolis_centrifugal(q, Vector::Unit(n, j));
+          const Vector hk = coriolis_centrifugal(q, Vector::Unit(n, k));
+          const Vector hjk = coriolis_centrifugal(q, Vector::Unit(n, j) + Vector::Unit(n, k));
           b.col(col++) = hjk - hj - hk;
         }
     }
@@ -299,8 +332,9 @@ class Arm {
 
   // C(q) of eq. 2 (N x N): column j multiplies qd_j^2.
   Matrix centrifugal_matrix(const Vector& q) const noexcept {
-    Matrix c;
-    for (int j = 0; j < N; ++j) c.col(j) = coriolis_centrifugal(q, Vector::Unit(j));
+    const int n = joint_count();
+    Matrix c(n, n);
+    for (int j = 0; j < n; ++j) c.col(j) = coriolis_centrifugal(q, Vector::Unit(n, j));
     return c;
   }
 
@@ -327,10 +361,10 @@ class Arm {
 
   // out[i] = the frame of link i+1 (1-based link numbering) in the base frame, the one its
   // LinkInertia is given in: for a DH chain T_{i+1}^0, the DH frame; for from_joints, joint i's.
-  void link_poses(const Vector& q, std::array<Pose, N>& out) const noexcept {
+  void link_poses(const Vector& q, JointArray<Pose, N>& out) const noexcept {
     Data d;
     forward_kinematics(chain_, q, d);
-    for (int i = 0; i < N; ++i) out[i] = link_pose(chain_, d, i);
+    for (int i = 0; i < joint_count(); ++i) out[i] = link_pose(chain_, d, i);
   }
 
   // Geometric Jacobian of the tool frame's origin in the base frame: linear velocity in rows
@@ -342,6 +376,8 @@ class Arm {
   }
 
   // ---- accessors ---------------------------------------------------------------------------
+  // The joint count: N, or for kAnyJoints the count the arm was built with.
+  constexpr int joint_count() const noexcept { return chain_.joint_count(); }
   const Vector& torque_limits() const noexcept { return torque_limits_; }
   bool is_closed_form() const noexcept { return closed_; }
   // Whether the arm was built from DH rows (serial_chain, two_link); dh() is meaningful only then.
@@ -379,10 +415,17 @@ class Arm {
       : links_(links), torque_limits_(limits) {
     chain_.gravity = gravity;
     chain_.friction = friction;
+    chain_.joints.set(static_cast<int>(limits.size()));
   }
 
   // Checks the description, derives the chain from it, then checks the dynamics.
   static Result<Arm> finish(Arm& arm) noexcept {
+    if constexpr (N == kAnyJoints) {
+      const int n = arm.joint_count();
+      if (n < 1 || n > kMaxJoints)
+        return Error::make("an arm has 1 to ", kMaxJoints, " joints (the torque limits give the count); got ",
+                           n);
+    }
     if (Status s = arm.check_description(); !s) return s.error();
     arm.derive();
     if (Status s = arm.validate(); !s) return s.error();
@@ -413,20 +456,21 @@ class Arm {
 
   // The chain the algorithms run on, from the description (dh_ or joints_ and tool_given_).
   void derive() noexcept {
+    const int n = joint_count();
     if (has_dh_) {
       // Joint i+1 moves DH frame i by Rz(q) or Tz(q) before row i+1's fixed transform (joint.hpp),
       // so the fixed transform of row i places joint i+1 and carries link i's DH frame.
-      for (int i = 0; i < N; ++i) {
+      for (int i = 0; i < n; ++i) {
         const Transform fixed = dh_fixed_transform(dh_[i]);
         chain_.placement[i] = i == 0 ? Transform{} : dh_fixed_transform(dh_[i - 1]);
         chain_.type[i] = dh_[i].type;
         chain_.link_frame[i] = fixed;
       }
-      chain_.tool = chain_.link_frame[N - 1];
+      chain_.tool = chain_.link_frame[n - 1];
     } else {
       // Joint i's frame is turned by A_i (A_i z = axis_i) so that it moves about its local z.
       Matrix3 previous = Matrix3::Identity();  // A_{i-1}
-      for (int i = 0; i < N; ++i) {
+      for (int i = 0; i < n; ++i) {
         const JointPlacement<S>& j = joints_[i];
         const Matrix3 a = rotation_from_z(j.axis / j.axis.stableNorm());
         chain_.placement[i] =
@@ -437,7 +481,7 @@ class Arm {
       }
       chain_.tool = Transform{previous.transpose(), Vector3::Zero()} * tool_given_;
     }
-    for (int i = 0; i < N; ++i) {
+    for (int i = 0; i < n; ++i) {
       const Transform& l = chain_.link_frame[i];
       chain_.body[i].mass = links_[i].mass;
       chain_.body[i].com = l.rotation * links_[i].com + l.translation;
@@ -479,8 +523,9 @@ class Arm {
 
   // The description (DH rows or joints and tool), before derive() uses it.
   Status check_description() const noexcept {
+    const int n = joint_count();
     if (!has_dh_) {
-      for (int i = 0; i < N; ++i) {
+      for (int i = 0; i < n; ++i) {
         const JointPlacement<S>& j = joints_[i];
         const int k = i + 1;
         if (!is_rotation(j.rotation))
@@ -502,7 +547,7 @@ class Arm {
           return Error::make("tool translation[", c, "] is ", tool_given_.translation[c]);
       return Status::success();
     }
-    for (int i = 0; i < N; ++i) {
+    for (int i = 0; i < n; ++i) {
       const DHParameters<S>& r = dh_[i];
       const int k = i + 1;
       if (!detail::finite(r.theta_offset))
@@ -519,7 +564,8 @@ class Arm {
 
   // Everything else, on the derived chain.
   Status validate() const noexcept {
-    for (int i = 0; i < N; ++i) {
+    const int n = joint_count();
+    for (int i = 0; i < n; ++i) {
       const LinkInertia<S>& l = links_[i];
       const int k = i + 1;
       if (!detail::finite(l.mass) || l.mass < S(0))
@@ -552,13 +598,13 @@ class Arm {
     if (Status m = check_magnitudes(); !m) return m;
     // Every joint must move some inertia: M(0) positive definite.
     Data d0;
-    forward_kinematics(chain_, Vector::Zero(), d0);
+    forward_kinematics(chain_, Vector::Zero(n), d0);
     const Matrix m0 = crba(chain_, d0);
     const Eigen::LDLT<Matrix> ldlt(m0);
     const S mscale = m0.diagonal().cwiseAbs().maxCoeff();
     if (ldlt.info() != Eigen::Success || !(mscale > S(0)))
       return Error::make("mass matrix at q = 0 is not positive definite");
-    for (int i = 0; i < N; ++i)
+    for (int i = 0; i < n; ++i)
       if (!(ldlt.vectorD()[i] > S(64) * Eigen::NumTraits<S>::epsilon() * mscale))
         return Error::make("mass matrix at q = 0 is not positive definite (pivot ", i + 1, " is ",
                            ldlt.vectorD()[i], "): a joint moves no inertia");
@@ -576,7 +622,7 @@ class Arm {
       return Error::make(what, k, " is ", v, "; its magnitude must be at most ", kMaxMagnitude,
                          " (larger values overflow the dynamics)");
     };
-    for (int i = 0; i < N; ++i) {
+    for (int i = 0; i < joint_count(); ++i) {
       if (has_dh_) {
         const DHParameters<S>& r = dh_[i];
         for (S v : {r.theta_offset, r.d, r.a, r.alpha})

@@ -16,13 +16,16 @@
 // inertia in joint i's frame; tool is the tool frame in the last joint's frame; link_frame[i] is
 // the frame link i was described in (its DH frame, or the URDF joint frame) in joint i's frame.
 //
-// Everything here is fixed-size: a ChainData on the stack is the whole workspace, no allocation.
+// N is the joint count, or kAnyJoints for one set at run time (joint_count(), at most
+// kMaxJoints; core/joint_count.hpp). Everything here is fixed-size either way: a ChainData on the
+// stack is the whole workspace, no allocation.
 #pragma once
 
 #include <Eigen/Core>
 #include <array>
 #include <type_traits>
 
+#include "../core/joint_count.hpp"
 #include "joint.hpp"
 #include "link.hpp"
 
@@ -39,27 +42,32 @@ constexpr double max_model_magnitude() noexcept {
 
 template <int N, class S = double>
 struct Chain {
-  static_assert(N >= 1, "a chain has at least one joint");
+  static_assert(valid_joint_count<N>, "a chain has at least one joint");
   using Scalar = S;
-  static constexpr int dof = N;
-  using Vector = Eigen::Matrix<S, N, 1>;
-  using Matrix = Eigen::Matrix<S, N, N>;
+  static constexpr int dof = N;  // kAnyJoints for a run-time count
+  using Vector = JointVector<S, N>;
+  using Matrix = JointMatrix<S, N>;
   using Vector3 = Eigen::Matrix<S, 3, 1>;
   using Matrix3 = Eigen::Matrix<S, 3, 3>;
   using Transform = RigidTransform<S>;
 
-  std::array<Transform, N> placement{};
-  std::array<JointType, N> type{};
-  std::array<LinkInertia<S>, N> body{};
-  std::array<Transform, N> link_frame{};
+  JointArray<Transform, N> placement{};
+  JointArray<JointType, N> type{};
+  JointArray<LinkInertia<S>, N> body{};
+  JointArray<Transform, N> link_frame{};
   Transform tool{};
   Vector3 gravity = Vector3::Zero();  // the gravitational acceleration in the base frame
-  std::array<JointFriction<S>, N> friction{};
+  JointArray<JointFriction<S>, N> friction{};
+  JointCount<N> joints{};  // the run-time count (kAnyJoints); empty for a fixed N
+
+  // The joint count: N, or the run-time count.
+  constexpr int joint_count() const noexcept { return joints.value(); }
 
   // F(qd): the joint friction torques (zero unless friction was set).
   Vector friction_torques(const Vector& qd) const noexcept {
-    Vector f;
-    for (int i = 0; i < N; ++i) f[i] = friction_torque(friction[i], qd[i]);
+    const int n = joint_count();
+    Vector f(n);
+    for (int i = 0; i < n; ++i) f[i] = friction_torque(friction[i], qd[i]);
     return f;
   }
 };
@@ -70,8 +78,8 @@ struct Chain {
 // articulated-body algorithm's 6 x 6 matrices.
 template <int N, class S = double>
 struct ChainData {
-  std::array<Eigen::Matrix<S, 3, 3>, N> R;
-  std::array<Eigen::Matrix<S, 3, 1>, N> o;
+  JointArray<Eigen::Matrix<S, 3, 3>, N> R;
+  JointArray<Eigen::Matrix<S, 3, 1>, N> o;
 };
 
 }  // namespace fuzzyarm

@@ -13,15 +13,16 @@
 namespace fuzzyarm::detail {
 
 template <int N, class S>
-inline Status check_limits_and_friction(const Eigen::Matrix<S, N, 1>& torque_limits,
-                                        const std::array<JointFriction<S>, N>& friction) noexcept {
+inline Status check_limits_and_friction(const JointVector<S, N>& torque_limits,
+                                        const JointArray<JointFriction<S>, N>& friction) noexcept {
   using std::isfinite;
   constexpr double kMax = max_model_magnitude<S>();
-  for (int i = 0; i < N; ++i)
+  const int n = static_cast<int>(torque_limits.size());
+  for (int i = 0; i < n; ++i)
     if (!isfinite(torque_limits[i]) || !(torque_limits[i] > S(0)))
       return Error::make("torque limit of joint ", i + 1, " is ", torque_limits[i],
                          "; must be finite and > 0");
-  for (int i = 0; i < N; ++i) {
+  for (int i = 0; i < n; ++i) {
     const JointFriction<S>& fr = friction[i];
     if (!isfinite(fr.viscous) || fr.viscous < S(0))
       return Error::make("friction of joint ", i + 1, ": viscous is ", fr.viscous,
@@ -34,7 +35,7 @@ inline Status check_limits_and_friction(const Eigen::Matrix<S, N, 1>& torque_lim
                          "; must be finite and > 0");
   }
   auto big = [](S v) { return !(std::abs(static_cast<double>(v)) <= kMax); };
-  for (int i = 0; i < N; ++i) {
+  for (int i = 0; i < n; ++i) {
     if (big(torque_limits[i]))
       return Error::make("the torque limit of joint ", i + 1, " is ", torque_limits[i],
                          "; its magnitude must be at most ", kMax, " (larger values overflow the dynamics)");

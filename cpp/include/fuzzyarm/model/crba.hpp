@@ -21,14 +21,15 @@ inline Eigen::Matrix<S, 3, 3> point_inertia(const Eigen::Matrix<S, 3, 1>& v) noe
 // sum (I + m (|c|^2 E - c c^T)). Column i of M is the generalized momentum of the composite
 // i..N moved by a unit rate of joint i.
 template <int N, class S>
-inline Eigen::Matrix<S, N, N> crba(const Chain<N, S>& chain, const ChainData<N, S>& data) noexcept {
+inline typename Chain<N, S>::Matrix crba(const Chain<N, S>& chain, const ChainData<N, S>& data) noexcept {
   using Vector3 = Eigen::Matrix<S, 3, 1>;
   using Matrix3 = Eigen::Matrix<S, 3, 3>;
-  Eigen::Matrix<S, N, N> m;
+  const int n = chain.joint_count();
+  typename Chain<N, S>::Matrix m(n, n);
   S mc = S(0);
   Vector3 hc = Vector3::Zero();
   Matrix3 jc = Matrix3::Zero();
-  for (int i = N - 1; i >= 0; --i) {
+  for (int i = n - 1; i >= 0; --i) {
     const LinkInertia<S>& l = chain.body[i];
     const Vector3 c = data.o[i] + data.R[i] * l.com;
     mc += l.mass;

@@ -20,7 +20,7 @@ inline S kinetic_energy(const Chain<N, S>& chain, const ChainData<N, S>& data,
 template <int N, class S>
 inline S potential_energy(const Chain<N, S>& chain, const ChainData<N, S>& data) noexcept {
   S u = S(0);
-  for (int i = 0; i < N; ++i) {
+  for (int i = 0; i < chain.joint_count(); ++i) {
     const LinkInertia<S>& l = chain.body[i];
     u -= l.mass * chain.gravity.dot(data.o[i] + data.R[i] * l.com);
   }

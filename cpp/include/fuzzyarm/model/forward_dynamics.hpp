@@ -14,14 +14,16 @@ namespace fuzzyarm {
 
 // Reads the frames of forward_kinematics(chain, q, data).
 template <int N, class S>
-inline Eigen::Matrix<S, N, 1> forward_dynamics_ldlt(const Chain<N, S>& chain, const ChainData<N, S>& data,
-                                                    const typename Chain<N, S>::Vector& qd,
-                                                    const typename Chain<N, S>::Vector& tau) noexcept {
-  using Vector = Eigen::Matrix<S, N, 1>;
-  const Eigen::Matrix<S, N, N> m = crba(chain, data);
-  const Vector rhs =
-      tau - (rnea(chain, data, qd, Vector::Zero(), -chain.gravity) + chain.friction_torques(qd));
-  const Eigen::LDLT<Eigen::Matrix<S, N, N>> ldlt(m);
+inline typename Chain<N, S>::Vector forward_dynamics_ldlt(const Chain<N, S>& chain,
+                                                          const ChainData<N, S>& data,
+                                                          const typename Chain<N, S>::Vector& qd,
+                                                          const typename Chain<N, S>::Vector& tau) noexcept {
+  using Vector = typename Chain<N, S>::Vector;
+  using Matrix = typename Chain<N, S>::Matrix;
+  const Matrix m = crba(chain, data);
+  const Vector rhs = tau - (rnea(chain, data, qd, Vector::Zero(chain.joint_count()), -chain.gravity) +
+                            chain.friction_torques(qd));
+  const Eigen::LDLT<Matrix> ldlt(m);
   return ldlt.solve(rhs);
 }
 

@@ -21,7 +21,7 @@ inline void forward_kinematics(const Chain<N, S>& chain, const typename Chain<N,
   using Vector3 = Eigen::Matrix<S, 3, 1>;
   Matrix3 r = Matrix3::Identity();
   Vector3 o = Vector3::Zero();
-  for (int i = 0; i < N; ++i) {
+  for (int i = 0; i < chain.joint_count(); ++i) {
     const RigidTransform<S>& p = chain.placement[i];
     o += r * p.translation;
     const Matrix3 rp = r * p.rotation;
@@ -53,8 +53,9 @@ inline Eigen::Matrix<S, 4, 4> homogeneous(const Eigen::Matrix<S, 3, 3>& r,
 // The tool frame in the base frame (after forward_kinematics).
 template <int N, class S>
 inline Eigen::Matrix<S, 4, 4> tool_pose(const Chain<N, S>& chain, const ChainData<N, S>& data) noexcept {
-  return detail::homogeneous<S>(data.R[N - 1] * chain.tool.rotation,
-                                data.o[N - 1] + data.R[N - 1] * chain.tool.translation);
+  const int last = chain.joint_count() - 1;
+  return detail::homogeneous<S>(data.R[last] * chain.tool.rotation,
+                                data.o[last] + data.R[last] * chain.tool.translation);
 }
 
 // The frame link i was described in (chain.link_frame[i]) in the base frame (after
@@ -69,11 +70,13 @@ inline Eigen::Matrix<S, 4, 4> link_pose(const Chain<N, S>& chain, const ChainDat
 // The geometric Jacobian of the tool frame's origin in the base frame (after forward_kinematics):
 // linear velocity in rows 0-2, angular velocity in rows 3-5.
 template <int N, class S>
-inline Eigen::Matrix<S, 6, N> tool_jacobian(const Chain<N, S>& chain, const ChainData<N, S>& data) noexcept {
+inline CappedMatrix<S, 6, N, 6, joint_capacity<N>> tool_jacobian(const Chain<N, S>& chain,
+                                                                 const ChainData<N, S>& data) noexcept {
   using Vector3 = Eigen::Matrix<S, 3, 1>;
-  Eigen::Matrix<S, 6, N> j;
-  const Vector3 pe = data.o[N - 1] + data.R[N - 1] * chain.tool.translation;
-  for (int i = 0; i < N; ++i) {
+  const int n = chain.joint_count();
+  CappedMatrix<S, 6, N, 6, joint_capacity<N>> j(6, n);
+  const Vector3 pe = data.o[n - 1] + data.R[n - 1] * chain.tool.translation;
+  for (int i = 0; i < n; ++i) {
     const Vector3 z = data.R[i].col(2);
     if (chain.type[i] == JointType::Revolute) {
       j.template block<3, 1>(0, i) = z.cross(pe - data.o[i]);

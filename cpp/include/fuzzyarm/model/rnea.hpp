@@ -13,16 +13,17 @@ namespace fuzzyarm {
 
 // Reads the frames of forward_kinematics(chain, q, data).
 template <int N, class S>
-inline Eigen::Matrix<S, N, 1> rnea(const Chain<N, S>& chain, const ChainData<N, S>& data,
-                                   const typename Chain<N, S>::Vector& qd,
-                                   const typename Chain<N, S>::Vector& qdd,
-                                   const typename Chain<N, S>::Vector3& base_acc) noexcept {
+inline typename Chain<N, S>::Vector rnea(const Chain<N, S>& chain, const ChainData<N, S>& data,
+                                         const typename Chain<N, S>::Vector& qd,
+                                         const typename Chain<N, S>::Vector& qdd,
+                                         const typename Chain<N, S>::Vector3& base_acc) noexcept {
   using Vector3 = Eigen::Matrix<S, 3, 1>;
   using Matrix3 = Eigen::Matrix<S, 3, 3>;
-  std::array<Vector3, N> force, moment, com;
+  const int n = chain.joint_count();
+  JointArray<Vector3, N> force, moment, com;
   // w, wd: angular velocity and acceleration of link i-1; acc: acceleration of its point at o_prev.
   Vector3 w = Vector3::Zero(), wd = Vector3::Zero(), acc = base_acc, o_prev = Vector3::Zero();
-  for (int i = 0; i < N; ++i) {
+  for (int i = 0; i < n; ++i) {
     const Vector3 z = data.R[i].col(2);
     const Vector3 p = data.o[i] - o_prev;
     acc = acc + wd.cross(p) + w.cross(w.cross(p));  // link i-1's point at o_i
@@ -41,10 +42,10 @@ inline Eigen::Matrix<S, N, 1> rnea(const Chain<N, S>& chain, const ChainData<N, 
     moment[i] = iw * wd + w.cross(iw * w);
     com[i] = data.o[i] + rc;
   }
-  Eigen::Matrix<S, N, 1> tau;
+  typename Chain<N, S>::Vector tau(n);
   // f_next, n_next: on link i+1 from link i, the moment about o_{i+1}.
   Vector3 f_next = Vector3::Zero(), n_next = Vector3::Zero(), o_next = Vector3::Zero();
-  for (int i = N - 1; i >= 0; --i) {
+  for (int i = n - 1; i >= 0; --i) {
     const Vector3& op = data.o[i];
     const Vector3 fi = force[i] + f_next;
     const Vector3 ni = moment[i] + (com[i] - op).cross(force[i]) + n_next + (o_next - op).cross(f_next);
