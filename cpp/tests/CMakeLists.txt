@@ -15,3 +15,18 @@ if(FUZZYARM_SANITIZE)
   target_link_options(fuzzyarm_tests PRIVATE -fsanitize=${FUZZYARM_SANITIZE})
 endif()
 doctest_discover_tests(fuzzyarm_tests)
+
+# The run-time joint count with Eigen's size assertions on (no NDEBUG): its own binary, so that
+# no inline function is compiled both with and without them.
+add_executable(fuzzyarm_tests_asserts main.cpp alloc_counter.cpp fuzzy_engine_instances.cpp any_joints_asserts.cpp)
+target_link_libraries(fuzzyarm_tests_asserts PRIVATE fuzzyarm fuzzyarm_warnings doctest::doctest)
+target_compile_options(fuzzyarm_tests_asserts PRIVATE -UNDEBUG)
+if(FUZZYARM_TESTS_NO_EXCEPTIONS)
+  target_compile_options(fuzzyarm_tests_asserts PRIVATE -fno-exceptions -fno-rtti)
+  target_compile_definitions(fuzzyarm_tests_asserts PRIVATE DOCTEST_CONFIG_NO_EXCEPTIONS_BUT_WITH_ALL_ASSERTS)
+endif()
+if(FUZZYARM_SANITIZE)
+  target_compile_options(fuzzyarm_tests_asserts PRIVATE -fsanitize=${FUZZYARM_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(fuzzyarm_tests_asserts PRIVATE -fsanitize=${FUZZYARM_SANITIZE})
+endif()
+doctest_discover_tests(fuzzyarm_tests_asserts)

@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "../core/joint_count.hpp"
 #include "../core/result.hpp"
 #include "../fuzzy/basis.hpp"
 
@@ -33,7 +34,7 @@ struct BasisAdaptation {
 template <int N, class S = double>
 class BasisTerm {
  public:
-  using Vector = Eigen::Matrix<S, N, 1>;
+  using Vector = JointVector<S, N>;
 
   // One step's firing rules and activations, kept for the adaptation at commit.
   struct Activations {
@@ -45,16 +46,18 @@ class BasisTerm {
   // source[k] names input k: j in [0, N) is q_j, N + j is qd_j (0-based joints).
   static Result<BasisTerm> make(const fuzzy::BasisExpansion<S>& expansion, const std::int32_t* source,
                                 int count, const BasisAdaptation<S>& adaptation = {}) {
-    if (expansion.num_outputs() != N)
-      return Error::make("basis term: the expansion has ", expansion.num_outputs(), " outputs; the arm has ",
-                         N, " joints");
+    // The joint count: N, or (run-time count) the expansion's outputs.
+    const int n = expansion.num_outputs();
+    if (N != kAnyJoints && n != N)
+      return Error::make("basis term: the expansion has ", n, " outputs; the arm has ", N, " joints");
+    if (Status s = check_joint_count<N>(n); !s) return Error::make("basis term: ", s.error().message());
     if (count != expansion.num_inputs())
       return Error::make("basis term: ", count, " input sources for an expansion of ", expansion.num_inputs(),
                          " inputs");
     BasisTerm t;
     for (int k = 0; k < count; ++k) {
-      if (source[k] < 0 || source[k] >= 2 * N)
-        return Error::make("basis term: input source ", k, " is ", source[k], "; must be in [0, ", 2 * N,
+      if (source[k] < 0 || source[k] >= 2 * n)
+        return Error::make("basis term: input source ", k, " is ", source[k], "; must be in [0, ", 2 * n,
                            ") (q_j: j, qd_j: N + j)");
       t.source_[static_cast<std::size_t>(k)] = source[k];
     }
@@ -74,6 +77,7 @@ class BasisTerm {
     t.expansion_ = expansion;
     t.initial_theta_ = expansion.theta();
     t.count_ = count;
+    t.joints_.set(n);
     t.adaptation_ = adaptation;
     return t;
   }
@@ -83,11 +87,11 @@ class BasisTerm {
     S x[fuzzy::kMaxBasisInputs];
     for (int k = 0; k < count_; ++k) {
       const std::int32_t s = source_[static_cast<std::size_t>(k)];
-      x[k] = s < N ? q[s] : qd[s - N];
+      x[k] = s < joint_count() ? q[s] : qd[s - joint_count()];
     }
     const fuzzy::BasisView<S> v = expansion_.view();
     act.count = fuzzy::basis_activations(v, x, act.rule, act.zeta);
-    Vector tau;
+    Vector tau(joint_count());
     fuzzy::basis_weighted_sum(v, act.rule, act.zeta, act.count, tau.data());  // n_out == N (make)
     return tau;
   }
@@ -97,7 +101,7 @@ class BasisTerm {
     if (!(adaptation_.gamma > S(0))) return;
     S* theta = expansion_.theta_data();
     const long rules = expansion_.num_rules();
-    for (int i = 0; i < N; ++i) {
+    for (int i = 0; i < joint_count(); ++i) {
       if (!(std::fabs(s[i]) > adaptation_.dead_zone)) continue;
       const S rate = Ts * adaptation_.gamma * s[i];
       for (int r = 0; r < act.count; ++r) {
@@ -112,6 +116,7 @@ class BasisTerm {
 
   const fuzzy::BasisExpansion<S>& expansion() const noexcept { return expansion_; }
   int num_inputs() const noexcept { return count_; }
+  int joint_count() const noexcept { return joints_.value(); }
   std::int32_t source(int k) const noexcept { return source_[static_cast<std::size_t>(k)]; }
   const BasisAdaptation<S>& adaptation() const noexcept { return adaptation_; }
 
@@ -120,6 +125,7 @@ class BasisTerm {
   std::vector<S> initial_theta_;
   std::array<std::int32_t, fuzzy::kMaxBasisInputs> source_{};
   int count_ = 0;
+  JointCount<N> joints_{};
   BasisAdaptation<S> adaptation_{};
 };
 

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "../core/joint_count.hpp"
 #include "../core/result.hpp"
 
 namespace fuzzyarm {
@@ -62,17 +63,22 @@ FirstOrderSection<S> boundary_derivative_section(double Kf, double A, double Ts,
 template <int N, class S = double>
 class BoundaryDerivative {
  public:
-  using Vector = Eigen::Matrix<S, N, 1>;
+  using Vector = JointVector<S, N>;
 
   struct Params {
-    Vector A = Vector::Constant(S(20000));   // eq. 24's A; pole at A/100 rad/s
-    Vector Kf = Vector::Constant(S(20000));  // eq. 24's K; Kf = A makes it a unit-gain derivative
+    Vector A = every_joint<Vector>(S(20000));   // eq. 24's A; pole at A/100 rad/s
+    Vector Kf = every_joint<Vector>(S(20000));  // eq. 24's K; Kf = A makes it a unit-gain derivative
     Discretization method = Discretization::Tustin;
     // false (default): reset() primes the filter with the current error, so the step in q_d
     // at t = 0 does not kick. true: the filter starts from rest (previous error 0), as a
     // Simulink transfer-function block with zero initial state sees the step: a kick of
     // b0 e(0) on the first sample.
     bool kick_on_reset = false;
+
+    Status fit_joint_count(int n) noexcept {
+      return first_error(fuzzyarm::fit_joint_count(A, n, "boundary derivative A"),
+                         fuzzyarm::fit_joint_count(Kf, n, "boundary derivative Kf"));
+    }
   };
 
   BoundaryDerivative() = default;  // zero coefficients until configured by create()
@@ -80,7 +86,12 @@ class BoundaryDerivative {
   static Result<BoundaryDerivative> create(const Params& p, double Ts) noexcept {
     if (!(Ts > 0) || !std::isfinite(Ts))
       return Error::make("sample time Ts must be positive and finite, got ", Ts);
-    for (int i = 0; i < N; ++i) {
+    // The joint count: N, or (run-time count) A's size; Params::fit_joint_count sizes both.
+    const int n = static_cast<int>(p.A.size());
+    if (Status s = check_joint_count<N>(n); !s) return s.error();
+    if (p.Kf.size() != n)
+      return Error::make("boundary derivative Kf has ", static_cast<int>(p.Kf.size()), " values, A has ", n);
+    for (int i = 0; i < n; ++i) {
       const double A = static_cast<double>(p.A[i]), Kf = static_cast<double>(p.Kf[i]);
       if (!(A > 0) || !std::isfinite(A))
         return Error::make("boundary derivative A[", i, "] must be positive and finite, got ", A);
@@ -89,7 +100,8 @@ class BoundaryDerivative {
     }
     BoundaryDerivative f;
     f.params_ = p;
-    for (int i = 0; i < N; ++i) {
+    f.b0_ = f.b1_ = f.a1_ = f.e_prev_ = f.y_prev_ = Vector::Zero(n);
+    for (int i = 0; i < n; ++i) {
       const auto sec = boundary_derivative_section<S>(static_cast<double>(p.Kf[i]),
                                                       static_cast<double>(p.A[i]), Ts, p.method);
       f.b0_[i] = sec.b0;
@@ -102,7 +114,7 @@ class BoundaryDerivative {
   // The previous error is taken equal to the current one, so a step in q_d does not kick
   // (unless params.kick_on_reset: then it is zero, as for a filter starting from rest).
   void reset(const Vector& e) noexcept {
-    e_prev_ = params_.kick_on_reset ? Vector::Zero() : e;
+    e_prev_ = params_.kick_on_reset ? Vector::Zero(e.size()) : e;
     y_prev_.setZero();
   }
 
@@ -126,8 +138,8 @@ class BoundaryDerivative {
 
  private:
   Params params_;
-  Vector b0_ = Vector::Zero(), b1_ = Vector::Zero(), a1_ = Vector::Zero();
-  Vector e_prev_ = Vector::Zero(), y_prev_ = Vector::Zero();
+  Vector b0_ = zero_vector<Vector>(), b1_ = zero_vector<Vector>(), a1_ = zero_vector<Vector>();
+  Vector e_prev_ = zero_vector<Vector>(), y_prev_ = zero_vector<Vector>();
 };
 
 }  // namespace fuzzyarm

@@ -10,10 +10,15 @@ namespace fuzzyarm {
 // e'' + Kv e' + Kp e = 0. Defaults Kp = 100, Kv = 20: critically damped at 10 rad/s.
 template <int N, class S = double>
 struct ComputedTorqueParams {
-  using Vector = Eigen::Matrix<S, N, 1>;
-  Vector Kp = Vector::Constant(S(100));  // [1/s^2]
-  Vector Kv = Vector::Constant(S(20));   // [1/s]
+  using Vector = JointVector<S, N>;
+  Vector Kp = every_joint<Vector>(S(100));  // [1/s^2]
+  Vector Kv = every_joint<Vector>(S(20));   // [1/s]
   ControllerSettings<N, S> settings{};
+
+  Status fit_joint_count(int n) noexcept {
+    return first_error(fuzzyarm::fit_joint_count(Kp, n, "Kp"), fuzzyarm::fit_joint_count(Kv, n, "Kv"),
+                       settings.fit_joint_count(n));
+  }
 };
 
 // tau = M^(q) (qdd_d + Kv de + Kp e) + N^(q, qd), with e = q_d - q and de = qd_d - qd (eq. 13).

@@ -27,13 +27,15 @@ struct ControllerSettings {
   double Ts = 1e-3;                         // sample time [s]
   int max_hold_cycles = 10;                 // bad samples in a row before zero torque and a latched fault
   PlausibilityBounds<N, S> plausibility{};  // a finite measurement beyond these is a bad sample
+
+  Status fit_joint_count(int n) noexcept { return plausibility.fit_joint_count(n); }
 };
 
 // Kelly, Santibanez and Loria's derivative gains for the Pelican, Kv = diag(7, 3) N m s/rad,
-// shared by PDGravity and ModifiedPDGravity; for N != 2 every joint gets 7.
+// shared by PDGravity and ModifiedPDGravity; for N != 2 (a run-time count too) every joint gets 7.
 template <int N, class S>
-Eigen::Matrix<S, N, 1> kelly_derivative_gains() noexcept {
-  Eigen::Matrix<S, N, 1> kv = Eigen::Matrix<S, N, 1>::Constant(S(7));
+JointVector<S, N> kelly_derivative_gains() noexcept {
+  JointVector<S, N> kv = every_joint<JointVector<S, N>>(S(7));
   if constexpr (N == 2) kv[1] = S(3);
   return kv;
 }
@@ -49,7 +51,8 @@ Status check_pd_gains(const Params& p) noexcept {
 struct NoModel {};
 
 namespace detail {
-// Whether Model has N joints and scalar S (NoModel fits every controller).
+// Whether Model has N joints (kAnyJoints: a run-time count, checked at create()) and scalar S
+// (NoModel fits every controller).
 template <class Model, int N, class S>
 struct model_fits : std::bool_constant<Model::dof == N && std::is_same<typename Model::Scalar, S>::value> {};
 template <int N, class S>
@@ -61,8 +64,8 @@ struct model_fits<NoModel, N, S> : std::true_type {};
 template <class Derived, int N, class S, class ParamsT, class ModelT = Arm<N, S>>
 class ControllerBase {
  public:
-  using Vector = Eigen::Matrix<S, N, 1>;
-  using Matrix = Eigen::Matrix<S, N, N>;
+  using Vector = JointVector<S, N>;
+  using Matrix = JointMatrix<S, N>;
   using State = ArmState<N, S>;
   using Reference = JointReference<N, S>;
   using Params = ParamsT;
@@ -77,10 +80,11 @@ class ControllerBase {
     return make(model, model.torque_limits(), p);
   }
 
-  // One control step. noexcept, allocation-free, never returns a non-finite torque.
+  // One control step. noexcept, allocation-free, never returns a non-finite torque. For a
+  // run-time joint count, a state or reference of another size is a bad sample.
   Vector update(const State& x, const Reference& r) noexcept {
     status_ = ControlStatus{};
-    if (safety_.latched() || !all_finite<N, S>(x, r) || !safety_.plausible(x, status_))
+    if (safety_.latched() || !sized(x, r) || !all_finite<N, S>(x, r) || !safety_.plausible(x, status_))
       return safety_.reject(status_);
     typename Derived::Pending pending;
     const Vector raw = self().compute(x, r, pending);
@@ -110,10 +114,13 @@ class ControllerBase {
   void reset(const State& x) noexcept {
     reset();
     ControlStatus ignored;
-    if (all_finite<N, S>(x.q) && all_finite<N, S>(x.qd) && safety_.plausible(x, ignored)) safety_.remember(x);
+    if (sized(x) && all_finite<N, S>(x.q) && all_finite<N, S>(x.qd) && safety_.plausible(x, ignored))
+      safety_.remember(x);
   }
 
   const ControlStatus& status() const noexcept { return status_; }
+  // The joint count: N, or the run-time count of the model it was created for.
+  int joint_count() const noexcept { return static_cast<int>(safety_.limits().size()); }
   double sample_time() const noexcept { return Ts_; }
   const Vector& torque_limits() const noexcept { return safety_.limits(); }
   const PlausibilityBounds<N, S>& plausibility_bounds() const noexcept {
@@ -131,14 +138,36 @@ class ControllerBase {
 
   // create() for any torque limits; extra arguments go to Derived's constructor after
   // (model, params), e.g. FuzzyPDGravity's fuzzy system.
+  // For a run-time joint count (the torque limits' size) every per-joint parameter is first
+  // fitted to it (fit_joint_count: one value stands for every joint).
   template <class... Extra>
-  static Result<Derived> make(const Model& model, const Vector& torque_limits, const Params& p,
+  static Result<Derived> make(const Model& model, const Vector& torque_limits, const Params& given,
                               const Extra&... extra) noexcept {
+    Params p = given;
+    if constexpr (N == kAnyJoints) {
+      const int n = static_cast<int>(torque_limits.size());
+      if (Status s = check_joint_count<N>(n); !s) return s.error();
+      if constexpr (!std::is_same<Model, NoModel>::value) {
+        if (model.joint_count() != n)
+          return Error::make("the model has ", model.joint_count(), " joints but ", n, " torque limits");
+      }
+      if (Status s = p.fit_joint_count(n); !s) return s.error();
+    }
     if (Status s = Derived::validate(model, p); !s) return s.error();
     Derived c(model, p, extra...);
     if (Status s = c.configure_internal(p); !s) return s.error();
     if (Status s = c.configure_base(torque_limits, p.settings); !s) return s.error();
     return c;
+  }
+
+  // Whether x (and r) have the controller's joint count (always, for a fixed N).
+  bool sized(const State& x) const noexcept {
+    const Eigen::Index n = safety_.limits().size();
+    return x.q.size() == n && x.qd.size() == n;
+  }
+  bool sized(const State& x, const Reference& r) const noexcept {
+    const Eigen::Index n = safety_.limits().size();
+    return sized(x) && r.q.size() == n && r.qd.size() == n && r.qdd.size() == n;
   }
 
   // Hooks with nothing to do; a controller with its own state hides them.

@@ -29,19 +29,27 @@ enum class InertiaEstimate {
 // Parameters of FuzzyPDGravity (below).
 template <int N, class S = double>
 struct FuzzyPDGravityParams {
-  using Vector = Eigen::Matrix<S, N, 1>;
-  Vector Kp = Vector::Constant(S(100));   // [1/s^2]
-  Vector Kv = Vector::Constant(S(20));    // [1/s]; critically damped at 10 rad/s with Kp
-  Vector theta = Vector::Constant(S(1));  // [N m]; defaults_for() takes 5 % of each torque limit
+  using Vector = JointVector<S, N>;
+  Vector Kp = every_joint<Vector>(S(100));   // [1/s^2]
+  Vector Kv = every_joint<Vector>(S(20));    // [1/s]; critically damped at 10 rad/s with Kp
+  Vector theta = every_joint<Vector>(S(1));  // [N m]; defaults_for() takes 5 % of each torque limit
   FuzzyRuleBase rule_base = FuzzyRuleBase::SevenRules;
-  Vector E = Vector::Constant(S(0.5));      // error scale [rad] (49 rules)
-  Vector dE = Vector::Constant(S(5));       // error-rate scale [rad/s] (49 rules)
-  Vector lambda = Vector::Constant(S(10));  // s = de_f + lambda e [1/s] (7 rules)
-  Vector S_scale = Vector::Constant(S(5));  // scale of s [rad/s] (7 rules)
+  Vector E = every_joint<Vector>(S(0.5));      // error scale [rad] (49 rules)
+  Vector dE = every_joint<Vector>(S(5));       // error-rate scale [rad/s] (49 rules)
+  Vector lambda = every_joint<Vector>(S(10));  // s = de_f + lambda e [1/s] (7 rules)
+  Vector S_scale = every_joint<Vector>(S(5));  // scale of s [rad/s] (7 rules)
   InertiaEstimate inertia = InertiaEstimate::Model;
   typename BoundaryDerivative<N, S>::Params derivative{};
   typename OnlineGainTuner<N, S>::Params tuning{};
   ControllerSettings<N, S> settings{};
+
+  Status fit_joint_count(int n) noexcept {
+    return first_error(fuzzyarm::fit_joint_count(Kp, n, "Kp"), fuzzyarm::fit_joint_count(Kv, n, "Kv"),
+                       fuzzyarm::fit_joint_count(theta, n, "theta"), fuzzyarm::fit_joint_count(E, n, "E"),
+                       fuzzyarm::fit_joint_count(dE, n, "dE"), fuzzyarm::fit_joint_count(lambda, n, "lambda"),
+                       fuzzyarm::fit_joint_count(S_scale, n, "S_scale"), derivative.fit_joint_count(n),
+                       tuning.fit_joint_count(n), settings.fit_joint_count(n));
+  }
 };
 
 // eq. 26:  tau = tau_fuzzy + M^(q) (qdd_d + Kp_a e + Kv_a de_f) + G^(q)
@@ -107,6 +115,9 @@ class FuzzyPDGravity : public ControllerBase<FuzzyPDGravity<N, S, FuzzySystem, M
   // With a basis term in place of the Mamdani term (host containers only).
   static Result<FuzzyPDGravity> create(const Model& model, const Params& p, const Basis& basis) noexcept {
     static_assert(kHostSystem, "the basis term needs the owning fuzzy::System<S>");
+    if (basis.joint_count() != model.joint_count())
+      return Error::make("the basis term has ", basis.joint_count(), " outputs; the arm has ",
+                         model.joint_count(), " joints");
     auto made = create(model, p);
     if (!made) return made.error();
     made->basis_ = basis;
@@ -157,6 +168,8 @@ class FuzzyPDGravity : public ControllerBase<FuzzyPDGravity<N, S, FuzzySystem, M
     if (!t) return t.error();
     derivative_ = *d;
     tuner_ = *t;
+    alpha_ = Vector::Ones(p.Kp.size());
+    tau_fuzzy_ = Vector::Zero(p.Kp.size());
     return Status::success();
   }
 
@@ -189,11 +202,13 @@ class FuzzyPDGravity : public ControllerBase<FuzzyPDGravity<N, S, FuzzySystem, M
   void mamdani_term(Pending& out) noexcept {
     const Params& p = this->params_;
     // The normalized fuzzy inputs of every joint, chosen once per update (not per joint).
-    S inputs[N][2];
+    const int n = static_cast<int>(out.e.size());
+    S inputs[joint_capacity<N>][2];
+    out.tau_fuzzy.resize(n);  // within the fixed capacity: no allocation
     if (system_.num_inputs() == 1) {
-      for (int i = 0; i < N; ++i) inputs[i][0] = (out.de_f[i] + p.lambda[i] * out.e[i]) / p.S_scale[i];
+      for (int i = 0; i < n; ++i) inputs[i][0] = (out.de_f[i] + p.lambda[i] * out.e[i]) / p.S_scale[i];
     } else {
-      for (int i = 0; i < N; ++i) {
+      for (int i = 0; i < n; ++i) {
         inputs[i][0] = out.e[i] / p.E[i];
         inputs[i][1] = out.de_f[i] / p.dE[i];
       }
@@ -201,7 +216,7 @@ class FuzzyPDGravity : public ControllerBase<FuzzyPDGravity<N, S, FuzzySystem, M
     int no_rule = 0;
     // eq. 27: tau_fuzzy = theta F; eq. 28: F is the normalized (defuzzified) output of the rule
     // base; eq. 29 says the result is B + C (reproduce measures it). One evaluation per joint.
-    for (int i = 0; i < N; ++i) {
+    for (int i = 0; i < n; ++i) {
       S f = S(0);
       const auto report = system_.evaluate(inputs[i], &f);
       no_rule += report.outputs_without_rule > 0 ? 1 : 0;
@@ -234,8 +249,8 @@ class FuzzyPDGravity : public ControllerBase<FuzzyPDGravity<N, S, FuzzySystem, M
   std::conditional_t<kHostSystem, std::optional<Basis>, NoBasis> basis_{};
   BoundaryDerivative<N, S> derivative_;
   OnlineGainTuner<N, S> tuner_;
-  Vector alpha_ = Vector::Ones();
-  Vector tau_fuzzy_ = Vector::Zero();
+  Vector alpha_ = every_joint<Vector>(S(1));
+  Vector tau_fuzzy_ = zero_vector<Vector>();
 };
 
 }  // namespace fuzzyarm

@@ -11,11 +11,16 @@ namespace fuzzyarm {
 // filter A = Kf = 20000.
 template <int N, class S = double>
 struct ModifiedPDGravityParams {
-  using Vector = Eigen::Matrix<S, N, 1>;
-  Vector Kp = Vector::Constant(S(30));         // [N m/rad]
+  using Vector = JointVector<S, N>;
+  Vector Kp = every_joint<Vector>(S(30));      // [N m/rad]
   Vector Kv = kelly_derivative_gains<N, S>();  // [N m s/rad]
   typename BoundaryDerivative<N, S>::Params derivative{};
   ControllerSettings<N, S> settings{};
+
+  Status fit_joint_count(int n) noexcept {
+    return first_error(fuzzyarm::fit_joint_count(Kp, n, "Kp"), fuzzyarm::fit_joint_count(Kv, n, "Kv"),
+                       derivative.fit_joint_count(n), settings.fit_joint_count(n));
+  }
 };
 
 // tau = Kp e + Kv de_f + G^(q) (eq. 25), de_f = Kf s / (100 s + A) e (eq. 24), e = q_d - q.

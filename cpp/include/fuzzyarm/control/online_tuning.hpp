@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "../core/joint_count.hpp"
 #include "../core/result.hpp"
 
 namespace fuzzyarm {
@@ -32,16 +33,22 @@ inline const char* to_string(TuningMode m) noexcept {
 template <int N, class S = double>
 class OnlineGainTuner {
  public:
-  using Vector = Eigen::Matrix<S, N, 1>;
+  using Vector = JointVector<S, N>;
 
   struct Params {
     TuningMode mode = TuningMode::Bounded;
-    Vector K = Vector::Constant(S(5));        // eq. 30's K [1/s]
-    Vector gamma = Vector::Constant(S(0.2));  // sensitivity of alpha to |s| [s/rad]
-    S alpha_max = S(2);                       // upper bound of alpha in Bounded mode
+    Vector K = every_joint<Vector>(S(5));        // eq. 30's K [1/s]
+    Vector gamma = every_joint<Vector>(S(0.2));  // sensitivity of alpha to |s| [s/rad]
+    S alpha_max = S(2);                          // upper bound of alpha in Bounded mode
     // Bound on I = Ts * sum(e) [rad s]. The paper's plain sum of e would be 1/Ts = 1000 times
     // larger at 1 kHz; we integrate in time and clamp the integral against windup.
-    Vector integral_limit = Vector::Constant(S(0.5));
+    Vector integral_limit = every_joint<Vector>(S(0.5));
+
+    Status fit_joint_count(int n) noexcept {
+      return first_error(fuzzyarm::fit_joint_count(K, n, "tuning K"),
+                         fuzzyarm::fit_joint_count(gamma, n, "tuning gamma"),
+                         fuzzyarm::fit_joint_count(integral_limit, n, "tuning integral_limit"));
+    }
   };
 
   struct Step {
@@ -54,7 +61,12 @@ class OnlineGainTuner {
   static Result<OnlineGainTuner> create(const Params& p, double Ts) noexcept {
     if (!(Ts > 0) || !std::isfinite(Ts))
       return Error::make("sample time Ts must be positive and finite, got ", Ts);
-    for (int i = 0; i < N; ++i) {
+    // The joint count: N, or (run-time count) K's size; Params::fit_joint_count sizes them all.
+    const int n = static_cast<int>(p.K.size());
+    if (Status s = check_joint_count<N>(n); !s) return s.error();
+    if (p.gamma.size() != n || p.integral_limit.size() != n)
+      return Error::make("tuning gamma and integral_limit must have K's ", n, " values");
+    for (int i = 0; i < n; ++i) {
       if (!std::isfinite(static_cast<double>(p.K[i])) || p.K[i] < 0)
         return Error::make("tuning K[", i, "] must be finite and >= 0, got ", static_cast<double>(p.K[i]));
       if (!std::isfinite(static_cast<double>(p.gamma[i])) || p.gamma[i] < 0)
@@ -69,6 +81,7 @@ class OnlineGainTuner {
     OnlineGainTuner t;
     t.params_ = p;
     t.Ts_ = static_cast<S>(Ts);
+    t.integral_ = Vector::Zero(n);
     return t;
   }
 
@@ -80,14 +93,15 @@ class OnlineGainTuner {
     out.integral = (integral_ + Ts_ * e).cwiseMax(-params_.integral_limit).cwiseMin(params_.integral_limit);
     switch (params_.mode) {
       case TuningMode::Off:
-        out.alpha.setOnes();
+        out.alpha.setOnes(e.size());
         break;
       case TuningMode::Literal:
         out.alpha = surface(e, de_f, out.integral);
         break;
       case TuningMode::Bounded:
-        out.alpha = (Vector::Ones() + params_.gamma.cwiseProduct(surface(e, de_f, out.integral).cwiseAbs()))
-                        .cwiseMin(Vector::Constant(params_.alpha_max));
+        out.alpha =
+            (Vector::Ones(e.size()) + params_.gamma.cwiseProduct(surface(e, de_f, out.integral).cwiseAbs()))
+                .cwiseMin(Vector::Constant(e.size(), params_.alpha_max));
         break;
     }
     return out;
@@ -106,7 +120,7 @@ class OnlineGainTuner {
  private:
   Params params_;
   S Ts_ = S(0.001);
-  Vector integral_ = Vector::Zero();
+  Vector integral_ = zero_vector<Vector>();
 };
 
 }  // namespace fuzzyarm

@@ -10,10 +10,15 @@ namespace fuzzyarm {
 // Kp = diag(30, 30), Kv = diag(7, 3) (for N != 2 every joint gets Kp = 30, Kv = 7).
 template <int N, class S = double>
 struct PDGravityParams {
-  using Vector = Eigen::Matrix<S, N, 1>;
-  Vector Kp = Vector::Constant(S(30));         // [N m/rad]
+  using Vector = JointVector<S, N>;
+  Vector Kp = every_joint<Vector>(S(30));      // [N m/rad]
   Vector Kv = kelly_derivative_gains<N, S>();  // [N m s/rad]
   ControllerSettings<N, S> settings{};
+
+  Status fit_joint_count(int n) noexcept {
+    return first_error(fuzzyarm::fit_joint_count(Kp, n, "Kp"), fuzzyarm::fit_joint_count(Kv, n, "Kv"),
+                       settings.fit_joint_count(n));
+  }
 };
 
 // tau = Kp e + Kv de + G^(q), e = q_d - q, de = qd_d - qd, G^ from the controller's own model.

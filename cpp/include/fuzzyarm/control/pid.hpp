@@ -9,12 +9,18 @@ namespace fuzzyarm {
 // Parameters of PID.
 template <int N, class S = double>
 struct PIDParams {
-  using Vector = Eigen::Matrix<S, N, 1>;
-  Vector Kp = Vector::Constant(S(30));  // [N m/rad]
-  Vector Ki = Vector::Constant(S(20));  // [N m/(rad s)]
-  Vector Kv = Vector::Constant(S(5));   // [N m s/rad]
+  using Vector = JointVector<S, N>;
+  Vector Kp = every_joint<Vector>(S(30));  // [N m/rad]
+  Vector Ki = every_joint<Vector>(S(20));  // [N m/(rad s)]
+  Vector Kv = every_joint<Vector>(S(5));   // [N m s/rad]
   typename BoundaryDerivative<N, S>::Params derivative{};
   ControllerSettings<N, S> settings{};
+
+  Status fit_joint_count(int n) noexcept {
+    return first_error(fuzzyarm::fit_joint_count(Kp, n, "Kp"), fuzzyarm::fit_joint_count(Ki, n, "Ki"),
+                       fuzzyarm::fit_joint_count(Kv, n, "Kv"), derivative.fit_joint_count(n),
+                       settings.fit_joint_count(n));
+  }
 };
 
 // tau = Kp e + Ki int(e) + Kv de_f (eq. 12), e = q_d - q, de_f of eq. 24.
@@ -62,6 +68,7 @@ class PID : public ControllerBase<PID<N, S>, N, S, PIDParams<N, S>, NoModel> {
     auto d = BoundaryDerivative<N, S>::create(p.derivative, p.settings.Ts);
     if (!d) return d.error();
     derivative_ = *d;
+    integral_ = Vector::Zero(p.Kp.size());
     return Status::success();
   }
 
@@ -74,7 +81,7 @@ class PID : public ControllerBase<PID<N, S>, N, S, PIDParams<N, S>, NoModel> {
     Vector tau =  // eq. 12
         p.Kp.cwiseProduct(out.e) + p.Ki.cwiseProduct(out.integral) + p.Kv.cwiseProduct(out.de_f);
     const Vector& lim = this->safety_.limits();
-    for (int i = 0; i < N; ++i) {
+    for (int i = 0; i < tau.size(); ++i) {
       const bool pushing_up = tau[i] > lim[i] && out.e[i] > 0;
       const bool pushing_down = tau[i] < -lim[i] && out.e[i] < 0;
       if (pushing_up || pushing_down) {  // freeze this joint's integrator
@@ -91,7 +98,7 @@ class PID : public ControllerBase<PID<N, S>, N, S, PIDParams<N, S>, NoModel> {
   void reset_internal() noexcept { integral_.setZero(); }
 
   BoundaryDerivative<N, S> derivative_;
-  Vector integral_ = Vector::Zero();
+  Vector integral_ = zero_vector<Vector>();
 };
 
 }  // namespace fuzzyarm

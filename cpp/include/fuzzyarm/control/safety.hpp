@@ -8,14 +8,15 @@
 #include <cmath>
 #include <cstdint>
 
+#include "../core/joint_count.hpp"
 #include "../core/result.hpp"
 #include "types.hpp"
 
 namespace fuzzyarm {
 
 template <int N, class S>
-bool all_finite(const Eigen::Matrix<S, N, 1>& v) noexcept {
-  for (int i = 0; i < N; ++i)
+bool all_finite(const JointVector<S, N>& v) noexcept {
+  for (int i = 0; i < v.size(); ++i)
     if (!std::isfinite(v[i])) return false;
   return true;
 }
@@ -28,8 +29,8 @@ bool all_finite(const ArmState<N, S>& x, const JointReference<N, S>& r) noexcept
 
 // Checks a gain vector once, at construction.
 template <int N, class S>
-Status check_gain(const Eigen::Matrix<S, N, 1>& v, const char* name, bool allow_zero = true) noexcept {
-  for (int i = 0; i < N; ++i) {
+Status check_gain(const JointVector<S, N>& v, const char* name, bool allow_zero = true) noexcept {
+  for (int i = 0; i < v.size(); ++i) {
     const double x = static_cast<double>(v[i]);
     if (!std::isfinite(x) || x < 0 || (!allow_zero && x == 0))
       return Error::make(name, "[", i, "] must be finite and ", allow_zero ? ">= 0" : "> 0", ", got ", x);
@@ -44,23 +45,32 @@ Status check_gain(const Eigen::Matrix<S, N, 1>& v, const char* name, bool allow_
 // change (velocity_step = 2 * velocity). +inf switches a check off.
 template <int N, class S = double>
 struct PlausibilityBounds {
-  using Vector = Eigen::Matrix<S, N, 1>;
-  Vector position = Vector::Constant(S(100));        // [rad]
-  Vector velocity = Vector::Constant(S(1000));       // [rad/s]
-  Vector position_step = Vector::Constant(S(-1));    // [rad] per sample; < 0: velocity * Ts
-  Vector velocity_step = Vector::Constant(S(2000));  // [rad/s] per sample
+  using Vector = JointVector<S, N>;
+  Vector position = every_joint<Vector>(S(100));        // [rad]
+  Vector velocity = every_joint<Vector>(S(1000));       // [rad/s]
+  Vector position_step = every_joint<Vector>(S(-1));    // [rad] per sample; < 0: velocity * Ts
+  Vector velocity_step = every_joint<Vector>(S(2000));  // [rad/s] per sample
+
+  Status fit_joint_count(int n) noexcept {
+    return first_error(fuzzyarm::fit_joint_count(position, n, "max_position"),
+                       fuzzyarm::fit_joint_count(velocity, n, "max_velocity"),
+                       fuzzyarm::fit_joint_count(position_step, n, "max_position_step"),
+                       fuzzyarm::fit_joint_count(velocity_step, n, "max_velocity_step"));
+  }
 };
 
 template <int N, class S = double>
 class SafetyStage {
  public:
-  using Vector = Eigen::Matrix<S, N, 1>;
+  using Vector = JointVector<S, N>;
 
   SafetyStage() = default;
 
   static Result<SafetyStage> create(const Vector& torque_limits, int max_hold_cycles,
                                     const PlausibilityBounds<N, S>& bounds = {}, double Ts = 1e-3) noexcept {
-    for (int i = 0; i < N; ++i)
+    const int n = static_cast<int>(torque_limits.size());
+    if (Status s = check_joint_count<N>(n); !s) return s.error();
+    for (int i = 0; i < n; ++i)
       if (!(torque_limits[i] > 0) || !std::isfinite(static_cast<double>(torque_limits[i])))
         return Error::make("torque limit [", i, "] must be positive and finite, got ",
                            static_cast<double>(torque_limits[i]));
@@ -69,9 +79,13 @@ class SafetyStage {
     s.limits_ = torque_limits;
     s.max_hold_cycles_ = max_hold_cycles;
     s.bounds_ = bounds;
-    for (int i = 0; i < N; ++i) {
+    if (Status fit = s.bounds_.fit_joint_count(n); !fit) return fit.error();
+    s.last_ = Vector::Zero(n);
+    s.last_q_ = Vector::Zero(n);
+    s.last_qd_ = Vector::Zero(n);
+    for (int i = 0; i < n; ++i) {
       if (s.bounds_.position_step[i] < S(0))
-        s.bounds_.position_step[i] = static_cast<S>(bounds.velocity[i] * Ts);
+        s.bounds_.position_step[i] = static_cast<S>(s.bounds_.velocity[i] * Ts);
       const S* fields[4] = {&s.bounds_.position[i], &s.bounds_.velocity[i], &s.bounds_.position_step[i],
                             &s.bounds_.velocity_step[i]};
       const char* names[4] = {"max_position", "max_velocity", "max_position_step", "max_velocity_step"};
@@ -105,7 +119,7 @@ class SafetyStage {
                ((x.qd - last_qd_).cwiseAbs().array() <= bounds_.velocity_step.array()).all();
     if (within) return true;
     std::uint8_t fired = 0;
-    for (int i = 0; i < N; ++i) {
+    for (int i = 0; i < x.q.size(); ++i) {
       std::uint8_t joint = 0;
       if (std::abs(x.q[i]) > bounds_.position[i]) joint |= kPositionBound;
       if (std::abs(x.qd[i]) > bounds_.velocity[i]) joint |= kVelocityBound;
@@ -138,7 +152,7 @@ class SafetyStage {
     status.fault = true;
     status.fault_latched = latched_;
     status.consecutive_bad_samples = bad_;
-    return latched_ ? Vector::Zero() : last_;
+    return latched_ ? Vector::Zero(limits_.size()) : last_;
   }
 
   // Saturates a finite raw torque at the joint limits (documented clamping), records it as
@@ -154,19 +168,19 @@ class SafetyStage {
 
   std::uint32_t saturation_mask(const Vector& raw) const noexcept {
     std::uint32_t mask = 0;
-    for (int i = 0; i < N; ++i)
+    for (int i = 0; i < raw.size(); ++i)
       if (raw[i] > limits_[i] || raw[i] < -limits_[i]) mask |= (1u << i);
     return mask;
   }
 
  private:
-  Vector limits_ = Vector::Ones();
-  Vector last_ = Vector::Zero();
+  Vector limits_ = every_joint<Vector>(S(1));
+  Vector last_ = zero_vector<Vector>();
   int max_hold_cycles_ = 10;
   int bad_ = 0;
   bool latched_ = false;
   PlausibilityBounds<N, S> bounds_{};
-  Vector last_q_ = Vector::Zero(), last_qd_ = Vector::Zero();
+  Vector last_q_ = zero_vector<Vector>(), last_qd_ = zero_vector<Vector>();
   bool has_measurement_ = false;
 };
 

@@ -4,21 +4,23 @@
 #include <Eigen/Core>
 #include <cstdint>
 
+#include "../core/joint_count.hpp"
+
 namespace fuzzyarm {
 
 // Measured joint state.
 template <int N, class S = double>
 struct ArmState {
-  Eigen::Matrix<S, N, 1> q = Eigen::Matrix<S, N, 1>::Zero();
-  Eigen::Matrix<S, N, 1> qd = Eigen::Matrix<S, N, 1>::Zero();
+  JointVector<S, N> q = zero_vector<JointVector<S, N>>();  // empty for a run-time count until set
+  JointVector<S, N> qd = zero_vector<JointVector<S, N>>();
 };
 
 // Desired joint motion at this sample.
 template <int N, class S = double>
 struct JointReference {
-  Eigen::Matrix<S, N, 1> q = Eigen::Matrix<S, N, 1>::Zero();
-  Eigen::Matrix<S, N, 1> qd = Eigen::Matrix<S, N, 1>::Zero();
-  Eigen::Matrix<S, N, 1> qdd = Eigen::Matrix<S, N, 1>::Zero();
+  JointVector<S, N> q = zero_vector<JointVector<S, N>>();
+  JointVector<S, N> qd = zero_vector<JointVector<S, N>>();
+  JointVector<S, N> qdd = zero_vector<JointVector<S, N>>();
 };
 
 // Which plausibility check rejected a measurement (bits of ControlStatus::implausible).

@@ -10,6 +10,8 @@
 #include <Eigen/Core>
 #include <array>
 
+#include "result.hpp"
+
 namespace fuzzyarm {
 
 inline constexpr int kAnyJoints = Eigen::Dynamic;
@@ -54,5 +56,66 @@ struct JointCount<kAnyJoints> {
   constexpr int value() const noexcept { return count; }
   constexpr void set(int n) noexcept { count = n; }
 };
+
+// Whether V's size is set at run time.
+template <class V>
+inline constexpr bool runtime_sized = V::SizeAtCompileTime == Eigen::Dynamic;
+
+// V::Zero() for a fixed size; for a run-time count an empty vector, sized where the count is known.
+template <class V>
+V zero_vector() noexcept {
+  if constexpr (runtime_sized<V>)
+    return V();
+  else
+    return V::Zero();
+}
+
+// A per-joint default: c on every joint. For a run-time count the single value c, which
+// fit_joint_count spreads over the joints once the count is known (at create()).
+template <class V>
+V every_joint(typename V::Scalar c) noexcept {
+  if constexpr (runtime_sized<V>)
+    return V::Constant(1, c);
+  else
+    return V::Constant(c);
+}
+
+// A per-joint vector made one of n joints (run-time counts only; a fixed size is left alone):
+// kept when it has n entries, its one entry put on every joint when it has one, else an error
+// naming it.
+template <class V>
+Status fit_joint_count(V& v, int n, const char* name) noexcept {
+  if constexpr (runtime_sized<V>) {
+    if (v.size() == n) return Status::success();
+    if (v.size() == 1) {
+      const typename V::Scalar c = v[0];
+      v.setConstant(n, c);
+      return Status::success();
+    }
+    return Error::make(name, " has ", static_cast<int>(v.size()), " values; the arm has ", n,
+                       " joints (give one per joint, or one for every joint)");
+  } else {
+    (void)v;
+    (void)n;
+    (void)name;
+    return Status::success();
+  }
+}
+
+// The first failed Status of several (all are evaluated), or success.
+template <class... Statuses>
+Status first_error(const Statuses&... statuses) noexcept {
+  Status out = Status::success();
+  ((out = (out.ok() && !statuses.ok()) ? statuses : out), ...);
+  return out;
+}
+
+// A joint count given at run time, checked against what N allows: N itself, or 1..kMaxJoints.
+template <int N>
+Status check_joint_count(long n) noexcept {
+  if (N != kAnyJoints && n != N) return Error::make("expected ", N, " joints, got ", n);
+  if (n < 1 || n > kMaxJoints) return Error::make("a joint count must be 1 to ", kMaxJoints, ", got ", n);
+  return Status::success();
+}
 
 }  // namespace fuzzyarm

@@ -51,6 +51,7 @@
 #include <cstddef>
 #include <limits>
 
+#include "fuzzyarm/core/joint_count.hpp"
 #include "fuzzyarm/core/result.hpp"
 
 namespace fuzzyarm {
@@ -326,7 +327,7 @@ Status compute_step_metrics(const TrajectoryView<S>& v, const StepMetricsOptions
 
 template <int N, class S = double>
 struct StepMetrics {
-  JointMetrics<S> joint[N];
+  JointMetrics<S> joint[joint_capacity<N>];
   JointMetrics<S> overall;
 };
 
@@ -363,13 +364,15 @@ Result<StepMetrics<N, S>> step_metrics(const Eigen::Matrix<S, Eigen::Dynamic, 1>
 template <int N, class S = double>
 class IntegralAccumulator {
  public:
-  using Vector = Eigen::Matrix<S, N, 1>;
+  using Vector = JointVector<S, N>;
 
   void reset() noexcept { *this = IntegralAccumulator(); }
 
   void update(S t, const Vector& error, const Vector& tau) noexcept {
     const Vector abs_e = error.cwiseAbs();
     if (count_ == 0) {
+      // Sized by the first sample (a run-time joint count); zero, as after reset().
+      iae_ = ise_ = itae_ = tau2_ = tv_ = Vector::Zero(error.size());
       t0_ = t;
       peak_ = tau.cwiseAbs();
     } else {
@@ -399,9 +402,10 @@ class IntegralAccumulator {
   Vector rms_torque() const noexcept { return (tau2_ / duration()).cwiseSqrt(); }
 
  private:
-  Vector iae_ = Vector::Zero(), ise_ = Vector::Zero(), itae_ = Vector::Zero();
-  Vector tau2_ = Vector::Zero(), tv_ = Vector::Zero(), peak_ = Vector::Zero();
-  Vector e_prev_ = Vector::Zero(), abs_prev_ = Vector::Zero(), tau_prev_ = Vector::Zero();
+  Vector iae_ = zero_vector<Vector>(), ise_ = zero_vector<Vector>(), itae_ = zero_vector<Vector>();
+  Vector tau2_ = zero_vector<Vector>(), tv_ = zero_vector<Vector>(), peak_ = zero_vector<Vector>();
+  Vector e_prev_ = zero_vector<Vector>(), abs_prev_ = zero_vector<Vector>(),
+         tau_prev_ = zero_vector<Vector>();
   S t0_ = 0, t_prev_ = 0;
   std::size_t count_ = 0;
 };

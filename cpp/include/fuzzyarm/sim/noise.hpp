@@ -31,6 +31,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "fuzzyarm/core/joint_count.hpp"
 #include "fuzzyarm/core/result.hpp"
 #include "fuzzyarm/sim/random.hpp"
 
@@ -108,8 +109,8 @@ class NoiseChannel {
 template <int N, class S = double>
 class BandLimitedWhiteNoise {
  public:
-  using Vector = Eigen::Matrix<S, N, 1>;
-  using Params = Eigen::Matrix<double, N, 1>;
+  using Vector = JointVector<S, N>;
+  using Params = JointVector<double, N>;
 
   BandLimitedWhiteNoise() noexcept = default;
 
@@ -117,7 +118,9 @@ class BandLimitedWhiteNoise {
   static Result<BandLimitedWhiteNoise> from_sigma(double tn, const Params& sigma, std::uint64_t seed,
                                                   std::uint64_t stream = 0) noexcept {
     BandLimitedWhiteNoise n;
-    for (int i = 0; i < N; ++i) {
+    if (Status s = check_joint_count<N>(sigma.size()); !s) return s.error();
+    n.count_.set(static_cast<int>(sigma.size()));
+    for (int i = 0; i < n.count_.value(); ++i) {
       auto c = NoiseChannel<S>::make(tn, sigma[i], seed, stream, static_cast<std::uint64_t>(i));
       if (!c.ok()) return c.error();
       n.ch_[i] = *c;
@@ -130,8 +133,9 @@ class BandLimitedWhiteNoise {
                                                   std::uint64_t stream = 0) noexcept {
     if (!(std::isfinite(tn) && tn > 0.0))
       return Error::make("noise sample time Tn is ", tn, "; it must be finite and > 0");
-    Params sigma;
-    for (int i = 0; i < N; ++i) {
+    if (Status s = check_joint_count<N>(power.size()); !s) return s.error();
+    Params sigma(power.size());
+    for (int i = 0; i < power.size(); ++i) {
       if (!(std::isfinite(power[i]) && power[i] >= 0.0))
         return Error::make("noise power of channel ", i, " is ", power[i], "; it must be finite and >= 0");
       sigma[i] = std::sqrt(power[i] / tn);
@@ -140,13 +144,13 @@ class BandLimitedWhiteNoise {
   }
 
   void reseed(std::uint64_t seed, std::uint64_t stream = 0) noexcept {
-    for (int i = 0; i < N; ++i) ch_[i].reseed(seed, stream);
+    for (int i = 0; i < count_.value(); ++i) ch_[i].reseed(seed, stream);
   }
 
   // Held values of interval k.
   Vector sample(std::int64_t k) noexcept {
-    Vector v;
-    for (int i = 0; i < N; ++i) v[i] = ch_[i].sample(k);
+    Vector v(count_.value());
+    for (int i = 0; i < count_.value(); ++i) v[i] = ch_[i].sample(k);
     return v;
   }
 
@@ -155,14 +159,15 @@ class BandLimitedWhiteNoise {
 
   double sample_time() const noexcept { return ch_[0].sample_time(); }
   Params sigma() const noexcept {
-    Params s;
-    for (int i = 0; i < N; ++i) s[i] = ch_[i].sigma();
+    Params s(count_.value());
+    for (int i = 0; i < count_.value(); ++i) s[i] = ch_[i].sigma();
     return s;
   }
   const NoiseChannel<S>& channel(int i) const noexcept { return ch_[i]; }
 
  private:
-  NoiseChannel<S> ch_[N];
+  NoiseChannel<S> ch_[joint_capacity<N>];
+  JointCount<N> count_{};
 };
 
 }  // namespace sim

@@ -23,7 +23,9 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <initializer_list>
 
+#include "fuzzyarm/core/joint_count.hpp"
 #include "fuzzyarm/core/result.hpp"
 
 namespace fuzzyarm {
@@ -36,7 +38,10 @@ struct ScalarRef {
 
 template <int N, class S = double>
 struct ReferenceSample {
-  Eigen::Matrix<S, N, 1> q, qd, qdd;
+  JointVector<S, N> q, qd, qdd;
+
+  // Sized for n joints (N, or a run-time count; within the fixed capacity, no allocation).
+  explicit ReferenceSample(Eigen::Index n = joint_capacity<N>) noexcept : q(n), qd(n), qdd(n) {}
 };
 
 template <class S>
@@ -100,12 +105,24 @@ inline Status validate_sinusoid(int joint, double offset, double amplitude, doub
   return Status::success();
 }
 
+// A run-time count: every vector of a reference has the first's joint count, which is 1..kMaxJoints.
+template <int N, class V>
+Status same_joint_count(const V& first, std::initializer_list<const V*> others) noexcept {
+  if (Status s = check_joint_count<N>(first.size()); !s) return s;
+  for (const V* v : others)
+    if (v->size() != first.size())
+      return Error::make("a reference vector has ", static_cast<long>(v->size()), " entries, another ",
+                         static_cast<long>(first.size()));
+  return Status::success();
+}
+
 template <int N, class S = double>
 class StepReference {
  public:
-  using Vector = Eigen::Matrix<S, N, 1>;
+  using Vector = JointVector<S, N>;
   static Result<StepReference> make(const Vector& q0, const Vector& qf, S t0 = S(0)) noexcept {
-    for (int i = 0; i < N; ++i)
+    if (Status s = same_joint_count<N>(q0, {&qf}); !s) return s.error();
+    for (int i = 0; i < q0.size(); ++i)
       if (auto s = validate_step(i, double(q0[i]), double(qf[i]), double(t0)); !s) return s.error();
     StepReference r;
     r.q0_ = q0;
@@ -114,7 +131,7 @@ class StepReference {
     return r;
   }
   ReferenceSample<N, S> at(S t) const noexcept {
-    ReferenceSample<N, S> out;
+    ReferenceSample<N, S> out(q0_.size());
     out.q = t < t0_ ? q0_ : qf_;
     out.qd.setZero();
     out.qdd.setZero();
@@ -124,16 +141,17 @@ class StepReference {
   const Vector& target() const noexcept { return qf_; }
 
  private:
-  Vector q0_ = Vector::Zero(), qf_ = Vector::Zero();
+  Vector q0_ = zero_vector<Vector>(), qf_ = zero_vector<Vector>();
   S t0_ = S(0);
 };
 
 template <int N, class S = double>
 class QuinticReference {
  public:
-  using Vector = Eigen::Matrix<S, N, 1>;
+  using Vector = JointVector<S, N>;
   static Result<QuinticReference> make(const Vector& q0, const Vector& qf, S duration, S t0 = S(0)) noexcept {
-    for (int i = 0; i < N; ++i)
+    if (Status s = same_joint_count<N>(q0, {&qf}); !s) return s.error();
+    for (int i = 0; i < q0.size(); ++i)
       if (auto s = validate_quintic(i, double(q0[i]), double(qf[i]), double(t0), double(duration)); !s)
         return s.error();
     QuinticReference r;
@@ -144,8 +162,8 @@ class QuinticReference {
     return r;
   }
   ReferenceSample<N, S> at(S t) const noexcept {
-    ReferenceSample<N, S> out;
-    for (int i = 0; i < N; ++i) {
+    ReferenceSample<N, S> out(q0_.size());
+    for (int i = 0; i < q0_.size(); ++i) {
       const ScalarRef<S> r = quintic_scalar(q0_[i], qf_[i], t0_, T_, t);
       out.q[i] = r.q;
       out.qd[i] = r.qd;
@@ -158,33 +176,36 @@ class QuinticReference {
   S duration() const noexcept { return T_; }
 
  private:
-  Vector q0_ = Vector::Zero(), qf_ = Vector::Zero();
+  Vector q0_ = zero_vector<Vector>(), qf_ = zero_vector<Vector>();
   S t0_ = S(0), T_ = S(1);
 };
 
 template <int N, class S = double>
 class SinusoidReference {
  public:
-  using Vector = Eigen::Matrix<S, N, 1>;
-  // frequency in Hz, phase in rad.
+  using Vector = JointVector<S, N>;
+  // frequency in Hz, phase in rad (for a run-time count, an empty phase is zero on every joint).
   static Result<SinusoidReference> make(const Vector& offset, const Vector& amplitude,
                                         const Vector& frequency,
-                                        const Vector& phase = Vector::Zero()) noexcept {
-    for (int i = 0; i < N; ++i)
+                                        const Vector& phase = zero_vector<Vector>()) noexcept {
+    const Vector phi =
+        runtime_sized<Vector> && phase.size() == 0 ? Vector(Vector::Zero(offset.size())) : phase;
+    if (Status s = same_joint_count<N>(offset, {&amplitude, &frequency, &phi}); !s) return s.error();
+    for (int i = 0; i < offset.size(); ++i)
       if (auto s = validate_sinusoid(i, double(offset[i]), double(amplitude[i]), double(frequency[i]),
-                                     double(phase[i]));
+                                     double(phi[i]));
           !s)
         return s.error();
     SinusoidReference r;
     r.c_ = offset;
     r.a_ = amplitude;
     r.f_ = frequency;
-    r.phi_ = phase;
+    r.phi_ = phi;
     return r;
   }
   ReferenceSample<N, S> at(S t) const noexcept {
-    ReferenceSample<N, S> out;
-    for (int i = 0; i < N; ++i) {
+    ReferenceSample<N, S> out(c_.size());
+    for (int i = 0; i < c_.size(); ++i) {
       const ScalarRef<S> r = sinusoid_scalar(c_[i], a_[i], f_[i], phi_[i], t);
       out.q[i] = r.q;
       out.qd[i] = r.qd;
@@ -194,7 +215,8 @@ class SinusoidReference {
   }
 
  private:
-  Vector c_ = Vector::Zero(), a_ = Vector::Zero(), f_ = Vector::Zero(), phi_ = Vector::Zero();
+  Vector c_ = zero_vector<Vector>(), a_ = zero_vector<Vector>(), f_ = zero_vector<Vector>(),
+         phi_ = zero_vector<Vector>();
 };
 
 }  // namespace sim

@@ -49,15 +49,15 @@ inline const char* to_string(DisturbanceInjection d) noexcept {
 
 template <int N>
 struct SimulationOptions {
-  using Vector = Eigen::Matrix<double, N, 1>;
+  using Vector = JointVector<double, N>;
   double duration = 3.0;  // [s]
   double Ts = 1e-3;       // control period [s]
   int substeps = 10;      // RK4 steps per control period
   DisturbanceInjection injection = DisturbanceInjection::None;
-  Vector disturbance_sigma = Vector::Zero();     // [N m] or [rad], per joint
-  double disturbance_Tn = 1e-3;                  // noise sample time [s]
-  Vector measurement_sigma_q = Vector::Zero();   // [rad], held for one control period
-  Vector measurement_sigma_qd = Vector::Zero();  // [rad/s]
+  Vector disturbance_sigma = every_joint<Vector>(0.0);     // [N m] or [rad], per joint
+  double disturbance_Tn = 1e-3;                            // noise sample time [s]
+  Vector measurement_sigma_q = every_joint<Vector>(0.0);   // [rad], held for one control period
+  Vector measurement_sigma_qd = every_joint<Vector>(0.0);  // [rad/s]
   std::uint64_t seed = 0;
   // A state beyond this (|q| or |qd|) or a non-finite state ends the run early: diverged.
   double divergence_limit = 1e3;
@@ -65,6 +65,13 @@ struct SimulationOptions {
   // Set by another thread to stop the run early (Ctrl-C from Python); polled every
   // kCancelPollSamples samples, so the per-sample loop stays branch-light.
   const std::atomic<bool>* cancel = nullptr;
+
+  // A run-time joint count: each per-joint vector as n entries (one value stands for every joint).
+  Status fit_joint_count(int n) noexcept {
+    return first_error(fuzzyarm::fit_joint_count(disturbance_sigma, n, "disturbance_sigma"),
+                       fuzzyarm::fit_joint_count(measurement_sigma_q, n, "measurement_sigma_q"),
+                       fuzzyarm::fit_joint_count(measurement_sigma_qd, n, "measurement_sigma_qd"));
+  }
 };
 
 // Bounds that keep a run finite in time and memory; each error says which bound and why.
@@ -79,11 +86,12 @@ long sample_count(const SimulationOptions<N>& o) noexcept {
 }
 
 // Bytes a recorded run allocates for its per-sample tables (0 with record = false).
+// For a run-time count, of `joints` joints (by default the capacity: an upper bound).
 template <int N>
-double recorded_bytes(const SimulationOptions<N>& o) noexcept {
+double recorded_bytes(const SimulationOptions<N>& o, int joints = joint_capacity<N>) noexcept {
   if (!o.record) return 0.0;
-  constexpr double per_sample =
-      sizeof(double) * (1 + 9.0 * N) + sizeof(std::uint32_t) + sizeof(std::uint8_t) + sizeof(int);
+  const double per_sample =
+      sizeof(double) * (1 + 9.0 * joints) + sizeof(std::uint32_t) + sizeof(std::uint8_t) + sizeof(int);
   return per_sample * (o.duration / o.Ts);
 }
 
@@ -102,7 +110,13 @@ Status validate(const SimulationOptions<N>& o) noexcept {
     return Error::make("duration ", o.duration, " s is shorter than one control sample (Ts = ", o.Ts, " s)");
   if (!(o.disturbance_Tn > 0) || !std::isfinite(o.disturbance_Tn))
     return Error::make("disturbance_Tn must be positive and finite, got ", o.disturbance_Tn);
-  for (int i = 0; i < N; ++i) {
+  if (o.measurement_sigma_q.size() != o.disturbance_sigma.size() ||
+      o.measurement_sigma_qd.size() != o.disturbance_sigma.size())
+    return Error::make("disturbance_sigma, measurement_sigma_q and measurement_sigma_qd have ",
+                       static_cast<long>(o.disturbance_sigma.size()), ", ",
+                       static_cast<long>(o.measurement_sigma_q.size()), " and ",
+                       static_cast<long>(o.measurement_sigma_qd.size()), " entries; they must match");
+  for (int i = 0; i < o.disturbance_sigma.size(); ++i) {
     if (!(o.disturbance_sigma[i] >= 0) || !std::isfinite(o.disturbance_sigma[i]))
       return Error::make("disturbance_sigma[", i, "] must be finite and >= 0, got ", o.disturbance_sigma[i]);
     if (!(o.measurement_sigma_q[i] >= 0) || !std::isfinite(o.measurement_sigma_q[i]))
@@ -124,7 +138,7 @@ using AnyReference = std::variant<StepReference<N>, QuinticReference<N>, Sinusoi
 template <int N>
 struct SimulationResult {
   using Table = Eigen::Matrix<double, Eigen::Dynamic, N, Eigen::RowMajor>;
-  using Vector = Eigen::Matrix<double, N, 1>;
+  using Vector = JointVector<double, N>;
   // Per control sample k (time t_k = k Ts), when options.record: the true state at t_k,
   // the nominal reference, the controller's torque (held over [t_k, t_k+1)), the
   // disturbance then, and the controller's status.
@@ -143,19 +157,28 @@ struct SimulationResult {
   int fault_samples = 0;
   bool diverged = false;
   bool cancelled = false;  // stopped by options.cancel before the end
-  Vector final_q = Vector::Zero(), final_qd = Vector::Zero();
-  Vector final_error = Vector::Zero();
+  Vector final_q = zero_vector<Vector>(), final_qd = zero_vector<Vector>();
+  Vector final_error = zero_vector<Vector>();
 };
 
 // U_i of the paper's "40 %" for a step to q_d (see DisturbanceInjection).
 template <int N, class Plant>
-Eigen::Matrix<double, N, 1> disturbance_scale(const Plant& plant, const Eigen::Matrix<double, N, 1>& q_home,
-                                              const Eigen::Matrix<double, N, 1>& q_target,
-                                              DisturbanceInjection injection) noexcept {
+JointVector<double, N> disturbance_scale(const Plant& plant, const JointVector<double, N>& q_home,
+                                         const JointVector<double, N>& q_target,
+                                         DisturbanceInjection injection) noexcept {
   if (injection == DisturbanceInjection::Torque)
     return plant.gravity(q_target.template cast<typename Plant::Scalar>()).template cast<double>().cwiseAbs();
   if (injection == DisturbanceInjection::Reference) return (q_target - q_home).cwiseAbs();
-  return Eigen::Matrix<double, N, 1>::Zero();
+  return JointVector<double, N>::Zero(q_target.size());
+}
+
+// A plant's joint count: its N, or for a run-time count the one it was built with.
+template <class Plant>
+int plant_joint_count(const Plant& plant) noexcept {
+  if constexpr (Plant::dof == kAnyJoints)
+    return plant.joint_count();
+  else
+    return (void)plant, Plant::dof;
 }
 
 namespace detail {
@@ -168,7 +191,7 @@ struct HasFuzzyTorque<Controller, std::void_t<decltype(std::declval<const Contro
 
 // Every per-sample table to `rows` rows; `keep`: keep the first rows (shrinking after an early end).
 template <int N>
-void resize_record(SimulationResult<N>& out, long rows, bool keep) {
+void resize_record(SimulationResult<N>& out, long rows, int joints, bool keep) {
   auto fit = [&](auto& table, auto... cols) {
     if (keep)
       table.conservativeResize(rows, cols...);
@@ -178,7 +201,7 @@ void resize_record(SimulationResult<N>& out, long rows, bool keep) {
   fit(out.t);
   for (auto* table : {&out.q, &out.qd, &out.q_ref, &out.qd_ref, &out.qdd_ref, &out.torque, &out.disturbance,
                       &out.fuzzy_torque, &out.coriolis_centrifugal})
-    fit(*table, N);
+    fit(*table, joints);
   fit(out.saturated_mask);
   fit(out.fault);
   fit(out.fuzzy_no_rule);
@@ -186,12 +209,13 @@ void resize_record(SimulationResult<N>& out, long rows, bool keep) {
 
 template <int N, class Plant, class Controller, class Reference>
 void run_loop(const Plant& plant, Controller& controller, const Reference& reference,
-              const SimulationOptions<N>& o, const Eigen::Matrix<double, N, 1>& q0,
-              const Eigen::Matrix<double, N, 1>& qd0, SimulationResult<N>& out) noexcept {
+              const SimulationOptions<N>& o, const JointVector<double, N>& q0,
+              const JointVector<double, N>& qd0, SimulationResult<N>& out) noexcept {
   static_assert(Plant::dof == N, "the plant's joint count is the simulation's");
   using S = typename Plant::Scalar;
-  using Vector = Eigen::Matrix<double, N, 1>;
-  using SVector = Eigen::Matrix<S, N, 1>;
+  using Vector = JointVector<double, N>;
+  using SVector = JointVector<S, N>;
+  const int n = static_cast<int>(q0.size());  // checked against the plant by simulate()
   const long steps = sample_count(o);
   // Independent streams: 0 disturbance, 1 position noise, 2 velocity noise.
   auto disturbance =
@@ -214,7 +238,7 @@ void run_loop(const Plant& plant, Controller& controller, const Reference& refer
     seen.q = nominal.q.template cast<S>();
     seen.qd = nominal.qd.template cast<S>();
     seen.qdd = nominal.qdd.template cast<S>();
-    Vector d = Vector::Zero();
+    Vector d = Vector::Zero(n);
     if (o.injection != DisturbanceInjection::None) d = disturbance->value(t);
     if (o.injection == DisturbanceInjection::Reference) seen.q += d.template cast<S>();
     measured.q = q;
@@ -257,7 +281,7 @@ void run_loop(const Plant& plant, Controller& controller, const Reference& refer
       rk4_step(plant, q, qd, applied, h);
     }
     bool bad = false;
-    for (int i = 0; i < N; ++i)
+    for (int i = 0; i < n; ++i)
       bad |= !(std::abs(static_cast<double>(q[i])) <= o.divergence_limit) ||
              !(std::abs(static_cast<double>(qd[i])) <= o.divergence_limit);
     if (bad) {
@@ -269,7 +293,7 @@ void run_loop(const Plant& plant, Controller& controller, const Reference& refer
       break;
     }
   }
-  if (o.record && out.samples < steps) resize_record(out, out.samples, true);  // keep only what ran
+  if (o.record && out.samples < steps) resize_record(out, out.samples, n, true);  // keep only what ran
   out.final_q = q.template cast<double>();
   out.final_qd = qd.template cast<double>();
   out.final_error = reference.at(out.samples * o.Ts).q - out.final_q;
@@ -280,8 +304,8 @@ void run_loop(const Plant& plant, Controller& controller, const Reference& refer
 // Sizes the per-sample tables before the noexcept loop, so a failed allocation surfaces to
 // the caller (std::bad_alloc where exceptions exist) instead of terminating inside it.
 template <int N>
-void allocate_record(const SimulationOptions<N>& o, SimulationResult<N>& out) {
-  if (o.record) detail::resize_record(out, sample_count(o), false);
+void allocate_record(const SimulationOptions<N>& o, int joints, SimulationResult<N>& out) {
+  if (o.record) detail::resize_record(out, sample_count(o), joints, false);
 }
 
 // One closed-loop run from (q0, qd0). The controller is copied, so the caller's stays as is.
@@ -292,11 +316,31 @@ void allocate_record(const SimulationOptions<N>& o, SimulationResult<N>& out) {
 template <int N, class Plant, class Controller>
 Result<SimulationResult<N>> simulate(
     const Plant& plant, const Controller& controller, const AnyReference<N>& reference,
-    const SimulationOptions<N>& options,
-    const Eigen::Matrix<double, N, 1>& q0 = Eigen::Matrix<double, N, 1>::Zero(),
-    const Eigen::Matrix<double, N, 1>& qd0 = Eigen::Matrix<double, N, 1>::Zero()) {
+    const SimulationOptions<N>& given_options,
+    const JointVector<double, N>& given_q0 = zero_vector<JointVector<double, N>>(),
+    const JointVector<double, N>& given_qd0 = zero_vector<JointVector<double, N>>()) {
+  // A run-time count: the plant's; the options' per-joint vectors fitted to it, an empty initial
+  // state taken as zero, and every other size checked.
+  using Vector = JointVector<double, N>;
+  const int n = plant_joint_count(plant);
+  SimulationOptions<N> options = given_options;
+  Vector q0 = given_q0, qd0 = given_qd0;
+  if constexpr (N == kAnyJoints) {
+    if (Status s = check_joint_count<N>(n); !s) return s.error();
+    if (Status s = options.fit_joint_count(n); !s) return s.error();
+    if (q0.size() == 0) q0 = Vector::Zero(n);
+    if (qd0.size() == 0) qd0 = Vector::Zero(n);
+    if (q0.size() != n || qd0.size() != n)
+      return Error::make("the initial state has ", static_cast<long>(q0.size()), " and ",
+                         static_cast<long>(qd0.size()), " entries; the plant has ", n, " joints");
+    if (controller.joint_count() != n)
+      return Error::make("the controller has ", controller.joint_count(), " joints; the plant has ", n);
+    const long ref_joints =
+        std::visit([](const auto& r) { return static_cast<long>(r.at(0.0).q.size()); }, reference);
+    if (ref_joints != n) return Error::make("the reference has ", ref_joints, " joints; the plant has ", n);
+  }
   if (Status s = validate(options); !s) return s.error();
-  for (int i = 0; i < N; ++i)
+  for (int i = 0; i < n; ++i)
     if (!std::isfinite(q0[i]) || !std::isfinite(qd0[i]))
       return Error::make("initial state of joint ", i, " is not finite");
   if (std::abs(controller.sample_time() - options.Ts) > 1e-9 * options.Ts)
@@ -304,7 +348,7 @@ Result<SimulationResult<N>> simulate(
                        " s differs from the simulation's Ts = ", options.Ts,
                        " s; build the controller with the simulation's control period");
   SimulationResult<N> out;
-  allocate_record(options, out);
+  allocate_record(options, n, out);
   Controller local = controller;
   std::visit([&](const auto& ref) { detail::run_loop(plant, local, ref, options, q0, qd0, out); }, reference);
   return out;
@@ -317,8 +361,8 @@ struct SimulationJob {
   Arm<N, double> plant;
   AnyReference<N> reference;
   SimulationOptions<N> options;
-  Eigen::Matrix<double, N, 1> q0 = Eigen::Matrix<double, N, 1>::Zero();
-  Eigen::Matrix<double, N, 1> qd0 = Eigen::Matrix<double, N, 1>::Zero();
+  JointVector<double, N> q0 = zero_vector<JointVector<double, N>>();  // empty (run-time count): zero
+  JointVector<double, N> qd0 = zero_vector<JointVector<double, N>>();
 };
 
 // Runs every job on `threads` worker threads (0: all cores). Each job depends only on its
