@@ -1,4 +1,5 @@
-// fuzzyarm._core.control: every controller for N = 2 and N = 6 (double).
+// fuzzyarm._core.control: every controller for each bound joint count (2, 6, 7) and for a
+// run-time count (the *Any classes), in double.
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
@@ -168,28 +169,29 @@ py::dict status_dict(const ControlStatus& s) {
   return d;
 }
 
-// A joint vector argument of update/reset: N numbers (a list, an array), or a TypeError/ValueError
-// naming it rather than pybind11's "incompatible function arguments". NaN and inf pass: the
-// controller's safety stage treats them as bad samples.
+// A joint vector argument of update/reset: n numbers (a list, an array; n is the controller's
+// joint count), or a TypeError/ValueError naming it rather than pybind11's "incompatible function
+// arguments". NaN and inf pass: the controller's safety stage treats them as bad samples.
 template <int N>
-Eigen::Matrix<double, N, 1> joint_arg(py::handle value, const char* name) {
+JointVector<double, N> joint_arg(py::handle value, const char* name, int n) {
   if (value.is_none() || py::isinstance<py::str>(value))
-    throw py::type_error(std::string(name) + " must be " + std::to_string(N) + " numbers, got " +
+    throw py::type_error(std::string(name) + " must be " + std::to_string(n) + " numbers, got " +
                          py::repr(value).cast<std::string>());
   const auto a = Array::ensure(value);
   if (!a)
-    throw py::type_error(std::string(name) + " must be " + std::to_string(N) + " numbers, got " +
+    throw py::type_error(std::string(name) + " must be " + std::to_string(n) + " numbers, got " +
                          py::repr(value).cast<std::string>());
-  if (a.ndim() != 1 || a.shape(0) != N)
+  if (a.ndim() != 1 || a.shape(0) != n)
     throw py::value_error(std::string(name) + " has shape " + shape_of(a) + "; expected (" +
-                          std::to_string(N) + ",), one value per joint");
-  return Eigen::Map<const Eigen::Matrix<double, N, 1>>(a.data());
+                          std::to_string(n) + ",), one value per joint");
+  return Eigen::Map<const JointVector<double, N>>(a.data(), n);
 }
 
 // An optional joint vector: None is zero.
 template <int N>
-Eigen::Matrix<double, N, 1> joint_arg_or_zero(py::handle value, const char* name) {
-  return value.is_none() ? Eigen::Matrix<double, N, 1>::Zero() : joint_arg<N>(value, name);
+JointVector<double, N> joint_arg_or_zero(py::handle value, const char* name, int n) {
+  return value.is_none() ? JointVector<double, N>(JointVector<double, N>::Zero(n))
+                         : joint_arg<N>(value, name, n);
 }
 
 // Each controller's Params as its own Python class (the tag keeps them apart even if two
@@ -252,17 +254,18 @@ void bind_params(py::class_<C>& cls, const std::string& name, const FieldTable<t
 // Methods every controller class has.
 template <int N, class C, class Table>
 void add_common(py::class_<C>& cls, const Table& table) {
-  using V = Eigen::Matrix<double, N, 1>;
+  using V = JointVector<double, N>;
   cls.def(
          "update",
          [](C& c, py::handle q, py::handle qd, py::handle q_d, py::handle qd_d, py::handle qdd_d) {
+           const int n = c.joint_count();
            ArmState<N> x;
-           x.q = joint_arg<N>(q, "q");
-           x.qd = joint_arg<N>(qd, "qd");
+           x.q = joint_arg<N>(q, "q", n);
+           x.qd = joint_arg<N>(qd, "qd", n);
            JointReference<N> r;
-           r.q = joint_arg<N>(q_d, "q_d");
-           r.qd = joint_arg_or_zero<N>(qd_d, "qd_d");
-           r.qdd = joint_arg_or_zero<N>(qdd_d, "qdd_d");
+           r.q = joint_arg<N>(q_d, "q_d", n);
+           r.qd = joint_arg_or_zero<N>(qd_d, "qd_d", n);
+           r.qdd = joint_arg_or_zero<N>(qdd_d, "qdd_d", n);
            return V(c.update(x, r));
          },
          py::arg("q"), py::arg("qd"), py::arg("q_d"), py::arg("qd_d") = py::none(),
@@ -280,8 +283,8 @@ void add_common(py::class_<C>& cls, const Table& table) {
               return;
             }
             ArmState<N> x;
-            x.q = joint_arg<N>(q, "q");
-            x.qd = joint_arg_or_zero<N>(qd, "qd");
+            x.q = joint_arg<N>(q, "q", c.joint_count());
+            x.qd = joint_arg_or_zero<N>(qd, "qd", c.joint_count());
             c.reset(x);
           },
           py::arg("q") = py::none(), py::arg("qd") = py::none(),
@@ -298,8 +301,12 @@ void add_common(py::class_<C>& cls, const Table& table) {
           "Parameters as this class's Params object (a copy).")
       .def_property_readonly("torque_limits", [](const C& c) { return V(c.torque_limits()); })
       .def_property_readonly("sample_time", &C::sample_time)
-      .def_property_readonly_static("dof", [](py::object) { return N; })
       .def("copy", [](const C& c) { return C(c); }, "An independent copy (same parameters and state).");
+  // The joint count: a class property for a fixed count, the instance's for the run-time one.
+  if constexpr (N == kAnyJoints)
+    cls.def_property_readonly("dof", [](const C& c) { return c.joint_count(); });
+  else
+    cls.def_property_readonly_static("dof", [](py::object) { return N; });
 }
 
 // A controller class built from (arm, params: Params object or dict), with the methods every
@@ -348,8 +355,8 @@ BasisTerm<N> basis_term(const PyBasis& b, const py::object& sources, const py::o
 
 template <int N>
 void bind_dof(py::module_& m) {
-  using V = Eigen::Matrix<double, N, 1>;
-  const std::string suffix = std::to_string(N);
+  using V = JointVector<double, N>;
+  const std::string suffix = dof_suffix<N>();
 
   static const auto pid_table = pid_fields<N>();
   bind_controller<N, PID<N>>(m, "PID" + suffix, "pid",
@@ -439,8 +446,9 @@ BoundaryDerivative<1> make_filter(double Kf, double A, double Ts, const std::str
 }  // namespace
 
 void bind_control(py::module_& root) {
-  py::module_ m = root.def_submodule("control", "Controllers (C++), one class per bound joint count N");
-  for_each_bound_dof([&m](auto n) { bind_dof<decltype(n)::value>(m); });
+  py::module_ m = root.def_submodule(
+      "control", "Controllers (C++), one class per bound joint count N, and *Any for any other count");
+  for_each_bound_model([&m](auto n) { bind_dof<decltype(n)::value>(m); });
   m.attr("DISCRETIZATIONS") = discretizations().names();
   m.attr("RULE_BASES") = rule_bases().names();
   m.attr("INERTIA_ESTIMATES") = inertia_estimates().names();

@@ -33,13 +33,14 @@ py::array_t<double> as_array(const py::handle& obj, const std::string& name) {
   return a;
 }
 
+// A vector of n finite numbers (n = R for a fixed size; an arm's joint count for kAnyJoints).
 template <int R>
-Eigen::Matrix<double, R, 1> vec(const py::handle& obj, const std::string& name) {
+JointVector<double, R> vec(const py::handle& obj, const std::string& name, int n = R) {
   const auto a = as_array(obj, name);
-  if (a.ndim() != 1 || a.shape(0) != R)
-    throw py::value_error(name + " must have shape (" + std::to_string(R) + ",), got " + shape_of(a));
-  Eigen::Matrix<double, R, 1> v;
-  for (int i = 0; i < R; ++i) {
+  if (a.ndim() != 1 || a.shape(0) != n)
+    throw py::value_error(name + " must have shape (" + std::to_string(n) + ",), got " + shape_of(a));
+  JointVector<double, R> v(n);
+  for (int i = 0; i < n; ++i) {
     v[i] = a.at(i);
     if (!std::isfinite(v[i]))
       throw py::value_error(name + "[" + std::to_string(i) + "] is " + std::to_string(v[i]));
@@ -65,33 +66,42 @@ double finite_scalar(double v, const char* name) {
 // ValueError where M(q) is singular or ill-conditioned: forward dynamics there is undefined
 // (it used to come back as a huge finite number with no flag).
 template <int N>
-void check_invertible(const Arm<N, double>& a, const Eigen::Matrix<double, N, 1>& q, const char* what) {
+void check_invertible(const Arm<N, double>& a, const JointVector<double, N>& q, const char* what) {
   double ratio = 0;
   if (a.mass_matrix_invertible(q, &ratio)) return;
   std::string at;
-  for (int i = 0; i < N; ++i) at += (i ? ", " : "") + std::to_string(q[i]);
+  for (int i = 0; i < q.size(); ++i) at += (i ? ", " : "") + std::to_string(q[i]);
   throw py::value_error(
       std::string(what) + ": the mass matrix M(q) is singular or ill-conditioned at q = [" + at +
       "] (smallest LDLT pivot / largest diagonal entry = " + py::str(py::float_(ratio)).cast<std::string>() +
       ", below 1e-10); the acceleration is undefined there");
 }
 
+// The joint count a description gives (its row count): N, or for kAnyJoints 1 to kMaxJoints.
 template <int N>
-std::array<DHParameters<double>, N> dh_rows(const std::vector<DHParameters<double>>& rows) {
-  if (rows.size() != static_cast<std::size_t>(N))
-    throw py::value_error("dh_rows has " + std::to_string(rows.size()) + " rows; this arm needs " +
+int joint_count_of(std::size_t rows, const char* what) {
+  if (N != kAnyJoints && rows != static_cast<std::size_t>(N))
+    throw py::value_error(std::string(what) + " has " + std::to_string(rows) + " rows; this arm needs " +
                           std::to_string(N));
-  std::array<DHParameters<double>, N> out;
-  for (int i = 0; i < N; ++i) out[i] = rows[i];
+  if (rows < 1 || rows > static_cast<std::size_t>(kMaxJoints))
+    throw py::value_error(std::string(what) + " has " + std::to_string(rows) + " rows; an arm has 1 to " +
+                          std::to_string(kMaxJoints) + " joints");
+  return static_cast<int>(rows);
+}
+template <int N>
+JointArray<DHParameters<double>, N> dh_rows(const std::vector<DHParameters<double>>& rows) {
+  const int n = joint_count_of<N>(rows.size(), "dh_rows");
+  JointArray<DHParameters<double>, N> out{};
+  for (int i = 0; i < n; ++i) out[i] = rows[i];
   return out;
 }
 template <int N>
-std::array<LinkInertia<double>, N> link_rows(const std::vector<LinkInertia<double>>& rows) {
-  if (rows.size() != static_cast<std::size_t>(N))
+JointArray<LinkInertia<double>, N> link_rows(const std::vector<LinkInertia<double>>& rows, int n) {
+  if (rows.size() != static_cast<std::size_t>(n))
     throw py::value_error("links has " + std::to_string(rows.size()) + " entries; this arm needs " +
-                          std::to_string(N));
-  std::array<LinkInertia<double>, N> out;
-  for (int i = 0; i < N; ++i) out[i] = rows[i];
+                          std::to_string(n));
+  JointArray<LinkInertia<double>, N> out{};
+  for (int i = 0; i < n; ++i) out[i] = rows[i];
   return out;
 }
 // A homogeneous transform (4, 4) with a last row (0, 0, 0, 1); the rotation is checked by the arm.
@@ -139,18 +149,18 @@ JointFriction<double> friction_entry(py::handle entry, const std::string& where)
 
 // None (no friction) or one entry per joint; a bare dict or number is a TypeError naming friction.
 template <int N>
-std::array<JointFriction<double>, N> friction_rows(const py::object& obj) {
-  std::array<JointFriction<double>, N> out{};
+JointArray<JointFriction<double>, N> friction_rows(const py::object& obj, int n) {
+  JointArray<JointFriction<double>, N> out{};
   if (obj.is_none()) return out;
   if (py::isinstance<py::dict>(obj) || py::isinstance<py::str>(obj) || !py::isinstance<py::sequence>(obj))
-    throw py::type_error("friction must be a list of " + std::to_string(N) +
+    throw py::type_error("friction must be a list of " + std::to_string(n) +
                          " JointFriction (or dicts), one per joint; got " +
                          py::repr(obj).cast<std::string>());
   const auto rows = obj.cast<py::sequence>();
-  if (rows.size() != static_cast<std::size_t>(N))
+  if (rows.size() != static_cast<std::size_t>(n))
     throw py::value_error("friction has " + std::to_string(rows.size()) + " entries; this arm needs " +
-                          std::to_string(N));
-  for (int i = 0; i < N; ++i) out[i] = friction_entry(rows[i], "friction[" + std::to_string(i) + "]");
+                          std::to_string(n));
+  for (int i = 0; i < n; ++i) out[i] = friction_entry(rows[i], "friction[" + std::to_string(i) + "]");
   return out;
 }
 
@@ -185,8 +195,8 @@ Rows stack_arg(const py::handle& obj, const std::string& name, int N, py::ssize_
 
 // Runs f(rows, out) for each of the k rows of the stacks (GIL released) into an array of shape
 // (k, tail...). f returns false to stop at a row it cannot compute; *bad is then that row.
-template <int N, std::size_t Args, class F>
-py::array_t<double> over_stacks(const std::array<py::handle, Args>& objs,
+template <std::size_t Args, class F>
+py::array_t<double> over_stacks(int N, const std::array<py::handle, Args>& objs,
                                 const std::array<const char*, Args>& names,
                                 const std::vector<py::ssize_t>& tail, const char* what, F&& f,
                                 py::ssize_t* bad = nullptr) {
@@ -220,7 +230,7 @@ py::array_t<double> over_stacks(const std::array<py::handle, Args>& objs,
 }
 
 template <int N>
-using CMap = Eigen::Map<const Eigen::Matrix<double, N, 1>>;
+using CMap = Eigen::Map<const JointVector<double, N>>;
 
 // Eigen stores column-major; a numpy row of the output is row-major.
 template <class M>
@@ -239,11 +249,13 @@ template <int N>
 void bind_arm(py::module_& m, const std::string& name) {
   using A = Arm<N, double>;
   using V = typename A::Vector;
-  const std::string n = std::to_string(N);
+  const std::string n = N == kAnyJoints ? "N" : std::to_string(N);
+  const std::string what =
+      N == kAnyJoints ? "N-joint arm (any N from 1 to " + std::to_string(kMaxJoints) + ")" : n + "-joint arm";
   py::class_<A> cls(
       m, name.c_str(),
-      ("Immutable " + n +
-       "-joint arm: M(q) qdd + N(q, qd) = tau (eq. 1). Vectors are float arrays of "
+      ("Immutable " + what +
+       ": M(q) qdd + N(q, qd) = tau (eq. 1). Vectors are float arrays of "
        "shape (" +
        n + ",). Make one with serial_chain()" + (N == 2 ? " or two_link()" : "") + " or fuzzyarm.models.")
           .c_str());
@@ -251,8 +263,10 @@ void bind_arm(py::module_& m, const std::string& name) {
          "serial_chain",
          [](const std::vector<DHParameters<double>>& dh, const std::vector<LinkInertia<double>>& links,
             const py::object& gravity, const py::object& torque_limits, const py::object& friction) {
-           return unwrap(A::serial_chain(dh_rows<N>(dh), link_rows<N>(links), vec<3>(gravity, "gravity"),
-                                         vec<N>(torque_limits, "torque_limits"), friction_rows<N>(friction)));
+           const int nj = joint_count_of<N>(dh.size(), "dh_rows");
+           return unwrap(A::serial_chain(dh_rows<N>(dh), link_rows<N>(links, nj), vec<3>(gravity, "gravity"),
+                                         vec<N>(torque_limits, "torque_limits", nj),
+                                         friction_rows<N>(friction, nj)));
          },
          py::arg("dh_rows"), py::arg("links"), py::arg("gravity"), py::arg("torque_limits"),
          py::arg("friction") = py::none(),
@@ -265,16 +279,18 @@ void bind_arm(py::module_& m, const std::string& name) {
               const py::object& tool, const std::vector<LinkInertia<double>>& links,
               const py::object& gravity, const py::object& torque_limits, const py::object& friction) {
             const auto p = as_array(placements, "placements");
-            if (p.ndim() != 3 || p.shape(0) != N || p.shape(1) != 4 || p.shape(2) != 4)
+            if (p.ndim() != 3 || p.shape(1) != 4 || p.shape(2) != 4 || (N != kAnyJoints && p.shape(0) != N))
               throw py::value_error("placements must have shape (" + n + ", 4, 4), got " + shape_of(p));
+            const int nj = joint_count_of<N>(static_cast<std::size_t>(p.shape(0)), "placements");
+            const std::string count = std::to_string(nj);
             const auto ax = as_array(axes, "axes");
-            if (ax.ndim() != 2 || ax.shape(0) != N || ax.shape(1) != 3)
-              throw py::value_error("axes must have shape (" + n + ", 3), got " + shape_of(ax));
-            if (types.size() != static_cast<std::size_t>(N))
+            if (ax.ndim() != 2 || ax.shape(0) != nj || ax.shape(1) != 3)
+              throw py::value_error("axes must have shape (" + count + ", 3), got " + shape_of(ax));
+            if (types.size() != static_cast<std::size_t>(nj))
               throw py::value_error("types has " + std::to_string(types.size()) +
-                                    " entries; this arm needs " + n);
-            typename A::Joints joints;
-            for (int i = 0; i < N; ++i) {
+                                    " entries; this arm needs " + count);
+            typename A::Joints joints{};
+            for (int i = 0; i < nj; ++i) {
               const std::string where = "placements[" + std::to_string(i) + "]";
               const RigidTransform<double> t = transform_arg(p[py::int_(i)], where);
               joints[i].rotation = t.rotation;
@@ -282,9 +298,9 @@ void bind_arm(py::module_& m, const std::string& name) {
               joints[i].axis = vec<3>(ax[py::int_(i)], "axes[" + std::to_string(i) + "]");
               joints[i].type = types[i];
             }
-            return unwrap(A::from_joints(joints, transform_arg(tool, "tool"), link_rows<N>(links),
-                                         vec<3>(gravity, "gravity"), vec<N>(torque_limits, "torque_limits"),
-                                         friction_rows<N>(friction)));
+            return unwrap(A::from_joints(
+                joints, transform_arg(tool, "tool"), link_rows<N>(links, nj), vec<3>(gravity, "gravity"),
+                vec<N>(torque_limits, "torque_limits", nj), friction_rows<N>(friction, nj)));
           },
           py::arg("placements"), py::arg("axes"), py::arg("types"), py::arg("tool"), py::arg("links"),
           py::arg("gravity"), py::arg("torque_limits"), py::arg("friction") = py::none(),
@@ -293,16 +309,17 @@ void bind_arm(py::module_& m, const std::string& name) {
           "non-zero length); types, JointType per joint; tool (4, 4), the tool frame in the last link's "
           "frame; links, each link's inertia in its joint's frame. No fixed joints: merge them first "
           "(fuzzyarm.models.from_urdf does).")
-      .def_property_readonly_static("dof", [](const py::object&) { return N; })
       .def(
           "mass_matrix",
           [](const A& a, const py::object& q) {
+            const int nj = a.joint_count();
             if (is_stack({q}))
-              return over_stacks<N, 1>({q}, {"q"}, {N, N}, "mass_matrix", [&a](const auto& r, double* o) {
-                write_row_major(a.mass_matrix(CMap<N>(r[0])), o);
-                return true;
-              });
-            return as_numpy(a.mass_matrix(vec<N>(q, "q")));
+              return over_stacks<1>(nj, {q}, {"q"}, {nj, nj}, "mass_matrix",
+                                    [&a, nj](const auto& r, double* o) {
+                                      write_row_major(a.mass_matrix(CMap<N>(r[0], nj)), o);
+                                      return true;
+                                    });
+            return as_numpy(a.mass_matrix(vec<N>(q, "q", nj)));
           },
           py::arg("q"),
           "M(q) of eq. 1, shape (N, N), symmetric positive definite. A stack q of shape (k, N) gives shape "
@@ -310,49 +327,51 @@ void bind_arm(py::module_& m, const std::string& name) {
       .def(
           "coriolis_centrifugal",
           [](const A& a, const py::object& q, const py::object& qd) {
+            const int nj = a.joint_count();
             if (is_stack({q, qd}))
-              return over_stacks<N, 2>(
-                  {q, qd}, {"q", "qd"}, {N}, "coriolis_centrifugal", [&a](const auto& r, double* o) {
-                    write_row_major(a.coriolis_centrifugal(CMap<N>(r[0]), CMap<N>(r[1])), o);
+              return over_stacks<2>(
+                  nj, {q, qd}, {"q", "qd"}, {nj}, "coriolis_centrifugal", [&a, nj](const auto& r, double* o) {
+                    write_row_major(a.coriolis_centrifugal(CMap<N>(r[0], nj), CMap<N>(r[1], nj)), o);
                     return true;
                   });
-            return as_numpy(a.coriolis_centrifugal(vec<N>(q, "q"), vec<N>(qd, "qd")));
+            return as_numpy(a.coriolis_centrifugal(vec<N>(q, "q", nj), vec<N>(qd, "qd", nj)));
           },
           py::arg("q"), py::arg("qd"),
           "B(q)[qd qd] + C(q)[qd^2] of eq. 2, shape (N,); stacks of shape (k, N) give (k, N).")
       .def(
           "dynamics_terms_batch",
           [](const A& a, const Array& q, const Array& qd, const Array& qdd) {
+            const int nj = a.joint_count();
             // One row per sample; the loop runs in C++ (estimators fit 1e5 samples).
             const py::ssize_t n = q.ndim() == 2 ? q.shape(0) : -1;
-            const auto require = [n](const Array& arr, const char* label) {
-              if (arr.ndim() != 2 || arr.shape(1) != N || arr.shape(0) != n)
+            const auto require = [n, nj](const Array& arr, const char* label) {
+              if (arr.ndim() != 2 || arr.shape(1) != nj || arr.shape(0) != n)
                 throw py::value_error(std::string(label) + " has shape " + shape_of(arr) + "; expected (" +
                                       (n >= 0 ? std::to_string(n) : std::string("n")) + ", " +
-                                      std::to_string(N) + "), like q");
+                                      std::to_string(nj) + "), like q");
             };
             require(q, "q");
             require(qd, "qd");
             require(qdd, "qdd");
-            stack_arg(q, "q", N, n);  // every value finite, the first bad one named
-            stack_arg(qd, "qd", N, n);
-            stack_arg(qdd, "qdd", N, n);
-            check_memory(4.0 * static_cast<double>(n) * N * 8.0, "dynamics_terms_batch",
+            stack_arg(q, "q", nj, n);  // every value finite, the first bad one named
+            stack_arg(qd, "qd", nj, n);
+            stack_arg(qdd, "qdd", nj, n);
+            check_memory(4.0 * static_cast<double>(n) * nj * 8.0, "dynamics_terms_batch",
                          "pass fewer samples");
-            py::array_t<double> inertial({n, static_cast<py::ssize_t>(N)}),
-                cc({n, static_cast<py::ssize_t>(N)}), grav({n, static_cast<py::ssize_t>(N)}),
-                fric({n, static_cast<py::ssize_t>(N)});
+            py::array_t<double> inertial({n, static_cast<py::ssize_t>(nj)}),
+                cc({n, static_cast<py::ssize_t>(nj)}), grav({n, static_cast<py::ssize_t>(nj)}),
+                fric({n, static_cast<py::ssize_t>(nj)});
             double *pi = inertial.mutable_data(), *pc = cc.mutable_data(), *pg = grav.mutable_data(),
                    *pf = fric.mutable_data();
             const double *pq = q.data(), *pqd = qd.data(), *pqdd = qdd.data();
             {
               py::gil_scoped_release release;
               for (py::ssize_t i = 0; i < n; ++i) {
-                const Eigen::Map<const V> qi(pq + i * N), qdi(pqd + i * N), qddi(pqdd + i * N);
-                Eigen::Map<V>(pi + i * N) = a.mass_matrix(qi) * qddi;
-                Eigen::Map<V>(pc + i * N) = a.coriolis_centrifugal(qi, qdi);
-                Eigen::Map<V>(pg + i * N) = a.gravity(qi);
-                Eigen::Map<V>(pf + i * N) = a.friction(qdi);
+                const Eigen::Map<const V> qi(pq + i * nj, nj), qdi(pqd + i * nj, nj), qddi(pqdd + i * nj, nj);
+                Eigen::Map<V>(pi + i * nj, nj) = a.mass_matrix(qi) * qddi;
+                Eigen::Map<V>(pc + i * nj, nj) = a.coriolis_centrifugal(qi, qdi);
+                Eigen::Map<V>(pg + i * nj, nj) = a.gravity(qi);
+                Eigen::Map<V>(pf + i * nj, nj) = a.friction(qdi);
               }
             }
             py::dict out;
@@ -369,33 +388,38 @@ void bind_arm(py::module_& m, const std::string& name) {
           "gravity = G(q), friction = F(qd); their sum is the inverse dynamics.")
       .def(
           "coriolis_matrix",
-          [](const A& a, const py::object& q) { return a.coriolis_matrix(vec<N>(q, "q")); }, py::arg("q"),
+          [](const A& a, const py::object& q) { return a.coriolis_matrix(vec<N>(q, "q", a.joint_count())); },
+          py::arg("q"),
           "B(q) of eq. 2, shape (N, N(N-1)/2); columns multiply qd_j qd_k for j < k in row-major order.")
       .def(
           "centrifugal_matrix",
-          [](const A& a, const py::object& q) { return a.centrifugal_matrix(vec<N>(q, "q")); }, py::arg("q"),
-          "C(q) of eq. 2, shape (N, N); column j multiplies qd_j^2.")
+          [](const A& a, const py::object& q) {
+            return a.centrifugal_matrix(vec<N>(q, "q", a.joint_count()));
+          },
+          py::arg("q"), "C(q) of eq. 2, shape (N, N); column j multiplies qd_j^2.")
       .def(
           "gravity",
           [](const A& a, const py::object& q) {
+            const int nj = a.joint_count();
             if (is_stack({q}))
-              return over_stacks<N, 1>({q}, {"q"}, {N}, "gravity", [&a](const auto& r, double* o) {
-                write_row_major(a.gravity(CMap<N>(r[0])), o);
+              return over_stacks<1>(nj, {q}, {"q"}, {nj}, "gravity", [&a, nj](const auto& r, double* o) {
+                write_row_major(a.gravity(CMap<N>(r[0], nj)), o);
                 return true;
               });
-            return as_numpy(a.gravity(vec<N>(q, "q")));
+            return as_numpy(a.gravity(vec<N>(q, "q", nj)));
           },
           py::arg("q"),
           "G(q) of eq. 2, shape (N,): the torque that holds the arm still; a stack (k, N) gives (k, N).")
       .def(
           "friction",
           [](const A& a, const py::object& qd) {
+            const int nj = a.joint_count();
             if (is_stack({qd}))
-              return over_stacks<N, 1>({qd}, {"qd"}, {N}, "friction", [&a](const auto& r, double* o) {
-                write_row_major(a.friction(CMap<N>(r[0])), o);
+              return over_stacks<1>(nj, {qd}, {"qd"}, {nj}, "friction", [&a, nj](const auto& r, double* o) {
+                write_row_major(a.friction(CMap<N>(r[0], nj)), o);
                 return true;
               });
-            return as_numpy(a.friction(vec<N>(qd, "qd")));
+            return as_numpy(a.friction(vec<N>(qd, "qd", nj)));
           },
           py::arg("qd"),
           "Joint friction viscous*qd + coulomb*tanh(qd/velocity_scale), shape (N,); zero unless set; a stack "
@@ -403,13 +427,14 @@ void bind_arm(py::module_& m, const std::string& name) {
       .def(
           "nonlinear_effects",
           [](const A& a, const py::object& q, const py::object& qd) {
+            const int nj = a.joint_count();
             if (is_stack({q, qd}))
-              return over_stacks<N, 2>(
-                  {q, qd}, {"q", "qd"}, {N}, "nonlinear_effects", [&a](const auto& r, double* o) {
-                    write_row_major(a.nonlinear_effects(CMap<N>(r[0]), CMap<N>(r[1])), o);
+              return over_stacks<2>(
+                  nj, {q, qd}, {"q", "qd"}, {nj}, "nonlinear_effects", [&a, nj](const auto& r, double* o) {
+                    write_row_major(a.nonlinear_effects(CMap<N>(r[0], nj), CMap<N>(r[1], nj)), o);
                     return true;
                   });
-            return as_numpy(a.nonlinear_effects(vec<N>(q, "q"), vec<N>(qd, "qd")));
+            return as_numpy(a.nonlinear_effects(vec<N>(q, "q", nj), vec<N>(qd, "qd", nj)));
           },
           py::arg("q"), py::arg("qd"),
           "N(q, qd) of eq. 1 = B[qd qd] + C[qd^2] + G + friction, shape (N,); stacks (k, N) give (k, N), "
@@ -417,13 +442,17 @@ void bind_arm(py::module_& m, const std::string& name) {
       .def(
           "inverse_dynamics",
           [](const A& a, const py::object& q, const py::object& qd, const py::object& qdd) {
+            const int nj = a.joint_count();
             if (is_stack({q, qd, qdd}))
-              return over_stacks<N, 3>(
-                  {q, qd, qdd}, {"q", "qd", "qdd"}, {N}, "inverse_dynamics", [&a](const auto& r, double* o) {
-                    write_row_major(a.inverse_dynamics(CMap<N>(r[0]), CMap<N>(r[1]), CMap<N>(r[2])), o);
+              return over_stacks<3>(
+                  nj, {q, qd, qdd}, {"q", "qd", "qdd"}, {nj}, "inverse_dynamics",
+                  [&a, nj](const auto& r, double* o) {
+                    write_row_major(
+                        a.inverse_dynamics(CMap<N>(r[0], nj), CMap<N>(r[1], nj), CMap<N>(r[2], nj)), o);
                     return true;
                   });
-            return as_numpy(a.inverse_dynamics(vec<N>(q, "q"), vec<N>(qd, "qd"), vec<N>(qdd, "qdd")));
+            return as_numpy(
+                a.inverse_dynamics(vec<N>(q, "q", nj), vec<N>(qd, "qd", nj), vec<N>(qdd, "qdd", nj)));
           },
           py::arg("q"), py::arg("qd"), py::arg("qdd"),
           "tau = M(q) qdd + N(q, qd) (eq. 1), shape (N,); stacks (k, N) give (k, N), looped in C++ without "
@@ -431,15 +460,16 @@ void bind_arm(py::module_& m, const std::string& name) {
       .def(
           "forward_dynamics",
           [](const A& a, const py::object& q, const py::object& qd, const py::object& tau) {
+            const int nj = a.joint_count();
             if (is_stack({q, qd, tau})) {
               py::ssize_t bad = -1;
               double ratio = 0;
-              auto out = over_stacks<N, 3>(
-                  {q, qd, tau}, {"q", "qd", "tau"}, {N}, "forward_dynamics",
-                  [&a, &ratio](const auto& r, double* o) {
-                    const CMap<N> qi(r[0]);
+              auto out = over_stacks<3>(
+                  nj, {q, qd, tau}, {"q", "qd", "tau"}, {nj}, "forward_dynamics",
+                  [&a, &ratio, nj](const auto& r, double* o) {
+                    const CMap<N> qi(r[0], nj);
                     if (!a.mass_matrix_invertible(qi, &ratio)) return false;
-                    const V qdd = a.forward_dynamics(qi, CMap<N>(r[1]), CMap<N>(r[2]));
+                    const V qdd = a.forward_dynamics(qi, CMap<N>(r[1], nj), CMap<N>(r[2], nj));
                     if (!qdd.allFinite()) return false;
                     write_row_major(qdd, o);
                     return true;
@@ -448,16 +478,16 @@ void bind_arm(py::module_& m, const std::string& name) {
               if (bad >= 0) {
                 const Rows qs = as_array(q, "q");
                 const std::string where = "forward_dynamics: row " + std::to_string(bad);
-                check_invertible(a, V(CMap<N>(qs.data() + bad * N)),
+                check_invertible(a, V(CMap<N>(qs.data() + bad * nj, nj)),
                                  where.c_str());  // the single call's message
                 throw py::value_error("forward_dynamics: row " + std::to_string(bad) +
                                       ": the acceleration is not finite (inputs too large for double)");
               }
               return out;
             }
-            const V qv = vec<N>(q, "q");
+            const V qv = vec<N>(q, "q", nj);
             check_invertible(a, qv, "forward_dynamics");
-            const V qdd = a.forward_dynamics(qv, vec<N>(qd, "qd"), vec<N>(tau, "tau"));
+            const V qdd = a.forward_dynamics(qv, vec<N>(qd, "qd", nj), vec<N>(tau, "tau", nj));
             if (!qdd.allFinite())
               throw py::value_error(
                   "forward_dynamics: the acceleration is not finite (inputs too large for double)");
@@ -470,23 +500,25 @@ void bind_arm(py::module_& m, const std::string& name) {
       .def(
           "kinetic_energy",
           [](const A& a, const py::object& q, const py::object& qd) {
-            return a.kinetic_energy(vec<N>(q, "q"), vec<N>(qd, "qd"));
+            const int nj = a.joint_count();
+            return a.kinetic_energy(vec<N>(q, "q", nj), vec<N>(qd, "qd", nj));
           },
           py::arg("q"), py::arg("qd"), "1/2 qd^T M(q) qd (J).")
       .def(
           "potential_energy",
-          [](const A& a, const py::object& q) { return a.potential_energy(vec<N>(q, "q")); }, py::arg("q"),
-          "-sum m_i g . c_i(q) (J), zero with every centre of mass at the base origin.")
+          [](const A& a, const py::object& q) { return a.potential_energy(vec<N>(q, "q", a.joint_count())); },
+          py::arg("q"), "-sum m_i g . c_i(q) (J), zero with every centre of mass at the base origin.")
       .def(
           "end_effector_pose",
           [](const A& a, const py::object& q) {
+            const int nj = a.joint_count();
             if (is_stack({q}))
-              return over_stacks<N, 1>({q}, {"q"}, {4, 4}, "end_effector_pose",
-                                       [&a](const auto& r, double* o) {
-                                         write_row_major(a.end_effector_pose(CMap<N>(r[0])), o);
-                                         return true;
-                                       });
-            return as_numpy(a.end_effector_pose(vec<N>(q, "q")));
+              return over_stacks<1>(nj, {q}, {"q"}, {4, 4}, "end_effector_pose",
+                                    [&a, nj](const auto& r, double* o) {
+                                      write_row_major(a.end_effector_pose(CMap<N>(r[0], nj)), o);
+                                      return true;
+                                    });
+            return as_numpy(a.end_effector_pose(vec<N>(q, "q", nj)));
           },
           py::arg("q"),
           "T_N^0 of eq. 10: the last DH frame in the base frame, shape (4, 4); a stack (k, N) gives "
@@ -494,11 +526,12 @@ void bind_arm(py::module_& m, const std::string& name) {
       .def(
           "link_poses",
           [](const A& a, const py::object& q) {
-            std::array<Eigen::Matrix4d, N> poses;
-            a.link_poses(vec<N>(q, "q"), poses);
-            py::array_t<double> out({N, 4, 4});
+            const int nj = a.joint_count();
+            JointArray<Eigen::Matrix4d, N> poses;
+            a.link_poses(vec<N>(q, "q", nj), poses);
+            py::array_t<double> out({static_cast<py::ssize_t>(nj), py::ssize_t(4), py::ssize_t(4)});
             auto w = out.template mutable_unchecked<3>();
-            for (int i = 0; i < N; ++i)
+            for (int i = 0; i < nj; ++i)
               for (int r = 0; r < 4; ++r)
                 for (int c = 0; c < 4; ++c) w(i, r, c) = poses[i](r, c);
             return out;
@@ -507,12 +540,13 @@ void bind_arm(py::module_& m, const std::string& name) {
       .def(
           "jacobian",
           [](const A& a, const py::object& q) {
+            const int nj = a.joint_count();
             if (is_stack({q}))
-              return over_stacks<N, 1>({q}, {"q"}, {6, N}, "jacobian", [&a](const auto& r, double* o) {
-                write_row_major(a.jacobian(CMap<N>(r[0])), o);
+              return over_stacks<1>(nj, {q}, {"q"}, {6, nj}, "jacobian", [&a, nj](const auto& r, double* o) {
+                write_row_major(a.jacobian(CMap<N>(r[0], nj)), o);
                 return true;
               });
-            return as_numpy(a.jacobian(vec<N>(q, "q")));
+            return as_numpy(a.jacobian(vec<N>(q, "q", nj)));
           },
           py::arg("q"),
           "Geometric Jacobian of the last DH frame in the base frame, shape (6, N): linear rows 0-2, angular "
@@ -521,17 +555,18 @@ void bind_arm(py::module_& m, const std::string& name) {
           "rk4_step",
           [](const A& a, const py::object& q, const py::object& qd, const py::object& tau,
              const py::object& dt_arg) {
-            V qv = vec<N>(q, "q"), qdv = vec<N>(qd, "qd");
+            const int nj = a.joint_count();
+            V qv = vec<N>(q, "q", nj), qdv = vec<N>(qd, "qd", nj);
             const double dt = number_arg(dt_arg, "dt");
             if (!std::isfinite(dt) || !(dt > 0))
               throw py::value_error("dt is " + std::to_string(dt) + "; must be > 0");
             check_invertible(a, qv, "rk4_step");
-            rk4_step(a, qv, qdv, vec<N>(tau, "tau"), dt);
+            rk4_step(a, qv, qdv, vec<N>(tau, "tau", nj), dt);
             if (!qv.allFinite() || !qdv.allFinite())
               throw py::value_error(
                   "rk4_step: the state after the step is not finite (inputs too large for double; "
                   "|tau| up to " +
-                  std::to_string(vec<N>(tau, "tau").cwiseAbs().maxCoeff()) + ")");
+                  std::to_string(vec<N>(tau, "tau", nj).cwiseAbs().maxCoeff()) + ")");
             return py::make_tuple(qv, qdv);
           },
           py::arg("q"), py::arg("qd"), py::arg("tau"), py::arg("dt"),
@@ -552,7 +587,8 @@ void bind_arm(py::module_& m, const std::string& name) {
       .def(
           "with_friction",
           [](const A& a, const py::object& friction) {
-            return unwrap(a.with_friction(friction_rows<N>(friction)));
+            const int nj = a.joint_count();
+            return unwrap(a.with_friction(friction_rows<N>(friction, nj)));
           },
           py::arg("friction"), "Copy with the given per-joint JointFriction list.")
       .def_property_readonly("torque_limits", [](const A& a) { return V(a.torque_limits()); })
@@ -567,8 +603,9 @@ void bind_arm(py::module_& m, const std::string& name) {
       .def_property_readonly(
           "joint_placements",
           [](const A& a) {
-            py::array_t<double> out({N, 4, 4});
-            for (int i = 0; i < N; ++i) write_row_major(a.joint_placement(i).matrix(), out.mutable_data(i));
+            const int nj = a.joint_count();
+            py::array_t<double> out({static_cast<py::ssize_t>(nj), py::ssize_t(4), py::ssize_t(4)});
+            for (int i = 0; i < nj; ++i) write_row_major(a.joint_placement(i).matrix(), out.mutable_data(i));
             return out;
           },
           "(N, 4, 4): joint i's frame in joint i-1's (the base's for i = 0) at q = 0, as the dynamics "
@@ -576,15 +613,17 @@ void bind_arm(py::module_& m, const std::string& name) {
           "joint_inertias and tool_pose, the whole chain (what to_urdf writes).")
       .def_property_readonly("joint_types",
                              [](const A& a) {
-                               std::vector<JointType> t(N);
-                               for (int i = 0; i < N; ++i) t[i] = a.joint_type(i);
+                               const int nj = a.joint_count();
+                               std::vector<JointType> t(static_cast<std::size_t>(nj));
+                               for (int i = 0; i < nj; ++i) t[i] = a.joint_type(i);
                                return t;
                              })
       .def_property_readonly(
           "joint_inertias",
           [](const A& a) {
-            std::vector<LinkInertia<double>> out(N);
-            for (int i = 0; i < N; ++i) out[i] = a.joint_inertia(i);
+            const int nj = a.joint_count();
+            std::vector<LinkInertia<double>> out(static_cast<std::size_t>(nj));
+            for (int i = 0; i < nj; ++i) out[i] = a.joint_inertia(i);
             return out;
           },
           "Each link's inertia in its joint's frame (the frames of joint_placements).")
@@ -608,12 +647,20 @@ void bind_arm(py::module_& m, const std::string& name) {
                                                                          a.joint_friction().end());
                              })
       .def("__repr__", [name](const A& a) {
+        if constexpr (N == kAnyJoints)
+          return std::string(name) + "(" + std::to_string(a.joint_count()) + " joints, " +
+                 (a.has_dh() ? "DH chain" : "joint chain") + ")";
         return std::string(name) + "(" +
                (a.is_closed_form() ? "closed form"
                 : a.has_dh()       ? "DH chain"
                                    : "joint chain") +
                ")";
       });
+  // The joint count: a class property for a fixed count, the instance's for the run-time one.
+  if constexpr (N == kAnyJoints)
+    cls.def_property_readonly("dof", [](const A& a) { return a.joint_count(); });
+  else
+    cls.def_property_readonly_static("dof", [](const py::object&) { return N; });
   if constexpr (N == 2) {
     cls.def_static(
         "two_link", [](const TwoLinkParameters<double>& p) { return unwrap(A::two_link(p)); },
@@ -708,7 +755,7 @@ void bind_model(py::module_& m) {
              if (a.ndim() != 1 || a.shape(0) != 2)
                throw py::value_error("torque_limits must have shape (2,), got " + shape_of(a));
              p.torque_limits = Eigen::Vector2d(a.at(0), a.at(1));
-             p.friction = friction_rows<2>(friction);
+             p.friction = friction_rows<2>(friction, 2);
              return p;
            }),
            py::arg("m1"), py::arg("m2"), py::arg("l1"), py::arg("l2"), py::arg("lc1"), py::arg("lc2"),
@@ -730,7 +777,9 @@ void bind_model(py::module_& m) {
         return std::vector<JointFriction<double>>(p.friction.begin(), p.friction.end());
       });
 
-  for_each_bound_dof([&m](auto n) { bind_arm<decltype(n)::value>(m, "Arm" + std::to_string(n())); });
+  for_each_bound_model(
+      [&m](auto n) { bind_arm<decltype(n)::value>(m, "Arm" + dof_suffix<decltype(n)::value>()); });
+  m.attr("MAX_JOINTS") = kMaxJoints;
 
   m.def(
       "pelican", [] { return unwrap(pelican<double>()); },

@@ -5,6 +5,7 @@
 
 #include <fuzzyarm/sim/simulator.hpp>
 
+#include "arrays.hpp"
 #include "bindings.hpp"
 #include "kernels/controllers.hpp"
 #include "kernels/sim_kernels.hpp"
@@ -90,16 +91,39 @@ SimulationOptions<N> options_from(py::handle options) {
   if (py::isinstance<Options<N>>(options)) return options.cast<const Options<N>&>().value;
   if (py::isinstance<py::dict>(options))
     return options_table<N>().apply(SimulationOptions<N>{}, options.cast<py::dict>());
-  throw py::type_error("options must be a SimulationOptions" + std::to_string(N) + " or a dict, got " +
+  throw py::type_error("options must be a SimulationOptions" + dof_suffix<N>() + " or a dict, got " +
                        py::repr(options).cast<std::string>());
 }
 
-// An initial state: None (zeros), a number (every joint) or N numbers.
+// An initial state: None (zeros), a number (every joint) or n numbers (n: the plant's joints).
 template <int N>
-Eigen::Matrix<double, N, 1> initial_from(py::handle value, const char* name) {
-  Eigen::Matrix<double, N, 1> v = Eigen::Matrix<double, N, 1>::Zero();
-  if (!value.is_none()) assign_vector<N, double>(v, value, name);
+JointVector<double, N> initial_from(py::handle value, const char* name, int n) {
+  JointVector<double, N> v = JointVector<double, N>::Zero(n);
+  if (!value.is_none()) assign_vector<N, double>(v, value, name, n);
   return v;
+}
+
+// A joint vector argument (a reference's q0, ...): a 1-D array of N numbers, or for a run-time
+// count of 1 to kMaxJoints (exactly n where the count is known, n >= 0); a TypeError or
+// ValueError naming it otherwise.
+template <int N>
+JointVector<double, N> vector_arg(py::handle value, const char* name, long n = N) {
+  const auto wrong = [&] {
+    return py::type_error(std::string(name) + " must be a 1-D sequence of numbers, got " +
+                          py::repr(value).cast<std::string>());
+  };
+  if (py::isinstance<py::str>(value) || value.is_none()) throw wrong();
+  const auto a = Array::ensure(value);
+  if (!a) {
+    PyErr_Clear();
+    throw wrong();
+  }
+  if (a.ndim() != 1) throw wrong();
+  const long got = static_cast<long>(a.shape(0));
+  if (n >= 0 ? got != n : (got < 1 || got > kMaxJoints))
+    throw py::value_error(std::string(name) + " has " + std::to_string(got) + " values; expected " +
+                          (n >= 0 ? std::to_string(n) : "1 to " + std::to_string(kMaxJoints)));
+  return Eigen::Map<const JointVector<double, N>>(a.data(), got);
 }
 
 template <int N>
@@ -110,16 +134,17 @@ AnyController<N> controller_from(py::handle obj) {
   if (py::isinstance<ComputedTorque<N>>(obj)) return obj.cast<const ComputedTorque<N>&>();
   if (py::isinstance<ModifiedPDGravity<N>>(obj)) return obj.cast<const ModifiedPDGravity<N>&>();
   if (py::isinstance<FuzzyPDGravity<N>>(obj)) return obj.cast<const FuzzyPDGravity<N>&>();
-  throw py::type_error("expected a fuzzyarm controller for " + std::to_string(N) + " joints, got " +
+  throw py::type_error("expected a fuzzyarm controller for " +
+                       (N == kAnyJoints ? std::string("any") : std::to_string(N)) + " joints, got " +
                        py::repr(obj).cast<std::string>());
 }
 
 template <int N>
 void bind_dof(py::module_& m) {
-  using V = Eigen::Matrix<double, N, 1>;
+  using V = JointVector<double, N>;
   using Ref = PyReference<N>;
   using Res = SimulationResult<N>;
-  const std::string suffix = std::to_string(N);
+  const std::string suffix = dof_suffix<N>();
 
   bind_record<Options<N>, SimulationOptions<N>>(
       m, ("SimulationOptions" + suffix).c_str(), "SimulationOptions" + suffix,
@@ -129,19 +154,27 @@ void bind_dof(py::module_& m) {
   py::class_<Ref>(m, ("Reference" + suffix).c_str(), "A reference trajectory (q_d, qd_d, qdd_d) of t.")
       .def_static(
           "step",
-          [](const V& q0, const V& qf) { return Ref{unwrap(StepReference<N>::make(q0, qf)), "step"}; },
+          [](py::handle q0, py::handle qf) {
+            return Ref{unwrap(StepReference<N>::make(vector_arg<N>(q0, "q0"), vector_arg<N>(qf, "q_target"))),
+                       "step"};
+          },
           py::arg("q0"), py::arg("q_target"), "Step from q0 to q_target at t = 0.")
       .def_static(
           "quintic",
-          [](const V& q0, const V& qf, double T) {
-            return Ref{unwrap(QuinticReference<N>::make(q0, qf, T)), "quintic"};
+          [](py::handle q0, py::handle qf, double T) {
+            return Ref{
+                unwrap(QuinticReference<N>::make(vector_arg<N>(q0, "q0"), vector_arg<N>(qf, "q_target"), T)),
+                "quintic"};
           },
           py::arg("q0"), py::arg("q_target"), py::arg("duration"),
           "Quintic point-to-point move, zero velocity and acceleration at both ends.")
       .def_static(
           "sinusoid",
-          [](const V& offset, const V& amplitude, const V& frequency, const V& phase) {
-            return Ref{unwrap(SinusoidReference<N>::make(offset, amplitude, frequency, phase)), "sinusoid"};
+          [](py::handle offset, py::handle amplitude, py::handle frequency, py::handle phase) {
+            return Ref{unwrap(SinusoidReference<N>::make(
+                           vector_arg<N>(offset, "offset"), vector_arg<N>(amplitude, "amplitude"),
+                           vector_arg<N>(frequency, "frequency"), vector_arg<N>(phase, "phase"))),
+                       "sinusoid"};
           },
           py::arg("offset"), py::arg("amplitude"), py::arg("frequency"), py::arg("phase"),
           "offset + amplitude sin(2 pi frequency t + phase).")
@@ -192,11 +225,13 @@ void bind_dof(py::module_& m) {
         [](const Arm<N, double>& plant, py::handle controller, const Ref& reference, py::handle options,
            py::handle q0, py::handle qd0) {
           const AnyController<N> c = controller_from<N>(controller);
-          const SimulationOptions<N> o = options_from<N>(options);
-          const V x0 = initial_from<N>(q0, "q0"), v0 = initial_from<N>(qd0, "qd0");
+          SimulationOptions<N> o = options_from<N>(options);
+          const int n = plant.joint_count();
+          const V x0 = initial_from<N>(q0, "q0", n), v0 = initial_from<N>(qd0, "qd0", n);
+          if constexpr (N == kAnyJoints) unwrap(o.fit_joint_count(n));
           unwrap(validate(o));
           const std::string what = "simulate: recording " + std::to_string(sample_count(o)) + " samples";
-          check_memory(recorded_bytes(o), what);
+          check_memory(recorded_bytes(o, n), what);
           auto run = [&](const SimulationOptions<N>& opts) {
             return simulate_any<N>(plant, c, reference.reference, opts, x0, v0);
           };
@@ -210,7 +245,7 @@ void bind_dof(py::module_& m) {
             cancellable.cancel = &cancel;
             return unwrap(run_cancellable(cancel, [&] { return run(cancellable); }));
           } catch (const std::bad_alloc&) {  // the check passed but the allocation failed anyway
-            raise_memory_error(recorded_bytes(o), available_memory_bytes(), what);
+            raise_memory_error(recorded_bytes(o, n), available_memory_bytes(), what);
           }
         },
         py::arg("plant"), py::arg("controller"), py::arg("reference"), py::arg("options") = py::dict(),
@@ -226,12 +261,17 @@ void bind_dof(py::module_& m) {
         std::atomic<bool> cancel{false};
         double bytes = 0;
         for (py::handle job : jobs) {  // a sim.Job or any object with these attributes
-          batch.push_back(
-              {controller_from<N>(job.attr("controller")), job.attr("plant").cast<const Arm<N, double>&>(),
-               job.attr("reference").cast<const Ref&>().reference, options_from<N>(job.attr("options")),
-               initial_from<N>(job.attr("q0"), "q0"), initial_from<N>(job.attr("qd0"), "qd0")});
+          const auto& plant = job.attr("plant").cast<const Arm<N, double>&>();
+          const int n = plant.joint_count();
+          batch.push_back({controller_from<N>(job.attr("controller")), plant,
+                           job.attr("reference").cast<const Ref&>().reference,
+                           options_from<N>(job.attr("options")), initial_from<N>(job.attr("q0"), "q0", n),
+                           initial_from<N>(job.attr("qd0"), "qd0", n)});
           batch.back().options.cancel = &cancel;
-          if (validate(batch.back().options)) bytes += recorded_bytes(batch.back().options);
+          // A run-time count: the options fitted to the plant here (simulate() would too) so
+          // that the memory estimate is the run's; a misfit is left for simulate() to report.
+          if constexpr (N == kAnyJoints) (void)batch.back().options.fit_joint_count(n);
+          if (validate(batch.back().options)) bytes += recorded_bytes(batch.back().options, n);
         }
         check_memory(bytes, "simulate_batch: recording " + std::to_string(batch.size()) + " runs");
         std::vector<Result<Res>> results =
@@ -255,19 +295,23 @@ void bind_dof(py::module_& m) {
       "Runs jobs (objects with plant, controller, reference, options, q0, qd0: sim.Job) on a C++ thread pool "
       "(0: all cores).");
 
-  m.def(("disturbance_scale" + suffix).c_str(),
-        [](const Arm<N, double>& plant, const V& q_home, const V& q_target, const std::string& injection) {
-          return V(disturbance_scale(plant, q_home, q_target, injections().parse(injection, "injection")));
-        },
-        py::arg("plant"), py::arg("q_home"), py::arg("q_target"), py::arg("injection"),
-        "U_i of the paper's 40 % disturbance: |G_i(q_target)| (torque) or |q_target - q_home| (reference).");
+  m.def(
+      ("disturbance_scale" + suffix).c_str(),
+      [](const Arm<N, double>& plant, py::handle q_home, py::handle q_target, const std::string& injection) {
+        const int n = plant.joint_count();
+        return V(disturbance_scale(plant, vector_arg<N>(q_home, "q_home", n),
+                                   vector_arg<N>(q_target, "q_target", n),
+                                   injections().parse(injection, "injection")));
+      },
+      py::arg("plant"), py::arg("q_home"), py::arg("q_target"), py::arg("injection"),
+      "U_i of the paper's 40 % disturbance: |G_i(q_target)| (torque) or |q_target - q_home| (reference).");
 }
 
 }  // namespace
 
 void bind_simulator(py::module_& root) {
   py::module_ m = root.def_submodule("simulator", "Closed-loop simulation (C++)");
-  for_each_bound_dof([&m](auto n) { bind_dof<decltype(n)::value>(m); });
+  for_each_bound_model([&m](auto n) { bind_dof<decltype(n)::value>(m); });
   m.attr("INJECTIONS") = injections().names();
 }
 

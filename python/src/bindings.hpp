@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <exception>
 #include <fstream>
+#include <fuzzyarm/core/joint_count.hpp>
 #include <fuzzyarm/core/result.hpp>
 #include <mutex>
 #include <optional>
@@ -21,13 +22,18 @@
 namespace fuzzyarm_py {
 namespace py = pybind11;
 
-// The joint counts the extension is compiled for (arms, controllers, simulator); each also needs
-// its python/src/kernels/sim_kernels_<N>.cpp. Exposed as fuzzyarm._core.BOUND_DOFS. Adding 7 (with
-// the joint-chain model of the same change) cost about 58 s of compiler CPU time, +19 %: its
-// kernel 15 s, bind_control 47 -> 67 s, bind_model 39 -> 54 s, bind_simulator 25 -> 33 s.
+// The fixed joint counts the extension is compiled for (arms, controllers, simulator: the fast
+// paths); each also needs its python/src/kernels/sim_kernels_<N>.cpp. Exposed as
+// fuzzyarm._core.BOUND_DOFS. Adding 7 (with the joint-chain model of the same change) cost about
+// 58 s of compiler CPU time, +19 %: its kernel 15 s, bind_control 47 -> 67 s, bind_model 39 ->
+// 54 s, bind_simulator 25 -> 33 s.
 using BoundDofs = std::integer_sequence<int, 2, 6, 7>;
+// Every other count, 1 to kMaxJoints, runs through one more instantiation, N = kAnyJoints
+// (core/joint_count.hpp): the classes ArmAny, PIDAny, ..., SimulationOptionsAny,
+// simulateAny (kernels/sim_kernels_any.cpp).
+using BoundModels = std::integer_sequence<int, 2, 6, 7, fuzzyarm::kAnyJoints>;
 
-// f(std::integral_constant<int, N>{}) for every bound N.
+// f(std::integral_constant<int, N>{}) for every N of the sequence (the fixed ones by default).
 template <class F, int... N>
 void for_each_bound_dof(F&& f, std::integer_sequence<int, N...>) {
   (f(std::integral_constant<int, N>{}), ...);
@@ -35,6 +41,17 @@ void for_each_bound_dof(F&& f, std::integer_sequence<int, N...>) {
 template <class F>
 void for_each_bound_dof(F&& f) {
   for_each_bound_dof(f, BoundDofs{});
+}
+// Every bound instantiation: the fixed counts, then the run-time count.
+template <class F>
+void for_each_bound_model(F&& f) {
+  for_each_bound_dof(f, BoundModels{});
+}
+
+// The class-name suffix of an instantiation: "6" for Arm6, "Any" for ArmAny.
+template <int N>
+std::string dof_suffix() {
+  return N == fuzzyarm::kAnyJoints ? std::string("Any") : std::to_string(N);
 }
 
 void bind_model(py::module_& m);

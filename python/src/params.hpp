@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <fuzzyarm/core/joint_count.hpp>
 #include <string>
 #include <type_traits>
 #include <unordered_map>
@@ -48,12 +49,17 @@ struct EnumTable {
   }
 };
 
-// A per-joint vector from a scalar (every joint) or a sequence of N numbers; `label` names it.
+// A per-joint vector from a scalar (every joint) or a sequence of n numbers; `label` names it.
+// n is N for a fixed count; for a run-time count (N = kAnyJoints) the arm's count where it is
+// known, or n < 0 where it is not (a Params object before it meets an arm): then a scalar is the
+// one value for every joint and a sequence may have 1 to kMaxJoints numbers (create() checks it
+// against the arm).
 template <int N, class S>
-void assign_vector(Eigen::Matrix<S, N, 1>& v, py::handle value, const std::string& label) {
+void assign_vector(fuzzyarm::JointVector<S, N>& v, py::handle value, const std::string& label, long n = N) {
+  const std::string count = n >= 0 ? std::to_string(n) : "1 to " + std::to_string(fuzzyarm::kMaxJoints);
   const auto wrong = [&] {
-    return py::value_error(label + " must be a number or a sequence of " + std::to_string(N) +
-                           " numbers, got " + py::repr(value).cast<std::string>());
+    return py::value_error(label + " must be a number or a sequence of " + count + " numbers, got " +
+                           py::repr(value).cast<std::string>());
   };
   // Any scalar number, numpy's too (np.float32 is no Python float), and a 0-d array (a sequence
   // to PySequence_Check, whose len() fails).
@@ -65,7 +71,10 @@ void assign_vector(Eigen::Matrix<S, N, 1>& v, py::handle value, const std::strin
       PyErr_Clear();
       throw wrong();
     }
-    v.setConstant(static_cast<S>(x));
+    if constexpr (N == fuzzyarm::kAnyJoints)
+      v.setConstant(n >= 0 ? n : 1, static_cast<S>(x));
+    else
+      v.setConstant(static_cast<S>(x));
     return;
   }
   std::vector<double> xs;
@@ -76,10 +85,11 @@ void assign_vector(Eigen::Matrix<S, N, 1>& v, py::handle value, const std::strin
   } catch (const py::error_already_set&) {  // e.g. a sequence whose len() or items fail
     throw wrong();
   }
-  if (static_cast<int>(xs.size()) != N)
-    throw py::value_error(label + " needs " + std::to_string(N) + " values (one per joint), got " +
-                          std::to_string(xs.size()));
-  for (int i = 0; i < N; ++i) v[i] = static_cast<S>(xs[i]);
+  const long got = static_cast<long>(xs.size());
+  if (n >= 0 ? got != n : (got < 1 || got > fuzzyarm::kMaxJoints))
+    throw py::value_error(label + " needs " + count + " values (one per joint), got " + std::to_string(got));
+  v.resize(got);  // within the fixed capacity; a no-op for a fixed N
+  for (long i = 0; i < got; ++i) v[i] = static_cast<S>(xs[static_cast<std::size_t>(i)]);
 }
 
 template <class Params>
@@ -111,7 +121,7 @@ struct FieldTable {
                 [access](const Params& p) {
                   py::list out;
                   const auto& v = access(const_cast<Params&>(p));
-                  for (int i = 0; i < N; ++i) out.append(static_cast<double>(v[i]));
+                  for (Eigen::Index i = 0; i < v.size(); ++i) out.append(static_cast<double>(v[i]));
                   return py::object(std::move(out));
                 },
                 [access, label = label_of(name)](Params& p, py::handle value) {

@@ -15,7 +15,7 @@ template <int N>
 fuzzyarm::Result<fuzzyarm::sim::SimulationResult<N>> simulate_any(
     const fuzzyarm::Arm<N, double>& plant, const AnyController<N>& controller,
     const fuzzyarm::sim::AnyReference<N>& reference, const fuzzyarm::sim::SimulationOptions<N>& options,
-    const Eigen::Matrix<double, N, 1>& q0, const Eigen::Matrix<double, N, 1>& qd0);
+    const fuzzyarm::JointVector<double, N>& q0, const fuzzyarm::JointVector<double, N>& qd0);
 
 // fuzzyarm::sim::simulate_batch over the variant (threads = 0: all cores).
 template <int N>

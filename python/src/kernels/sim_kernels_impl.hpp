@@ -9,7 +9,7 @@ template <int N>
 fuzzyarm::Result<fuzzyarm::sim::SimulationResult<N>> simulate_any(
     const fuzzyarm::Arm<N, double>& plant, const AnyController<N>& controller,
     const fuzzyarm::sim::AnyReference<N>& reference, const fuzzyarm::sim::SimulationOptions<N>& options,
-    const Eigen::Matrix<double, N, 1>& q0, const Eigen::Matrix<double, N, 1>& qd0) {
+    const fuzzyarm::JointVector<double, N>& q0, const fuzzyarm::JointVector<double, N>& qd0) {
   return std::visit(
       [&](const auto& c) { return fuzzyarm::sim::simulate(plant, c, reference, options, q0, qd0); },
       controller);
