@@ -102,7 +102,7 @@ BAD = {
         "threads",
     ),
     "step text": (lambda: sim.step("ab"), TypeError, "q_target"),
-    "step 3 joints": (lambda: sim.step([1, 2, 3]), ValueError, "q_target"),
+    "step 13 joints": (lambda: sim.step([0.1] * 13), ValueError, "q_target"),
     "step scalar": (lambda: sim.step(0.1), ValueError, "q_target"),
     "quintic duration text": (lambda: sim.quintic([0, 0], [1, 1], "x"), TypeError, "duration"),
     "sinusoid frequency text": (lambda: sim.sinusoid([0, 0], [1, 1], "x"), TypeError, "frequency"),

@@ -157,7 +157,8 @@ def _compare(urdf: str, chain: models.UrdfChain, from_file: bool, seed: int = 5)
             worst["pose"], float(np.abs(arm.end_effector_pose(q) - data.oMf[tool].homogeneous).max())
         )
         jac = pin.computeFrameJacobian(model, data, qp, tool, pin.LOCAL_WORLD_ALIGNED)
-        worst["J"] = max(worst["J"], _rel(arm.jacobian(q), jac))
+        # (eigenpy hands a one-joint model's 6 x 1 Jacobian over as a vector; ours is (6, N))
+        worst["J"] = max(worst["J"], _rel(arm.jacobian(q), np.reshape(jac, (6, n))))
     print(chain.tip, {k: f"{v:.2e}" for k, v in worst.items()})
     assert max(worst.values()) < TOL, worst
     return worst
@@ -232,8 +233,12 @@ def test_our_arms_written_as_urdf_read_back(name):
 
 
 def test_edge_cases_agree_with_pinocchio():
-    with pytest.raises(ValueError, match="'world' -> 'finger_link' has 3 movable joints"):
-        models.read_urdf(EDGE_URDF)  # by default the deepest leaf: the finger, below 3 joints
+    # By default the deepest leaf: the finger, below 3 movable joints (a prismatic one among
+    # them), held with a run-time joint count (ArmAny) and checked against Pinocchio as well.
+    finger = models.read_urdf(EDGE_URDF)
+    assert finger.tip == "finger_link" and len(finger.joint_names) == 3
+    assert isinstance(finger.arm, models.ArmAny) and finger.arm.dof == 3
+    _compare(EDGE_URDF, finger, from_file=False)
     chain = models.read_urdf(EDGE_URDF, tip="tool0")
     assert chain.joint_names == ("j1", "j2")  # the finger is a branch: merged, locked at 0
     assert chain.tip == "tool0" and chain.base == "world"
@@ -338,8 +343,9 @@ def test_bad_arguments_name_themselves(tmp_path):
         models.from_urdf(EDGE_URDF, base="nope")
     with pytest.raises(ValueError, match="no movable joint between 'world' and 'base'"):
         models.from_urdf(EDGE_URDF, tip="base")
-    with pytest.raises(ValueError, match="has 1 movable joints.*only 2, 6 and 7 joints are bound"):
-        models.from_urdf(EDGE_URDF, tip="l1")
+    # one movable joint is an arm too (the run-time joint count, ArmAny)
+    one = models.from_urdf(EDGE_URDF, tip="l1")
+    assert isinstance(one, models.ArmAny) and one.dof == 1
     # torque_limits and friction given: the file's are not needed
     arm = models.from_urdf(
         _edit('<limit effort="80" lower="-2" upper="2" velocity="3"/>', ""),
@@ -359,3 +365,155 @@ def test_an_axis_of_any_length_is_its_direction():
         arm = models.from_urdf(_edit('<axis xyz="1 1 0"/>', f'<axis xyz="{scale} {scale} 0"/>'), tip="tool0")
         np.testing.assert_allclose(arm.end_effector_pose(q), reference.end_effector_pose(q), atol=1e-12)
         np.testing.assert_allclose(arm.mass_matrix(q), reference.mass_matrix(q), rtol=1e-12)
+
+
+# ---- any joint count (issue 13 point 2) ----------------------------------------------------
+
+
+def _chain_urdf(n: int, seed: int = 3) -> str:
+    """A URDF chain of n movable joints (every third prismatic), with rpy offsets, axes off z,
+    offset centres of mass and full inertia tensors, ending in a fixed tool frame."""
+    rng = np.random.default_rng(seed + n)
+    parts = [f'<?xml version="1.0"?>\n<robot name="chain{n}">\n  <link name="base"/>']
+    for i in range(n):
+        kind = "prismatic" if i % 3 == 2 else "revolute"
+        xyz = " ".join(f"{v:.4f}" for v in rng.uniform(-0.2, 0.3, 3))
+        rpy = " ".join(f"{v:.4f}" for v in rng.uniform(-1.0, 1.0, 3))
+        axis = " ".join(f"{v:.4f}" for v in rng.uniform(-1.0, 1.0, 3) + [0, 0, 1.5])
+        com = " ".join(f"{v:.4f}" for v in rng.uniform(-0.05, 0.1, 3))
+        mass = rng.uniform(0.5, 3.0)
+        d = rng.uniform(0.01, 0.05, 3)
+        parts.append(
+            f'  <joint name="j{i + 1}" type="{kind}">\n'
+            f'    <parent link="{"base" if i == 0 else f"l{i}"}"/><child link="l{i + 1}"/>\n'
+            f'    <origin xyz="{xyz}" rpy="{rpy}"/><axis xyz="{axis}"/>\n'
+            f'    <limit effort="{50 + 10 * i}" lower="-1.5" upper="1.5" velocity="2"/>\n'
+            f'    <dynamics damping="{0.1 * (i + 1):.2f}" friction="0.05"/>\n  </joint>\n'
+            f'  <link name="l{i + 1}">\n    <inertial>\n'
+            f'      <origin xyz="{com}" rpy="0.1 0.2 0.3"/><mass value="{mass:.4f}"/>\n'
+            f'      <inertia ixx="{d[0]:.5f}" ixy="0.001" ixz="0" iyy="{d[1]:.5f}" iyz="-0.0005" izz="{d[2]:.5f}"/>\n'
+            "    </inertial>\n  </link>"
+        )
+    parts.append(
+        f'  <joint name="tool_joint" type="fixed"><parent link="l{n}"/><child link="tool0"/>\n'
+        '    <origin xyz="0 0 0.1" rpy="0 0.3 0"/></joint>\n  <link name="tool0"/>\n</robot>\n'
+    )
+    return "\n".join(parts)
+
+
+@pytest.mark.parametrize("n", [1, 3, 4, 5, 8, 12])
+def test_any_joint_count_agrees_with_pinocchio(n):
+    """Counts without fixed-size code run through ArmAny, the same algorithms with a run-time
+    joint count: 200 random states against Pinocchio built from the same URDF text."""
+    chain = models.read_urdf(_chain_urdf(n))
+    assert chain.arm.dof == n and len(chain.joint_names) == n
+    assert isinstance(chain.arm, models.ArmAny)
+    worst = _compare(_chain_urdf(n), chain, from_file=False)
+    assert max(worst.values()) < TOL, worst
+    # A stack of states is the single calls, stacked.
+    rng = np.random.default_rng(n)
+    q, qd = rng.uniform(-1, 1, (2, 4, n))
+    np.testing.assert_array_equal(chain.arm.mass_matrix(q), np.stack([chain.arm.mass_matrix(x) for x in q]))
+    np.testing.assert_array_equal(
+        chain.arm.nonlinear_effects(q, qd),
+        np.stack([chain.arm.nonlinear_effects(a, b) for a, b in zip(q, qd)]),
+    )
+
+
+def test_a_fixed_size_arm_and_its_run_time_sized_copy_agree():
+    """The PUMA 560 as Arm6 (fixed-size code) and as ArmAny (the same chain, run-time count)."""
+    fixed = models.puma560()
+    any_count = models.ArmAny.serial_chain(
+        fixed.dh_rows, fixed.links, fixed.gravity_vector, fixed.torque_limits, fixed.joint_friction
+    )
+    rng = np.random.default_rng(1)
+    q, qd, qdd = rng.uniform(-2, 2, (3, 50, 6))
+    for name, args in (
+        ("mass_matrix", (q,)),
+        ("nonlinear_effects", (q, qd)),
+        ("jacobian", (q,)),
+        ("inverse_dynamics", (q, qd, qdd)),
+        ("end_effector_pose", (q,)),
+    ):
+        np.testing.assert_allclose(
+            getattr(any_count, name)(*args), getattr(fixed, name)(*args), rtol=1e-12, atol=1e-12, err_msg=name
+        )
+    # and in closed loop, through the compiled classes (fuzzyarm's own factories give ArmAny
+    # only for counts without fixed-size code): the same run to rounding.
+    from fuzzyarm import _core
+
+    target = np.array([0.2, -0.3, 0.25, 0.1, -0.1, 0.2])
+    inertia = np.diag(fixed.mass_matrix(target))
+    params = {"Kp": (100 * inertia).tolist(), "Kv": (20 * inertia).tolist()}
+    options = {
+        "duration": 1.0,
+        "injection": "torque",
+        "seed": 2,
+        "disturbance_sigma": (0.4 * np.abs(fixed.gravity(target))).tolist(),
+    }
+    # (Smooth laws: the Mamdani term's kinks turn rounding into 1e-5 rad over a second on this
+    # arm, so the fuzzy controller's equality is the C++ test's, over 50 ms.)
+    for law in ("PDGravity", "ComputedTorque"):
+        ran_fixed = _core.simulator.simulate6(
+            fixed,
+            getattr(_core.control, f"{law}6")(fixed, params),
+            _core.simulator.Reference6.step(np.zeros(6), target),
+            options,
+        )
+        ran_any = _core.simulator.simulateAny(
+            any_count,
+            getattr(_core.control, f"{law}Any")(any_count, params),
+            _core.simulator.ReferenceAny.step(np.zeros(6), target),
+            options,
+        )
+        np.testing.assert_allclose(ran_any.q, ran_fixed.q, atol=1e-9, err_msg=law)
+        np.testing.assert_allclose(ran_any.torque, ran_fixed.torque, atol=1e-6, err_msg=law)
+    # The Python layer takes the arm's class: an ArmAny of 6 joints gets the *Any controller.
+    assert type(control.PDGravity(any_count)).__name__ == "PDGravityAny"
+
+
+@pytest.mark.parametrize("n", [1, 4, 5])
+def test_every_controller_closes_the_loop_on_any_joint_count(n):
+    """Each of the five controllers steps every joint of an n-joint arm and settles; a batch
+    equals the single runs."""
+    arm = models.from_urdf(_chain_urdf(n))
+    target = np.linspace(0.3, -0.2, n)
+    inertia = np.diag(arm.mass_matrix(target))
+    gains = {"Kp": (100 * inertia).tolist(), "Kv": (20 * inertia).tolist()}
+    controllers = {
+        "pid": control.PID(arm, **gains, Ki=(50 * inertia).tolist()),
+        "pd-gravity": control.PDGravity(arm, **gains),
+        "modified-pd-gravity": control.ModifiedPDGravity(arm, **gains),
+        "computed-torque": control.ComputedTorque(arm),
+        "fuzzy-pd-gravity": control.FuzzyPDGravity(arm),
+    }
+    jobs = []
+    for name, ctrl in controllers.items():
+        assert ctrl.dof == n
+        result = sim.simulate(arm, ctrl, sim.step(target), duration=4.0)
+        assert not result.diverged and np.all(np.isfinite(result.torque)), name
+        # PID has no gravity model: its integral is still removing the sag after 4 s
+        settled = 0.1 if name == "pid" else 0.02
+        assert np.abs(result.final_error).max() < settled, (name, result.final_error)
+        jobs.append(sim.Job(arm, ctrl, sim.step(target), 4.0))
+    for single, batched in zip(
+        [sim.simulate(j.plant, j.controller, j.reference, 4.0) for j in jobs], sim.simulate_batch(jobs)
+    ):
+        np.testing.assert_array_equal(single.q, batched.q)
+
+
+def test_any_joint_count_errors_name_the_bad_value():
+    with pytest.raises(ValueError, match="13 movable joints.*an arm has 1 to 12 joints"):
+        models.read_urdf(_chain_urdf(13))
+    arm = models.from_urdf(_chain_urdf(4))
+    with pytest.raises(ValueError, match="Kp has 3 values; the arm has 4 joints"):
+        control.PDGravity(arm, Kp=[1.0, 2.0, 3.0])
+    ctrl = control.PDGravity(arm)
+    with pytest.raises(ValueError, match=r"q has shape \(5,\); expected \(4,\)"):
+        ctrl.update(np.zeros(5), np.zeros(4), np.zeros(4))
+    with pytest.raises(ValueError, match=r"q must have shape \(4,\)"):
+        arm.mass_matrix(np.zeros(3))
+    with pytest.raises(ValueError, match="reference has 3 joints; the plant has 4"):
+        sim.simulate(arm, ctrl, sim.step([0.1, 0.2, 0.3]), duration=0.1)
+    with pytest.raises(ValueError, match="disturbance_sigma"):
+        sim.simulate(arm, ctrl, sim.step([0.1] * 4), duration=0.1, disturbance_sigma=[0.1, 0.2])

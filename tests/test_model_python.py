@@ -103,8 +103,8 @@ def test_variations():
         ),
         (lambda: models.pelican().with_friction([models.JointFriction()]), "friction has 1 entries"),
         (
-            lambda: models.serial_chain([(0, 0, 1, 0)] * 3, [{}] * 3, [0, 0, -9.81], [1, 1, 1]),
-            "only 2, 6 and 7 joints",
+            lambda: models.serial_chain([(0, 0, 1, 0)] * 13, [{}] * 13, [0, 0, -9.81], [1] * 13),
+            "dh_rows has 13 joints; an arm has 1 to 12 joints",
         ),
         (
             lambda: models.serial_chain([(0, 0, 1, 0)] * 2, [{}] * 3, [0, 0, -9.81], [1, 1]),

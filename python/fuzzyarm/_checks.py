@@ -13,19 +13,40 @@ import numpy as np
 
 from . import _core
 
-ArmModel = Union[_core.Arm2, _core.Arm6, _core.Arm7]
-# The joint counts the extension is compiled for, and their arm classes.
+ArmModel = Union[_core.Arm2, _core.Arm6, _core.Arm7, _core.ArmAny]
+# The joint counts compiled as fixed sizes (the fast paths), and their arm classes; every other
+# count from 1 to MAX_JOINTS runs through the run-time-sized classes (ArmAny, PIDAny, ...).
 BOUND_DOFS: tuple[int, ...] = tuple(_core.BOUND_DOFS)
+MAX_JOINTS: int = int(_core.MAX_JOINTS)
 ARM_CLASSES: dict[int, Any] = {n: getattr(_core, f"Arm{n}") for n in BOUND_DOFS}
-BOUND_TEXT = ", ".join(map(str, BOUND_DOFS[:-1])) + f" and {BOUND_DOFS[-1]}"  # "2, 6 and 7"
+ALL_ARM_CLASSES: tuple = (*ARM_CLASSES.values(), _core.ArmAny)
+JOINTS_TEXT = f"1 to {MAX_JOINTS}"
+
+
+def suffix(n: int, what: str = "an arm") -> str:
+    """The compiled classes' suffix for ``n`` joints: ``"6"`` (Arm6) for a fixed count, ``"Any"``
+    (ArmAny) for any other count from 1 to MAX_JOINTS; ValueError naming ``what`` beyond."""
+    if isinstance(n, (bool, np.bool_)) or not isinstance(n, (int, np.integer)) or not 1 <= n <= MAX_JOINTS:
+        raise ValueError(f"{what} has {n!r} joints; an arm has {JOINTS_TEXT} joints")
+    return str(int(n)) if int(n) in BOUND_DOFS else "Any"
+
+
+def suffix_of(arm: Any, name: str = "arm") -> str:
+    """The compiled classes' suffix for an arm model: its class's (an ArmAny of 6 joints, made
+    with ``_core`` directly, takes the *Any controllers and simulator, not the 6-joint ones)."""
+    n = dof_of(arm, name)
+    return "Any" if isinstance(arm, _core.ArmAny) else str(n)
+
+
+def arm_class(n: int, what: str = "an arm") -> Any:
+    """The arm class for ``n`` joints (Arm2, Arm6, Arm7, or ArmAny)."""
+    return getattr(_core, f"Arm{suffix(n, what)}")
 
 
 def dof_of(arm: Any, name: str = "arm") -> int:
     """The joint count of an arm model; TypeError naming ``name`` for anything else."""
-    if not isinstance(arm, tuple(ARM_CLASSES.values())):
-        names = (
-            "fuzzyarm.models." + ", ".join(f"Arm{n}" for n in BOUND_DOFS[:-1]) + f" or Arm{BOUND_DOFS[-1]}"
-        )
+    if not isinstance(arm, ALL_ARM_CLASSES):
+        names = "fuzzyarm.models." + ", ".join(f"Arm{n}" for n in BOUND_DOFS) + " or ArmAny"
         raise TypeError(
             f"{name} must be an arm model ({names}, e.g. models.pelican()), got {type(arm).__name__}"
         )

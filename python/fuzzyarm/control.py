@@ -104,11 +104,7 @@ _BASE_OF_NAME = {getattr(_cc, f"{base}2").name: base for base in _BASES}
 
 
 def _cls(base: str, arm: Any):
-    dof = _checks.dof_of(arm)
-    try:
-        return getattr(_cc, f"{base}{dof}")
-    except AttributeError:
-        raise ValueError(f"{base} is bound for {_checks.BOUND_TEXT} joints only; the arm has {dof}") from None
+    return getattr(_cc, f"{base}{_checks.suffix_of(arm)}")
 
 
 def _base_of(name: str) -> str:
@@ -343,7 +339,7 @@ def _describe(cls: Any, summary: str, extra: Sequence[str] = ()) -> None:
     sig = [inspect.Parameter("arm", inspect.Parameter.POSITIONAL_OR_KEYWORD)]
     lines = [
         "arm : fuzzyarm.models.Arm",
-        "    The controller's own arm model (it may differ from the simulated plant); a bound joint count (fuzzyarm._core.BOUND_DOFS: 2, 6 or 7).",
+        "    The controller's own arm model (it may differ from the simulated plant); 1 to 12 joints (fixed-size code for 2, 6 and 7).",
         *extra,
     ]
     if extra:
@@ -478,7 +474,7 @@ each joint's torque limit.""",
 
 for _c in (PID, PDGravity, ComputedTorque, ModifiedPDGravity, FuzzyPDGravity):
     _c.name = getattr(_cc, f"{_c._base}2").name
-    for _dof in _checks.BOUND_DOFS:
+    for _dof in (*_checks.BOUND_DOFS, "Any"):
         _c.register(getattr(_cc, f"{_c._base}{_dof}"))
 del _c, _dof
 

@@ -1,9 +1,11 @@
 """Arm models: the paper's robot (the Pelican two-link arm), a PUMA 560, and any serial chain of
 a URDF file (:func:`from_urdf`).
 
-Every arm is a ``fuzzyarm._core.Arm<N>`` for a bound joint count N (``Arm2``, ``Arm6``,
-``Arm7``; ``fuzzyarm._core.BOUND_DOFS``): immutable, with numpy in and out (vectors of shape
-``(N,)``, or stacks ``(k, N)`` of states for the dynamics and kinematics):
+Every arm has 1 to 12 joints (``fuzzyarm._core.MAX_JOINTS``): an ``Arm2``, ``Arm6`` or ``Arm7``
+for the counts compiled as fixed sizes (``fuzzyarm._core.BOUND_DOFS``, the fast paths), an
+``ArmAny`` (the same code with a run-time joint count, ``dof`` on the instance) for every other
+count. Each is immutable, with numpy in and out (vectors of shape ``(N,)``, or stacks ``(k, N)``
+of states for the dynamics and kinematics):
 
 * ``mass_matrix(q)`` -> ``(N, N)``, ``M(q)`` of eq. 1
 * ``coriolis_centrifugal(q, qd)`` -> ``B(q)[qd qd] + C(q)[qd^2]`` of eq. 2
@@ -44,16 +46,26 @@ from typing import Any, Union
 import numpy as np
 
 from . import _checks, _core
-from ._core import Arm2, Arm6, Arm7, DHParameters, JointFriction, JointType, LinkInertia, TwoLinkParameters
+from ._core import (
+    Arm2,
+    Arm6,
+    Arm7,
+    ArmAny,
+    DHParameters,
+    JointFriction,
+    JointType,
+    LinkInertia,
+    TwoLinkParameters,
+)
 
-Arm = Union[Arm2, Arm6, Arm7]
-_ARMS: dict[int, Any] = _checks.ARM_CLASSES
+Arm = Union[Arm2, Arm6, Arm7, ArmAny]
 
 __all__ = [
     "Arm",
     "Arm2",
     "Arm6",
     "Arm7",
+    "ArmAny",
     "DHParameters",
     "JointFriction",
     "JointType",
@@ -277,7 +289,7 @@ def serial_chain(
     """A general standard-DH arm (eqs. 5-10) evaluated by recursive Newton-Euler and the
     composite-rigid-body algorithm.
 
-    Only the bound joint counts (Arm2, Arm6, Arm7: ``fuzzyarm._core.BOUND_DOFS``).
+    1 to 12 joints: Arm2, Arm6 or Arm7 for those counts (fixed-size code), ArmAny for the others.
 
     Parameters
     ----------
@@ -304,7 +316,7 @@ def serial_chain(
     Raises
     ------
     ValueError
-        A joint count that is not bound (2, 6, 7), ``links`` (or ``friction``) of another length than
+        A joint count beyond 1 to 12, ``links`` (or ``friction``) of another length than
         ``dh_rows``, or a bad entry, naming it.
     TypeError
         ``dh_rows`` or ``links`` that is not a sequence, or a value of the wrong type.
@@ -313,14 +325,13 @@ def serial_chain(
         if isinstance(arg, (Mapping, str, bytes)) or not isinstance(arg, Sequence):
             raise TypeError(f"{name} must be a sequence with one entry per joint, got {type(arg).__name__}")
     n = len(dh_rows)
-    if n not in _ARMS:
-        raise ValueError(f"dh_rows has {n} rows; only {_checks.BOUND_TEXT} joints are bound")
+    cls = _checks.arm_class(n, "dh_rows")
     if len(links) != n:
         raise ValueError(f"links has {len(links)} entries but dh_rows has {n} rows")
     rows = [_dh_row(r, i) for i, r in enumerate(dh_rows)]
     inertias = [_link(link, i) for i, link in enumerate(links)]
     fr = None if friction is None else _friction_list(friction, n)
-    return _ARMS[n].serial_chain(
+    return cls.serial_chain(
         rows,
         inertias,
         _checks.floats(gravity, "gravity"),
@@ -765,10 +776,10 @@ def read_urdf(
         raise ValueError(f"{where}: no movable joint between {base!r} and {tip!r}")
     bodies.append(_body_of(acc))
     n = len(names)
-    if n not in _ARMS:
+    if not 1 <= n <= _checks.MAX_JOINTS:
         raise ValueError(
             f"{where}: the chain {base!r} -> {tip!r} has {n} movable joints ({', '.join(names)}); "
-            f"only {_checks.BOUND_TEXT} joints are bound"
+            f"an arm has {_checks.JOINTS_TEXT} joints"
         )
     if torque_limits is None:
         missing = [names[i] for i, e in enumerate(efforts) if e is None]
@@ -780,7 +791,7 @@ def read_urdf(
     if friction is None:
         friction = [JointFriction(viscous=d, coulomb=c) for d, c in damping]
     try:
-        arm = _ARMS[n].from_joints(
+        arm = _checks.arm_class(n).from_joints(
             np.array(placements), np.array(axes), types, pose, bodies, gravity, torque_limits, friction
         )
     except ValueError as err:  # the chain's numbering -> the file's names
@@ -883,7 +894,8 @@ def from_urdf(
     Returns
     -------
     fuzzyarm.models.Arm
-        ``Arm2``, ``Arm6`` or ``Arm7`` (the joint counts bound); ``dh_rows`` is None.
+        ``Arm2``, ``Arm6``, ``Arm7`` or ``ArmAny`` (any other count from 1 to 12); ``dh_rows`` is
+        None.
 
     Raises
     ------
@@ -891,7 +903,7 @@ def from_urdf(
         Naming the bad element: a file that is not URDF, a joint naming a missing link, a link
         that is the child of two joints, a cycle, a negative mass, an inertia that is not
         positive semidefinite, a floating, planar or mimic joint in the chain, a missing effort
-        limit, a base or tip that is not defined or not on one chain, or a joint count not bound.
+        limit, a base or tip that is not defined or not on one chain, or more than 12 movable joints.
     TypeError
         ``urdf`` is neither a path nor text.
     """

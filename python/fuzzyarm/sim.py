@@ -71,12 +71,9 @@ def _vec(x, n: int, name: str) -> np.ndarray:
 
 
 def _target(q_target: Any, name: str = "q_target") -> np.ndarray:
-    """A joint-space target for a bound joint count (the bound references)."""
+    """A joint-space target of 1 to MAX_JOINTS joints."""
     qf = _checks.vector(q_target, name)
-    if qf.shape[0] not in _checks.BOUND_DOFS:
-        raise ValueError(
-            f"{name} has {qf.shape[0]} joints; references are bound for {_checks.BOUND_TEXT} joints"
-        )
+    _checks.suffix(qf.shape[0], name)
     return qf
 
 
@@ -89,7 +86,7 @@ def step(q_target: Sequence[float], q0: Sequence[float] | None = None):
     Parameters
     ----------
     q_target : array_like
-        Target joint positions [rad], shape ``(dof,)`` with a bound joint count (2, 6 or 7).
+        Target joint positions [rad], shape ``(dof,)`` of 1 to 12 joints.
     q0 : array_like or None, optional
         Joint positions before the step [rad], shape ``(dof,)`` or one number for every joint.
         Default: ``None``, home (zeros).
@@ -103,13 +100,15 @@ def step(q_target: Sequence[float], q0: Sequence[float] | None = None):
     Raises
     ------
     ValueError
-        ``q_target`` does not have a bound joint count (2, 6 or 7), or ``q0`` does not have as many.
+        ``q_target`` does not have 1 to 12 joints, or ``q0`` does not have as many.
     TypeError
         An argument is not numbers.
     """
     qf = _target(q_target)
     n = qf.shape[0]
-    return getattr(_cs, f"Reference{n}").step(np.zeros(n) if q0 is None else _vec(q0, n, "q0"), qf)
+    return getattr(_cs, f"Reference{_checks.suffix(n)}").step(
+        np.zeros(n) if q0 is None else _vec(q0, n, "q0"), qf
+    )
 
 
 def quintic(q0: Sequence[float], q_target: Sequence[float], duration: float):
@@ -120,7 +119,7 @@ def quintic(q0: Sequence[float], q_target: Sequence[float], duration: float):
     q0 : array_like
         Start joint positions [rad], shape ``(dof,)`` or one number for every joint.
     q_target : array_like
-        End joint positions [rad], shape ``(dof,)`` with a bound joint count (2, 6 or 7).
+        End joint positions [rad], shape ``(dof,)`` of 1 to 12 joints.
     duration : float
         Time of the move [s], from t = 0; the reference holds ``q_target`` after it.
 
@@ -132,12 +131,12 @@ def quintic(q0: Sequence[float], q_target: Sequence[float], duration: float):
     Raises
     ------
     ValueError
-        ``q_target`` does not have a bound joint count (2, 6 or 7), or ``q0`` does not have as many.
+        ``q_target`` does not have 1 to 12 joints, or ``q0`` does not have as many.
     TypeError
         An argument is not numbers.
     """
     qf = _target(q_target)
-    return getattr(_cs, f"Reference{qf.shape[0]}").quintic(
+    return getattr(_cs, f"Reference{_checks.suffix(qf.shape[0])}").quintic(
         _vec(q0, qf.shape[0], "q0"), qf, _checks.number(duration, "duration")
     )
 
@@ -148,7 +147,7 @@ def sinusoid(offset, amplitude, frequency, phase=0.0):
     Parameters
     ----------
     offset : array_like
-        Centre of the motion [rad], shape ``(dof,)`` with a bound joint count (2, 6 or 7).
+        Centre of the motion [rad], shape ``(dof,)`` of 1 to 12 joints.
     amplitude : float or array_like
         Amplitude [rad], shape ``(dof,)`` or one number for every joint.
     frequency : float or array_like
@@ -164,13 +163,13 @@ def sinusoid(offset, amplitude, frequency, phase=0.0):
     Raises
     ------
     ValueError
-        ``offset`` does not have a bound joint count (2, 6 or 7), or another argument does not have as many.
+        ``offset`` does not have 1 to 12 joints, or another argument does not have as many.
     TypeError
         An argument is not numbers.
     """
     off = _target(offset, "offset")
     n = off.shape[0]
-    return getattr(_cs, f"Reference{n}").sinusoid(
+    return getattr(_cs, f"Reference{_checks.suffix(n)}").sinusoid(
         off, _vec(amplitude, n, "amplitude"), _vec(frequency, n, "frequency"), _vec(phase, n, "phase")
     )
 
@@ -408,17 +407,17 @@ def paper_disturbance(
     home = np.zeros_like(qf) if q_home is None else _checks.vector(q_home, "q_home", n)
     if not isinstance(injection, str):
         raise TypeError(f"injection must be one of {', '.join(INJECTIONS)}, got {injection!r}")
-    scale = getattr(_cs, f"disturbance_scale{n}")(plant, home, qf, injection)
+    scale = getattr(_cs, f"disturbance_scale{_checks.suffix_of(plant, 'plant')}")(plant, home, qf, injection)
     return fraction * np.asarray(scale)
 
 
 def options_class(dof: int):
-    """The bound SimulationOptions class for ``dof`` joints (2, 6 or 7).
+    """The bound SimulationOptions class for ``dof`` joints (1 to 12).
 
     Parameters
     ----------
     dof : int
-        The number of joints, 2, 6 or 7.
+        The number of joints, 1 to 12.
 
     Returns
     -------
@@ -428,16 +427,9 @@ def options_class(dof: int):
     Raises
     ------
     ValueError
-        ``dof`` is not a bound joint count (2, 6, 7).
+        ``dof`` is not 1 to 12.
     """
-    if dof not in _checks.BOUND_DOFS or isinstance(dof, bool):
-        raise ValueError(f"simulations are bound for {_checks.BOUND_TEXT} joints only; the plant has {dof!r}")
-    try:
-        return getattr(_cs, f"SimulationOptions{int(dof)}")
-    except AttributeError:
-        raise ValueError(
-            f"simulations are bound for {_checks.BOUND_TEXT} joints only; the plant has {dof}"
-        ) from None
+    return getattr(_cs, f"SimulationOptions{_checks.suffix(dof, 'the plant')}")
 
 
 @dataclasses.dataclass
@@ -507,7 +499,7 @@ class Job:
         """
         fields = {name: getattr(self, name) for name in _OPTION_FIELDS}
         fields["record"] = bool(self.record)
-        return options_class(_dof(self.plant))(**fields)
+        return getattr(_cs, f"SimulationOptions{_checks.suffix_of(self.plant, 'plant')}")(**fields)
 
 
 # Job's option fields: the C++ SimulationOptions' fields (the same names, in the same order).
@@ -525,7 +517,7 @@ def simulate(plant, controller, reference, duration: float = 3.0, **options):
     Parameters
     ----------
     plant : fuzzyarm.models.Arm
-        The simulated arm, 2, 6 or 7 joints.
+        The simulated arm, 1 to 12 joints.
     controller : fuzzyarm.control.Controller
         The controller, for as many joints; its sample time must equal ``Ts``.
     reference : ``fuzzyarm._core.simulator.Reference2`` or ``Reference6``
@@ -561,16 +553,20 @@ def simulate(plant, controller, reference, duration: float = 3.0, **options):
     """
     job = Job(plant, controller, reference, duration, **options)
     n = _dof(plant)
-    _check_reference(reference, n)
-    return getattr(_cs, f"simulate{n}")(plant, controller, reference, job.options, job.q0, job.qd0)
+    suffix = _checks.suffix_of(plant, "plant")
+    _check_reference(reference, n, suffix)
+    return getattr(_cs, f"simulate{suffix}")(plant, controller, reference, job.options, job.q0, job.qd0)
 
 
-def _check_reference(reference: Any, n: int, name: str = "reference") -> None:
-    if not isinstance(reference, getattr(_cs, f"Reference{n}")):
+def _check_reference(reference: Any, n: int, suffix: str, name: str = "reference") -> None:
+    cls = getattr(_cs, f"Reference{suffix}")
+    if not isinstance(reference, cls):
         raise TypeError(
-            f"{name} must be a Reference{n} (sim.step, sim.quintic or sim.sinusoid for {n} joints), "
+            f"{name} must be a {cls.__name__} (sim.step, sim.quintic or sim.sinusoid for {n} joints), "
             f"got {type(reference).__name__}"
         )
+    if cls.__name__.endswith("Any") and len(reference.at(0.0)[0]) != n:
+        raise ValueError(f"{name} has {len(reference.at(0.0)[0])} joints; the plant has {n}")
 
 
 def simulate_batch(jobs: Iterable[Job], threads: int = 0) -> list:
@@ -607,11 +603,15 @@ def simulate_batch(jobs: Iterable[Job], threads: int = 0) -> list:
         if not isinstance(job, Job):
             raise TypeError(f"jobs[{i}] must be a sim.Job, got {type(job).__name__}")
     n = _dof(jobs[0].plant, "jobs[0].plant")
-    if any(_dof(j.plant, f"jobs[{i}].plant") != n for i, j in enumerate(jobs)):
-        raise ValueError("all jobs of a batch must have the same number of joints")
+    suffix = _checks.suffix_of(jobs[0].plant, "jobs[0].plant")
+    if any(
+        _dof(j.plant, f"jobs[{i}].plant") != n or _checks.suffix_of(j.plant) != suffix
+        for i, j in enumerate(jobs)
+    ):
+        raise ValueError("all jobs of a batch must have the same number of joints (and arm class)")
     for i, job in enumerate(jobs):
-        _check_reference(job.reference, n, f"jobs[{i}].reference")
-    return list(getattr(_cs, f"simulate_batch{n}")(jobs, _integer(threads, "threads", 0)))
+        _check_reference(job.reference, n, suffix, f"jobs[{i}].reference")
+    return list(getattr(_cs, f"simulate_batch{suffix}")(jobs, _integer(threads, "threads", 0)))
 
 
 def write_csv(result, path: str | os.PathLike) -> Path:
@@ -624,7 +624,7 @@ def write_csv(result, path: str | os.PathLike) -> Path:
     Parameters
     ----------
     result : fuzzyarm._core.simulator.SimulationResult2
-        A recorded result of :func:`simulate` (2, 6 or 7 joints).
+        A recorded result of :func:`simulate` (1 to 12 joints).
     path : str or os.PathLike
         The file to (over)write.
 
