@@ -613,6 +613,17 @@ def targets(
                     "met" if m.group(3) == "0" else "missed",
                 )
             )
+    # The run-time joint count (Arm<kAnyJoints>, ArmAny) against the fixed N = 7, the Panda both ways.
+    for what in ("controller/FuzzyPDGravity7", "model/forward_dynamics", "model/M"):
+        fixed, any_count = cpp_value(cpp, f"{what}/panda"), cpp_value(cpp, f"{what}/panda_any")
+        if fixed and any_count:
+            rows.append(
+                (
+                    f"run-time joint count, Panda {what.split('/')[1]}: ArmAny beside Arm7 (no target)",
+                    f"{fmt_ns(any_count)} vs {fmt_ns(fixed)}, {any_count / fixed:.2f}x",
+                    "measured",
+                )
+            )
     for name in ("sim/pelican/FuzzyPDGravity7/rk4x10/record=0", "sim/pelican/PDGravity/rk4x10/record=0"):
         ips = cpp_value(cpp, name, "items_per_second")
         if ips:

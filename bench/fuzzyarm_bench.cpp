@@ -127,16 +127,22 @@ void register_basis(const char* scalar_name) {
 
 // ---------------------------------------------------------------------------------------------
 // A moving state: joint i follows 0.6 sin(2 pi f_i t + phi_i), sampled at 1 kHz.
+// `n` states of `joints` joints (N, or a run-time count for N = kAnyJoints).
 template <int N>
 struct Motion {
   std::vector<fuzzyarm::ArmState<N, double>> x;
   fuzzyarm::JointReference<N, double> r;
-  explicit Motion(int n) : x(static_cast<std::size_t>(n)) {
-    for (int k = 0; k < n; ++k) state_at(k * 1e-3, x[static_cast<std::size_t>(k)]);
-    for (int i = 0; i < N; ++i) r.q[i] = 0.5 + 0.1 * i;
+  Motion(int n, int joints) : x(static_cast<std::size_t>(n)) {
+    for (int k = 0; k < n; ++k) state_at(k * 1e-3, x[static_cast<std::size_t>(k)], joints);
+    r.q.setZero(joints);
+    r.qd.setZero(joints);
+    r.qdd.setZero(joints);
+    for (int i = 0; i < joints; ++i) r.q[i] = 0.5 + 0.1 * i;
   }
-  static void state_at(double t, fuzzyarm::ArmState<N, double>& s) noexcept {
-    for (int i = 0; i < N; ++i) {
+  static void state_at(double t, fuzzyarm::ArmState<N, double>& s, int joints) noexcept {
+    s.q.resize(joints);  // within the fixed capacity: no allocation
+    s.qd.resize(joints);
+    for (int i = 0; i < joints; ++i) {
       const double w = 2.0 * M_PI * (0.7 + 0.3 * i), ph = 0.4 * i;
       s.q[i] = 0.6 * std::sin(w * t + ph);
       s.qd[i] = 0.6 * w * std::cos(w * t + ph);
@@ -146,7 +152,7 @@ struct Motion {
 
 template <class C, int N>
 void controller_case(benchmark::State& st, C c) {
-  Motion<N> m(kInputs);
+  Motion<N> m(kInputs, c.joint_count());
   long i = 0;
   for (auto _ : st) {
     auto tau = c.update(m.x[static_cast<std::size_t>(i & (kInputs - 1))], m.r);
@@ -188,7 +194,7 @@ void register_model(const Arm<N, double>& arm, const char* arm_name) {
   auto reg = [&](const char* what, auto f) {
     const std::string name = std::string("model/") + what + "/" + arm_name;
     benchmark::RegisterBenchmark(name.c_str(), [arm, f](benchmark::State& st) {
-      Motion<N> m(kInputs);
+      Motion<N> m(kInputs, arm.joint_count());
       long i = 0;
       for (auto _ : st) {
         const auto& x = m.x[static_cast<std::size_t>(i & (kInputs - 1))];
@@ -258,7 +264,7 @@ void latency(const Arm<N, double>& arm, const char* arm_name, fuzzyarm::FuzzyRul
   std::sort(oh.begin(), oh.end());
   const std::uint64_t alloc0 = fb::allocation_counter().load();
   for (long k = 0; k < steps; ++k) {
-    Motion<N>::state_at(static_cast<double>(k) * 1e-3, x);
+    Motion<N>::state_at(static_cast<double>(k) * 1e-3, x, N);
     const auto a = std::chrono::steady_clock::now();
     const auto tau = c.update(x, r);
     const auto b = std::chrono::steady_clock::now();
@@ -327,6 +333,11 @@ int main(int argc, char** argv) {
   register_model(puma, "puma560");
   register_model(ur5, "ur5");
   register_model(panda, "panda");
+  // The Panda again with a run-time joint count (Arm<kAnyJoints>, Python's ArmAny): the cost of
+  // not fixing N at compile time, beside the fixed-size rows of the same run.
+  const auto panda_any = panda.with_joint_count<fuzzyarm::kAnyJoints>().value();
+  register_controllers(panda_any, "panda_any");
+  register_model(panda_any, "panda_any");
   {
     using namespace fuzzyarm;
     register_sim(pelican, "pelican", "FuzzyPDGravity7",
