@@ -224,6 +224,25 @@ TEST_CASE("the closed-form two-link arm is a model type: controllers and the sim
         FuzzyPDGravity<2>::create(*arm, {}), FuzzyPDGravity<2>::create(*chain, {}));
   check(ModifiedPDGravity<2, double, TwoLinkClosedForm<double>>::create(*form, {}),
         ModifiedPDGravity<2>::create(*arm, {}), ModifiedPDGravity<2>::create(*chain, {}));
+  // simulate_batch takes it as plant too: a batch equals the single runs, bit for bit.
+  using Pd = PDGravity<2, double, TwoLinkClosedForm<double>>;
+  using Ct = ComputedTorque<2, double, TwoLinkClosedForm<double>>;
+  using Variant = std::variant<Pd, Ct>;
+  std::vector<SimulationJob<2, Variant, TwoLinkClosedForm<double>>> jobs;
+  for (double target : {0.1, 0.3, 0.5}) {
+    jobs.push_back({Variant(*Pd::create(*form, {})), *form, step_to(V2(target, -target)), o});
+    jobs.push_back({Variant(*Ct::create(*form, {})), *form, step_to(V2(-target, target)), o});
+  }
+  const auto batch = simulate_batch(jobs, 2);
+  REQUIRE(batch.size() == jobs.size());
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    REQUIRE(batch[i].ok());
+    auto single =
+        std::visit([&](const auto& c) { return simulate(*form, c, jobs[i].reference, jobs[i].options); },
+                   jobs[i].controller);
+    REQUIRE(single.ok());
+    CHECK((batch[i]->q - single->q).cwiseAbs().maxCoeff() == 0.0);
+  }
   // Its validation names the bad parameter, torque limits and friction included.
   auto rejects = [](TwoLinkParameters<double> bad, const char* what) {
     auto r = TwoLinkClosedForm<double>::create(bad);

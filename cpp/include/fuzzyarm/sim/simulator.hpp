@@ -354,11 +354,12 @@ Result<SimulationResult<N>> simulate(
   return out;
 }
 
-// One job of a batch: any controller type of the variant, its plant, reference and options.
-template <int N, class ControllerVariant>
+// One job of a batch: any controller type of the variant, its plant (an Arm, or any model
+// simulate() takes, e.g. TwoLinkClosedForm), reference and options.
+template <int N, class ControllerVariant, class Plant = Arm<N, double>>
 struct SimulationJob {
   ControllerVariant controller;
-  Arm<N, double> plant;
+  Plant plant;
   AnyReference<N> reference;
   SimulationOptions<N> options;
   JointVector<double, N> q0 = zero_vector<JointVector<double, N>>();  // empty (run-time count): zero
@@ -367,9 +368,9 @@ struct SimulationJob {
 
 // Runs every job on `threads` worker threads (0: all cores). Each job depends only on its
 // own inputs and seed, so the results equal a serial run bit for bit.
-template <int N, class ControllerVariant>
+template <int N, class ControllerVariant, class Plant = Arm<N, double>>
 std::vector<Result<SimulationResult<N>>> simulate_batch(
-    const std::vector<SimulationJob<N, ControllerVariant>>& jobs, unsigned threads = 0) {
+    const std::vector<SimulationJob<N, ControllerVariant, Plant>>& jobs, unsigned threads = 0) {
   std::vector<std::optional<Result<SimulationResult<N>>>> slots(jobs.size());
   std::atomic<std::size_t> next{0};
   auto worker = [&]() {
