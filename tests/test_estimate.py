@@ -234,7 +234,9 @@ def test_estimator_inputs_and_samples_are_checked():
         estimate.samples_from_log([0, 1, 2], [0, 0, 0], np.zeros((3, 2)), np.zeros((3, 2)))
     with pytest.raises(ValueError, match="samples lacks"):
         estimate.fit(plant, {"q": np.zeros((3, 2))})
-    with pytest.raises(TypeError, match=r"arm must be an arm model \(fuzzyarm.models.Arm2, Arm6, Arm7 or ArmAny"):
+    with pytest.raises(
+        TypeError, match=r"arm must be an arm model \(fuzzyarm.models.Arm2, Arm6, Arm7 or ArmAny"
+    ):
         estimate.default_inputs("pelican")
     s = estimate.samples_from_log(
         [0.0, 0.5, 1.5], [[0, 0], [1, 2], [3, 4]], [[0, 0], [2, 2], [2, 6]], np.ones((3, 2))
