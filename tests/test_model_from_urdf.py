@@ -16,7 +16,7 @@ import math
 import numpy as np
 import pinocchio as pin
 import pytest
-from fuzzyarm import control, models, sim
+from fuzzyarm import control, industrial, models, sim
 from urdf_strip import ROBOTS, SHIPPED, example_robot_data, strip
 
 N_STATES = 200
@@ -500,6 +500,34 @@ def test_every_controller_closes_the_loop_on_any_joint_count(n):
         [sim.simulate(j.plant, j.controller, j.reference, 4.0) for j in jobs], sim.simulate_batch(jobs)
     ):
         np.testing.assert_array_equal(single.q, batched.q)
+
+
+def test_an_any_count_arm_reports_its_own_joints(tmp_path):
+    """Its descriptions have its joint count of entries (not the 12 of the capacity): the
+    uncertain scenario, the industrial setup and the exports read them."""
+    arm = models.from_urdf(_chain_urdf(4))
+    assert len(arm.links) == len(arm.joint_friction) == len(arm.joint_types) == 4
+    assert arm.joint_placements.shape == (4, 4, 4) and arm.dh_rows is None
+    dh = models.serial_chain(
+        [(0, 0.1, 0.3, 0.5)] * 3,
+        [{"mass": 1.0, "com": [0.1, 0.0, 0.0], "inertia": np.eye(3) * 0.01}] * 3,
+        [0, 0, -9.81],
+        [20, 20, 20],
+    )
+    assert isinstance(dh, models.ArmAny) and len(dh.dh_rows) == 3 and len(dh.links) == 3
+    path = tmp_path / "chain3.urdf"
+    path.write_text(_chain_urdf(3))
+    setup = industrial.setup(path)
+    assert setup.model.dof == 3 and isinstance(setup.model, models.ArmAny)
+    model, plant = sim.scenario("uncertain", arm)
+    assert plant.dof == 4
+    np.testing.assert_allclose(
+        [f.viscous for f in plant.joint_friction], [1.2 * f.viscous for f in arm.joint_friction]
+    )
+    assert (
+        plant.links[-1].mass > arm.links[-1].mass
+        or plant.joint_inertias[-1].mass > arm.joint_inertias[-1].mass
+    )
 
 
 def test_any_joint_count_errors_name_the_bad_value():

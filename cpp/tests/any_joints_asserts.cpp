@@ -76,6 +76,13 @@ void check_closed_loop(const Arm<N>& fixed, const Eigen::Matrix<double, N, 1>& t
   CHECK((a->q - b->q).cwiseAbs().maxCoeff() < 1e-9);
   CHECK((a->torque - b->torque).cwiseAbs().maxCoeff() < 1e-6 * (1 + a->torque.cwiseAbs().maxCoeff()));
   CHECK((a->integrals.iae() - b->integrals.iae()).norm() < 1e-9);
+  // step_metrics takes the run-time count from q's columns.
+  auto mf = step_metrics<N, double>(a->t, a->q, a->q_ref, a->torque);
+  auto ma = step_metrics<kAnyJoints, double>(b->t, b->q, b->q_ref, b->torque);
+  REQUIRE(mf.ok());
+  REQUIRE(ma.ok());
+  for (int j = 0; j < N; ++j) CHECK(std::abs(ma->joint[j].iae - mf->joint[j].iae) < 1e-9);
+  CHECK(std::abs(ma->overall.rms_torque - mf->overall.rms_torque) < 1e-6 * (1 + mf->overall.rms_torque));
 }
 
 // The fuzzy controller's template arguments in the order check_closed_loop passes them.

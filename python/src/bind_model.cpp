@@ -597,7 +597,8 @@ void bind_arm(py::module_& m, const std::string& name) {
           "dh_rows",
           [](const A& a) -> py::object {
             if (!a.has_dh()) return py::none();
-            return py::cast(std::vector<DHParameters<double>>(a.dh().begin(), a.dh().end()));
+            return py::cast(
+                std::vector<DHParameters<double>>(a.dh().begin(), a.dh().begin() + a.joint_count()));
           },
           "The DH rows the arm was built from, or None for an arm built from joints (from_joints).")
       .def_property_readonly(
@@ -637,14 +638,16 @@ void bind_arm(py::module_& m, const std::string& name) {
       .def_property_readonly(
           "tool_pose", [](const A& a) { return Eigen::Matrix4d(a.tool().matrix()); },
           "(4, 4): the tool frame (end_effector_pose's) in the last joint's frame of joint_placements.")
-      .def_property_readonly(
-          "links",
-          [](const A& a) { return std::vector<LinkInertia<double>>(a.links().begin(), a.links().end()); })
+      .def_property_readonly("links",
+                             [](const A& a) {
+                               return std::vector<LinkInertia<double>>(a.links().begin(),
+                                                                       a.links().begin() + a.joint_count());
+                             })
       .def_property_readonly("gravity_vector", [](const A& a) { return Vec3(a.gravity_vector()); })
       .def_property_readonly("joint_friction",
                              [](const A& a) {
-                               return std::vector<JointFriction<double>>(a.joint_friction().begin(),
-                                                                         a.joint_friction().end());
+                               return std::vector<JointFriction<double>>(
+                                   a.joint_friction().begin(), a.joint_friction().begin() + a.joint_count());
                              })
       .def("__repr__", [name](const A& a) {
         if constexpr (N == kAnyJoints)

@@ -260,8 +260,9 @@ void bind_dof(py::module_& m) {
         batch.reserve(jobs.size());
         std::atomic<bool> cancel{false};
         double bytes = 0;
-        for (py::handle job : jobs) {  // a sim.Job or any object with these attributes
-          const auto& plant = job.attr("plant").cast<const Arm<N, double>&>();
+        for (py::handle job : jobs) {                         // a sim.Job or any object with these attributes
+          const py::object plant_object = job.attr("plant");  // held while `plant` refers into it
+          const auto& plant = plant_object.cast<const Arm<N, double>&>();
           const int n = plant.joint_count();
           batch.push_back({controller_from<N>(job.attr("controller")), plant,
                            job.attr("reference").cast<const Ref&>().reference,

@@ -115,9 +115,11 @@ class FuzzyPDGravity : public ControllerBase<FuzzyPDGravity<N, S, FuzzySystem, M
   // With a basis term in place of the Mamdani term (host containers only).
   static Result<FuzzyPDGravity> create(const Model& model, const Params& p, const Basis& basis) noexcept {
     static_assert(kHostSystem, "the basis term needs the owning fuzzy::System<S>");
-    if (basis.joint_count() != model.joint_count())
-      return Error::make("the basis term has ", basis.joint_count(), " outputs; the arm has ",
-                         model.joint_count(), " joints");
+    if constexpr (N == kAnyJoints) {  // a fixed N: BasisTerm<N>::make checked the outputs
+      if (basis.joint_count() != model.joint_count())
+        return Error::make("the basis term has ", basis.joint_count(), " outputs; the arm has ",
+                           model.joint_count(), " joints");
+    }
     auto made = create(model, p);
     if (!made) return made.error();
     made->basis_ = basis;

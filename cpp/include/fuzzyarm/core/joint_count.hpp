@@ -110,11 +110,15 @@ Status first_error(const Statuses&... statuses) noexcept {
   return out;
 }
 
-// A joint count given at run time, checked against what N allows: N itself, or 1..kMaxJoints.
+// A joint count given at run time, checked against what N allows: N itself, or for a run-time
+// count 1..kMaxJoints (a fixed N is not bounded by kMaxJoints).
 template <int N>
 Status check_joint_count(long n) noexcept {
-  if (N != kAnyJoints && n != N) return Error::make("expected ", N, " joints, got ", n);
-  if (n < 1 || n > kMaxJoints) return Error::make("a joint count must be 1 to ", kMaxJoints, ", got ", n);
+  if constexpr (N != kAnyJoints) {
+    if (n != N) return Error::make("expected ", N, " joints, got ", n);
+  } else {
+    if (n < 1 || n > kMaxJoints) return Error::make("a joint count must be 1 to ", kMaxJoints, ", got ", n);
+  }
   return Status::success();
 }
 

@@ -331,7 +331,8 @@ struct StepMetrics {
   JointMetrics<S> overall;
 };
 
-// Convenience for fixed N with Eigen column-major (n x N) matrices; q_ref may be one row.
+// Convenience for Eigen column-major (n x N) matrices; q_ref may be one row. For a run-time
+// count (N = kAnyJoints) the joint count is q's columns, 1 to kMaxJoints.
 template <int N, class S, class Derived1, class Derived2, class Derived3>
 Result<StepMetrics<N, S>> step_metrics(const Eigen::Matrix<S, Eigen::Dynamic, 1>& t,
                                        const Eigen::MatrixBase<Derived1>& q,
@@ -339,17 +340,19 @@ Result<StepMetrics<N, S>> step_metrics(const Eigen::Matrix<S, Eigen::Dynamic, 1>
                                        const Eigen::MatrixBase<Derived3>& tau,
                                        const StepMetricsOptions& o = StepMetricsOptions{}) noexcept {
   const std::size_t n = static_cast<std::size_t>(t.size());
-  if (q.rows() != t.size() || q.cols() != N)
-    return Error::make("q is ", q.rows(), " x ", q.cols(), "; expected ", t.size(), " x ", N);
-  if (!(q_ref.rows() == t.size() || q_ref.rows() == 1) || q_ref.cols() != N)
-    return Error::make("q_ref is ", q_ref.rows(), " x ", q_ref.cols(), "; expected ", t.size(), " x ", N,
-                       " or 1 x ", N);
-  if (tau.size() != 0 && (tau.rows() != t.size() || tau.cols() != N))
-    return Error::make("tau is ", tau.rows(), " x ", tau.cols(), "; expected ", t.size(), " x ", N);
+  const long joints = N == kAnyJoints ? static_cast<long>(q.cols()) : N;
+  if (Status s = check_joint_count<N>(joints); !s) return s.error();
+  if (q.rows() != t.size() || q.cols() != joints)
+    return Error::make("q is ", q.rows(), " x ", q.cols(), "; expected ", t.size(), " x ", joints);
+  if (!(q_ref.rows() == t.size() || q_ref.rows() == 1) || q_ref.cols() != joints)
+    return Error::make("q_ref is ", q_ref.rows(), " x ", q_ref.cols(), "; expected ", t.size(), " x ", joints,
+                       " or 1 x ", joints);
+  if (tau.size() != 0 && (tau.rows() != t.size() || tau.cols() != joints))
+    return Error::make("tau is ", tau.rows(), " x ", tau.cols(), "; expected ", t.size(), " x ", joints);
   TrajectoryView<S> v;
   v.t = t.data();
   v.n = n;
-  v.dof = N;
+  v.dof = static_cast<int>(joints);
   v.q = {q.derived().data(), q.derived().rowStride(), q.derived().colStride()};
   v.q_ref = {q_ref.derived().data(), q_ref.rows() == 1 ? 0 : q_ref.derived().rowStride(),
              q_ref.derived().colStride()};
