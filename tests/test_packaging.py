@@ -151,3 +151,37 @@ def test_the_wheel_metadata_has_the_urls_classifiers_and_license(tmp_path):
     assert meta.get_all("Classifier") == PROJECT["classifiers"]
     assert meta["License"] == "BSD-3-Clause"
     assert (dist_info / "licenses" / "LICENSE").read_bytes() == (ROOT / "LICENSE").read_bytes()
+
+
+def _test_extra_requirements() -> dict[str, str]:
+    """Name (lower case) -> the requirement string, for the test extra."""
+    reqs = {}
+    for req in PROJECT["optional-dependencies"]["test"]:
+        name = re.match(r"[A-Za-z0-9_.-]+", req).group(0).lower()
+        reqs[name] = req
+    return reqs
+
+
+def test_every_judging_tool_is_pinned_exactly():
+    """A floating judge turned main red on a fresh clone once (mypy 2.5); see tests/move_pin.py."""
+    from move_pin import JUDGED_BY
+
+    reqs = _test_extra_requirements()
+    for tool in JUDGED_BY:
+        assert tool in reqs, f"judging tool {tool} is not in the test extra"
+        assert re.fullmatch(re.escape(tool) + r"==[0-9][^;,<>=!~ ]*", reqs[tool], re.IGNORECASE), (
+            f"judging tool {tool} is not pinned exactly: {reqs[tool]!r} (python tests/move_pin.py {tool} VERSION)"
+        )
+    # and every exact pin is a judge that move_pin.py knows how to move (with the tests it judges)
+    pinned = {name for name, req in reqs.items() if "==" in req}
+    assert pinned == set(JUDGED_BY), f"pins without an entry in move_pin.JUDGED_BY: {pinned - set(JUDGED_BY)}"
+
+
+def test_move_pin_refuses_what_is_not_a_judge(capsys):
+    from move_pin import main
+
+    assert main(["numpy", "2.0"]) == 2
+    assert "'numpy' is not a judging tool" in capsys.readouterr().err
+    assert main(["mypy", "latest; rm"]) == 2
+    assert "is not a version" in capsys.readouterr().err
+    assert main([]) == 2

@@ -477,6 +477,20 @@ def _tuning_cases() -> list:
     ]
 
 
+@dataclasses.dataclass(frozen=True)
+class _CaseSetup:
+    """What one tuning case runs, the same for every candidate: computed once per cost call."""
+
+    model_plant: str  # the plant label the controller's model is built for
+    arm: Any  # the simulated plant (a fuzzyarm.models arm)
+    reference: Any  # the simulator's reference object
+    q0: np.ndarray
+    qd0: np.ndarray
+    disturbed: bool
+    sigma: np.ndarray | float  # torque-noise sigma per joint (0.0 undisturbed)
+    seeds: tuple[int, ...]
+
+
 def tuning_cost(label: str, docs: Sequence[dict], threads: int = 0) -> list:
     """The tuning cost of each gains document of a label on the tracking tuning cases.
 
@@ -506,29 +520,38 @@ def tuning_cost(label: str, docs: Sequence[dict], threads: int = 0) -> list:
         motion = TRAIN_MOTIONS[motion_name]
         _, arm = _plant_pair(plant)
         disturbed = plant == "disturbed"
-        sigma = motion.disturbance_sigma(arm, TUNE_DURATION) if disturbed else 0.0
+        q0, qd0 = motion.initial_state()
         setups.append(
-            (_model_plant(plant), arm, motion.reference(), *motion.initial_state(), disturbed, sigma, seeds)
+            _CaseSetup(
+                model_plant=_model_plant(plant),
+                arm=arm,
+                reference=motion.reference(),
+                q0=q0,
+                qd0=qd0,
+                disturbed=disturbed,
+                sigma=motion.disturbance_sigma(arm, TUNE_DURATION) if disturbed else 0.0,
+                seeds=tuple(seeds),
+            )
         )
     jobs = []
     for doc in docs:
         built: dict = {}  # one controller per plant model of this candidate (the jobs copy it)
-        for plant, arm, reference, q0, qd0, disturbed, sigma, seeds in setups:
-            if plant not in built:
-                built[plant] = build_controller(label, doc, plant)
-            for seed in seeds:
+        for setup in setups:
+            if setup.model_plant not in built:
+                built[setup.model_plant] = build_controller(label, doc, setup.model_plant)
+            for seed in setup.seeds:
                 jobs.append(
                     sim.Job(
-                        arm,
-                        built[plant],
-                        reference,
+                        setup.arm,
+                        built[setup.model_plant],
+                        setup.reference,
                         TUNE_DURATION,
-                        injection="torque" if disturbed else "none",
-                        disturbance_sigma=sigma,
+                        injection="torque" if setup.disturbed else "none",
+                        disturbance_sigma=setup.sigma,
                         seed=seed,
                         record=False,
-                        q0=q0,
-                        qd0=qd0,
+                        q0=setup.q0,
+                        qd0=setup.qd0,
                     )
                 )
     results = sim.simulate_batch(jobs, threads=threads)
