@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+import contextlib
+import fcntl
 import os
 import shutil
 import subprocess
 import sys
+from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
@@ -31,24 +34,48 @@ def cmake_configure_args() -> list[str]:
     return args
 
 
+def build_jobs() -> int:
+    """Compile jobs for one build: the cores shared among pytest-xdist's workers (at least 2).
+
+    On 2 cores with 2 workers each build runs 2 jobs, so a build alone uses both cores and two
+    builds at once oversubscribe them only twice; on many cores, many workers do not each start
+    a job per core (a sanitizer compile takes up to 3 GB)."""
+    workers = int(os.environ.get("PYTEST_XDIST_WORKER_COUNT", "1"))
+    return max(2, (os.cpu_count() or 2) // max(1, workers))
+
+
+@contextlib.contextmanager
+def build_lock(build: Path) -> Iterator[None]:
+    """Hold a lock on a build folder: tests of two pytest-xdist workers that need the same build
+    (the fuzzylite oracle serves two modules) build it once, the second finding it up to date."""
+    build.parent.mkdir(parents=True, exist_ok=True)
+    with open(build.parent / f".{build.name}.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(lock, fcntl.LOCK_UN)
+
+
 @pytest.fixture(scope="session")
 def cpp_build() -> Path:
     """Configure and build the C++ tests (with -Werror, as CI does); returns the build folder."""
     build = ROOT / "build" / "pytest-cpp"
-    run(
-        [
-            "cmake",
-            "-S",
-            str(ROOT),
-            "-B",
-            str(build),
-            "-DCMAKE_BUILD_TYPE=Release",
-            "-DFUZZYARM_BUILD_TESTS=ON",
-            "-DFUZZYARM_WERROR=ON",
-            *cmake_configure_args(),
-        ]
-    )
-    run(["cmake", "--build", str(build), "--parallel", str(os.cpu_count() or 2)])
+    with build_lock(build):
+        run(
+            [
+                "cmake",
+                "-S",
+                str(ROOT),
+                "-B",
+                str(build),
+                "-DCMAKE_BUILD_TYPE=Release",
+                "-DFUZZYARM_BUILD_TESTS=ON",
+                "-DFUZZYARM_WERROR=ON",
+                *cmake_configure_args(),
+            ]
+        )
+        run(["cmake", "--build", str(build), "--parallel", str(build_jobs())])
     return build
 
 

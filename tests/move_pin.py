@@ -25,6 +25,7 @@ PYPROJECT = ROOT / "pyproject.toml"
 # Each judging tool of the test extra and the tests it judges (pytest paths, from the root).
 JUDGED_BY: dict[str, list[str]] = {
     "pytest": ["tests", "-m", "not slow"],
+    "pytest-xdist": ["tests", "-m", "not slow", "-n", "auto", "--dist", "loadfile"],
     "hypothesis": ["tests/test_control.py", "tests/test_fuzzy_properties.py", "tests/test_metrics.py"],
     "mypy": ["tests/test_typing.py"],
     "pybind11-stubgen": ["tests/test_typing.py"],

@@ -18,6 +18,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from conftest import build_jobs
 
 ROOT = Path(__file__).resolve().parent.parent
 BUILD = ROOT / "build" / "pytest-bench"
@@ -69,7 +70,9 @@ def bench_dir() -> Path:
     assert conf.returncode == 0, conf.stdout + conf.stderr
     if "Google Benchmark was not found" in conf.stdout + conf.stderr:
         pytest.skip("Google Benchmark is not installed (Debian: libbenchmark-dev)")
-    b = subprocess.run([cmake, "--build", str(BUILD)], capture_output=True, text=True)
+    b = subprocess.run(
+        [cmake, "--build", str(BUILD), "--parallel", str(build_jobs())], capture_output=True, text=True
+    )
     assert b.returncode == 0, b.stdout[-5000:] + b.stderr[-5000:]
     return BUILD / "bench"
 

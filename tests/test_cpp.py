@@ -5,7 +5,7 @@ from __future__ import annotations
 import re
 import subprocess
 
-from conftest import ROOT, cmake_configure_args, run
+from conftest import ROOT, build_jobs, cmake_configure_args, run
 
 
 def test_ctest_passes(cpp_build):
@@ -38,7 +38,7 @@ def test_example_builds_against_installed_package(tmp_path):
             *cmake_configure_args(),
         ]
     )
-    run(["cmake", "--build", str(app), "--parallel", "2"])
+    run(["cmake", "--build", str(app), "--parallel", str(build_jobs())])
     for exe in sorted(p for p in app.iterdir() if p.is_file() and p.stat().st_mode & 0o111):
         out = subprocess.run([str(exe)], capture_output=True, text=True, timeout=120)
         assert out.returncode == 0, f"{exe.name} failed:\n{out.stdout}\n{out.stderr}"

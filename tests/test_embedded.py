@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import ROOT, run
+from conftest import ROOT, build_jobs, run
 
 FW = ROOT / "examples" / "firmware"
 TOOLS = [
@@ -100,7 +100,7 @@ def firmware(tmp_path_factory) -> dict[str, Path]:
                 f"-DFUZZYARM_ARM_CPU={cpu}",
             ]
         )
-        run(["cmake", "--build", str(build), "--parallel", "2"])
+        run(["cmake", "--build", str(build), "--parallel", str(build_jobs())])
         elfs[cpu] = build / "fuzzyarm_fw.elf"
     return elfs
 

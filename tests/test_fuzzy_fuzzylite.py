@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import ROOT, cmake_configure_args, run
+from conftest import ROOT, build_jobs, build_lock, cmake_configure_args, run
 from fuzzyarm import fuzzy
 
 HAVE_FL = Path("/usr/include/fl/Headers.h").exists() and bool(
@@ -34,18 +34,19 @@ pytestmark = pytest.mark.skipif(
 @pytest.fixture(scope="module")
 def oracle() -> Path:
     build = ROOT / "build" / "fuzzylite-oracle"
-    run(
-        [
-            "cmake",
-            "-S",
-            str(ROOT / "tests" / "fuzzylite_oracle"),
-            "-B",
-            str(build),
-            "-DCMAKE_BUILD_TYPE=Release",
-            *cmake_configure_args(),
-        ]
-    )
-    run(["cmake", "--build", str(build)])
+    with build_lock(build):  # test_fuzzy_matlab_corpus uses it too, maybe in another worker
+        run(
+            [
+                "cmake",
+                "-S",
+                str(ROOT / "tests" / "fuzzylite_oracle"),
+                "-B",
+                str(build),
+                "-DCMAKE_BUILD_TYPE=Release",
+                *cmake_configure_args(),
+            ]
+        )
+        run(["cmake", "--build", str(build), "--parallel", str(build_jobs())])
     return build / "fl_oracle"
 
 

@@ -15,7 +15,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from conftest import ROOT, cmake_configure_args, run
+from conftest import ROOT, build_jobs, cmake_configure_args, run
 
 CORPUS = ROOT / "tests" / "fuzz" / "corpus" / "fis"
 FUZZ_SECONDS = int(os.environ.get("FUZZYARM_FUZZ_SECONDS", "60"))
@@ -72,19 +72,22 @@ def test_cpp_tests_under_asan_and_ubsan():
             str(ROOT),
             "-B",
             str(build),
+            # -O1 -g1, as the sanitizers' docs advise: line tables for the reports, fewer accesses
+            # optimized away than at -O2, and less than half the compile time of -O2 -g.
             "-DCMAKE_BUILD_TYPE=RelWithDebInfo",
+            "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG",
             "-DFUZZYARM_BUILD_TESTS=ON",
             "-DFUZZYARM_WERROR=ON",
             "-DFUZZYARM_SANITIZE=address,undefined",
             *cmake_configure_args(),
         ]
     )
-    run(
-        ["cmake", "--build", str(build), "--target", "fuzzyarm_tests", "--parallel", str(os.cpu_count() or 2)]
-    )
+    # the tests that need a sanitizer (cpp/tests/CMakeLists.txt says which and why)
+    target = "fuzzyarm_tests_sanitized"
+    run(["cmake", "--build", str(build), "--target", target, "--parallel", str(build_jobs())])
     samples = os.environ.get("FUZZYARM_HARDENING_SAMPLES", "200000")
     proc = run_clean(
-        [str(build / "cpp" / "tests" / "fuzzyarm_tests")],
+        [str(build / "cpp" / "tests" / target)],
         {**SAN_ENV, "FUZZYARM_HARDENING_SAMPLES": samples},
         timeout=1800,
     )
@@ -111,7 +114,7 @@ def test_thread_tests_under_tsan(tmp_path):
             f"-I{ROOT / 'cpp' / 'include'}",
             *eigen_include(),
             str(tests / "main.cpp"),
-            str(tests / "fuzzy_engine_instances.cpp"),
+            str(tests / "fuzzy_engine_double.cpp"),  # these tests evaluate double systems only
             str(tests / "test_hardening_threads.cpp"),
             str(tests / "test_sim_simulator.cpp"),
             "-o",
@@ -159,7 +162,7 @@ def test_libfuzzer_fis_reader(tmp_path):
         [
             cxx,
             "-std=c++17",
-            "-g",
+            "-gline-tables-only",  # what the reports need, at a fraction of -g's compile time
             "-O1",
             *flags,
             "-fno-sanitize-recover=all",

@@ -49,3 +49,14 @@ def test_readme_images_exist_and_are_png():
         path = ROOT / rel
         assert path.is_file(), rel
         assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", rel
+
+
+def test_ci_runs_exactly_the_readme_test_command():
+    """.ci/run's last line is the README's test command, so CI judges what a contributor runs."""
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    command = re.search(
+        r"```bash\n(python3 -m venv \.venv && \.venv/bin/pip install '\.\[test\]'.*)\n```", readme
+    )
+    assert command, "the README no longer shows the test command"
+    ci = [line for line in (ROOT / ".ci" / "run").read_text(encoding="utf-8").splitlines() if line.strip()]
+    assert ci[-1] == command.group(1)

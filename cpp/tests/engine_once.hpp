@@ -1,5 +1,5 @@
 // The test files share one copy of the fuzzy engine per scalar type, compiled in
-// fuzzy_engine_instances.cpp (fuzzy/engine_instances.hpp): each copy is about 45 s of
+// fuzzy_engine_{double,float,fixed}.cpp (fuzzy/engine_instances.hpp): each copy is about 45 s of
 // optimized compilation, and ten test files evaluate systems.
 #pragma once
 
