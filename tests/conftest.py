@@ -5,6 +5,8 @@ from __future__ import annotations
 import contextlib
 import fcntl
 import os
+import re
+import shlex
 import shutil
 import subprocess
 import sys
@@ -79,27 +81,42 @@ def cpp_build() -> Path:
     return build
 
 
-# Modules that build C++ trees (ctest, sanitizers, the fuzzylite oracle, the firmware under QEMU,
-# the benchmarks), step MuJoCo closed loops or run the whole experiment. `pytest -m "not slow"`
-# leaves them out for a quick loop (docs/DESIGN.md); CI runs everything.
-SLOW_MODULES = {
-    "test_cpp",
-    "test_embedded",
-    "test_hardening",
-    "test_bench",
-    "test_fuzzy_fuzzylite",
-    "test_mujoco",
-    "test_reproduce",
-}
+# What the quick loop (`pytest -m "not slow"`) must not start: compilers and build tools, QEMU,
+# and the Python tools that build docs or check types. A test that starts one is marked slow.
+_SLOW_PROGRAMS = re.compile(
+    r"(c\+\+|g\+\+|gcc|cc|clang\+\+|clang|cmake|ctest|ninja|make|arm-none-eabi-.*|qemu-system-.*)(-[0-9.]+)?"
+)
+_SLOW_PYTHON_MODULES = {"sphinx", "mypy", "pybind11_stubgen", "pip"}
 
 
-def pytest_configure(config) -> None:
-    config.addinivalue_line(
-        "markers", "slow: builds C++, runs sanitizers/QEMU/MuJoCo or whole tunings (CI runs it)"
-    )
+def slow_program(args) -> str | None:
+    """The program of a command line that only a slow test may start, or None."""
+    argv = shlex.split(args) if isinstance(args, str) else [os.fspath(a) for a in args]
+    if not argv:
+        return None
+    program = os.path.basename(argv[0])
+    if _SLOW_PROGRAMS.fullmatch(program):
+        return program
+    if program.startswith("python") and "-m" in argv[:-1]:
+        module = argv[argv.index("-m") + 1]
+        if module.split(".")[0] in _SLOW_PYTHON_MODULES:
+            return f"python -m {module}"
+    return None
 
 
-def pytest_collection_modifyitems(config, items) -> None:
-    for item in items:
-        if item.module.__name__.rsplit(".", 1)[-1] in SLOW_MODULES:
-            item.add_marker(pytest.mark.slow)
+@pytest.fixture(autouse=True)
+def _slow_work_is_marked(request, monkeypatch):
+    """A test not marked slow that starts a compiler, a build, Sphinx or mypy fails, naming it."""
+    if request.node.get_closest_marker("slow"):
+        return
+
+    class QuickLoopPopen(subprocess.Popen):
+        def __init__(self, args, *a, **kw):
+            program = slow_program(args)
+            if program is not None:
+                pytest.fail(
+                    f"{request.node.nodeid} starts {program}: mark it @pytest.mark.slow", pytrace=False
+                )
+            super().__init__(args, *a, **kw)
+
+    monkeypatch.setattr(subprocess, "Popen", QuickLoopPopen)

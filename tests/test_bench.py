@@ -20,6 +20,8 @@ from pathlib import Path
 import pytest
 from conftest import build_jobs
 
+pytestmark = pytest.mark.slow  # docs/DESIGN.md: what the quick loop leaves out
+
 ROOT = Path(__file__).resolve().parent.parent
 BUILD = ROOT / "build" / "pytest-bench"
 

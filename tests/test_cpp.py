@@ -5,7 +5,10 @@ from __future__ import annotations
 import re
 import subprocess
 
+import pytest
 from conftest import ROOT, build_jobs, cmake_configure_args, run
+
+pytestmark = pytest.mark.slow  # docs/DESIGN.md: what the quick loop leaves out
 
 
 def test_ctest_passes(cpp_build):

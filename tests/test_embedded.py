@@ -26,7 +26,10 @@ TOOLS = [
     "qemu-system-arm",
 ]
 missing = [t for t in TOOLS if shutil.which(t) is None]
-pytestmark = pytest.mark.skipif(bool(missing), reason=f"not installed: {', '.join(missing)}")
+pytestmark = [
+    pytest.mark.slow,
+    pytest.mark.skipif(bool(missing), reason=f"not installed: {', '.join(missing)}"),
+]
 
 # (FUZZYARM_ARM_CPU, QEMU machine, runs the float controller)
 BUILDS = {"cortex-m0": ("microbit", False), "cortex-m4f": ("mps2-an386", True)}

@@ -331,6 +331,7 @@ def test_the_online_law_learns_b_plus_c_on_a_repeated_motion_and_stays_bounded_u
         assert np.abs(tau_f).max() <= 5.0 + 1e-9
 
 
+@pytest.mark.slow
 def test_the_generated_header_evaluates_as_the_expansion(tmp_path):
     # The firmware path (fuzzy/basis_header.hpp): a fitted-like expansion written as a header,
     # compiled by the host compiler and evaluated through its BasisView, equals evaluate_batch in

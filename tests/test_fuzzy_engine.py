@@ -331,6 +331,7 @@ def three_rule_system():
     return fs
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "define, needed",
     [

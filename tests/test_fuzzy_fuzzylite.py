@@ -25,10 +25,13 @@ HAVE_FL = Path("/usr/include/fl/Headers.h").exists() and bool(
     + glob.glob("/usr/lib/libfuzzylite.so*")
     + glob.glob("/usr/local/lib/libfuzzylite.so*")
 )
-pytestmark = pytest.mark.skipif(
-    not HAVE_FL or shutil.which("cmake") is None,
-    reason="fuzzylite headers/library not installed (Debian libfuzzylite-dev)",
-)
+pytestmark = [
+    pytest.mark.slow,
+    pytest.mark.skipif(
+        not HAVE_FL or shutil.which("cmake") is None,
+        reason="fuzzylite headers/library not installed (Debian libfuzzylite-dev)",
+    ),
+]
 
 
 @pytest.fixture(scope="module")

@@ -159,6 +159,7 @@ def test_corpus_is_complete():
     assert re.search(r"'trimf',\[[^\]]* 0\]", text), "a zero-padded old-format vector"
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("path", CORPUS, ids=[p.stem for p in CORPUS])
 def test_corpus_file_matches_fuzzylite(oracle, tmp_path, path):  # noqa: F811
     fs = fuzzy.load_fis(path)

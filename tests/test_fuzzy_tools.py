@@ -351,6 +351,7 @@ def test_fis_plot_writes_the_three_figures(capsys, tmp_path):
     assert all(_is_png(f) for f in files)
 
 
+@pytest.mark.slow
 def test_fis_header_writes_a_header_that_compiles_and_evaluates_as_the_host(capsys, tmp_path):
     hpp = tmp_path / "pd49.hpp"
     code, out, _ = run_cli(capsys, "fis", "header", "builtin:49", "--scalar", "float", "--out", str(hpp))

@@ -17,6 +17,8 @@ from pathlib import Path
 import pytest
 from conftest import ROOT, build_jobs, cmake_configure_args, run
 
+pytestmark = pytest.mark.slow  # docs/DESIGN.md: what the quick loop leaves out
+
 CORPUS = ROOT / "tests" / "fuzz" / "corpus" / "fis"
 FUZZ_SECONDS = int(os.environ.get("FUZZYARM_FUZZ_SECONDS", "60"))
 SOAK_STEPS = os.environ.get("FUZZYARM_SOAK_STEPS", "10000000")

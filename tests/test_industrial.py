@@ -80,6 +80,7 @@ def test_reproduce_arm_ur5_writes_its_report(tmp_path, capsys):
     assert all(math.isfinite(r["itae_per_unit"]) and not r["diverged"] for r in rows)
 
 
+@pytest.mark.slow
 def test_the_readme_quotes_a_fresh_ur5_run():
     arm = industrial.setup("ur5")
     rows = industrial.run(arm, industrial.load_table(industrial.gains_dir("ur5")), seeds=20)

@@ -96,6 +96,7 @@ def _ours(arm, q, qd, qdd) -> np.ndarray:
     )
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", sorted(ARMS))
 def test_the_header_rebuilds_the_arm(built, name):
     arm = ARMS[name]()

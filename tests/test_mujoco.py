@@ -14,6 +14,8 @@ import fuzzyarm.models as fm  # noqa: E402
 import fuzzyarm.sim as fs  # noqa: E402
 from fuzzyarm import mujoco as fmj  # noqa: E402
 
+pytestmark = pytest.mark.slow  # docs/DESIGN.md: what the quick loop leaves out
+
 Q_D = (np.pi / 10, np.pi / 30)
 STATES = 200
 

@@ -14,6 +14,8 @@ from pathlib import Path
 import pytest
 from fuzzyarm import claims, control, experiment, gains, report, reproduce, sim, tuning
 
+pytestmark = pytest.mark.slow  # docs/DESIGN.md: what the quick loop leaves out
+
 ROOT = Path(__file__).resolve().parents[1]
 FILES = (
     "runs.csv",

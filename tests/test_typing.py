@@ -19,6 +19,8 @@ from pathlib import Path
 import pytest
 from conftest import ROOT
 
+pytestmark = pytest.mark.slow  # docs/DESIGN.md: what the quick loop leaves out
+
 PACKAGE = ROOT / "python" / "fuzzyarm"
 STUBS = PACKAGE / "_core"
 EXAMPLE = ROOT / "examples" / "python"
