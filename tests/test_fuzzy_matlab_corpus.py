@@ -24,7 +24,9 @@ from conftest import ROOT
 from fuzzyarm import fuzzy
 from test_fuzzy_fuzzylite import HAVE_FL, oracle  # noqa: F401  (fixture: builds tests/fuzzylite_oracle)
 
-CORPUS = sorted((ROOT / "tests" / "data" / "fis").glob("*.fis"))
+# The *_case_* files (what MATLAB and Octave accept beyond these variants) have their own test,
+# test_fuzzy_fis_cases.py, against an independent evaluation and, where it reads them, fuzzylite.
+CORPUS = sorted(p for p in (ROOT / "tests" / "data" / "fis").glob("*.fis") if "_case_" not in p.name)
 N_CELLS = 100  # fuzzylite's default resolution
 pytestmark = pytest.mark.skipif(
     not HAVE_FL, reason="fuzzylite headers/library not installed (Debian libfuzzylite-dev)"

@@ -23,6 +23,12 @@ ROOT = Path(__file__).resolve().parents[1]
 DATA = ROOT / "tests" / "data"
 TIPPER = DATA / "tipper.fis"
 CORPUS = sorted((DATA / "fis").glob("*.fis"))
+
+
+def is_sugeno(path: Path) -> bool:
+    return re.search(r"Type\s*=\s*['\"]sugeno", path.read_text()) is not None
+
+
 rng = np.random.default_rng(14)
 
 
@@ -86,7 +92,7 @@ def test_explain_of_the_49_rule_base_is_the_rule_arithmetic_written_out():
         assert ex["report"]["rules_fired"] == int((ex["strengths"] > 0).sum())
 
 
-@pytest.mark.parametrize("path", [p for p in CORPUS if "sugeno" not in p.name], ids=lambda p: p.name)
+@pytest.mark.parametrize("path", [p for p in CORPUS if not is_sugeno(p)], ids=lambda p: p.name)
 def test_explain_on_the_engine_grid_gives_the_engine_centroid(path):
     """For every Mamdani file of the corpus (every norm, curved shapes, several outputs): the
     centroid of explain's aggregated set on the engine's own grid is evaluate's output. explain
@@ -124,14 +130,15 @@ def test_explain_matches_exact_integration_and_center_of_sums():
 
 
 def test_explain_of_sugeno_files_gives_the_weighted_average():
-    for path in [p for p in CORPUS if "sugeno" in p.name]:
+    for path in [p for p in CORPUS if is_sugeno(p)]:
         fs = fuzzy.load_fis(path)
         for x in random_inputs(fs, 10):
             ex = fs.explain(x)
             y = fs.evaluate(x)
-            w = ex["strengths"]
             for o in range(fs.num_outputs):
-                z = ex["rule_values"][o]
+                z, w = ex["rule_values"][o], ex["rule_weights"][o]
+                if not fs.hedges or all(not any(c) for _, c in fs.hedges):
+                    assert np.array_equal(w, ex["strengths"])  # weights are the strengths
                 has = ~np.isnan(z) & (w > 0)
                 if not has.any():
                     continue
@@ -432,3 +439,35 @@ def test_fis_files_round_trip_byte_for_byte(tmp_path, name):
     assert "%fuzzyarm Integration='midpoint'" in text and "%fuzzyarm Resolution=201" in text
     back = fuzzy.System.from_fis(text)
     assert (back.integration, back.resolution) == ("midpoint", 201)
+
+
+# ---- what MATLAB and Octave accept beyond the plain format ----------------------------------
+
+CASES = [p for p in CORPUS if "_case_" in p.name]
+
+
+def test_fis_show_and_plot_handle_every_case(capsys, tmp_path, recwarn):
+    """Hedged rules in words, a variable without terms, an empty Sugeno range, duplicate names,
+    49-rule systems: `fis show` describes each and `fis plot` draws its three figures."""
+    assert len(CASES) == 9
+    shown = {}
+    for path in CASES:
+        code, out, _ = run_cli(capsys, "fis", "show", str(path))
+        assert code == 0
+        shown[path.name.split("_case_")[1]] = out
+        code, out, _ = run_cli(capsys, "fis", "plot", str(path), "--out", str(tmp_path / path.stem))
+        assert code == 0 and len(out.splitlines()) == 3
+        assert all(_is_png(Path(f)) for f in out.splitlines())
+    assert "2. if x1 is very x12 and x2 is not x23 then y is extremely y2" in shown["hedges_mamdani.fis"]
+    assert "5. if x1 is x12 and x2 is x23^1.5 then y is very very y1" in shown["hedges_mamdani.fis"]
+    assert "4. if x1 is not x11 and x2 is very very x22 then z is not l1" in shown["hedges_sugeno.fis"]
+    assert "input 2 'unused' on [0, 1]:\n  (no terms: no rule uses it)" in shown["zero_terms.fis"]
+    assert "output 1 'z' on [0, 0]:" in shown["sugeno_empty_range.fis"]
+    assert "input 1 'angle' on [-0.785398, 0.785398]:" in shown["expressions.fis"]
+    assert "MF2 = trimf [-1 0 1]\n  MF2 = trimf [0 1 2]" in shown["duplicate_names.fis"]
+    assert "49. if in1 is in1mf7 and in2 is in2mf7 then out1 is out1mf49" in shown["anfis_like_1.fis"]
+    # The duplicate names warn when read (once per name), and nothing else warns.
+    assert sorted({str(w.message).split(":")[0] for w in recwarn}) == [
+        "input 'x1' has 2 terms named 'MF2'",
+        "output 'y' has 2 terms named 'MF1'",
+    ]

@@ -256,3 +256,98 @@ TEST_CASE("fuzzy: new implications and aggregations integrate exactly as the den
   REQUIRE(!r.ok());
   CHECK(has(r.error().message(), "aggregation 'nilpotent_max' with integration 'exact'"));
 }
+
+TEST_CASE("fuzzy: Octave's hedges and NOT, hand-computed, in double, float and Q16.16") {
+  // x on [0, 1]: lo = 1 - x, hi = x. Sugeno z: c0 = 0, c1 = 1.
+  const std::string text =
+      "[System]\nName='hedges'\nType='sugeno'\nNumInputs=1\nNumOutputs=1\nNumRules=3\nAndMethod='prod'\n"
+      "OrMethod='probor'\nImpMethod='prod'\nAggMethod='sum'\nDefuzzMethod='wtaver'\n\n"
+      "[Input1]\nName='x'\nRange=[0 1]\nNumMFs=2\nMF1='lo':'trimf',[-1 0 1]\nMF2='hi':'trimf',[0 1 2]\n\n"
+      "[Output1]\nName='z'\nRange=[0 0]\nNumMFs=2\nMF1='c0':'constant',[0]\nMF2='c1':'constant',[1]\n\n"
+      "[Rules]\n1.3, 1 (1) : 1\n2.05, 2.2 (1) : 1\n-2.4, -2 (0.5) : 1\n";
+  auto spec = parse_fis(text);
+  REQUIRE(spec.ok());
+  CHECK(spec->rules[0].antecedent_hedge == std::vector<int>{30});
+  CHECK(spec->rules[1].consequent_hedge == std::vector<int>{20});
+  CHECK(spec->rules[2].antecedent == std::vector<int>{-2});
+  CHECK(to_fis(*spec).find("[Rules]\n1.3, 1 (1) : 1\n2.05, 2.2 (1) : 1\n-2.4, -2 (0.5) : 1\n") !=
+        std::string::npos);
+  const System<double> d = compile<double>(*spec).value();
+  const System<float> f = compile<float>(*spec).value();
+  const System<Fixed> q = compile<Fixed>(*spec).value();
+  fuzzyarm_test::AllocationGuard g;
+  for (double x : {0.1, 0.25, 0.5, 0.8}) {
+    // Rule 1: w = (1 - x)^3 (extremely lo) -> c0. Rule 2: w = sqrt(x) (somewhat hi), its
+    // consequent very: height w^(1/2) -> c1. Rule 3: w = 0.5 (1 - x^4), NOT c1: height 1 - w -> c1.
+    const double w1 = (1 - x) * (1 - x) * (1 - x), h2 = std::sqrt(std::sqrt(x)),
+                 h3 = 1 - 0.5 * (1 - x * x * x * x);
+    const double want = (h2 + h3) / (w1 + h2 + h3);
+    double y;
+    d.evaluate(&x, &y);
+    CHECK(y == doctest::Approx(want).epsilon(1e-14));
+    const float xf = static_cast<float>(x);
+    float yf;
+    f.evaluate(&xf, &yf);
+    CHECK(yf == doctest::Approx(want).epsilon(1e-5));
+    const Fixed xq = Fixed::from_double(x);
+    Fixed yq;
+    q.evaluate(&xq, &yq);
+    CHECK(std::fabs(yq.to_double() - want) < 1e-3);
+  }
+  CHECK(g.allocations() == 0);
+  // Q16.16 roots are exact where the root is representable, and round to nearest.
+  CHECK(detail::fixed_root(Fixed::from_double(0.25), 2) == Fixed::from_double(0.5));
+  CHECK(detail::fixed_root(Fixed::from_double(0.125), 3) == Fixed::from_double(0.5));
+  CHECK(detail::fixed_root(Fixed::from_double(1.0), 3) == Fixed::from_double(1.0));
+  CHECK(std::fabs(detail::fixed_root(Fixed::from_double(0.3), 3).to_double() - std::cbrt(0.3)) <=
+        0.5 / 65536);
+  // A power of its own (.15: 1.5) runs in floating point; Q16.16 and headers refuse it by rule.
+  std::string custom = text;
+  custom.replace(custom.find("2.05, 2.2"), 9, "2.15, 2.2");
+  auto c = parse_fis(custom);
+  REQUIRE(c.ok());
+  double x = 0.25, y;
+  compile<double>(*c).value().evaluate(&x, &y);
+  const double h2 = std::sqrt(std::pow(0.25, 1.5)), w1 = 0.75 * 0.75 * 0.75,
+               h3 = 1 - 0.5 * (1 - std::pow(0.25, 4));
+  CHECK(y == doctest::Approx((h2 + h3) / (w1 + h2 + h3)).epsilon(1e-14));
+  auto cq = compile<Fixed>(*c);
+  REQUIRE(!cq.ok());
+  CHECK(has(cq.error().message(), "rule 2 input 'x' has a hedge of power 1.5: fixed point takes only"));
+  CHECK(has(header_check(*c).error().message(),
+            "rule 2 input 'x' has a hedge of power 1.5: a generated header"));
+  CHECK(header_check(*spec).ok());
+}
+
+TEST_CASE("fuzzy: .fis numeric expressions, zero-term variables, duplicate term names") {
+  const std::string text =
+      "[System]\nName='x'\nType='mamdani'\nNumInputs=2\nNumOutputs=1\nNumRules=1\nAndMethod='min'\n"
+      "OrMethod='max'\nImpMethod='min'\nAggMethod='max'\nDefuzzMethod='centroid'\n\n"
+      "[Input1]\nName='a'\nRange=[-pi/4 pi/4]\nNumMFs=2\nMF1='t':'trimf',[-pi/4 0 (1 + 1)*pi/8]\n"
+      "MF2='t':'trimf',[0 pi/8 2 * pi/8]\n\n"
+      "[Input2]\nName='unused'\nRange=[0 1]\nNumMFs=0\n\n"
+      "[Output1]\nName='y'\nRange=[0 1 - 2/2 + 1]\nNumMFs=1\nMF1='u':'trimf',[0 .5 1]\n\n"
+      "[Rules]\n2 0, 1 (1/2) : 1\n";
+  auto s = parse_fis(text);
+  REQUIRE(s.ok());
+  const double pi = 3.14159265358979323846;
+  CHECK(s->inputs[0].min == -pi / 4);
+  CHECK(s->inputs[0].terms[0].params == std::vector<double>{-pi / 4, 0, 2 * pi / 8});
+  CHECK(s->inputs[1].terms.empty());
+  CHECK(s->outputs[0].max == 1);
+  CHECK(s->rules[0].weight == 0.5);
+  CHECK(s->inputs[0].count_term("t") == 2);
+  SystemSpec by_words = *s;
+  const fuzzyarm::Status st = by_words.add_rule("if a is t then y is u");
+  REQUIRE(!st.ok());
+  CHECK(has(st.error().message(), "input 'a' has 2 terms named 't', so the name does not say which"));
+  REQUIRE(compile<double>(*s).ok());
+  CHECK(parse_fis(to_fis(*s)).ok());
+  CHECK(to_fis(*parse_fis(to_fis(*s))) == to_fis(*s));
+  // MATLAB's element split: "1 -2" is two elements, "1 - 2" one.
+  std::vector<double> v;
+  CHECK(detail::parse_vector("[1 -2 3 - 1, (2)]", &v));
+  CHECK(v == std::vector<double>{1, -2, 2, 2});
+  CHECK(!detail::parse_vector("[2pi]", &v));
+  CHECK(!detail::parse_vector("[exp(1)]", &v));
+}

@@ -36,6 +36,9 @@ PRESETS = (
 DEFUZZIFIERS = ("cog", "coa", "bisector", "mom", "som", "lom", "wtaver", "wtsum")
 INTEGRATIONS = ("matlab", "midpoint", "exact")
 INPUT_POLICIES = ("clamp", "evaluate")
+# Octave's hedge codes (the hundredths of a .fis rule entry: 1.3 is term 1, extremely) and their
+# words; the power is code / 10.
+HEDGE_WORDS = {5: "somewhat", 20: "very", 30: "extremely", 40: "very very"}
 
 
 def load_fis(path: str | os.PathLike) -> System:
@@ -135,7 +138,9 @@ def rule_text(system: System, rule: int) -> str:
     -------
     str
         The rule, e.g. ``"if e is NB and de is not PS then u is NM [0.5]"`` (the antecedents
-        joined by the rule's connective; the weight only when not 1).
+        joined by the rule's connective; the weight only when not 1). Octave's hedges read as
+        words (``"x is extremely low"``, ``"x is not very low"``); a hedge of another power p as
+        ``"x is low^p"``.
 
     Raises
     ------
@@ -145,17 +150,24 @@ def rule_text(system: System, rule: int) -> str:
     if not 0 <= rule < system.num_rules:
         raise ValueError(f"rule index {rule} out of range: the system has {system.num_rules} rules")
     ant, con, weight, connective = system.rules[rule]
+    ant_hedges, con_hedges = system.hedges[rule]
 
-    def clauses(names, indices, joiner):
-        parts = [
-            f"{name} is {'not ' if k < 0 else ''}{system.terms(name)[abs(k) - 1][0]}"
-            for name, k in zip(names, indices)
-            if k != 0
-        ]
+    def clause(name, k, hedge):
+        term = system.terms(name)[abs(k) - 1][0]
+        word = HEDGE_WORDS.get(hedge)
+        if hedge and word is None:
+            term = f"{term}^{hedge / 10:g}"
+        elif word:
+            term = f"{word} {term}"
+        return f"{name} is {'not ' if k < 0 else ''}{term}"
+
+    def clauses(names, indices, hedges, joiner):
+        parts = [clause(name, k, h) for name, k, h in zip(names, indices, hedges) if k != 0]
         return f" {joiner} ".join(parts)
 
     text = (
-        f"if {clauses(system.input_names, ant, connective)} then {clauses(system.output_names, con, 'and')}"
+        f"if {clauses(system.input_names, ant, ant_hedges, connective)} then "
+        f"{clauses(system.output_names, con, con_hedges, 'and')}"
     )
     return text + (f" [{weight:g}]" if weight != 1 else "")
 
@@ -173,4 +185,5 @@ __all__ = [
     "DEFUZZIFIERS",
     "INTEGRATIONS",
     "INPUT_POLICIES",
+    "HEDGE_WORDS",
 ]

@@ -126,7 +126,10 @@ def plotmf(system, variable: str | Sequence[str] | None = None, x=None, points: 
         ax.set_xlim(lo, hi)
         ax.set_ylim(-0.02, 1.05)
         ax.set_ylabel("degree")
-        ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.0, 0.5), frameon=False)
+        if system.terms(name):
+            ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.0, 0.5), frameon=False)
+        else:  # NumMFs=0: a variable no rule uses
+            ax.text(0.5, 0.5, "no terms", transform=ax.transAxes, ha="center", va="center", color="0.5")
     axes[-1].set_xlabel("value")
     return _finish(fig, path)
 
@@ -295,14 +298,16 @@ def ruleview(system, x, rules: str | Sequence[int] = "fired", points: int = 201,
     axes = fig.subplots(rows, cols, squeeze=False, sharex="col")
     for row, r in enumerate(shown):
         ant, con, _w, _c = system.rules[r]
+        ant_hedge, con_hedge = system.hedges[r]
         for i, name in enumerate(ins):
             ax = axes[row, i]
             if ant[i] != 0:
                 lo, hi = system.range(name)
                 grid = np.linspace(lo, hi, points)
-                mu = system.membership(name, grid)[:, abs(ant[i]) - 1]
+                power = ant_hedge[i] / 10 or 1.0  # Octave's hedge: mu^p, then NOT
+                mu = system.membership(name, grid)[:, abs(ant[i]) - 1] ** power
                 mu = 1 - mu if ant[i] < 0 else mu
-                degree = ex["degrees"][i][abs(ant[i]) - 1]
+                degree = ex["degrees"][i][abs(ant[i]) - 1] ** power
                 degree = 1 - degree if ant[i] < 0 else degree
                 ax.plot(grid, mu, color="tab:blue", lw=1)
                 ax.fill_between(grid, np.minimum(mu, degree), color="tab:blue", alpha=0.35)
@@ -313,11 +318,12 @@ def ruleview(system, x, rules: str | Sequence[int] = "fired", points: int = 201,
                 continue
             if system.type == "mamdani":
                 grid = ex["grid"][o]
-                ax.plot(grid, system.membership(name, grid)[:, abs(con[o]) - 1], color="0.6", lw=0.8)
+                mu = system.membership(name, grid)[:, abs(con[o]) - 1] ** (con_hedge[o] / 10 or 1.0)
+                ax.plot(grid, 1 - mu if con[o] < 0 else mu, color="0.6", lw=0.8)
                 ax.fill_between(grid, ex["implied"][o, r], color="tab:orange", alpha=0.6)
             else:
-                ax.vlines(ex["rule_values"][o, r], 0, strengths[r], color="tab:orange", lw=2)
-                ax.set_xlim(*system.range(name))
+                ax.vlines(ex["rule_values"][o, r], 0, ex["rule_weights"][o, r], color="tab:orange", lw=2)
+                ax.set_xlim(*_limits(system.range(name)))
         axes[row, 0].set_ylabel(
             f"{r + 1}: {strengths[r]:.2f}", rotation=0, ha="right", va="center", fontsize=8
         )
@@ -332,9 +338,9 @@ def ruleview(system, x, rules: str | Sequence[int] = "fired", points: int = 201,
         if system.type == "mamdani":
             ax.fill_between(ex["grid"][o], ex["aggregated"][o], color="tab:green", alpha=0.6)
         else:
-            ax.vlines(ex["rule_values"][o], 0, strengths, color="tab:green", lw=2)
+            ax.vlines(ex["rule_values"][o], 0, ex["rule_weights"][o], color="tab:green", lw=2)
         ax.axvline(y, color="k", lw=1.6, gid=OUTPUT_GID)
-        ax.set_xlim(*system.range(name))
+        ax.set_xlim(*_limits(system.range(name)))
         ax.set_xlabel(f"{name} = {y:.4g}", fontsize=9)
     last[0].set_ylabel("aggregated", rotation=0, ha="right", va="center", fontsize=8)
     for ax in axes.ravel():
@@ -352,6 +358,12 @@ def ruleview(system, x, rules: str | Sequence[int] = "fired", points: int = 201,
         capped = ""
     fig.suptitle(f"{system.name}: {fired} of {system.num_rules} rules fire{capped}", fontsize=10)
     return _finish(fig, path)
+
+
+def _limits(bounds) -> tuple[float, float]:
+    """Axis limits for a variable's range; an empty one (a Sugeno output's [0 0]) widened by 1."""
+    lo, hi = bounds
+    return (lo, hi) if hi > lo else (lo - 1.0, hi + 1.0)
 
 
 def _span(bounds, name: str = "range") -> tuple[float, float]:

@@ -170,7 +170,10 @@ to their range (MATLAB: it is informational).)doc")
             v.min = range.first;
             v.max = range.second;
             s.spec.inputs.push_back(v);
-            for (auto& r : s.spec.rules) r.antecedent.push_back(0);
+            for (auto& r : s.spec.rules) {
+              r.antecedent.push_back(0);
+              if (!r.antecedent_hedge.empty()) r.antecedent_hedge.push_back(0);
+            }
             add_terms(s, s.spec.inputs.back(), terms);
           },
           py::arg("name"), py::arg("range"), py::arg("terms") = py::none(),
@@ -185,7 +188,10 @@ to their range (MATLAB: it is informational).)doc")
             v.max = range.second;
             if (default_value) v.default_value = *default_value;
             s.spec.outputs.push_back(v);
-            for (auto& r : s.spec.rules) r.consequent.push_back(0);
+            for (auto& r : s.spec.rules) {
+              r.consequent.push_back(0);
+              if (!r.consequent_hedge.empty()) r.consequent_hedge.push_back(0);
+            }
             add_terms(s, s.spec.outputs.back(), terms);
           },
           py::arg("name"), py::arg("range"), py::arg("terms") = py::none(), py::arg("default") = py::none(),
@@ -194,7 +200,11 @@ to their range (MATLAB: it is informational).)doc")
           "add_term",
           [](PySystem& s, const std::string& var, const std::string& name, const std::string& kind,
              std::vector<double> params) {
-            s.var(var).terms.push_back({name, parse_mf(kind), std::move(params)});
+            fz::VariableSpec& v = s.var(var);
+            // Files may repeat a term name (kept by index); a system built here names each once.
+            if (v.find_term(name) >= 0)
+              throw py::value_error("variable '" + var + "' already has a term named '" + name + "'");
+            v.terms.push_back({name, parse_mf(kind), std::move(params)});
             s.touch();
           },
           py::arg("variable"), py::arg("name"), py::arg("kind"), py::arg("params"))
@@ -332,6 +342,7 @@ to their range (MATLAB: it is informational).)doc")
               d["aggregated"] = arr(ex.aggregated, {no, P});
             } else {
               d["rule_values"] = arr(ex.rule_values, {no, nr});
+              d["rule_weights"] = arr(ex.rule_weights, {no, nr});
             }
             return d;
           },
@@ -339,7 +350,8 @@ to their range (MATLAB: it is informational).)doc")
           "Why the output is what it is (MATLAB ruleview), as a dict: inputs (as used), degrees (per "
           "input, per term), strengths (per rule, weight included), outputs (evaluate's), report; "
           "Mamdani: grid (n_out, points), implied (n_out, n_rules, points), aggregated (n_out, points); "
-          "Sugeno: rule_values (n_out, n_rules).")
+          "Sugeno: rule_values (n_out, n_rules) and rule_weights (n_out, n_rules: the weight each value "
+          "enters the average with, the strength hedged / negated as the consequent says).")
       .def_property_readonly(
           "rules",
           [](const PySystem& s) {
@@ -349,6 +361,21 @@ to their range (MATLAB: it is informational).)doc")
             return l;
           },
           "[(antecedent, consequent, weight, connective)] MATLAB-style rows.")
+      .def_property_readonly(
+          "hedges",
+          [](const PySystem& s) {
+            py::list l;
+            for (auto& r : s.spec.rules) {
+              std::vector<int> a(r.antecedent.size()), c(r.consequent.size());
+              for (std::size_t i = 0; i < a.size(); ++i) a[i] = r.ant_hedge(i);
+              for (std::size_t o = 0; o < c.size(); ++o) c[o] = r.con_hedge(o);
+              l.append(py::make_tuple(a, c));
+            }
+            return l;
+          },
+          "[(antecedent_codes, consequent_codes)] per rule: Octave's hedge codes, the hundredths of a "
+          ".fis rule entry (5 somewhat, 20 very, 30 extremely, 40 very very; another code c is the "
+          "power c / 10); 0: no hedge.")
       .def(
           "evaluate",
           [](PySystem& s, std::vector<double> x) {
@@ -402,12 +429,25 @@ to their range (MATLAB: it is informational).)doc")
           [](const std::string& text) {
             auto s = std::make_unique<PySystem>();
             s->spec = unwrap(fz::parse_fis(text));
+            // Old MATLAB files may name two terms of a variable alike: kept by index, but a rule
+            // in words cannot name them, so the user is told once per name.
+            for (int io = 0; io < 2; ++io)
+              for (const fz::VariableSpec& v : io ? s->spec.outputs : s->spec.inputs)
+                for (std::size_t t = 0; t < v.terms.size(); ++t) {
+                  const int n = v.count_term(v.terms[t].name);
+                  if (n < 2 || v.find_term(v.terms[t].name) != static_cast<int>(t)) continue;
+                  const std::string msg = std::string(io ? "output '" : "input '") + v.name + "' has " +
+                                          std::to_string(n) + " terms named '" + v.terms[t].name +
+                                          "': they are kept by index; a rule in words cannot name them";
+                  if (PyErr_WarnEx(PyExc_UserWarning, msg.c_str(), 1) != 0) throw py::error_already_set();
+                }
             return s;
           },
           py::arg("text"))
       .def(
           "header_source",
           [](PySystem& s, const std::string& ident, const std::string& scalar) {
+            unwrap(fz::header_check(s.spec));
             if (scalar == "double") return fz::header_source(s.sys_d(), ident);
             if (scalar == "float") return fz::header_source(s.sys_f(), ident);
             if (scalar == "fixed") return fz::header_source(s.sys_x(), ident);

@@ -69,7 +69,7 @@ class System:
         """
     def explain(self, x: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], points: typing.SupportsInt | typing.SupportsIndex = 201) -> dict:
         """
-        Why the output is what it is (MATLAB ruleview), as a dict: inputs (as used), degrees (per input, per term), strengths (per rule, weight included), outputs (evaluate's), report; Mamdani: grid (n_out, points), implied (n_out, n_rules, points), aggregated (n_out, points); Sugeno: rule_values (n_out, n_rules).
+        Why the output is what it is (MATLAB ruleview), as a dict: inputs (as used), degrees (per input, per term), strengths (per rule, weight included), outputs (evaluate's), report; Mamdani: grid (n_out, points), implied (n_out, n_rules, points), aggregated (n_out, points); Sugeno: rule_values (n_out, n_rules) and rule_weights (n_out, n_rules: the weight each value enters the average with, the strength hedged / negated as the consequent says).
         """
     def header_source(self, ident: str, scalar: str = 'double') -> str:
         """
@@ -102,6 +102,11 @@ class System:
     @property
     def defuzz(self) -> str:
         ...
+    @property
+    def hedges(self) -> list:
+        """
+        [(antecedent_codes, consequent_codes)] per rule: Octave's hedge codes, the hundredths of a .fis rule entry (5 somewhat, 20 very, 30 extremely, 40 very very; another code c is the power c / 10); 0: no hedge.
+        """
     @property
     def implication(self) -> str:
         ...

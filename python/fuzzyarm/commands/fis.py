@@ -84,7 +84,8 @@ def describe(system, label: str) -> str:
         for k, name in enumerate(names, start=1):
             lo, hi = system.range(name)
             lines.append(f"{kind} {k} {name!r} on [{lo:g}, {hi:g}]:")
-            lines += [f"  {_term_text(t)}" for t in system.terms(name)]
+            terms = system.terms(name)
+            lines += [f"  {_term_text(t)}" for t in terms] or ["  (no terms: no rule uses it)"]
     lines.append("rules:")
     width = len(str(system.num_rules))
     lines += [f"  {r + 1:>{width}}. {rule_text(system, r)}" for r in range(system.num_rules)]

@@ -7,6 +7,12 @@ t-norm and s-norm fuzzylite and Octave define, Mamdani and Sugeno (constant and 
 consequents, wtaver and wtsum). Deterministic: re-running rewrites the same bytes.
 Rules negate antecedents but no consequents: MATLAB complements the output MF (1 - mu), fuzzylite
 hedges the rule's degree (1 - w), so a negated consequent has no common reference.
+
+The files named *_case_* hold what MATLAB and Octave accept beyond that (tests/test_fuzzy_fis_cases.py
+evaluates them independently): Octave's hedges and NOT on antecedents and consequents, numeric
+fields written as expressions (Range=[-pi/4 pi/4]), a variable without terms (NumMFs=0), a Sugeno
+output with an empty range, duplicate term names, and two ANFIS-like Sugeno systems (49 rules,
+gbellmf inputs, one linear consequent per rule).
 """
 from __future__ import annotations
 
@@ -85,9 +91,9 @@ def render(s: dict, style: str) -> str:
     pad = 0
     if style == "old":
         pad = max(len(p) for v in s["inputs"] + s["outputs"] for (_, _, p) in v["terms"])
-    def vec(p):
-        p = list(p) + [0.0] * (pad - len(p))
-        return "[" + " ".join(num(x) for x in p) + "]"
+    def vec(p, padded=True):
+        p = list(p) + [0.0] * ((pad if padded else 0) - len(p))
+        return "[" + " ".join(x if isinstance(x, str) else num(x) for x in p) + "]"  # str: an expression
     system = [("Name", q + s["name"] + q), ("Type", q + s["type"] + q), ("Version", "2.0"),
               ("NumInputs", str(len(s["inputs"]))), ("NumOutputs", str(len(s["outputs"]))),
               ("NumRules", str(len(s["rules"]))), ("AndMethod", q + s["and"] + q), ("OrMethod", q + s["or"] + q),
@@ -105,7 +111,7 @@ def render(s: dict, style: str) -> str:
         for i, v in enumerate(s[key]):
             lines.append("")
             lines.append(f"[{'Input' if io == 0 else 'Output'}{i + 1}]")
-            head = [f"Name{eq}{q}{v['name']}{q}", f"Range{eq}[{num(v['range'][0])} {num(v['range'][1])}]",
+            head = [f"Name{eq}{q}{v['name']}{q}", f"Range{eq}{vec(v['range'], padded=False)}",
                     f"NumMFs{eq}{len(v['terms'])}"]
             mfs = []
             for k, (tn, kind, p) in enumerate(v["terms"]):
@@ -190,6 +196,100 @@ def corpus() -> list[tuple[dict, str]]:
     for s, st in out:
         if st == "old" and s["name"].startswith("norm_"):
             s["crlf"] = True
+    return out + cases(random.Random(32))
+
+
+def system(name, type_, inputs, outputs, rules, and_="min", or_="max", imp="min", agg="max", defuzz=None):
+    return {"name": name, "type": type_, "and": and_, "or": or_, "imp": imp, "agg": agg,
+            "defuzz": defuzz or ("centroid" if type_ == "mamdani" else "wtaver"), "inputs": inputs,
+            "outputs": outputs, "rules": rules}
+
+
+def anfis_like(rng: random.Random, name: str) -> dict:
+    """Two inputs of seven gbellmf terms, 49 rules (every pair), one linear consequent per rule with
+    coefficients as large as a trained system's: the rules far from the input fire below 1e-6."""
+    ins = []
+    for i, (lo, hi) in enumerate([(-3.0, 3.0), (0.0, 12.0)]):
+        step = (hi - lo) / 6
+        ins.append({"name": f"in{i + 1}", "range": (lo, hi),
+                    "terms": [(f"in{i + 1}mf{k + 1}", "gbellmf",
+                               [round(step * rng.uniform(0.45, 0.7), 4), round(rng.uniform(1.2, 2.4), 3),
+                                round(lo + k * step + rng.uniform(-0.1, 0.1) * step, 4)]) for k in range(7)]})
+    terms = [(f"out1mf{r + 1}", "linear", [round(rng.gauss(0, 25), 4), round(rng.gauss(0, 8), 4),
+                                            round(rng.gauss(0, 60), 4)]) for r in range(49)]
+    rules = [f"{a + 1} {b + 1}, {7 * a + b + 1} (1) : 1" for a in range(7) for b in range(7)]
+    return system(name, "sugeno", ins, [{"name": "out1", "range": (-40.0, 40.0), "terms": terms}], rules,
+                  and_="prod", or_="probor", imp="prod", agg="sum")
+
+
+def tri3(v, lo, hi):
+    return variable(v, lo, hi, ["trimf", "trapmf", "trimf"])
+
+
+def gau3(v, lo, hi):
+    return variable(v, lo, hi, ["gaussmf", "gbellmf", "gaussmf"])
+
+
+def cases(rng: random.Random) -> list[tuple[dict, str]]:
+    """What MATLAB and Octave accept beyond the corpus above (see the module doc)."""
+    out = []
+    # Octave's hedges: .05 somewhat, .2 very, .3 extremely, .4 very very, .15 a power (1.5) of its
+    # own; a minus sign is NOT. On antecedents and on (Mamdani) consequents.
+    out.append((system("case_hedges_mamdani", "mamdani", [tri3("x1", -1.0, 1.0), gau3("x2", 0.0, 4.0)],
+                       [tri3("y", 0.0, 10.0)],
+                       ["1.05 2, 1 (1) : 1", "2.2 -3, 2.3 (1) : 1", "3.3 1.4, 3 (0.8) : 2",
+                        "-1.2 0, -2.05 (1) : 1", "2 3.15, 1.4 (1) : 1", "3.4 2.05, 2 (1) : 2",
+                        "-3.3 -1, 3.2 (1) : 1"]), "octave"))
+    # Hedges fuzzylite's importer reads with Octave's meaning: somewhat, very, very very on
+    # antecedents (its "extremely" is another curve, its consequent hedges act on the degree).
+    out.append((system("case_hedges_antecedents", "mamdani", [gau3("x1", -1.0, 1.0), tri3("x2", 0.0, 4.0)],
+                       [gau3("y", 0.0, 10.0)],
+                       ["1.05 2, 1 (1) : 1", "2.2 -3, 2 (1) : 1", "3.4 1.2, 3 (0.8) : 2", "-1.2 0, 2 (1) : 1",
+                        "2.05 3.4, 1 (1) : 1", "3 -2.2, 3 (1) : 1"], and_="prod", or_="probor", imp="prod",
+                       agg="max"), "new"))
+    # Sugeno: a hedged consequent raises the rule's weight to 1/p, NOT takes 1 - that (Octave).
+    lin = [("c1", "constant", [0.5]), ("l1", "linear", [1.5, -0.75, 0.5]), ("l2", "linear", [-2.0, 1.0, 1.0])]
+    out.append((system("case_hedges_sugeno", "sugeno", [tri3("x1", -1.0, 1.0), gau3("x2", 0.0, 4.0)],
+                       [{"name": "z", "range": (-5.0, 5.0), "terms": lin}],
+                       ["1.2 2, 1.3 (1) : 1", "2 -3.05, 2.2 (1) : 1", "3.3 1, 3.05 (0.7) : 2",
+                        "-1 2.4, -2 (1) : 1", "2.05 0, 3.4 (1) : 1", "3 3, -1.3 (1) : 1"],
+                       and_="prod", or_="probor", imp="prod", agg="sum"), "octave"))
+    # Old files write expressions in numeric fields; MATLAB evaluates them.
+    ex_in = {"name": "angle", "range": ("-pi/4", "pi/4"),
+             "terms": [("neg", "trimf", ["-pi/4", "-pi/4", 0.0]), ("zero", "trimf", ["-pi/8", 0.0, "pi / 8"]),
+                       ("pos", "trimf", [0.0, "2*pi/8", "(pi/4)"])]}
+    ex_in2 = {"name": "rate", "range": (-1.0, "1/2 + 1/2"),
+              "terms": [("slow", "trapmf", ["-1", "-1", "-1/3", "1/3"]),
+                        ("fast", "trapmf", ["-1/3", "1/3", 1.0, "2 - 1"])]}
+    ex_out = {"name": "torque", "range": (0.0, "2*pi"),
+              "terms": [("lo", "trimf", [0.0, 0.0, "pi"]), ("mid", "trimf", ["pi/2", "pi", "3*pi/2"]),
+                        ("hi", "trimf", ["pi", "2*pi", "2*pi"])]}
+    out.append((system("case_expressions", "mamdani", [ex_in, ex_in2], [ex_out],
+                       ["1 1, 1 (1) : 1", "2 0, 2 (1) : 1", "3 2, 3 (1) : 1", "3 1, 2 (0.5) : 1", "1 2, 2 (1) : 2"],
+                       and_="prod", or_="max", imp="prod", agg="sum"), "old"))
+    # A variable without terms, which no rule uses (Simulink demos write NumMFs=0).
+    out.append((system("case_zero_terms", "mamdani",
+                       [tri3("x1", -1.0, 1.0), {"name": "unused", "range": (0.0, 1.0), "terms": []},
+                        gau3("x3", 0.0, 4.0)],
+                       [tri3("y", 0.0, 10.0)],
+                       ["1 0 1, 1 (1) : 1", "2 0 2, 2 (1) : 1", "3 0 3, 3 (1) : 1", "1 0 -3, 2 (1) : 2"]), "new"))
+    # A Sugeno output whose range is empty: its values come from the consequents alone.
+    out.append((system("case_sugeno_empty_range", "sugeno", [tri3("x1", -1.0, 1.0), gau3("x2", 0.0, 4.0)],
+                       [{"name": "z", "range": (0.0, 0.0), "terms": lin}],
+                       ["1 1, 1 (1) : 1", "2 2, 2 (1) : 1", "3 3, 3 (1) : 1", "1 3, 2 (0.5) : 2"],
+                       and_="prod", or_="probor", imp="prod", agg="sum"), "new"))
+    # Duplicate term names (MATLAB refers to terms by index).
+    dup = {"name": "x1", "range": (-1.0, 1.0),
+           "terms": [("MF1", "trimf", [-2.0, -1.0, 0.0]), ("MF2", "trimf", [-1.0, 0.0, 1.0]),
+                     ("MF2", "trimf", [0.0, 1.0, 2.0])]}
+    out.append((system("case_duplicate_names", "mamdani", [dup, tri3("x2", 0.0, 4.0)],
+                       [{"name": "y", "range": (0.0, 10.0),
+                         "terms": [("MF1", "trimf", [0.0, 2.0, 4.0]), ("MF1", "trimf", [3.0, 5.0, 7.0]),
+                                   ("MF3", "trimf", [6.0, 8.0, 10.0])]}],
+                       ["1 1, 1 (1) : 1", "2 2, 2 (1) : 1", "3 3, 3 (1) : 1", "3 1, 2 (1) : 1"]), "old"))
+    # Trained-Sugeno-like systems, where fuzzylite's cut of rules at 1e-6 shows.
+    out.append((anfis_like(rng, "case_anfis_like_1"), "new"))
+    out.append((anfis_like(rng, "case_anfis_like_2"), "old"))
     return out
 
 

@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "fuzzyarm/fuzzy/fixed.hpp"
+#include "fuzzyarm/fuzzy/hedge.hpp"
 #include "fuzzyarm/fuzzy/norms.hpp"
 #include "fuzzyarm/fuzzy/spec.hpp"
 #include "fuzzyarm/fuzzy/tables.hpp"
@@ -41,6 +42,7 @@ inline bool sampled_output(const SystemView<S>& v, Imp, Agg, int o, const Piece<
     S f = Agg::id();
     for (int p = 0; p < np; ++p) {
       S s = v.samples[static_cast<std::ptrdiff_t>(pc[p].term) * N + i];
+      if (pc[p].hedge) s = hedge_pow(s, pc[p].hedge);
       if (pc[p].neg) s = Arith<S>::one() - s;
       f = Agg::op(f, Imp::op(pc[p].w, s));
     }

@@ -21,6 +21,7 @@
 #include "fuzzyarm/fuzzy/defuzz_exact.hpp"
 #include "fuzzyarm/fuzzy/defuzz_sampled.hpp"
 #include "fuzzyarm/fuzzy/fixed.hpp"
+#include "fuzzyarm/fuzzy/hedge.hpp"
 #include "fuzzyarm/fuzzy/membership.hpp"
 #include "fuzzyarm/fuzzy/norms.hpp"
 #include "fuzzyarm/fuzzy/spec.hpp"
@@ -85,12 +86,16 @@ inline int rule_strengths(const SystemView<S>& v, const std::uint64_t* cand, int
       const int r = k * 64 + __builtin_ctzll(bits);
       bits &= bits - 1;
       const std::int8_t* ant = v.rule_ant + static_cast<std::ptrdiff_t>(r) * v.n_in;
+      // Hedge codes of this rule's antecedents, or nullptr (the system has none).
+      const std::uint8_t* hedge =
+          v.rule_ant_hedge ? v.rule_ant_hedge + static_cast<std::ptrdiff_t>(r) * v.n_in : nullptr;
       const bool use_or = v.rule_or[r] != 0;
       S w = use_or ? Arith<S>::zero() : Arith<S>::one();
       for (int i = 0; i < v.n_in; ++i) {
         const int a = ant[i];
         if (a == 0) continue;
         S m = mu[v.inputs[i].first_term + (a > 0 ? a : -a) - 1];
+        if (hedge && hedge[i]) m = hedge_pow(m, hedge[i]);
         if (a < 0) m = Arith<S>::one() - m;
         w = use_or ? O::op(w, m) : A::op(w, m);
       }
@@ -143,16 +148,21 @@ inline bool sugeno_output(const SystemView<S>& v, int o, const std::int16_t* fir
     x[i] = clamps_inputs(v) ? smin(smax(xi, v.inputs[i].min), v.inputs[i].max) : xi;
   }
   for (int f = 0; f < nf; ++f) {
-    const int k = v.rule_con[static_cast<std::ptrdiff_t>(fired[f]) * v.n_out + o];
+    const std::ptrdiff_t at = static_cast<std::ptrdiff_t>(fired[f]) * v.n_out + o;
+    const int k = v.rule_con[at];
     if (k == 0) continue;
-    const int term = v.outputs[o].first_term + k - 1;
+    const int term = v.outputs[o].first_term + (k > 0 ? k : -k) - 1;
     const S* c = v.coefs + static_cast<std::ptrdiff_t>(term) * (v.n_in + 1);
     S z = c[v.n_in];
     if (v.out_terms[term].kind == static_cast<std::uint8_t>(Mf::linear)) {
       for (int i = 0; i < v.n_in; ++i) z = z + c[i] * x[i];
     }
-    num += Arith<S>::wide_mul(fw[f], z);
-    den += Arith<S>::wide(fw[f]);
+    // Octave's hedge and NOT on a Sugeno consequent act on the rule's weight: w^(1/p), 1 - w.
+    S h = fw[f];
+    if (v.rule_con_hedge && v.rule_con_hedge[at]) h = hedge_root(h, v.rule_con_hedge[at]);
+    if (k < 0) h = Arith<S>::one() - h;
+    num += Arith<S>::wide_mul(h, z);
+    den += Arith<S>::wide(h);
     any = true;
   }
   if (!any) return false;
@@ -229,7 +239,7 @@ inline bool mamdani_output(const SystemView<S>& v, int o, const std::int16_t* fi
   int np = 0;
   const bool cog = v.defuzz == Defuzz::cog;
   const Aggregation agg = cog ? Aggregation::sum : v.aggregation;  // eq. 17 sums the rule outputs
-  if (agg == Aggregation::max || agg == Aggregation::min) {
+  if ((agg == Aggregation::max || agg == Aggregation::min) && !v.rule_con_hedge) {
     // Same consequent: t(w, mu) is monotone in w, so only the strongest rule matters.
     S best[2 * kMaxTerms];
     for (int t = 0; t < 2 * out.num_terms; ++t) best[t] = Arith<S>::zero();
@@ -244,9 +254,11 @@ inline bool mamdani_output(const SystemView<S>& v, int o, const std::int16_t* fi
     }
   } else {
     for (int f = 0; f < nf; ++f) {
-      const int k = v.rule_con[static_cast<std::ptrdiff_t>(fired[f]) * v.n_out + o];
+      const std::ptrdiff_t at = static_cast<std::ptrdiff_t>(fired[f]) * v.n_out + o;
+      const int k = v.rule_con[at];
       if (k == 0) continue;
-      pieces[np++] = {out.first_term + (k > 0 ? k : -k) - 1, k < 0, fw[f]};
+      pieces[np++] = {out.first_term + (k > 0 ? k : -k) - 1, k < 0, fw[f],
+                      v.rule_con_hedge ? v.rule_con_hedge[at] : 0};
     }
   }
   if (np == 0) return false;

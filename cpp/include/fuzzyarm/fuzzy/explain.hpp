@@ -20,18 +20,20 @@ namespace fuzzyarm::fuzzy {
 
 struct Explanation {
   int num_inputs = 0, num_outputs = 0, num_rules = 0;
-  int points = 0;                   // grid points per output (Mamdani)
-  std::vector<double> inputs;       // as the engine uses them: clamped under InputPolicy::clamp
-  std::vector<int> first_term;      // index into degrees of each input's first term
-  std::vector<double> degrees;      // membership of every input term (input-major, term order)
-  std::vector<double> strengths;    // firing strength of every rule, rule weight included
-  std::vector<double> outputs;      // evaluate()'s outputs
-  std::vector<double> grid;         // n_out x points: each output's range, both ends included
-  std::vector<double> implied;      // n_out x n_rules x points: implication(w_r, mu_r(y)); 0 for
-                                    // a rule that does not fire or has no consequent for o
-  std::vector<double> aggregated;   // n_out x points: the aggregated set (sum for defuzz cog,
-                                    // eq. 17); 0 where no rule fires
-  std::vector<double> rule_values;  // Sugeno, n_out x n_rules: each rule's consequent z (NaN: none)
+  int points = 0;                    // grid points per output (Mamdani)
+  std::vector<double> inputs;        // as the engine uses them: clamped under InputPolicy::clamp
+  std::vector<int> first_term;       // index into degrees of each input's first term
+  std::vector<double> degrees;       // membership of every input term (input-major, term order)
+  std::vector<double> strengths;     // firing strength of every rule, rule weight included
+  std::vector<double> outputs;       // evaluate()'s outputs
+  std::vector<double> grid;          // n_out x points: each output's range, both ends included
+  std::vector<double> implied;       // n_out x n_rules x points: implication(w_r, mu_r(y)); 0 for
+                                     // a rule that does not fire or has no consequent for o
+  std::vector<double> aggregated;    // n_out x points: the aggregated set (sum for defuzz cog,
+                                     // eq. 17); 0 where no rule fires
+  std::vector<double> rule_values;   // Sugeno, n_out x n_rules: each rule's consequent z (NaN: none)
+  std::vector<double> rule_weights;  // Sugeno, n_out x n_rules: the weight z enters the average
+                                     // with: the strength, hedged / negated as the consequent says
   EvalReport report;
 };
 
@@ -44,6 +46,7 @@ inline double rule_strength(const SystemSpec& s, const RuleSpec& r, const std::v
       const int a = r.antecedent[i];
       if (a == 0) continue;
       double m = degrees[static_cast<std::size_t>(first[i] + (a > 0 ? a : -a) - 1)];
+      if (const int h = r.ant_hedge(i)) m = hedge_pow(m, h);
       if (a < 0) m = 1.0 - m;
       w = norm.op(w, m);
     }
@@ -89,6 +92,7 @@ inline Result<Explanation> explain(const System<double>& sys, const double* x, i
   if (!mamdani) {
     ex.rule_values.assign(static_cast<std::size_t>(ex.num_outputs) * n_rules,
                           std::numeric_limits<double>::quiet_NaN());
+    ex.rule_weights.assign(static_cast<std::size_t>(ex.num_outputs) * n_rules, 0.0);
     for (int o = 0; o < ex.num_outputs; ++o)
       for (std::size_t r = 0; r < n_rules; ++r) {
         const int k = s.rules[r].consequent[o];
@@ -103,6 +107,12 @@ inline Result<Explanation> explain(const System<double>& sys, const double* x, i
             z += t.params[static_cast<std::size_t>(i)] * xi;
           }
         ex.rule_values[static_cast<std::size_t>(o) * n_rules + r] = z;
+        double h = ex.strengths[r];
+        if (h > 0.0) {  // as sugeno_output: rules that do not fire do not enter
+          if (const int c = s.rules[r].con_hedge(static_cast<std::size_t>(o))) h = detail::hedge_root(h, c);
+          if (k < 0) h = 1.0 - h;
+        }
+        ex.rule_weights[static_cast<std::size_t>(o) * n_rules + r] = h;
       }
     return ex;
   }
@@ -126,6 +136,7 @@ inline Result<Explanation> explain(const System<double>& sys, const double* x, i
         double* set = &ex.implied[(static_cast<std::size_t>(o) * n_rules + r) * P];
         for (std::size_t j = 0; j < P; ++j) {
           double m = mf_eval(t.kind, t.params.data(), grid[j]);
+          if (const int h = s.rules[r].con_hedge(static_cast<std::size_t>(o))) m = detail::hedge_pow(m, h);
           if (k < 0) m = 1.0 - m;
           set[j] = imp.op(ex.strengths[r], m);
         }

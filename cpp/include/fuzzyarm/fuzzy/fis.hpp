@@ -16,6 +16,7 @@
 // inputs as given (InputPolicy::evaluate, MATLAB's semantics) unless its file says otherwise.
 #pragma once
 
+#include <cctype>
 #include <cmath>
 
 #include <cstdio>
@@ -105,16 +106,166 @@ inline bool parse_mf_value(const std::string& v, std::string* name, std::string*
   *params = v.substr(i);
   return true;
 }
+// Numeric fields as old MATLAB files write them: numbers, or simple expressions of numbers, pi,
+// + - * / and parentheses (Range=[-pi/4 pi/4]); nothing else is evaluated. Inside a vector,
+// elements are separated by spaces or commas, and MATLAB's rule splits "1 -2" in two elements
+// but reads "1 - 2" as one (a sign after a space starts an element unless a space follows it).
+class ExprReader {
+ public:
+  explicit ExprReader(const std::string& s) : s_(s) {}
+  std::size_t pos() const { return i_; }
+  bool at_end() {
+    skip();
+    return i_ >= s_.size();
+  }
+  // One expression at the current position; in a vector, stops before the next element.
+  bool expr(double* v, bool in_vector) {
+    if (!term(v)) return false;
+    for (;;) {
+      const std::size_t save = i_;
+      const bool spaced = skip();
+      if (i_ >= s_.size() || (s_[i_] != '+' && s_[i_] != '-')) {
+        i_ = save;
+        return true;
+      }
+      // "a -b" in a vector: two elements.
+      if (in_vector && spaced && i_ + 1 < s_.size() && s_[i_ + 1] != ' ' && s_[i_ + 1] != '\t') {
+        i_ = save;
+        return true;
+      }
+      const char op = s_[i_++];
+      double r;
+      if (!term(&r)) return false;
+      *v = op == '+' ? *v + r : *v - r;
+    }
+  }
+  // Skips spaces and tabs; whether there were any.
+  bool skip() {
+    const std::size_t a = i_;
+    while (i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\t')) ++i_;
+    return i_ > a;
+  }
+  bool separator() {
+    skip();
+    if (i_ < s_.size() && s_[i_] == ',') {
+      ++i_;
+      return true;
+    }
+    return false;
+  }
+
+ private:
+  bool term(double* v) {
+    if (!unary(v)) return false;
+    for (;;) {
+      const std::size_t save = i_;
+      skip();
+      if (i_ >= s_.size() || (s_[i_] != '*' && s_[i_] != '/')) {
+        i_ = save;
+        return true;
+      }
+      const char op = s_[i_++];
+      double r;
+      if (!unary(&r)) return false;
+      *v = op == '*' ? *v * r : *v / r;
+    }
+  }
+  bool unary(double* v) {
+    skip();
+    bool negate = false;
+    while (i_ < s_.size() && (s_[i_] == '-' || s_[i_] == '+')) {  // a loop: no recursion per sign
+      negate = negate != (s_[i_] == '-');
+      ++i_;
+      skip();
+    }
+    if (!primary(v)) return false;
+    if (negate) *v = -*v;
+    return true;
+  }
+  bool primary(double* v) {
+    skip();
+    if (i_ >= s_.size()) return false;
+    if (s_[i_] == '(') {
+      // Nesting is bounded, so a file of '(' cannot exhaust the stack.
+      if (++depth_ > kMaxDepth) return false;
+      ++i_;
+      if (!expr(v, false)) return false;
+      skip();
+      if (i_ >= s_.size() || s_[i_] != ')') return false;
+      ++i_;
+      --depth_;
+      return true;
+    }
+    if (s_.compare(i_, 2, "pi") == 0 &&
+        (i_ + 2 >= s_.size() || !std::isalnum(static_cast<unsigned char>(s_[i_ + 2])))) {
+      i_ += 2;
+      *v = 3.14159265358979323846;
+      return true;
+    }
+    // A number as strtod reads it (as before: inf and nan too, which validation then refuses).
+    const char* start = s_.c_str() + i_;
+    char* end = nullptr;
+    *v = std::strtod(start, &end);
+    if (end == start) return false;
+    i_ += static_cast<std::size_t>(end - start);
+    return true;
+  }
+  static constexpr int kMaxDepth = 32;
+  const std::string& s_;
+  std::size_t i_ = 0;
+  int depth_ = 0;
+};
+// A scalar numeric field: a number or a simple expression (see ExprReader).
+inline bool parse_number(const std::string& text, double* v) {
+  const std::string t = trim(text);
+  ExprReader r(t);
+  return !t.empty() && r.expr(v, false) && r.at_end();
+}
 inline bool parse_vector(const std::string& v, std::vector<double>* out) {
   std::string s = trim(v);
   if (s.size() < 2 || s.front() != '[' || s.back() != ']') return false;
   out->clear();
-  for (const std::string& w : split_words(s.substr(1, s.size() - 2))) {
+  const std::string body = s.substr(1, s.size() - 2);
+  ExprReader r(body);
+  while (!r.at_end()) {
     double d;
-    if (!parse_double(w, &d)) return false;
+    if (!r.expr(&d, true)) return false;
     out->push_back(d);
+    // The next element needs a separator: a comma, or the space MATLAB splits at.
+    const std::size_t before = r.pos();
+    const bool comma = r.separator();
+    if (!comma && r.pos() == before && !r.at_end()) return false;
   }
   return true;
+}
+// A rule entry: a term index k (negative: NOT), or Octave's k.dd with the hedge code dd (the
+// fraction in hundredths, rounded as Octave does: power dd / 10). Returns nullptr or what is wrong.
+inline const char* parse_rule_entry(const std::string& w, int* k, int* hedge) {
+  double d;
+  if (!parse_double(w, &d) || !(d >= -2147483648.0 && d <= 2147483647.0))
+    return "is not a term index (an integer, or Octave's index.hedge such as 1.3)";
+  *hedge = 0;
+  if (d == std::trunc(d)) {
+    *k = static_cast<int>(d);
+    return nullptr;
+  }
+  const double a = std::fabs(d), index = std::trunc(a);
+  const double code = std::round(100 * (a - index));
+  if (index == 0) return "has a hedge but no term index";
+  if (code >= 100) return "has a hedge fraction that rounds to 1.00 (two digits: .01 to .99)";
+  *k = static_cast<int>(d < 0 ? -index : index);
+  *hedge = static_cast<int>(code);
+  return nullptr;
+}
+// The entry as Octave writes it: k, or k.dd without a trailing zero (1.3, -2.05).
+inline std::string rule_entry(int k, int hedge) {
+  std::string o = std::to_string(k);
+  if (hedge > 0 && hedge <= kMaxHedgeCode) {  // validate() keeps codes in [0, 99]
+    o += '.';
+    o += static_cast<char>('0' + hedge / 10);
+    if (hedge % 10) o += static_cast<char>('0' + hedge % 10);
+  }
+  return o;
 }
 inline bool parse_int(const std::string& s, int* v) {
   double d;
@@ -201,9 +352,10 @@ inline std::string to_fis(const SystemSpec& s) {
   o += "\n[Rules]\n";
   for (const RuleSpec& r : s.rules) {
     for (std::size_t i = 0; i < r.antecedent.size(); ++i)
-      o += (i ? " " : "") + std::to_string(r.antecedent[i]);
+      o += (i ? " " : "") + detail::rule_entry(r.antecedent[i], r.ant_hedge(i));
     o += ",";
-    for (int c : r.consequent) o += " " + std::to_string(c);
+    for (std::size_t c = 0; c < r.consequent.size(); ++c)
+      o += " " + detail::rule_entry(r.consequent[c], r.con_hedge(c));
     o += " (" + fmt_num(r.weight) + ") : " + (r.use_or ? "2" : "1") + "\n";
   }
   return o;
@@ -248,7 +400,7 @@ inline Result<SystemSpec> parse_fis(const std::string& text) {
   int cur = -1, num_in = -1, num_out = -1, num_rules = -1;
   std::vector<int> num_mfs_in, num_mfs_out;
   std::vector<detail::PendingMf> mfs;
-  std::vector<int> rule_lines;
+  std::vector<int> rule_lines, empty_range_lines;
   int line_no = 0;
   std::size_t pos = 0;
   auto err = [&](auto... parts) { return Error::make("line ", line_no, ": ", parts...); };
@@ -302,17 +454,35 @@ inline Result<SystemSpec> parse_fis(const std::string& text) {
           colon == std::string::npos || !(comma < lp && lp < rp && rp < colon))
         return err("rule must look like '1 2, 3 (1) : 1', got '", line.c_str(), "'");
       RuleSpec r;
+      std::vector<int> ant_hedge, con_hedge;
+      bool hedged = false;
       for (const std::string& w : detail::split_words(line.substr(0, comma))) {
-        int k;
-        if (!detail::parse_int(w, &k)) return err("rule antecedent '", w.c_str(), "' is not an integer");
+        int k, h;
+        if (const char* why = detail::parse_rule_entry(w, &k, &h))
+          return err("rule antecedent '", w.c_str(), "' ", why);
         r.antecedent.push_back(k);
+        ant_hedge.push_back(h);
+        hedged = hedged || h != 0;
       }
       for (const std::string& w : detail::split_words(line.substr(comma + 1, lp - comma - 1))) {
-        int k;
-        if (!detail::parse_int(w, &k)) return err("rule consequent '", w.c_str(), "' is not an integer");
+        int k, h;
+        if (const char* why = detail::parse_rule_entry(w, &k, &h))
+          return err("rule consequent '", w.c_str(), "' ", why);
         r.consequent.push_back(k);
+        con_hedge.push_back(h);
+        hedged = hedged || h != 0;
       }
-      if (!detail::parse_double(detail::trim(line.substr(lp + 1, rp - lp - 1)), &r.weight))
+      if (hedged) {  // kept only when used, so a file without hedges reads as before
+        r.antecedent_hedge = std::move(ant_hedge);
+        r.consequent_hedge = std::move(con_hedge);
+        for (int io = 0; io < 2; ++io) {
+          std::vector<int>& h = io ? r.consequent_hedge : r.antecedent_hedge;
+          bool any = false;
+          for (int c : h) any = any || c != 0;
+          if (!any) h.clear();
+        }
+      }
+      if (!detail::parse_number(line.substr(lp + 1, rp - lp - 1), &r.weight))
         return err("rule weight '", line.substr(lp + 1, rp - lp - 1).c_str(), "' is not a number");
       int c;
       if (!detail::parse_int(line.substr(colon + 1), &c) || (c != 1 && c != 2))
@@ -412,14 +582,17 @@ inline Result<SystemSpec> parse_fis(const std::string& text) {
           return err("Range must be [min max], got ", val.c_str());
         var.min = r[0];
         var.max = r[1];
-        if (!(var.min < var.max)) return err("Range [", var.min, " ", var.max, "] is empty: need min < max");
+        // An output may have an empty range [a a] if the system is Sugeno (known at the end).
+        if (!(in ? var.min < var.max : var.min <= var.max))
+          return err("Range [", var.min, " ", var.max, "] is empty: need min < max");
+        if (!in && var.min == var.max) empty_range_lines.push_back(line_no);
       } else if (key == "NumMFs") {
         if (!detail::parse_int(val, &nmf) || nmf < 0)
           return err("NumMFs '", val.c_str(), "' is not an integer");
         if (nmf > kMaxTerms)
           return err("NumMFs is ", nmf, "; at most ", kMaxTerms, " (FUZZYARM_FUZZY_MAX_TERMS)");
       } else if (key == "Default" && ext) {
-        if (!detail::parse_double(val, &var.default_value))
+        if (!detail::parse_number(val, &var.default_value))
           return err("Default '", val.c_str(), "' is not a number");
       } else if (key.rfind("MF", 0) == 0) {
         int k;
@@ -442,6 +615,10 @@ inline Result<SystemSpec> parse_fis(const std::string& text) {
     } else {
       return err("key '", key.c_str(), "' outside a section");
     }
+  }
+  if (!empty_range_lines.empty() && s.type != FisType::sugeno) {
+    line_no = empty_range_lines.front();
+    return err("Range is empty: need min < max (only a Sugeno output may have an empty range)");
   }
   line_no = 0;
   if (num_in < 0 || num_out < 0)
@@ -485,6 +662,10 @@ inline Result<SystemSpec> parse_fis(const std::string& text) {
       for (std::size_t i = 0; i < idx.size(); ++i) {
         const int nt = static_cast<int>((io ? s.outputs : s.inputs)[i].terms.size());
         line_no = rule_lines[r];
+        if (nt == 0 && idx[i] != 0)
+          return err("rule ", io ? "output " : "input ", static_cast<int>(i + 1), " index ", idx[i], ": ",
+                     io ? "output '" : "input '", (io ? s.outputs : s.inputs)[i].name.c_str(),
+                     "' has no terms (NumMFs=0), so no rule can use it");
         if (idx[i] < -nt || idx[i] > nt)
           return err("rule ", io ? "output " : "input ", static_cast<int>(i + 1), " index ", idx[i],
                      " out of range [-", nt, ", ", nt, "]");

@@ -16,6 +16,13 @@
 
 namespace fuzzyarm::fuzzy {
 
+// Whether header_source can write sys: an error naming the rule for a hedge of a power of its
+// own (a header takes Octave's four named hedges only), else success.
+inline Status header_check(const SystemSpec& spec) {
+  return detail::check_named_hedges(spec, "a generated header");
+}
+
+// Callers check header_check(sys.spec()) first.
 template <class S>
 std::string header_source(const System<S>& sys, const std::string& ident) {
   using detail::lit;
@@ -103,6 +110,14 @@ std::string header_source(const System<S>& sys, const std::string& ident) {
         return std::string(b);
       },
       static_cast<long>(v.n_in + n_in_terms) * v.mask_words);
+  const long n_ant = static_cast<long>(v.n_rules) * v.n_in, n_con = static_cast<long>(v.n_rules) * v.n_out;
+  const std::string ant_hedge = array(
+      "std::uint8_t", "rule_ant_hedge", [&](long i) { return std::to_string(v.rule_ant_hedge[i]); },
+      v.rule_ant_hedge ? n_ant : 0);
+  const std::string con_hedge = array(
+      "std::uint8_t", "rule_con_hedge", [&](long i) { return std::to_string(v.rule_con_hedge[i]); },
+      v.rule_con_hedge ? n_con : 0);
+  const bool hedged = v.rule_ant_hedge || v.rule_con_hedge;
   auto en = [](const char* type, int x) {
     return std::string("static_cast<fuzzyarm::fuzzy::") + type + ">(" + std::to_string(x) + ")";
   };
@@ -116,9 +131,10 @@ std::string header_source(const System<S>& sys, const std::string& ident) {
        ",\n  inputs, outputs, in_terms, out_terms, " + xs + ", " + samples + ", " + coefs + ",\n  " + ant +
        ", " + con + ", " + wt + ", " + ro + ", " + masks +
        // Written only when not the default, so headers of clamping systems stay as they were.
-       (v.input_policy == InputPolicy::clamp ? std::string()
-                                             : ", " + en("InputPolicy", static_cast<int>(v.input_policy))) +
-       "};\n";
+       (v.input_policy == InputPolicy::clamp && !hedged
+            ? std::string()
+            : ", " + en("InputPolicy", static_cast<int>(v.input_policy))) +
+       (hedged ? ",\n  " + ant_hedge + ", " + con_hedge : std::string()) + "};\n";
   o += "}  // namespace " + ident + "\n}  // namespace fuzzyarm_generated\n";
   return o;
 }

@@ -376,18 +376,59 @@ struct VariableSpec {
       if (terms[i].name == t) return static_cast<int>(i);
     return -1;
   }
+  // How many terms are named t (old MATLAB files may name two terms alike; they are kept by index).
+  int count_term(const std::string& t) const noexcept {
+    int n = 0;
+    for (const TermSpec& term : terms) n += term.name == t;
+    return n;
+  }
 };
 
 // MATLAB-style rule row, the "if x is A and y is B then z is C" of eq. 14 (Mamdani; Sugeno
 // consequents are functions of the inputs): antecedent[i] = k > 0 uses term k (1-based) of input
 // i, -k its complement (NOT), 0 = input not used; consequent[o] likewise for outputs (0 = output
 // untouched).
+//
+// Hedges, as Octave's fuzzy-logic-toolkit writes them in a .fis file: an entry k.dd is term k with
+// the hedge code dd (its two-digit fraction), and the power p = dd / 10: somewhat (.05, p = 0.5),
+// very (.20, p = 2), extremely (.30, p = 3), very very (.40, p = 4), any other code a power of its
+// own. An antecedent degree becomes mu^p (1 - mu^p with NOT); a Mamdani consequent's set becomes
+// mu(y)^p (1 - mu(y)^p with NOT) before implication; a Sugeno consequent's weight becomes w^(1/p)
+// (1 - w^(1/p) with NOT). antecedent_hedge / consequent_hedge are empty (no hedges) or hold one
+// code per entry (0: none).
 struct RuleSpec {
   std::vector<int> antecedent;
   std::vector<int> consequent;
   double weight = 1.0;
-  bool use_or = false;  // false: AND, true: OR
+  bool use_or = false;                  // false: AND, true: OR
+  std::vector<int> antecedent_hedge{};  // {}: rows written {ant, con, weight, or} stay warning-free
+  std::vector<int> consequent_hedge{};
+
+  int ant_hedge(std::size_t i) const noexcept {
+    return i < antecedent_hedge.size() ? antecedent_hedge[i] : 0;
+  }
+  int con_hedge(std::size_t o) const noexcept {
+    return o < consequent_hedge.size() ? consequent_hedge[o] : 0;
+  }
 };
+
+// The hedge codes (hundredths of a rule entry) Octave names.
+constexpr int kHedgeSomewhat = 5;
+constexpr int kHedgeVery = 20;
+constexpr int kHedgeExtremely = 30;
+constexpr int kHedgeVeryVery = 40;
+constexpr int kMaxHedgeCode = 99;  // two digits
+inline bool hedge_named(int code) noexcept {
+  return code == kHedgeSomewhat || code == kHedgeVery || code == kHedgeExtremely || code == kHedgeVeryVery;
+}
+// "somewhat", "very", "extremely", "very very"; nullptr for none or a custom power.
+inline const char* hedge_word(int code) noexcept {
+  return code == kHedgeSomewhat    ? "somewhat"
+         : code == kHedgeVery      ? "very"
+         : code == kHedgeExtremely ? "extremely"
+         : code == kHedgeVeryVery  ? "very very"
+                                   : nullptr;
+}
 
 struct SystemSpec {
   std::string name = "fuzzy";
@@ -507,27 +548,66 @@ inline Status SystemSpec::add_rule(const std::string& text) {
       ++t;
       if (t >= w.size()) return Error::make("rule '", text.c_str(), "': missing term after 'not'");
     }
+    // A hedge word before the term (Octave's four): "x is not very low".
+    int hedge = 0;
+    const VariableSpec* vs = nullptr;
+    {
+      const int vi = in_consequent ? find_output(var) : find_input(var);
+      if (vi >= 0) vs = in_consequent ? &outputs[vi] : &inputs[vi];
+    }
+    // A word is a hedge when a word follows it and the variable has no term of that name.
+    auto hedge_at = [&](std::size_t k, const char* word) {
+      return k + 1 < w.size() && w[k] == word && !(vs && vs->find_term(w[k]) >= 0);
+    };
+    if (hedge_at(t, "very") && hedge_at(t + 1, "very")) {
+      hedge = kHedgeVeryVery;
+      t += 2;
+    } else if (hedge_at(t, "very")) {
+      hedge = kHedgeVery;
+      ++t;
+    } else if (hedge_at(t, "somewhat")) {
+      hedge = kHedgeSomewhat;
+      ++t;
+    } else if (hedge_at(t, "extremely")) {
+      hedge = kHedgeExtremely;
+      ++t;
+    }
     const std::string& term = w[t];
+    auto pick = [&](const VariableSpec& v, const char* what, int* ti) -> Status {
+      *ti = v.find_term(term);
+      if (*ti < 0)
+        return Error::make("rule '", text.c_str(), "': ", what, " '", var.c_str(), "' has no term '",
+                           term.c_str(), "'");
+      if (const int n = v.count_term(term); n > 1)
+        return Error::make("rule '", text.c_str(), "': ", what, " '", var.c_str(), "' has ", n,
+                           " terms named '", term.c_str(),
+                           "', so the name does not say which: give the rule by term index (a rule row)");
+      return Status::success();
+    };
     if (!in_consequent) {
       const int vi = find_input(var);
       if (vi < 0) return Error::make("rule '", text.c_str(), "': unknown input '", var.c_str(), "'");
-      const int ti = inputs[vi].find_term(term);
-      if (ti < 0)
-        return Error::make("rule '", text.c_str(), "': input '", var.c_str(), "' has no term '", term.c_str(),
-                           "'");
+      int ti;
+      if (Status st = pick(inputs[vi], "input", &ti); !st) return st;
       if (r.antecedent[vi] != 0)
         return Error::make("rule '", text.c_str(), "': input '", var.c_str(), "' appears twice");
       r.antecedent[vi] = neg ? -(ti + 1) : ti + 1;
+      if (hedge) {
+        r.antecedent_hedge.resize(inputs.size(), 0);
+        r.antecedent_hedge[vi] = hedge;
+      }
     } else {
       const int vo = find_output(var);
       if (vo < 0) return Error::make("rule '", text.c_str(), "': unknown output '", var.c_str(), "'");
-      const int ti = outputs[vo].find_term(term);
-      if (ti < 0)
-        return Error::make("rule '", text.c_str(), "': output '", var.c_str(), "' has no term '",
-                           term.c_str(), "'");
+      int ti;
+      if (Status st = pick(outputs[vo], "output", &ti); !st) return st;
       if (r.consequent[vo] != 0)
         return Error::make("rule '", text.c_str(), "': output '", var.c_str(), "' appears twice");
       r.consequent[vo] = neg ? -(ti + 1) : ti + 1;
+      if (hedge) {
+        r.consequent_hedge.resize(outputs.size(), 0);
+        r.consequent_hedge[vo] = hedge;
+      }
     }
     i = t + 1;
     if (i >= w.size()) break;
@@ -697,15 +777,20 @@ inline Status validate(const SystemSpec& s) {
       for (std::size_t u = 0; u < v; ++u)
         if (vars[u].name == var.name)
           return Error::make(what, " name '", var.name.c_str(), "' is used twice");
-      if (!std::isfinite(var.min) || !std::isfinite(var.max) || !(var.min < var.max))
+      // A Sugeno output's range is informational (its values come from the consequents): MATLAB
+      // accepts an empty one, [0 0].
+      const bool may_be_empty = io == 1 && sugeno;
+      if (!std::isfinite(var.min) || !std::isfinite(var.max) ||
+          !(may_be_empty ? var.min <= var.max : var.min < var.max))
         return Error::make(what, " '", var.name.c_str(), "' has range [", var.min, ", ", var.max,
-                           "]: need finite min < max");
+                           may_be_empty ? "]: need finite min <= max" : "]: need finite min < max");
       if (std::fabs(var.min) > kMaxMagnitude || std::fabs(var.max) > kMaxMagnitude)
         return Error::make(what, " '", var.name.c_str(), "' has range [", var.min, ", ", var.max,
                            "]: its arithmetic would overflow; bounds must have magnitude <= ", kMaxMagnitude);
       const int nt = static_cast<int>(var.terms.size());
-      if (nt < 1 || nt > kMaxTerms)
-        return Error::make(what, " '", var.name.c_str(), "' has ", nt, " terms, must be in [1, ", kMaxTerms,
+      // No terms is allowed (MATLAB's NumMFs=0): no rule can use the variable.
+      if (nt > kMaxTerms)
+        return Error::make(what, " '", var.name.c_str(), "' has ", nt, " terms, must be in [0, ", kMaxTerms,
                            "]");
       if (io == 0) total_in_terms += nt;
       if (io == 1 && !std::isnan(var.default_value) && !std::isfinite(var.default_value))
@@ -715,10 +800,8 @@ inline Status validate(const SystemSpec& s) {
         const TermSpec& term = var.terms[t];
         if (term.name.empty())
           return Error::make(what, " '", var.name.c_str(), "' term ", t + 1, " has an empty name");
-        for (int u = 0; u < t; ++u)
-          if (var.terms[u].name == term.name)
-            return Error::make(what, " '", var.name.c_str(), "' has term name '", term.name.c_str(),
-                               "' twice");
+        // Two terms of one name are kept by index (old MATLAB files have them); only a rule
+        // written in words cannot name them (add_rule says so).
         if (Status st = validate_term(s, io == 1, var, term); !st) return st;
       }
     }
@@ -751,12 +834,30 @@ inline Status validate(const SystemSpec& s) {
       if (k < -nt || k > nt)
         return Error::make("rule ", r + 1, " output '", s.outputs[o].name.c_str(), "' term index ", k,
                            " is out of range [-", nt, ", ", nt, "]");
-      if (k < 0 && sugeno)
-        return Error::make("rule ", r + 1, " negates Sugeno output '", s.outputs[o].name.c_str(), "' (index ",
-                           k, ")");
       any = any || k != 0;
     }
     if (!any) return Error::make("rule ", r + 1, " has no consequent (all output indices are 0)");
+    for (int io = 0; io < 2; ++io) {
+      const std::vector<int>& h = io ? rule.consequent_hedge : rule.antecedent_hedge;
+      const std::vector<int>& idx = io ? rule.consequent : rule.antecedent;
+      const char* what = io ? "output" : "input";
+      if (h.empty()) continue;
+      if (h.size() != idx.size())
+        return Error::make("rule ", r + 1, " has ", static_cast<int>(h.size()), " ", what, " hedges, needs ",
+                           static_cast<int>(idx.size()));
+      for (std::size_t i = 0; i < h.size(); ++i) {
+        const std::string& name = (io ? s.outputs : s.inputs)[i].name;
+        if (h[i] < 0 || h[i] > kMaxHedgeCode)
+          return Error::make("rule ", r + 1, " ", what, " '", name.c_str(), "' hedge code ", h[i],
+                             " is not in [0, ", kMaxHedgeCode, "] (hundredths: power = code / 10)");
+        if (h[i] != 0 && idx[i] == 0)
+          return Error::make("rule ", r + 1, " ", what, " '", name.c_str(), "' has a hedge but no term");
+        if (io == 1 && h[i] != 0 && !sugeno && s.integration == Integration::exact)
+          return Error::make("rule ", r + 1, " hedges output '", name.c_str(),
+                             "': a hedged output set is not piecewise linear, which exact integration "
+                             "needs; use matlab or midpoint integration");
+      }
+    }
     if (!std::isfinite(rule.weight) || rule.weight < 0 || rule.weight > 1)
       return Error::make("rule ", r + 1, " weight is ", rule.weight, ", must be in [0, 1]");
   }

@@ -76,6 +76,7 @@ class System {
     std::vector<std::int8_t> rule_ant, rule_con;
     std::vector<std::uint8_t> rule_or;
     std::vector<std::uint64_t> masks;
+    std::vector<std::uint8_t> rule_ant_hedge, rule_con_hedge;  // empty: no hedges
   };
   System() = default;
   template <class V>
@@ -95,6 +96,8 @@ class System {
     view_.rule_weight = ptr(t_.rule_weight);
     view_.rule_or = ptr(t_.rule_or);
     view_.masks = ptr(t_.masks);
+    view_.rule_ant_hedge = ptr(t_.rule_ant_hedge);
+    view_.rule_con_hedge = ptr(t_.rule_con_hedge);
   }
   SystemSpec spec_;
   Tables t_;
@@ -102,8 +105,25 @@ class System {
 };
 
 namespace detail {
+// The first hedge that is not one of Octave's four named ones (a power of its own), as an error
+// naming the rule, or success. Fixed point and generated headers take the four only.
+inline Status check_named_hedges(const SystemSpec& s, const char* where) {
+  for (std::size_t r = 0; r < s.rules.size(); ++r)
+    for (int io = 0; io < 2; ++io) {
+      const std::vector<int>& h = io ? s.rules[r].consequent_hedge : s.rules[r].antecedent_hedge;
+      for (std::size_t i = 0; i < h.size(); ++i)
+        if (h[i] != 0 && !hedge_named(h[i]))
+          return Error::make("rule ", static_cast<int>(r + 1), " ", io ? "output '" : "input '",
+                             (io ? s.outputs : s.inputs)[i].name.c_str(), "' has a hedge of power ",
+                             h[i] / 10.0, ": ", where,
+                             " takes only somewhat, very, extremely and very very (powers 0.5, 2, 3, 4)");
+    }
+  return Status::success();
+}
+
 // Fixed point: everything must fit Q16.16 and the int64 centroid sums must not overflow.
 inline Status check_fixed(const SystemSpec& s) {
+  if (Status st = check_named_hedges(s, "fixed point"); !st) return st;
   constexpr double kLim = 30000.0;
   const double fmax = (s.aggregation == Aggregation::sum || s.defuzz == Defuzz::cog)
                           ? static_cast<double>(s.rules.size())
@@ -307,6 +327,16 @@ Result<System<S>> compile(const SystemSpec& spec) {
     const RuleSpec& rs = spec.rules[r];
     for (int i = 0; i < n_in; ++i) t.rule_ant.push_back(static_cast<std::int8_t>(rs.antecedent[i]));
     for (int o = 0; o < n_out; ++o) t.rule_con.push_back(static_cast<std::int8_t>(rs.consequent[o]));
+    if (!rs.antecedent_hedge.empty() && t.rule_ant_hedge.empty())
+      t.rule_ant_hedge.assign(static_cast<std::size_t>(n_rules) * n_in, 0);
+    if (!rs.consequent_hedge.empty() && t.rule_con_hedge.empty())
+      t.rule_con_hedge.assign(static_cast<std::size_t>(n_rules) * n_out, 0);
+    for (int i = 0; i < static_cast<int>(rs.antecedent_hedge.size()); ++i)
+      t.rule_ant_hedge[static_cast<std::size_t>(r) * n_in + i] =
+          static_cast<std::uint8_t>(rs.antecedent_hedge[i]);
+    for (int o = 0; o < static_cast<int>(rs.consequent_hedge.size()); ++o)
+      t.rule_con_hedge[static_cast<std::size_t>(r) * n_out + o] =
+          static_cast<std::uint8_t>(rs.consequent_hedge[o]);
     t.rule_weight.push_back(conv(rs.weight));
     t.rule_or.push_back(rs.use_or ? 1 : 0);
     bool always = rs.use_or;

@@ -38,12 +38,13 @@ struct SystemView;
 namespace detail {
 
 // One rule output for one output variable: consequent term (global index), complement flag,
-// strength.
+// strength, hedge code (0: none; spec.hpp, RuleSpec).
 template <class S>
 struct Piece {
   std::int32_t term;
   std::int32_t neg;
   S w;
+  std::int32_t hedge = 0;
 };
 
 }  // namespace detail

@@ -46,6 +46,10 @@ struct SystemView {
   const std::uint64_t* masks;
   // Last, with a default: headers generated before it existed stay valid (they clamp).
   InputPolicy input_policy = InputPolicy::clamp;
+  // Hedge codes (spec.hpp, RuleSpec), n_rules x n_in and n_rules x n_out, or nullptr for a system
+  // without them (and headers generated before hedges existed).
+  const std::uint8_t* rule_ant_hedge = nullptr;
+  const std::uint8_t* rule_con_hedge = nullptr;
 
   int num_inputs() const noexcept { return n_in; }
   int num_outputs() const noexcept { return n_out; }
