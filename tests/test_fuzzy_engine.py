@@ -319,6 +319,11 @@ def test_to_header_matches_checked_in_headers(tmp_path):
         out = tmp_path / f"{fname}.hpp"
         fuzzy.to_header(fuzzy.pd_rule_base(**kw), out, scalar=scalar, name=fname)
         assert out.read_text() == (ROOT / "tests" / "data" / "fuzzy" / f"{fname}.hpp").read_text()
+    hedged = ROOT / "tests" / "data" / "fuzzy" / "hedged.fis"  # Octave's hedges
+    fuzzy.to_header(
+        fuzzy.load_fis(hedged), tmp_path / "hedged_fixed.hpp", scalar="fixed", name="hedged_fixed"
+    )
+    assert (tmp_path / "hedged_fixed.hpp").read_text() == hedged.with_name("hedged_fixed.hpp").read_text()
 
 
 def three_rule_system():

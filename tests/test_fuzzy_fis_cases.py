@@ -330,6 +330,10 @@ def test_hedges_in_fixed_point_and_headers():
     fixed, double = fs.evaluate_batch(X, scalar="fixed"), fs.evaluate_batch(X)
     assert np.max(np.abs(fixed - double)) < 2e-3
     assert "rule_ant_hedge" in fs.header_source("hedged", "fixed")
+    # A hedged output set is not piecewise linear: exact integration refuses it, naming the rule.
+    fs.configure(integration="exact")
+    with pytest.raises(ValueError, match=r"rule 1 hedges output 'y'.*use matlab or midpoint integration"):
+        fs.evaluate([0.1, 0.2])
     custom = load(DATA / "30_octave_case_hedges_mamdani.fis")
     for call in (
         lambda: custom.evaluate_batch(X, scalar="fixed"),

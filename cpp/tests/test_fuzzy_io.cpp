@@ -1,6 +1,7 @@
 // Fuzzy systems as files: MATLAB .fis round trip and errors, generated constexpr headers.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -14,6 +15,8 @@
 #include "../../tests/data/fuzzy/pd49_double.hpp"
 #include "../../tests/data/fuzzy/pd49_exact_float.hpp"
 #include "../../tests/data/fuzzy/pd49_fixed.hpp"
+// Generated from tests/data/fuzzy/hedged.fis (Octave's hedges) by header_source.
+#include "../../tests/data/fuzzy/hedged_fixed.hpp"
 #include "engine_once.hpp"
 
 using namespace fuzzyarm::fuzzy;
@@ -116,4 +119,33 @@ TEST_CASE("fuzzy: .fis errors give the line and what is wrong") {
   CHECK(contains(r6.error().message(), "Range [1 -1] is empty"));
   auto r7 = parse_fis("garbage");
   CHECK(contains(r7.error().message(), "line 1:"));
+}
+
+TEST_CASE("fuzzy: a generated Q16.16 header with Octave's hedges is current and evaluates as the host") {
+  auto spec = parse_fis(read("tests/data/fuzzy/hedged.fis"));
+  REQUIRE(spec.ok());
+  REQUIRE(header_check(*spec).ok());
+  const System<Fixed> x = compile<Fixed>(*spec).value();
+  const System<double> d = compile<double>(*spec).value();
+  CHECK(header_source(x, "hedged_fixed") == read("tests/data/fuzzy/hedged_fixed.hpp"));
+  const auto& gx = fuzzyarm_generated::hedged_fixed::view;
+  REQUIRE(gx.rule_ant_hedge != nullptr);
+  int same = 0;
+  double worst = 0;
+  fuzzyarm_test::AllocationGuard g;
+  for (int i = 0; i <= 20; ++i)
+    for (int j = 0; j <= 20; ++j) {
+      const double in[2] = {-1 + i * 0.1, -1 + j * 0.1};
+      const Fixed inx[2] = {Fixed::from_double(in[0]), Fixed::from_double(in[1])};
+      Fixed a[1], b[1];
+      x.evaluate(inx, a);
+      gx.evaluate(inx, b);
+      same += a[0] == b[0];
+      double y[1];
+      d.evaluate(in, y);
+      worst = std::fmax(worst, std::fabs(a[0].to_double() - y[0]));
+    }
+  CHECK(g.allocations() == 0);
+  CHECK(same == 21 * 21);
+  CHECK(worst < 2e-3);  // Q16.16 against double, hedges included
 }
