@@ -18,7 +18,9 @@ namespace fuzzyarm::fuzzy::detail {
 
 // Output o of view v from the rule outputs pc[0..np): writes *y and returns true, or returns
 // false if the aggregated set is empty.
-template <class S, class Imp, class Agg>
+// kHedged: some piece has a hedge (a separate instantiation, evaluate.hpp's hedged_output, so
+// that systems without hedges run the loop they ran before).
+template <class S, class Imp, class Agg, bool kHedged = false>
 inline bool sampled_output(const SystemView<S>& v, Imp, Agg, int o, const Piece<S>* pc, int np,
                            S* y) noexcept {
   using Wd = typename Arith<S>::Wide;
@@ -42,7 +44,9 @@ inline bool sampled_output(const SystemView<S>& v, Imp, Agg, int o, const Piece<
     S f = Agg::id();
     for (int p = 0; p < np; ++p) {
       S s = v.samples[static_cast<std::ptrdiff_t>(pc[p].term) * N + i];
-      if (pc[p].hedge) s = hedge_pow(s, pc[p].hedge);
+      if constexpr (kHedged) {
+        if (pc[p].hedge) s = hedge_pow(s, pc[p].hedge);
+      }
       if (pc[p].neg) s = Arith<S>::one() - s;
       f = Agg::op(f, Imp::op(pc[p].w, s));
     }

@@ -75,8 +75,10 @@ inline S fuzzify(const TermTable<S>& t, S x) noexcept {
 namespace detail {
 
 // Rule strengths of the candidate rules (bit r of cand: rule r may fire) under AND norm A and
-// OR norm O; writes the rules that fire and their strengths, returns how many fired.
-template <class A, class O, class S>
+// OR norm O; writes the rules that fire and their strengths, returns how many fired. kHedged:
+// the system has antecedent hedges (a separate instantiation, so that systems without them run
+// the loop they ran before).
+template <class A, class O, class S, bool kHedged = false>
 inline int rule_strengths(const SystemView<S>& v, const std::uint64_t* cand, int W, const S* mu,
                           std::int16_t* fired, S* fw) noexcept {
   int nf = 0;
@@ -86,16 +88,16 @@ inline int rule_strengths(const SystemView<S>& v, const std::uint64_t* cand, int
       const int r = k * 64 + __builtin_ctzll(bits);
       bits &= bits - 1;
       const std::int8_t* ant = v.rule_ant + static_cast<std::ptrdiff_t>(r) * v.n_in;
-      // Hedge codes of this rule's antecedents, or nullptr (the system has none).
-      const std::uint8_t* hedge =
-          v.rule_ant_hedge ? v.rule_ant_hedge + static_cast<std::ptrdiff_t>(r) * v.n_in : nullptr;
       const bool use_or = v.rule_or[r] != 0;
       S w = use_or ? Arith<S>::zero() : Arith<S>::one();
       for (int i = 0; i < v.n_in; ++i) {
         const int a = ant[i];
         if (a == 0) continue;
         S m = mu[v.inputs[i].first_term + (a > 0 ? a : -a) - 1];
-        if (hedge && hedge[i]) m = hedge_pow(m, hedge[i]);
+        if constexpr (kHedged) {
+          const int h = v.rule_ant_hedge[static_cast<std::ptrdiff_t>(r) * v.n_in + i];
+          if (h) m = hedge_pow(m, h);
+        }
         if (a < 0) m = Arith<S>::one() - m;
         w = use_or ? O::op(w, m) : A::op(w, m);
       }
@@ -131,6 +133,51 @@ template <class S>
     (void)fw;
   }
   return nf;
+}
+
+// Systems with antecedent hedges: every AND x OR pair their build offers, behind one call.
+template <class S>
+[[gnu::noinline]] int rule_strengths_hedged(const SystemView<S>& v, const std::uint64_t* cand, int W,
+                                            const S* mu, std::int16_t* fired, S* fw) noexcept {
+  int nf = 0;
+  if constexpr (kAllNorms) {
+    with_and<S>(v.and_op, [&](auto and_f) {
+      with_or<S>(v.or_op, [&](auto or_f) {
+        nf = rule_strengths<decltype(and_f), decltype(or_f), S, true>(v, cand, W, mu, fired, fw);
+      });
+    });
+  } else {  // validate() allows only MATLAB's norms in this build
+    const bool prod = v.and_op == AndOp::prod, probor = v.or_op == OrOp::probor;
+    nf = prod ? (probor ? rule_strengths<TProd<S>, AProbor<S>, S, true>(v, cand, W, mu, fired, fw)
+                        : rule_strengths<TProd<S>, AMax<S>, S, true>(v, cand, W, mu, fired, fw))
+              : (probor ? rule_strengths<TMin<S>, AProbor<S>, S, true>(v, cand, W, mu, fired, fw)
+                        : rule_strengths<TMin<S>, AMax<S>, S, true>(v, cand, W, mu, fired, fw));
+  }
+  return nf;
+}
+
+// Mamdani output o of a system with hedged consequents (sampled integration: validate() refuses
+// exact), behind one call.
+template <class S>
+[[gnu::noinline]] bool hedged_output(const SystemView<S>& v, Aggregation agg, int o, const Piece<S>* pieces,
+                                     int np, S* y) noexcept {
+  bool ok = false;
+  auto run = [&](auto imp) {
+    auto with_agg = [&](auto ag) {
+      ok = sampled_output<S, decltype(imp), decltype(ag), true>(v, imp, ag, o, pieces, np, y);
+    };
+    if (classic_aggregation(agg)) {
+      with_aggregation<S>(agg, with_agg);
+    } else if constexpr (kAllNorms) {
+      with_any_aggregation<S>(agg, with_agg);
+    }
+  };
+  if (classic_implication(v.implication)) {
+    with_implication<S>(v.implication, run);
+  } else if constexpr (kAllNorms) {
+    with_any_implication<S>(v.implication, run);
+  }
+  return ok;
 }
 
 // Sugeno output o: weighted average (or weighted sum) of the constant / linear consequents.
@@ -250,7 +297,7 @@ inline bool mamdani_output(const SystemView<S>& v, int o, const std::int16_t* fi
       best[idx] = smax(best[idx], fw[f]);
     }
     for (int t = 0; t < 2 * out.num_terms; ++t) {
-      if (best[t] > Arith<S>::zero()) pieces[np++] = {out.first_term + t / 2, t % 2, best[t]};
+      if (best[t] > Arith<S>::zero()) pieces[np++] = {out.first_term + t / 2, t % 2, best[t], 0};
     }
   } else {
     for (int f = 0; f < nf; ++f) {
@@ -262,6 +309,7 @@ inline bool mamdani_output(const SystemView<S>& v, int o, const std::int16_t* fi
     }
   }
   if (np == 0) return false;
+  if (v.rule_con_hedge) return hedged_output(v, agg, o, pieces, np, y);
   // MATLAB's and the paper's operators inline; the other norms behind one call.
   if (!classic_implication(v.implication) || !classic_aggregation(agg)) {
     return norms_output(v, agg, o, pieces, np, y);
@@ -325,7 +373,9 @@ inline EvalReport evaluate_masks(const SystemView<S>& v, const S* in, S* out) no
   S fw[kMaxRules];
   int nf;
   // MATLAB's operators inline, in this loop; the other norms behind one call (keeps it small).
-  if (v.and_op == AndOp::min && v.or_op == OrOp::max) {
+  if (v.rule_ant_hedge) {
+    nf = rule_strengths_hedged(v, cand, W, mu, fired, fw);
+  } else if (v.and_op == AndOp::min && v.or_op == OrOp::max) {
     nf = rule_strengths<TMin<S>, AMax<S>>(v, cand, W, mu, fired, fw);
   } else if (v.and_op == AndOp::min && v.or_op == OrOp::probor) {
     nf = rule_strengths<TMin<S>, AProbor<S>>(v, cand, W, mu, fired, fw);

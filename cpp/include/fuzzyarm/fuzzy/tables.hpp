@@ -44,7 +44,9 @@ struct Piece {
   std::int32_t term;
   std::int32_t neg;
   S w;
-  std::int32_t hedge = 0;
+  // No default member initializer: it would make the engine zero every element of its
+  // kMaxRules-long scratch array on each evaluation (measured: +70% per 49-rule evaluation).
+  std::int32_t hedge;
 };
 
 }  // namespace detail
