@@ -21,6 +21,7 @@
 #include "fuzzyarm/fuzzy/defuzz_exact.hpp"
 #include "fuzzyarm/fuzzy/defuzz_sampled.hpp"
 #include "fuzzyarm/fuzzy/fixed.hpp"
+#include "fuzzyarm/fuzzy/hedge.hpp"
 #include "fuzzyarm/fuzzy/membership.hpp"
 #include "fuzzyarm/fuzzy/norms.hpp"
 #include "fuzzyarm/fuzzy/spec.hpp"
@@ -74,8 +75,10 @@ inline S fuzzify(const TermTable<S>& t, S x) noexcept {
 namespace detail {
 
 // Rule strengths of the candidate rules (bit r of cand: rule r may fire) under AND norm A and
-// OR norm O; writes the rules that fire and their strengths, returns how many fired.
-template <class A, class O, class S>
+// OR norm O; writes the rules that fire and their strengths, returns how many fired. kHedged:
+// the system has antecedent hedges (a separate instantiation, so that systems without them run
+// the loop they ran before).
+template <class A, class O, class S, bool kHedged = false>
 inline int rule_strengths(const SystemView<S>& v, const std::uint64_t* cand, int W, const S* mu,
                           std::int16_t* fired, S* fw) noexcept {
   int nf = 0;
@@ -91,6 +94,10 @@ inline int rule_strengths(const SystemView<S>& v, const std::uint64_t* cand, int
         const int a = ant[i];
         if (a == 0) continue;
         S m = mu[v.inputs[i].first_term + (a > 0 ? a : -a) - 1];
+        if constexpr (kHedged) {
+          const int h = v.rule_ant_hedge[static_cast<std::ptrdiff_t>(r) * v.n_in + i];
+          if (h) m = hedge_pow(m, h);
+        }
         if (a < 0) m = Arith<S>::one() - m;
         w = use_or ? O::op(w, m) : A::op(w, m);
       }
@@ -128,6 +135,51 @@ template <class S>
   return nf;
 }
 
+// Systems with antecedent hedges: every AND x OR pair their build offers, behind one call.
+template <class S>
+[[gnu::noinline]] int rule_strengths_hedged(const SystemView<S>& v, const std::uint64_t* cand, int W,
+                                            const S* mu, std::int16_t* fired, S* fw) noexcept {
+  int nf = 0;
+  if constexpr (kAllNorms) {
+    with_and<S>(v.and_op, [&](auto and_f) {
+      with_or<S>(v.or_op, [&](auto or_f) {
+        nf = rule_strengths<decltype(and_f), decltype(or_f), S, true>(v, cand, W, mu, fired, fw);
+      });
+    });
+  } else {  // validate() allows only MATLAB's norms in this build
+    const bool prod = v.and_op == AndOp::prod, probor = v.or_op == OrOp::probor;
+    nf = prod ? (probor ? rule_strengths<TProd<S>, AProbor<S>, S, true>(v, cand, W, mu, fired, fw)
+                        : rule_strengths<TProd<S>, AMax<S>, S, true>(v, cand, W, mu, fired, fw))
+              : (probor ? rule_strengths<TMin<S>, AProbor<S>, S, true>(v, cand, W, mu, fired, fw)
+                        : rule_strengths<TMin<S>, AMax<S>, S, true>(v, cand, W, mu, fired, fw));
+  }
+  return nf;
+}
+
+// Mamdani output o of a system with hedged consequents (sampled integration: validate() refuses
+// exact), behind one call.
+template <class S>
+[[gnu::noinline]] bool hedged_output(const SystemView<S>& v, Aggregation agg, int o, const Piece<S>* pieces,
+                                     int np, S* y) noexcept {
+  bool ok = false;
+  auto run = [&](auto imp) {
+    auto with_agg = [&](auto ag) {
+      ok = sampled_output<S, decltype(imp), decltype(ag), true>(v, imp, ag, o, pieces, np, y);
+    };
+    if (classic_aggregation(agg)) {
+      with_aggregation<S>(agg, with_agg);
+    } else if constexpr (kAllNorms) {
+      with_any_aggregation<S>(agg, with_agg);
+    }
+  };
+  if (classic_implication(v.implication)) {
+    with_implication<S>(v.implication, run);
+  } else if constexpr (kAllNorms) {
+    with_any_implication<S>(v.implication, run);
+  }
+  return ok;
+}
+
 // Sugeno output o: weighted average (or weighted sum) of the constant / linear consequents.
 template <class S>
 inline bool sugeno_output(const SystemView<S>& v, int o, const std::int16_t* fired, const S* fw, int nf,
@@ -143,16 +195,21 @@ inline bool sugeno_output(const SystemView<S>& v, int o, const std::int16_t* fir
     x[i] = clamps_inputs(v) ? smin(smax(xi, v.inputs[i].min), v.inputs[i].max) : xi;
   }
   for (int f = 0; f < nf; ++f) {
-    const int k = v.rule_con[static_cast<std::ptrdiff_t>(fired[f]) * v.n_out + o];
+    const std::ptrdiff_t at = static_cast<std::ptrdiff_t>(fired[f]) * v.n_out + o;
+    const int k = v.rule_con[at];
     if (k == 0) continue;
-    const int term = v.outputs[o].first_term + k - 1;
+    const int term = v.outputs[o].first_term + (k > 0 ? k : -k) - 1;
     const S* c = v.coefs + static_cast<std::ptrdiff_t>(term) * (v.n_in + 1);
     S z = c[v.n_in];
     if (v.out_terms[term].kind == static_cast<std::uint8_t>(Mf::linear)) {
       for (int i = 0; i < v.n_in; ++i) z = z + c[i] * x[i];
     }
-    num += Arith<S>::wide_mul(fw[f], z);
-    den += Arith<S>::wide(fw[f]);
+    // Octave's hedge and NOT on a Sugeno consequent act on the rule's weight: w^(1/p), 1 - w.
+    S h = fw[f];
+    if (v.rule_con_hedge && v.rule_con_hedge[at]) h = hedge_root(h, v.rule_con_hedge[at]);
+    if (k < 0) h = Arith<S>::one() - h;
+    num += Arith<S>::wide_mul(h, z);
+    den += Arith<S>::wide(h);
     any = true;
   }
   if (!any) return false;
@@ -229,7 +286,7 @@ inline bool mamdani_output(const SystemView<S>& v, int o, const std::int16_t* fi
   int np = 0;
   const bool cog = v.defuzz == Defuzz::cog;
   const Aggregation agg = cog ? Aggregation::sum : v.aggregation;  // eq. 17 sums the rule outputs
-  if (agg == Aggregation::max || agg == Aggregation::min) {
+  if ((agg == Aggregation::max || agg == Aggregation::min) && !v.rule_con_hedge) {
     // Same consequent: t(w, mu) is monotone in w, so only the strongest rule matters.
     S best[2 * kMaxTerms];
     for (int t = 0; t < 2 * out.num_terms; ++t) best[t] = Arith<S>::zero();
@@ -240,16 +297,19 @@ inline bool mamdani_output(const SystemView<S>& v, int o, const std::int16_t* fi
       best[idx] = smax(best[idx], fw[f]);
     }
     for (int t = 0; t < 2 * out.num_terms; ++t) {
-      if (best[t] > Arith<S>::zero()) pieces[np++] = {out.first_term + t / 2, t % 2, best[t]};
+      if (best[t] > Arith<S>::zero()) pieces[np++] = {out.first_term + t / 2, t % 2, best[t], 0};
     }
   } else {
     for (int f = 0; f < nf; ++f) {
-      const int k = v.rule_con[static_cast<std::ptrdiff_t>(fired[f]) * v.n_out + o];
+      const std::ptrdiff_t at = static_cast<std::ptrdiff_t>(fired[f]) * v.n_out + o;
+      const int k = v.rule_con[at];
       if (k == 0) continue;
-      pieces[np++] = {out.first_term + (k > 0 ? k : -k) - 1, k < 0, fw[f]};
+      pieces[np++] = {out.first_term + (k > 0 ? k : -k) - 1, k < 0, fw[f],
+                      v.rule_con_hedge ? v.rule_con_hedge[at] : 0};
     }
   }
   if (np == 0) return false;
+  if (v.rule_con_hedge) return hedged_output(v, agg, o, pieces, np, y);
   // MATLAB's and the paper's operators inline; the other norms behind one call.
   if (!classic_implication(v.implication) || !classic_aggregation(agg)) {
     return norms_output(v, agg, o, pieces, np, y);
@@ -313,7 +373,9 @@ inline EvalReport evaluate_masks(const SystemView<S>& v, const S* in, S* out) no
   S fw[kMaxRules];
   int nf;
   // MATLAB's operators inline, in this loop; the other norms behind one call (keeps it small).
-  if (v.and_op == AndOp::min && v.or_op == OrOp::max) {
+  if (v.rule_ant_hedge) {
+    nf = rule_strengths_hedged(v, cand, W, mu, fired, fw);
+  } else if (v.and_op == AndOp::min && v.or_op == OrOp::max) {
     nf = rule_strengths<TMin<S>, AMax<S>>(v, cand, W, mu, fired, fw);
   } else if (v.and_op == AndOp::min && v.or_op == OrOp::probor) {
     nf = rule_strengths<TMin<S>, AProbor<S>>(v, cand, W, mu, fired, fw);
