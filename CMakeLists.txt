@@ -103,6 +103,12 @@ if(FUZZYARM_BUILD_PYTHON)
   find_package(Threads REQUIRED)
   target_link_libraries(_core PRIVATE Threads::Threads)
   install(TARGETS _core LIBRARY DESTINATION fuzzyarm)
+  # The realtime loop as a program of the wheel, beside the package (`fuzzyarm realtime` runs it);
+  # the same source the installed-package examples build.
+  add_executable(realtime_loop ${PROJECT_SOURCE_DIR}/examples/realtime_loop.cpp)
+  target_link_libraries(realtime_loop PRIVATE fuzzyarm fuzzyarm_warnings Threads::Threads)
+  target_compile_options(realtime_loop PRIVATE -fno-exceptions -fno-rtti)
+  install(TARGETS realtime_loop RUNTIME DESTINATION fuzzyarm)
 endif()
 
 if(FUZZYARM_BUILD_TESTS)

@@ -52,6 +52,38 @@ def cpp_build() -> Path:
     return build
 
 
+@pytest.fixture(scope="session")
+def installed_examples(tmp_path_factory) -> Path:
+    """`cmake --install` of the library into a prefix, then examples/ built against it with
+    find_package, as a user's project would; returns the examples' build folder (built once a
+    session: test_cpp runs every example, test_realtime drives realtime_loop)."""
+    import re
+
+    root = tmp_path_factory.mktemp("installed")
+    build, prefix, app = root / "build", root / "prefix", root / "app"
+    run(["cmake", "-S", str(ROOT), "-B", str(build), "-DFUZZYARM_BUILD_TESTS=OFF", *cmake_configure_args()])
+    run(["cmake", "--install", str(build), "--prefix", str(prefix)])
+    assert (prefix / "include" / "fuzzyarm" / "core" / "result.hpp").exists()
+    # The consumer finds Eigen where the library did (system or cmeel prefix).
+    found = re.search(r"Eigen3_DIR:PATH=(.*)", (build / "CMakeCache.txt").read_text())
+    assert found, "no Eigen3_DIR in the library's CMake cache"
+    run(
+        [
+            "cmake",
+            "-S",
+            str(ROOT / "examples"),
+            "-B",
+            str(app),
+            f"-DCMAKE_PREFIX_PATH={prefix}",
+            f"-DEigen3_DIR={found.group(1)}",
+            "-DCMAKE_BUILD_TYPE=Release",
+            *cmake_configure_args(),
+        ]
+    )
+    run(["cmake", "--build", str(app), "--parallel", "2"])
+    return app
+
+
 # Modules that build C++ trees (ctest, sanitizers, the fuzzylite oracle, the firmware under QEMU,
 # the benchmarks), step MuJoCo closed loops or run the whole experiment. `pytest -m "not slow"`
 # leaves them out for a quick loop (docs/DESIGN.md); CI runs everything.
@@ -63,6 +95,7 @@ SLOW_MODULES = {
     "test_fuzzy_fuzzylite",
     "test_mujoco",
     "test_reproduce",
+    "test_realtime",
 }
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import re
 import subprocess
 
-from conftest import ROOT, cmake_configure_args, run
+from conftest import run
 
 
 def test_ctest_passes(cpp_build):
@@ -17,28 +17,12 @@ def test_ctest_passes(cpp_build):
     print(proc.stdout[-400:])
 
 
-def test_example_builds_against_installed_package(tmp_path):
-    """`cmake --install` exports fuzzyarm::fuzzyarm; examples/ consumes it with find_package."""
-    build, prefix, app = tmp_path / "build", tmp_path / "prefix", tmp_path / "app"
-    run(["cmake", "-S", str(ROOT), "-B", str(build), "-DFUZZYARM_BUILD_TESTS=OFF", *cmake_configure_args()])
-    run(["cmake", "--install", str(build), "--prefix", str(prefix)])
-    assert (prefix / "include" / "fuzzyarm" / "core" / "result.hpp").exists()
-    # The consumer finds Eigen where the library did (system or cmeel prefix).
-    eigen_dir = re.search(r"Eigen3_DIR:PATH=(.*)", (build / "CMakeCache.txt").read_text()).group(1)
-    run(
-        [
-            "cmake",
-            "-S",
-            str(ROOT / "examples"),
-            "-B",
-            str(app),
-            f"-DCMAKE_PREFIX_PATH={prefix}",
-            f"-DEigen3_DIR={eigen_dir}",
-            "-DCMAKE_BUILD_TYPE=Release",
-            *cmake_configure_args(),
-        ]
-    )
-    run(["cmake", "--build", str(app), "--parallel", "2"])
-    for exe in sorted(p for p in app.iterdir() if p.is_file() and p.stat().st_mode & 0o111):
+def test_example_builds_against_installed_package(installed_examples):
+    """`cmake --install` exports fuzzyarm::fuzzyarm; examples/ consumes it with find_package, and
+    every example runs to a zero exit code with no arguments."""
+    app = installed_examples
+    exes = sorted(p for p in app.iterdir() if p.is_file() and p.stat().st_mode & 0o111)
+    assert {"arm_model", "embedded_loop", "realtime_loop"} <= {p.name for p in exes}
+    for exe in exes:
         out = subprocess.run([str(exe)], capture_output=True, text=True, timeout=120)
         assert out.returncode == 0, f"{exe.name} failed:\n{out.stdout}\n{out.stderr}"

@@ -198,3 +198,42 @@ TEST_CASE("plausibility: velocity checks, which joint fired, bounds validated, n
   d->update(far, target());
   CHECK(!d->status().fault);
 }
+
+TEST_CASE("plausibility: after lost samples the step bounds scale with the gap") {
+  // A network link to the robot loses samples: the first one after a gap of k periods may have
+  // moved k times as far as one period allows, and is no glitch.
+  const auto pel = pelican<double>();
+  PID<2>::Params p;
+  p.settings.plausibility.velocity = V2(10, 10);  // position step 10 rad/s x 1 ms = 0.01 rad
+  p.settings.plausibility.velocity_step = V2(1, 1);
+  auto c = PID<2>::create(*pel, p);
+  REQUIRE(c.ok());
+  ArmState<2> x;
+  c->update(x, target());
+  REQUIRE(!c->status().fault);
+  ArmState<2> moved;
+  moved.q = V2(0.025, 0);  // 2.5 periods of travel at the velocity bound
+  moved.qd = V2(2.5, 0);
+  auto gap_of = [&](int periods) {
+    auto d = *c;  // the same history: the last accepted sample is x
+    d.update(moved, target(), periods);
+    return d.status();
+  };
+  CHECK(gap_of(1).implausible == (kPositionStep | kVelocityStep));
+  CHECK(gap_of(2).implausible == (kPositionStep | kVelocityStep));
+  CHECK(gap_of(3).implausible == 0);
+  CHECK(!gap_of(3).fault);
+  CHECK(!gap_of(30).fault);
+  // The absolute bounds do not scale: 10 rad/s is 10 rad/s however long the gap.
+  moved.qd = V2(11, 0);
+  CHECK(gap_of(30).implausible == kVelocityBound);
+  // periods < 1 is read as 1 (a caller's off-by-one cannot loosen the check).
+  moved.qd = V2(2.5, 0);
+  CHECK(gap_of(0).implausible == (kPositionStep | kVelocityStep));
+  // update(x, r) is update(x, r, 1), bit for bit.
+  auto e = *c, f = *c;
+  ArmState<2> near;
+  near.q = V2(0.005, -0.002);
+  near.qd = V2(0.3, 0.1);
+  CHECK(e.update(near, target()) == f.update(near, target(), 1));
+}

@@ -82,9 +82,15 @@ class ControllerBase {
 
   // One control step. noexcept, allocation-free, never returns a non-finite torque. For a
   // run-time joint count, a state or reference of another size is a bad sample.
-  Vector update(const State& x, const Reference& r) noexcept {
+  Vector update(const State& x, const Reference& r) noexcept { return update(x, r, 1); }
+
+  // The same, `periods` sample times after the previous update (more than 1 when samples were
+  // lost between them, as on a network link to the robot): the plausibility stage's step bounds
+  // scale with the gap. The filters still take one sample time per update.
+  Vector update(const State& x, const Reference& r, int periods) noexcept {
     status_ = ControlStatus{};
-    if (safety_.latched() || !sized(x, r) || !all_finite<N, S>(x, r) || !safety_.plausible(x, status_))
+    if (safety_.latched() || !sized(x, r) || !all_finite<N, S>(x, r) ||
+        !safety_.plausible(x, status_, periods))
       return safety_.reject(status_);
     typename Derived::Pending pending;
     const Vector raw = self().compute(x, r, pending);

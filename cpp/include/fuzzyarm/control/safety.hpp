@@ -110,13 +110,17 @@ class SafetyStage {
   // `status`) when a joint is beyond its bounds or moved too far since the last accepted
   // sample. A rejected sample is not remembered, so a burst is measured against the last
   // good sample and a slow drift is caught by the absolute bounds.
-  bool plausible(const ArmState<N, S>& x, ControlStatus& status) const noexcept {
+  // `periods`: sample times since the previous sample (1, unless samples were lost on the way, as
+  // on a network link); the step bounds scale with it, so the arm's travel over a gap is not
+  // taken for a glitch.
+  bool plausible(const ArmState<N, S>& x, ControlStatus& status, int periods = 1) const noexcept {
     // Fast path, branch-free over the joints (the inputs are finite here): all within bounds.
     bool within = (x.q.cwiseAbs().array() <= bounds_.position.array()).all() &
                   (x.qd.cwiseAbs().array() <= bounds_.velocity.array()).all();
+    const S gap = static_cast<S>(periods > 1 ? periods : 1);
     if (has_measurement_)
-      within = within & ((x.q - last_q_).cwiseAbs().array() <= bounds_.position_step.array()).all() &
-               ((x.qd - last_qd_).cwiseAbs().array() <= bounds_.velocity_step.array()).all();
+      within = within & ((x.q - last_q_).cwiseAbs().array() <= gap * bounds_.position_step.array()).all() &
+               ((x.qd - last_qd_).cwiseAbs().array() <= gap * bounds_.velocity_step.array()).all();
     if (within) return true;
     std::uint8_t fired = 0;
     for (int i = 0; i < x.q.size(); ++i) {
@@ -124,8 +128,8 @@ class SafetyStage {
       if (std::abs(x.q[i]) > bounds_.position[i]) joint |= kPositionBound;
       if (std::abs(x.qd[i]) > bounds_.velocity[i]) joint |= kVelocityBound;
       if (has_measurement_) {
-        if (std::abs(x.q[i] - last_q_[i]) > bounds_.position_step[i]) joint |= kPositionStep;
-        if (std::abs(x.qd[i] - last_qd_[i]) > bounds_.velocity_step[i]) joint |= kVelocityStep;
+        if (std::abs(x.q[i] - last_q_[i]) > gap * bounds_.position_step[i]) joint |= kPositionStep;
+        if (std::abs(x.qd[i] - last_qd_[i]) > gap * bounds_.velocity_step[i]) joint |= kVelocityStep;
       }
       if (joint && status.implausible_joint < 0) status.implausible_joint = i;
       fired |= joint;
