@@ -352,6 +352,7 @@ def figure(result: dict, path: Path) -> None:
         ax.set_yscale("log")
         ax.set_xscale("symlog", linthresh=100)
         ax.set_ylim(bottom=0.8)
+        ax.set_xlim(left=0)
         ax.set_title(label)
         ax.set_ylabel("wake-ups")
         ax.legend(loc="upper right")

@@ -42,7 +42,7 @@ def run(args: argparse.Namespace) -> int:
             continue
         if shutil.which(tool) is None:
             raise UsageError(f"{tool} is not installed (Debian: apt-get install {package})")
-    out = Path(args.out)
+    out = Path(args.out).resolve()  # the manifest lists paths relative to it
     try:
         outputs.check_writable(out / "realtime.md", make_parents=True)
     except outputs.OutputError as exc:
