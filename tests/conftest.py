@@ -81,6 +81,47 @@ def cpp_build() -> Path:
     return build
 
 
+@pytest.fixture(scope="session")
+def installed_examples() -> Path:
+    """`cmake --install` of the library into a prefix, then examples/ built against it with
+    find_package, as a user's project would; returns the examples' build folder (test_cpp runs
+    every example, test_realtime drives realtime_loop; locked, so two workers build it once)."""
+    root = ROOT / "build" / "pytest-examples"
+    build, prefix, app = root / "build", root / "prefix", root / "app"
+    with build_lock(root):
+        run(
+            [
+                "cmake",
+                "-S",
+                str(ROOT),
+                "-B",
+                str(build),
+                "-DFUZZYARM_BUILD_TESTS=OFF",
+                *cmake_configure_args(),
+            ]
+        )
+        run(["cmake", "--install", str(build), "--prefix", str(prefix)])
+        assert (prefix / "include" / "fuzzyarm" / "core" / "result.hpp").exists()
+        # The consumer finds Eigen where the library did (system or cmeel prefix).
+        found = re.search(r"Eigen3_DIR:PATH=(.*)", (build / "CMakeCache.txt").read_text())
+        assert found, "no Eigen3_DIR in the library's CMake cache"
+        run(
+            [
+                "cmake",
+                "-S",
+                str(ROOT / "examples"),
+                "-B",
+                str(app),
+                f"-DCMAKE_PREFIX_PATH={prefix}",
+                f"-DEigen3_DIR={found.group(1)}",
+                "-DCMAKE_BUILD_TYPE=Release",
+                *cmake_configure_args(),
+            ]
+        )
+        run(["cmake", "--build", str(app), "--parallel", str(build_jobs())])
+    return app
+
+
 # What the quick loop (`pytest -m "not slow"`) must not start: compilers and build tools, QEMU,
 # and the Python tools that build docs or check types. A test that starts one is marked slow.
 _SLOW_PROGRAMS = re.compile(

@@ -6,7 +6,7 @@ import re
 import subprocess
 
 import pytest
-from conftest import ROOT, build_jobs, cmake_configure_args, run
+from conftest import run
 
 pytestmark = pytest.mark.slow  # docs/DESIGN.md: what the quick loop leaves out
 
@@ -20,28 +20,12 @@ def test_ctest_passes(cpp_build):
     print(proc.stdout[-400:])
 
 
-def test_example_builds_against_installed_package(tmp_path):
-    """`cmake --install` exports fuzzyarm::fuzzyarm; examples/ consumes it with find_package."""
-    build, prefix, app = tmp_path / "build", tmp_path / "prefix", tmp_path / "app"
-    run(["cmake", "-S", str(ROOT), "-B", str(build), "-DFUZZYARM_BUILD_TESTS=OFF", *cmake_configure_args()])
-    run(["cmake", "--install", str(build), "--prefix", str(prefix)])
-    assert (prefix / "include" / "fuzzyarm" / "core" / "result.hpp").exists()
-    # The consumer finds Eigen where the library did (system or cmeel prefix).
-    eigen_dir = re.search(r"Eigen3_DIR:PATH=(.*)", (build / "CMakeCache.txt").read_text()).group(1)
-    run(
-        [
-            "cmake",
-            "-S",
-            str(ROOT / "examples"),
-            "-B",
-            str(app),
-            f"-DCMAKE_PREFIX_PATH={prefix}",
-            f"-DEigen3_DIR={eigen_dir}",
-            "-DCMAKE_BUILD_TYPE=Release",
-            *cmake_configure_args(),
-        ]
-    )
-    run(["cmake", "--build", str(app), "--parallel", str(build_jobs())])
-    for exe in sorted(p for p in app.iterdir() if p.is_file() and p.stat().st_mode & 0o111):
+def test_example_builds_against_installed_package(installed_examples):
+    """`cmake --install` exports fuzzyarm::fuzzyarm; examples/ consumes it with find_package, and
+    every example runs to a zero exit code with no arguments."""
+    app = installed_examples
+    exes = sorted(p for p in app.iterdir() if p.is_file() and p.stat().st_mode & 0o111)
+    assert {"arm_model", "embedded_loop", "realtime_loop"} <= {p.name for p in exes}
+    for exe in exes:
         out = subprocess.run([str(exe)], capture_output=True, text=True, timeout=120)
         assert out.returncode == 0, f"{exe.name} failed:\n{out.stdout}\n{out.stderr}"
