@@ -161,3 +161,31 @@ def _slow_work_is_marked(request, monkeypatch):
             super().__init__(args, *a, **kw)
 
     monkeypatch.setattr(subprocess, "Popen", QuickLoopPopen)
+
+
+# The files that take longest on a 2-core machine (a sanitizer build, the C++ builds, the
+# experiment), then the other slow files, then the rest: `--dist loadfile` hands files to the
+# workers in this order, so no long file starts last while the other worker idles.
+_LONGEST_FIRST = (
+    "test_hardening",
+    "test_cpp",
+    "test_bench",
+    "test_reproduce",
+    "test_embedded",
+    "test_realtime",
+)
+
+
+def pytest_collection_modifyitems(config, items) -> None:
+    def module_of(item) -> str:
+        return item.module.__name__.rsplit(".", 1)[-1]
+
+    rank: dict[str, tuple[int, int]] = {}
+    for item in items:  # a module ranks as its slowest test, so its tests stay together
+        module = module_of(item)
+        if module in _LONGEST_FIRST:
+            r = (0, _LONGEST_FIRST.index(module))
+        else:
+            r = (1 if item.get_closest_marker("slow") else 2, 0)
+        rank[module] = min(rank.get(module, r), r)
+    items.sort(key=lambda item: rank[module_of(item)])  # stable: files keep their order within a rank
