@@ -176,6 +176,13 @@ _LONGEST_FIRST = (
 )
 
 
+def pytest_configure(config) -> None:
+    # pytest-xdist would hand out the files with the most tests first (its loadscope reorder),
+    # which starts the few-test, long C++ files last: keep the order below instead.
+    if hasattr(config.option, "loadscopereorder"):
+        config.option.loadscopereorder = False
+
+
 def pytest_collection_modifyitems(config, items) -> None:
     def module_of(item) -> str:
         return item.module.__name__.rsplit(".", 1)[-1]
