@@ -19,20 +19,11 @@ import time
 import numpy as np
 import pytest
 from fuzzyarm import control, models, sim
+from fuzzyarm.realtime import _summaries  # the JSON line each side prints at its end, by role
 
 pytestmark = pytest.mark.slow  # builds the examples and runs the loop in real time
 
 TARGET = (np.pi / 10, np.pi / 30)  # the example's default step [rad]
-
-
-def _summaries(stdout: str) -> dict[str, dict]:
-    """The one JSON line each side prints at its end, by role."""
-    out = {}
-    for line in stdout.splitlines():
-        if line.startswith("{"):
-            d = json.loads(line)
-            out[d["role"]] = d
-    return out
 
 
 def _run(exe, *args, timeout=60, **popen) -> tuple[int, dict[str, dict], str]:
