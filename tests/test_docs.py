@@ -42,6 +42,8 @@ MODULES = (
     "stats",
     "report",
     "outputs",
+    "realtime",
+    "ros2",
 )
 
 

@@ -173,7 +173,7 @@ def test_every_judging_tool_is_pinned_exactly():
             f"judging tool {tool} is not pinned exactly: {reqs[tool]!r} (python tests/move_pin.py {tool} VERSION)"
         )
     # and every exact pin is a judge that move_pin.py knows how to move (with the tests it judges)
-    pinned = {name for name, req in reqs.items() if "==" in req}
+    pinned = {name for name, req in reqs.items() if "==" in req.split(";")[0]}  # not the markers
     assert pinned == set(JUDGED_BY), f"pins without an entry in move_pin.JUDGED_BY: {pinned - set(JUDGED_BY)}"
 
 

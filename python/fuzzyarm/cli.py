@@ -12,7 +12,8 @@ from typing import Callable, TextIO
 
 # One module a subcommand, all of the same shape (fuzzyarm/commands/__init__.py).
 COMMAND_MODULES = tuple(
-    f"fuzzyarm.commands.{name}" for name in ("demo", "reproduce", "tune", "tune_all", "fis", "realtime")
+    f"fuzzyarm.commands.{name}"
+    for name in ("demo", "reproduce", "tune", "tune_all", "fis", "realtime", "ros2")
 )
 
 

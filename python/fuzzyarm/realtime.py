@@ -33,7 +33,7 @@ __all__ = ["Configuration", "CONFIGURATIONS", "loop_program", "run_loop", "run_c
 class Configuration:
     """One measured setting.
 
-    Attributes
+    Parameters
     ----------
     policy : str
         ``"fifo"`` (SCHED_FIFO at priority 80, as ``cyclictest -p80``) or ``"other"``.
@@ -230,7 +230,7 @@ def measure(
         The output folder (``<label>/control.csv`` and ``plant.csv`` are written there).
     program : pathlib.Path or None
         ``realtime_loop``; default :func:`loop_program`.
-    configurations : sequence of Configuration
+    configurations : tuple of Configuration
         What to run. Default: all four.
     progress : callable
         Called with a line of text before each run.
