@@ -1,8 +1,10 @@
-"""The README's Python example runs as written, and gives what its comments say; its figures exist."""
+"""The README's Python example runs as written, and gives what its comments say; its figures exist;
+its realtime table is the shipped run's."""
 
 from __future__ import annotations
 
 import ast
+import json
 import math
 import re
 
@@ -60,3 +62,47 @@ def test_ci_runs_exactly_the_readme_test_command():
     assert command, "the README no longer shows the test command"
     ci = [line for line in (ROOT / ".ci" / "run").read_text(encoding="utf-8").splitlines() if line.strip()]
     assert ci[-1] == command.group(1)
+
+
+def test_readme_quotes_the_shipped_realtime_report():
+    """The realtime figures in README.md are the shipped run's, as `fuzzyarm realtime` wrote them."""
+    from fuzzyarm import realtime
+
+    folder = ROOT / "docs" / "results" / "realtime"
+    result = json.loads((folder / "realtime.json").read_text())
+    assert (folder / "realtime.md").read_text() == realtime.markdown(result), (
+        "realtime.md is not what fuzzyarm.realtime.markdown makes of realtime.json: rerun `fuzzyarm realtime`"
+    )
+    readme = (ROOT / "README.md").read_text()
+    m = re.search(
+        r"<!-- realtime:begin -->\n<!-- generated [^\n]*-->\n(.*?)<!-- realtime:end -->", readme, re.S
+    )
+    assert m, "README has no realtime block"
+    assert m.group(1) == realtime.summary(result), (
+        "README's realtime table differs from realtime.json: copy it"
+    )
+
+
+# What a user reads: the README, the docs and the generated results, the package (docstrings, CLI
+# help, error messages), the C++ headers and the examples. The CHANGELOG is history and keeps the
+# issue numbers its entries were written under.
+USER_FACING = ("README.md", "docs", "python/fuzzyarm", "cpp/include", "examples")
+TRACKER_WORDS = re.compile(r"\b(?:issue|point)s? \d+", re.IGNORECASE)
+
+
+def test_no_issue_or_point_numbers_in_user_facing_text():
+    found = []
+    for top in USER_FACING:
+        path = ROOT / top
+        files = [path] if path.is_file() else sorted(p for p in path.rglob("*") if p.is_file())
+        for file in files:
+            if file.suffix in {".png", ".so", ".pyc", ".bin", ".elf"} or ".venv" in file.parts:
+                continue
+            try:
+                text = file.read_text(encoding="utf-8")
+            except UnicodeDecodeError:
+                continue
+            for number, line in enumerate(text.splitlines(), 1):
+                if TRACKER_WORDS.search(line):
+                    found.append(f"{file.relative_to(ROOT)}:{number}: {line.strip()[:120]}")
+    assert not found, "tracker references in user-facing text:\n" + "\n".join(found)

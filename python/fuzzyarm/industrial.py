@@ -1,4 +1,4 @@
-"""The paper's experiment on an industrial arm (issue 13 point 6): ``fuzzyarm reproduce --arm``.
+"""The paper's experiment on an industrial arm: ``fuzzyarm reproduce --arm``.
 
 The same question as on the Pelican (is the proposed fuzzy MPD + gravity better than PID, PD +
 gravity and computed torque on step responses, with and without the 40 % torque noise?), asked of

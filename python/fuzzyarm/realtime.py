@@ -260,7 +260,10 @@ def measure(
         progress(f"{config.label}: the loop for {seconds:g} s")
         with _hog(config.load):
             loop = run_loop(program, seconds, config.policy, logs)
-        result["runs"][config.label] = {"cyclictest": floor, "loop": loop}
+            # The 1-minute load average at the loop's end: what else the machine was running
+            # (the hog counts 1), so a reader can tell a quiet run from a shared one.
+            load_average = os.getloadavg()[0]
+        result["runs"][config.label] = {"cyclictest": floor, "loop": loop, "load_average": load_average}
     return result
 
 
@@ -270,6 +273,48 @@ def _row(name: str, s: dict | None) -> str:
     return (
         f"| {name} | {s['min']:.0f} | {s['mean']:.1f} | {s['p99']:.0f} | {s['p999']:.0f} | {s['max']:.0f} |"
     )
+
+
+def _triple(s: dict | None, keys: tuple[str, ...] = ("p99", "p999", "max")) -> str:
+    return " / ".join(f"{s[k]:.0f}" for k in keys) if s else "-"
+
+
+def summary(result: dict) -> str:
+    """The report in one table (README.md quotes it): per configuration, the wake-up latency of
+    cyclictest and of the loop (p99 / p99.9 / max), the update's compute time, the round trip,
+    the periods held and the machine's load average.
+
+    Parameters
+    ----------
+    result : dict
+        From :func:`measure`.
+
+    Returns
+    -------
+    str
+        Markdown: a sentence saying what was measured where, then the table.
+    """
+    rt = "a PREEMPT_RT kernel" if result["realtime_kernel"] else "a kernel without PREEMPT_RT"
+    lines = [
+        f"{result['seconds']:g} s a configuration on {result['cpus']} CPUs, {rt} ({result['kernel']}); "
+        "microseconds, p99 / p99.9 / max (inf: beyond cyclictest's 2 ms histogram); held: periods "
+        "whose command missed the plant's deadline; load: the 1-minute load average at the loop's end.",
+        "",
+        "| configuration | cyclictest wake-up | loop wake-up | update() mean / max | round trip p99 / max | held | load |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for label, run in result["runs"].items():
+        c, p = run["loop"].get("control", {}), run["loop"].get("plant", {})
+        compute = c.get("compute_us")
+        load = run.get("load_average")
+        lines.append(
+            f"| {label} | {_triple(run['cyclictest'])} | {_triple(c.get('latency_us'))} | "
+            + (f"{compute['mean']:.1f} / {compute['max']:.0f}" if compute else "-")
+            + f" | {_triple(p.get('round_trip_us'), ('p99', 'max'))} | {p.get('held', 0)} of {p.get('states', 0)} | "
+            + ("-" if load is None else f"{load:.1f}")
+            + " |"
+        )
+    return "\n".join(lines) + "\n"
 
 
 def markdown(result: dict) -> str:
@@ -296,6 +341,10 @@ def markdown(result: dict) -> str:
         "",
         f"Kernel {result['kernel']}, {rt}, {result['cpus']} CPUs; each run {result['seconds']:g} s. "
         'Times in microseconds. docs/DESIGN.md, "The realtime loop", says how to read this.',
+        "",
+        "## Summary",
+        "",
+        summary(result).rstrip("\n"),
     ]
     for label, run in result["runs"].items():
         c, p = run["loop"].get("control", {}), run["loop"].get("plant", {})

@@ -1136,7 +1136,7 @@ def claims(rows: Sequence[dict]) -> list:
         for p in MISMATCHED
     )
     add(
-        "(Issue 12) On fast motions, the learned fuzzy term (offline) closes the gap to computed torque, which "
+        "(Fast tracking) On fast motions, the learned fuzzy term (offline) closes the gap to computed torque, which "
         "knows B + C exactly.",
         stats.combined_verdict(verdicts),
         f"{share_text}. Ratios of the ITAE per unit amplitude on the certain plant, intervals over the {n} "
@@ -1168,7 +1168,7 @@ def claims(rows: Sequence[dict]) -> list:
         for p in PLANTS
     )
     add(
-        "(Issue 12) The learned term tracks better than the Mamdani term of the proposed controller.",
+        "(Fast tracking) The learned term tracks better than the Mamdani term of the proposed controller.",
         verdict,
         f"Learned / Mamdani under the torque noise: {text}. Each against the same law without a term (theta = 0, tuned on its own): "
         + earns
@@ -1192,7 +1192,7 @@ def claims(rows: Sequence[dict]) -> list:
     else:
         est_text = "This plant does not record tau_fuzzy, so the estimate itself is not measured here"
     add(
-        "(Issue 12) Adapted online from Theta = 0 within one 3 s run, the term does as well as the offline fit.",
+        "(Fast tracking) Adapted online from Theta = 0 within one 3 s run, the term does as well as the offline fit.",
         verdict,
         f"Online / offline under the torque noise: {text} (holds where the interval stays at or below 1.1); "
         f"online / the law without a term, every plant: {fmt_interval(on_none)}. {est_text}.",
@@ -1207,7 +1207,7 @@ def claims(rows: Sequence[dict]) -> list:
         eff.append(f"{c}: effort {e['certain']} (certain), {e['uncertain']} (uncertain), {chatter(c)}")
     diverged = sum(bool(r["diverged"]) for r in rows)
     add(
-        "(Issue 12) The price: torque beside accuracy.",
+        "(Fast tracking) The price: torque beside accuracy.",
         "-",
         "Under the torque noise, ratio to computed torque of the effort (sum over joints of RMS torque / torque "
         f"limit), and each controller's saturation and torque variation over all its runs (computed torque: "

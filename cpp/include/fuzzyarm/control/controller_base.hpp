@@ -6,7 +6,7 @@
 //   factory create(model, params): Derived::validate, then Derived::configure_internal, then
 //   the safety stage.
 // A controller defines its Params, its law compute() and its validate(); see docs/DESIGN.md,
-// "Controllers (issue 16)".
+// "Controllers".
 #pragma once
 
 #include <Eigen/Core>

@@ -35,7 +35,7 @@
 #ifndef FUZZYARM_FUZZY_MAX_RESOLUTION
 #define FUZZYARM_FUZZY_MAX_RESOLUTION 100001
 #endif
-// The Einstein, Hamacher and nilpotent norms and the bounded/drastic ones as rule AND/OR (issue 17)
+// The Einstein, Hamacher and nilpotent norms and the bounded/drastic ones as rule AND/OR
 // double the engine's code (every norm pair is instantiated). Builds limited to 64 rules (firmware)
 // leave them out unless this is set to 1; validate() then refuses them by name.
 #ifndef FUZZYARM_FUZZY_ALL_NORMS
