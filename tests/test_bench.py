@@ -1,6 +1,10 @@
 """Smoke test of the benchmark executables (bench/): configure with -DFUZZYARM_BUILD_BENCH=ON,
 build, run in smoke mode, and check what the output promises: the latency lines, a zero heap
-allocation count in the control loop, and the peers' agreement lines. No timing is asserted.
+allocation count in the control loop, and the peers' agreement lines. No timing is asserted, so
+the smoke build is -O1 (CMAKE_CXX_FLAGS_RELEASE): it compiles in about half the time of -O3
+(the Pinocchio peer alone took 256 s at -O3 on 2 cores) and computes the same values (no
+-ffast-math, no FMA contraction on baseline x86-64). The figures it prints mean nothing; the
+shipped ones (bench/results.md) come from `python bench/compare.py`, which builds at -O3.
 
 The build folder is build/pytest-bench (kept, so reruns are incremental). The Pinocchio peer
 compiles Pinocchio's templates (minutes, ~3 GB of RAM); it is built whenever the `pin` package is
@@ -61,6 +65,7 @@ def bench_dir() -> Path:
         "-B",
         str(BUILD),
         "-DCMAKE_BUILD_TYPE=Release",
+        "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG",  # a smoke build: see the module's docstring
         "-DFUZZYARM_BUILD_BENCH=ON",
         "-DFUZZYARM_BUILD_TESTS=OFF",
         f"-DFUZZYARM_BENCH_PINOCCHIO={pinocchio}",

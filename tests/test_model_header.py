@@ -1,7 +1,7 @@
-"""Model headers (issue 13 point 5): models.to_header writes C++ that rebuilds an arm with no URDF
+"""Model headers: models.to_header writes C++ that rebuilds an arm with no URDF
 parser. Compiled here with the host compiler: make<double>() gives the same M, G, inverse
 dynamics, tool pose and Jacobian as the Python arm, bit for bit; make<float>() within float
-rounding; -fno-exceptions -fno-rtti, as firmware builds."""
+rounding; -fno-exceptions -fno-rtti, as firmware builds. The four programs compile side by side."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ import subprocess
 
 import numpy as np
 import pytest
-from conftest import ROOT, run
+from conftest import ROOT, build_jobs
 from fuzzyarm import models
 from test_embedded import eigen_include
 
@@ -51,37 +51,44 @@ ARMS = {"ur5": models.ur5, "panda": models.panda, "puma560": models.puma560, "pe
 
 
 @pytest.fixture(scope="module")
-def built(tmp_path_factory):
-    def build(arm):
-        folder = tmp_path_factory.mktemp("model-header")
-        (folder / "arm_header.hpp").write_text(models.to_header(arm, "arm_header"))
+def built(tmp_path_factory) -> dict:
+    """The four arms' programs, compiled side by side (build_jobs() at a time): name -> exe."""
+    cxx = os.environ.get("CXX", "c++")
+    pending = []
+    for name, make in sorted(ARMS.items()):
+        folder = tmp_path_factory.mktemp(f"model-header-{name}")
+        (folder / "arm_header.hpp").write_text(models.to_header(make(), "arm_header"))
         (folder / "main.cpp").write_text(PROGRAM)
-        exe = folder / "dump"
-        cxx = os.environ.get("CXX", "c++")
-        run(
-            [
-                cxx,
-                "-std=c++17",
-                "-O3",
-                "-DNDEBUG",
-                "-fno-exceptions",
-                "-fno-rtti",
-                "-Wall",
-                "-Wextra",
-                "-Werror",
-            ]
-            + [
-                f"-I{ROOT / 'cpp' / 'include'}",
-                f"-I{folder}",
-                *eigen_include(),
-                str(folder / "main.cpp"),
-                "-o",
-                str(exe),
-            ]
-        )
-        return exe
-
-    return build
+        cmd = [
+            cxx,
+            "-std=c++17",
+            "-O3",
+            "-DNDEBUG",
+            "-fno-exceptions",
+            "-fno-rtti",
+            "-Wall",
+            "-Wextra",
+            "-Werror",
+            f"-I{ROOT / 'cpp' / 'include'}",
+            f"-I{folder}",
+            *eigen_include(),
+            str(folder / "main.cpp"),
+            "-o",
+            str(folder / "dump"),
+        ]
+        pending.append((name, folder / "dump", cmd))
+    exes, running = {}, []
+    while pending or running:
+        while pending and len(running) < build_jobs():
+            name, exe, cmd = pending.pop(0)
+            proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+            running.append((name, exe, cmd, proc))
+        name, exe, cmd, proc = running.pop(0)
+        output = proc.communicate(timeout=1800)[0]
+        if proc.returncode != 0:
+            pytest.fail(f"command failed ({proc.returncode}): {' '.join(cmd)}\n{output[-20000:]}")
+        exes[name] = exe
+    return exes
 
 
 def _ours(arm, q, qd, qdd) -> np.ndarray:
@@ -100,7 +107,7 @@ def _ours(arm, q, qd, qdd) -> np.ndarray:
 @pytest.mark.parametrize("name", sorted(ARMS))
 def test_the_header_rebuilds_the_arm(built, name):
     arm = ARMS[name]()
-    exe = built(arm)
+    exe = built[name]
     rng = np.random.default_rng(4)
     states = rng.uniform(-2, 2, (50, 3, arm.dof))
     stdin = "\n".join(" ".join(repr(float(v)) for v in s.ravel()) for s in states)

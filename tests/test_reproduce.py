@@ -36,21 +36,31 @@ FILES = (
 
 @pytest.fixture(scope="module")
 def fresh_run(tmp_path_factory):
+    """The whole experiment once, in process (the command line's own path is the next test's)."""
     out = tmp_path_factory.mktemp("reproduce") / "results"
+    messages: list[str] = []
+    result = reproduce.run(out, progress=messages.append)
+    assert messages  # progress
+    return out, result
+
+
+def test_the_command_runs_the_experiment_and_reports_its_time(tmp_path):
+    """`fuzzyarm reproduce` end to end, as a user starts it; two draws a case, no figures."""
+    out = tmp_path / "results"
     proc = subprocess.run(
-        [sys.executable, "-m", "fuzzyarm", "reproduce", "--out", str(out)],
+        [sys.executable, "-m", "fuzzyarm", "reproduce", "--out", str(out), "--seeds", "2", "--no-plots"],
         capture_output=True,
         text=True,
         timeout=600,
     )
     assert proc.returncode == 0, proc.stderr
-    return out, proc
+    assert "[reproduce]" in proc.stderr  # progress
+    assert re.search(r"\d+ runs in [\d.]+ s", proc.stdout)
+    assert (out / "claims.md").stat().st_size > 0 and (out / "manifest.json").exists()
 
 
 def test_reproduce_writes_tables_claims_and_figures(fresh_run):
-    out, proc = fresh_run
-    assert "[reproduce]" in proc.stderr  # progress
-    assert re.search(r"\d+ runs in [\d.]+ s", proc.stdout)
+    out, _ = fresh_run
     for name in FILES:
         assert (out / name).stat().st_size > 0, name
     assert not list(out.glob(".*.tmp"))  # every file renamed into place
@@ -87,16 +97,17 @@ def test_tables_have_no_bare_inf_or_nan(fresh_run):
 
 
 @pytest.fixture(scope="module")
-def second_run(tmp_path_factory):
-    out = tmp_path_factory.mktemp("again")
-    return out, reproduce.run(out, plots=False)
+def second_run(fresh_run):
+    """The tests that read the run's rows share the one run (it took 40 s a run on 2 cores)."""
+    return fresh_run
 
 
-def test_two_runs_give_identical_tables(fresh_run, second_run):
-    out, _ = fresh_run
-    again, result = second_run
+def test_a_fresh_run_gives_the_shipped_tables_byte_for_byte(fresh_run):
+    """Fixed seeds: a run today writes what the run that made docs/results wrote."""
+    out, result = fresh_run
+    shipped = ROOT / "docs" / "results"
     for name in ("runs.csv", "results.csv", "results.md", "tracking.csv", "tracking.md", "claims.md"):
-        assert (out / name).read_bytes() == (again / name).read_bytes(), name
+        assert (out / name).read_bytes() == (shipped / name).read_bytes(), name
     assert result["seconds"] > 0
 
 
