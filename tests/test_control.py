@@ -124,6 +124,7 @@ finite_or_not = st.one_of(
 sample = st.lists(finite_or_not, min_size=10, max_size=10)
 
 
+@pytest.mark.slow  # 1000 examples: about 11 s a controller, 66 s in all; CI runs it
 @pytest.mark.parametrize("name", [*control.CONTROLLERS, "fuzzy-pd-gravity-49"])
 @settings(max_examples=1000, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(samples=st.lists(sample, min_size=10, max_size=10))

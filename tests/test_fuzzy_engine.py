@@ -192,6 +192,7 @@ def build(spec, defuzz, integration="exact"):
     return fs
 
 
+@pytest.mark.slow  # dense NumPy integration: 8-10 s a defuzzifier; CI runs it
 @pytest.mark.parametrize("defuzz", ["coa", "cog"])
 def test_exact_centroids_match_dense_numpy_integration(defuzz):
     rng = np.random.default_rng(7 if defuzz == "coa" else 8)
@@ -213,6 +214,7 @@ def test_exact_centroids_match_dense_numpy_integration(defuzz):
     print(f"exact {defuzz} vs dense NumPy ({M_DENSE} cells): worst relative error {worst:.2e}")
 
 
+@pytest.mark.slow  # dense NumPy integration: 5-7 s a defuzzifier; CI runs it
 @pytest.mark.parametrize("defuzz", ["bisector", "mom", "som", "lom"])
 def test_exact_other_defuzzifiers_match_dense_numpy(defuzz):
     rng = np.random.default_rng(11)

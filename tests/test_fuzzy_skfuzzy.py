@@ -68,6 +68,7 @@ def test_pd_maxima_match_skfuzzy(method):
     assert err < 1.0 / 300
 
 
+@pytest.mark.slow  # scikit-fuzzy's control system, point by point: 6-14 s; CI runs it
 @pytest.mark.parametrize("method", ["centroid", "bisector"])
 def test_pd_centroid_bisector_agree_up_to_skfuzzy_grid(method):
     X = inputs_pd(150 if method == "centroid" else 60, 2)

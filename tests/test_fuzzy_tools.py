@@ -447,6 +447,7 @@ def test_fis_files_round_trip_byte_for_byte(tmp_path, name):
 CASES = [p for p in CORPUS if "_case_" in p.name]
 
 
+@pytest.mark.slow  # three figures for each corpus case: about 21 s; CI runs it
 def test_fis_show_and_plot_handle_every_case(capsys, tmp_path, recwarn):
     """Hedged rules in words, a variable without terms, an empty Sugeno range, duplicate names,
     49-rule systems: `fis show` describes each and `fis plot` draws its three figures."""
