@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 import os
 import random
+import signal
 import subprocess
 import sys
 import time
@@ -229,3 +230,14 @@ def test_bad_arguments_are_one_line_and_exit_2(ros_env, args, message):
     code, _, err = _finish(_start(ros_env, *args))
     assert code == 2
     assert err.strip().splitlines() == [f"fuzzyarm ros2: error: {message}"], err
+
+
+def test_ctrl_c_stops_a_node_with_its_summary(ros_env):
+    controller = _start(ros_env, "controller", "--target", _target_text())
+    deadline = time.monotonic() + 30
+    while "reads /joint_states" not in (line := controller.stderr.readline()):
+        assert line and time.monotonic() < deadline, "the controller did not start"
+    controller.send_signal(signal.SIGINT)
+    code, result, err = _finish(controller)
+    assert code == 0 and result["stopped"] == "interrupted", (result, err[-2000:])
+    assert "Traceback" not in err

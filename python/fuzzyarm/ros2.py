@@ -137,6 +137,7 @@ def latency_summary(seconds: Sequence[float]) -> dict:
 def _ros():
     try:
         import rclpy
+        from rclpy.executors import ExternalShutdownException
         from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
         from sensor_msgs.msg import JointState
         from std_msgs.msg import Float64MultiArray
@@ -146,7 +147,7 @@ def _ros():
         ) from err
     # Reliable, and deep enough that lockstep never drops one (one message in flight each way).
     qos = QoSProfile(depth=16, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_LAST)
-    return rclpy, qos, JointState, Float64MultiArray
+    return rclpy, qos, JointState, Float64MultiArray, ExternalShutdownException
 
 
 def _stamp_seconds(stamp) -> float:
@@ -205,7 +206,7 @@ def run_controller(
     """
     from .spec import ControllerSpec
 
-    rclpy, qos, JointState, Float64MultiArray = _ros()
+    rclpy, qos, JointState, Float64MultiArray, ExternalShutdown = _ros()
     n = len(setup.joint_names)
     q_d = _vector(target, n, "target")
     controller = ControllerSpec.from_dict(gains).build(setup.arm)
@@ -267,7 +268,7 @@ def run_controller(
             elif counts["states_received"] and time.monotonic() - quiet_since > timeout:
                 stopped = f"no state for {timeout:g} s"
                 break
-    except KeyboardInterrupt:
+    except (KeyboardInterrupt, ExternalShutdown):  # Ctrl-C: rclpy's handler shuts the context down
         stopped = "interrupted"
     finally:
         node.destroy_node()
@@ -333,7 +334,7 @@ def run_fake_hardware(
         raise ValueError(f"Ts must be finite and > 0, got {Ts}")
     if steps < 1:
         raise ValueError(f"steps must be >= 1, got {steps}")
-    rclpy, qos, JointState, Float64MultiArray = _ros()
+    rclpy, qos, JointState, Float64MultiArray, ExternalShutdown = _ros()
     arm, names = setup.arm, list(setup.joint_names)
     n = len(names)
     q = np.zeros(n) if q0 is None else _vector(q0, n, "q0")
@@ -409,7 +410,7 @@ def run_fake_hardware(
             for _ in range(substeps):  # sim.simulate's zero-order hold: RK4 steps of Ts / substeps
                 q, qd = arm.rk4_step(q, qd, tau, h)
         elapsed = time.perf_counter() - start
-    except KeyboardInterrupt:
+    except (KeyboardInterrupt, ExternalShutdown):
         stopped, elapsed = "interrupted", float("nan")
     finally:
         node.destroy_node()
