@@ -46,11 +46,13 @@ import numpy as np
 STATE_TOPIC = "/joint_states"
 COMMAND_TOPIC = "/effort_controller/commands"
 CLOCKS = ("lockstep", "wall")
+CONNECT_SECONDS = 30.0  # the controller's longest wait for its command topic's reader to match
 
 __all__ = [
     "STATE_TOPIC",
     "COMMAND_TOPIC",
     "CLOCKS",
+    "CONNECT_SECONDS",
     "ArmSetup",
     "arm_setup",
     "latency_summary",
@@ -187,7 +189,8 @@ def run_controller(
     target : array_like
         The step's target q_d [rad] (zero qd_d and qdd_d), in the arm's joint order.
     steps, timeout : int, float
-        When to stop (see above).
+        When to stop (see above). A command waits up to ``max(timeout, CONNECT_SECONDS)`` for
+        its reader to match (then TimeoutError), replaced meanwhile by the next state's.
     say : callable
         Progress messages.
 
@@ -203,6 +206,8 @@ def run_controller(
         rclpy is not installed.
     ValueError
         A bad target, or a state that lacks one of the arm's joints (named).
+    TimeoutError
+        The command topic's reader did not match (see ``timeout``).
     """
     from .spec import ControllerSpec
 
@@ -218,6 +223,7 @@ def run_controller(
     index: list[int] | None = None
     last_stamp = None
     error: list[str] = []
+    pending: list[Any] = [None]
 
     def on_state(msg) -> None:
         nonlocal index, last_stamp
@@ -239,16 +245,17 @@ def run_controller(
         start = time.perf_counter()
         tau = controller.update(q, qd, q_d)
         compute.append(time.perf_counter() - start)
-        # The first answer waits for its reader (the matched count is DDS's, not the executor's:
-        # no spinning inside a callback).
-        deadline = time.monotonic() + timeout
-        while publisher.get_subscription_count() == 0:
-            if time.monotonic() > deadline:
-                error.append(f"no subscriber on {COMMAND_TOPIC} within {timeout:g} s")
-                return
-            time.sleep(0.001)
-        publisher.publish(Float64MultiArray(data=[float(x) for x in tau]))
-        counts["commands_sent"] += 1
+        pending[0] = tau  # sent by the loop below once the command topic's reader has matched
+        send_pending()
+
+    def send_pending() -> None:
+        # Until the plant's subscription has matched this publisher (discovery is not symmetric:
+        # the plant may see this node first), the newest command waits here, replaced by the next
+        # one, never blocking the executor.
+        if pending[0] is not None and publisher.get_subscription_count() > 0:
+            publisher.publish(Float64MultiArray(data=[float(x) for x in pending[0]]))
+            pending[0] = None
+            counts["commands_sent"] += 1
 
     node.create_subscription(JointState, STATE_TOPIC, on_state, qos)
     say(
@@ -260,11 +267,16 @@ def run_controller(
         quiet_since = time.monotonic()
         while steps == 0 or counts["commands_sent"] < steps:
             before = counts["states_received"]
-            rclpy.spin_once(node, timeout_sec=0.05)
+            rclpy.spin_once(node, timeout_sec=0.001 if pending[0] is not None else 0.05)
             if error:
                 raise ValueError(error[0])
+            send_pending()
             if counts["states_received"] != before:
                 quiet_since = time.monotonic()
+            elif pending[0] is not None and time.monotonic() - quiet_since > max(timeout, CONNECT_SECONDS):
+                raise TimeoutError(
+                    f"no subscriber on {COMMAND_TOPIC} within {max(timeout, CONNECT_SECONDS):g} s"
+                )
             elif counts["states_received"] and time.monotonic() - quiet_since > timeout:
                 stopped = f"no state for {timeout:g} s"
                 break
