@@ -47,12 +47,17 @@ STATE_TOPIC = "/joint_states"
 COMMAND_TOPIC = "/effort_controller/commands"
 CLOCKS = ("lockstep", "wall")
 CONNECT_SECONDS = 30.0  # the controller's longest wait for its command topic's reader to match
+# A node that exits right after its last publish can take the message with it: a reader that had
+# not yet matched the writer drops the first send and waits for a resend. Before it exits, a node
+# waits this long at most for its readers to acknowledge what it sent (reliable QoS).
+FLUSH_SECONDS = 5.0
 
 __all__ = [
     "STATE_TOPIC",
     "COMMAND_TOPIC",
     "CLOCKS",
     "CONNECT_SECONDS",
+    "FLUSH_SECONDS",
     "ArmSetup",
     "arm_setup",
     "latency_summary",
@@ -159,6 +164,13 @@ def _stamp_seconds(stamp) -> float:
 def _set_stamp(stamp, t: float) -> None:
     ns = int(round(t * 1e9))
     stamp.sec, stamp.nanosec = divmod(ns, 1_000_000_000)
+
+
+def _flush(publisher) -> None:
+    """Waits (at most FLUSH_SECONDS) until the readers acknowledged what ``publisher`` sent."""
+    from rclpy.duration import Duration
+
+    publisher.wait_for_all_acked(Duration(seconds=FLUSH_SECONDS))
 
 
 def _wait_matched(rclpy, node, ready: Callable[[], bool], timeout: float, what: str) -> None:
@@ -283,6 +295,8 @@ def run_controller(
     except (KeyboardInterrupt, ExternalShutdown):  # Ctrl-C: rclpy's handler shuts the context down
         stopped = "interrupted"
     finally:
+        if stopped != "interrupted":
+            _flush(publisher)
         node.destroy_node()
         rclpy.try_shutdown()
     return {"side": "controller", "stopped": stopped, **counts, "compute": latency_summary(compute)}
@@ -425,6 +439,8 @@ def run_fake_hardware(
     except (KeyboardInterrupt, ExternalShutdown):
         stopped, elapsed = "interrupted", float("nan")
     finally:
+        if stopped != "interrupted":
+            _flush(publisher)
         node.destroy_node()
         rclpy.try_shutdown()
     if record is not None:
