@@ -42,7 +42,7 @@ class GravityOnly : public ControllerBase<GravityOnly, 2, double, GravityOnlyPar
   using Base::Base;
 
   static Status validate(const Model&, const Params& p) noexcept {
-    if (!(p.scale >= 0)) return Error::make("scale must be >= 0, got ", p.scale);
+    if (!(p.scale >= 0)) return Error::make(ErrorKind::invalid_value, "scale must be >= 0, got ", p.scale);
     return Status::success();
   }
   Vector compute(const State& x, const Reference&, Pending&) noexcept {

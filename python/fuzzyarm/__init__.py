@@ -13,6 +13,8 @@ import importlib
 from . import _core
 
 __version__ = _core.__version__
+# The `kind` of every ValueError (MemoryError) the C++ core raises: docs/DESIGN.md, "Error kinds".
+ErrorKind = _core.ErrorKind
 _SUBMODULES = (
     "models",
     "fuzzy",
@@ -38,4 +40,4 @@ def __getattr__(name: str):
     raise AttributeError(f"module 'fuzzyarm' has no attribute {name!r}")
 
 
-__all__ = ["__version__", *_SUBMODULES]
+__all__ = ["__version__", "ErrorKind", *_SUBMODULES]

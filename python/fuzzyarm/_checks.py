@@ -100,3 +100,13 @@ def floats(x: Any, name: str) -> np.ndarray:
         return np.asarray(x, dtype=float)
     except (TypeError, ValueError):
         raise TypeError(f"{name} must be numbers, got {x!r}") from None
+
+
+def with_context(err: ValueError, message: str) -> ValueError:
+    """A ValueError with ``message`` that keeps ``err``'s ``kind`` (a :class:`fuzzyarm.ErrorKind`,
+    set on every error the C++ core raises), for code that adds where an error came from."""
+    out = ValueError(message)
+    kind = getattr(err, "kind", None)
+    if kind is not None:
+        out.kind = kind  # type: ignore[attr-defined]
+    return out

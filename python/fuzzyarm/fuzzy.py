@@ -16,6 +16,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+from . import _checks
 from ._core import fuzzy as _fz
 
 System = _fz.System
@@ -76,7 +77,7 @@ def load_fis(path: str | os.PathLike) -> System:
     try:
         return System.from_fis(text)
     except ValueError as exc:
-        raise ValueError(f"{path}: {exc}") from None
+        raise _checks.with_context(exc, f"{path}: {exc}") from None
 
 
 def save_fis(system: System, path: str | os.PathLike) -> None:

@@ -216,7 +216,7 @@ def _dh_row(row: Any, i: int) -> DHParameters:
     except ValueError as err:
         if str(err).startswith("dh_rows["):
             raise
-        raise ValueError(f"dh_rows[{i}]: {err}") from None
+        raise _checks.with_context(err, f"dh_rows[{i}]: {err}") from None
 
 
 def _dh_row_unchecked(row: Any, i: int) -> DHParameters:
@@ -253,7 +253,7 @@ def _link(link: Any, i: int) -> LinkInertia:
         except KeyError as missing:
             raise ValueError(f"links[{i}] lacks key {missing}") from None
         except ValueError as err:
-            raise ValueError(f"links[{i}]: {err}") from None
+            raise _checks.with_context(err, f"links[{i}]: {err}") from None
     raise ValueError(f"links[{i}] must be a LinkInertia or a mapping with mass, com, inertia; got {link!r}")
 
 
@@ -795,7 +795,7 @@ def read_urdf(
             np.array(placements), np.array(axes), types, pose, bodies, gravity, torque_limits, friction
         )
     except ValueError as err:  # the chain's numbering -> the file's names
-        raise ValueError(f"{where}: {_named(str(err), names, child_links)}") from None
+        raise _checks.with_context(err, f"{where}: {_named(str(err), names, child_links)}") from None
     return UrdfChain(
         arm=arm,
         joint_names=tuple(names),

@@ -68,11 +68,13 @@ std::vector<double> noise_sigma(double sample_time, const std::optional<Array>& 
   std::vector<double> s(a.data(), a.data() + dof);
   if (power) {
     if (!(std::isfinite(sample_time) && sample_time > 0.0))
-      unwrap(fuzzyarm::Status(
-          fuzzyarm::Error::make("noise sample time Tn is ", sample_time, "; it must be finite and > 0")));
+      unwrap(fuzzyarm::Status(fuzzyarm::Error::make(fuzzyarm::ErrorKind::invalid_value,
+                                                    "noise sample time Tn is ", sample_time,
+                                                    "; it must be finite and > 0")));
     for (py::ssize_t i = 0; i < dof; ++i) {
       if (!(std::isfinite(s[std::size_t(i)]) && s[std::size_t(i)] >= 0.0))
-        unwrap(fuzzyarm::Status(fuzzyarm::Error::make("noise power of channel ", i, " is ", s[std::size_t(i)],
+        unwrap(fuzzyarm::Status(fuzzyarm::Error::make(fuzzyarm::ErrorKind::invalid_value,
+                                                      "noise power of channel ", i, " is ", s[std::size_t(i)],
                                                       "; it must be finite and >= 0")));
       s[std::size_t(i)] = std::sqrt(s[std::size_t(i)] / sample_time);
     }

@@ -280,14 +280,7 @@ void bind_dof(py::module_& m) {
         std::vector<Res> out;
         out.reserve(results.size());
         for (std::size_t i = 0; i < results.size(); ++i) {
-          if (!results[i].ok()) {
-            const std::string message = "job " + std::to_string(i) + ": " + results[i].error().message();
-            if (message.find(": out of memory") != std::string::npos) {  // see simulate_batch
-              PyErr_SetString(PyExc_MemoryError, message.c_str());
-              throw py::error_already_set();
-            }
-            throw py::value_error(message);
-          }
+          if (!results[i].ok()) raise_error(results[i].error(), "job " + std::to_string(i) + ": ");
           out.push_back(std::move(results[i].value()));
         }
         return out;

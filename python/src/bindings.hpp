@@ -63,14 +63,28 @@ void bind_signals(py::module_& sim);
 void bind_metrics(py::module_& sim);
 void bind_simulator(py::module_& m);
 
-// A core Result becomes its value, or a ValueError carrying the core's message.
+// A core Error, thrown as a C++ exception: it may be raised where the GIL is released (inside a
+// simulation call), so no Python object is made here; module.cpp's translator turns it, at the
+// boundary, into the exception it has always been (ValueError; MemoryError for out_of_memory)
+// with the kind as the exception's `kind` attribute (fuzzyarm.ErrorKind).
+struct CoreError : std::runtime_error {
+  CoreError(const std::string& message, fuzzyarm::ErrorKind error_kind)
+      : std::runtime_error(message), kind(error_kind) {}
+  fuzzyarm::ErrorKind kind;
+};
+
+[[noreturn]] inline void raise_error(const fuzzyarm::Error& e, const std::string& prefix = {}) {
+  throw CoreError(prefix + e.message(), e.kind());
+}
+
+// A core Result becomes its value, or raise_error's exception.
 template <class T>
 T unwrap(fuzzyarm::Result<T>&& r) {
-  if (!r.ok()) throw py::value_error(r.error().message());
+  if (!r.ok()) raise_error(r.error());
   return std::move(r.value());
 }
 inline void unwrap(const fuzzyarm::Status& s) {
-  if (!s.ok()) throw py::value_error(s.error().message());
+  if (!s.ok()) raise_error(s.error());
 }
 
 // A number argument: anything Python turns into a float (int, float, numpy scalars, 0-d arrays),

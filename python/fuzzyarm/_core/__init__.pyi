@@ -10,7 +10,75 @@ from . import fuzzy
 from . import control
 from . import sim
 from . import simulator
-__all__: list[str] = ['Arm2', 'Arm6', 'Arm7', 'ArmAny', 'BOUND_DOFS', 'DHParameters', 'JointFriction', 'JointType', 'LinkInertia', 'MAX_JOINTS', 'TwoLinkParameters', 'control', 'fuzzy', 'pelican', 'pelican_chain', 'puma560', 'sim', 'simulator']
+__all__: list[str] = ['Arm2', 'Arm6', 'Arm7', 'ArmAny', 'BOUND_DOFS', 'DHParameters', 'ErrorKind', 'JointFriction', 'JointType', 'LinkInertia', 'MAX_JOINTS', 'TwoLinkParameters', 'control', 'fuzzy', 'pelican', 'pelican_chain', 'puma560', 'sim', 'simulator']
+class ErrorKind:
+    """
+    What went wrong, as an Error of the C++ core says it: the `kind` attribute of the ValueError (MemoryError for out_of_memory) raised for it. Argument checks of the bindings and of the Python layer (types, shapes, names) carry none.
+    
+    Members:
+    
+      none
+    
+      invalid_value
+    
+      size_mismatch
+    
+      parse_error
+    
+      limit_exceeded
+    
+      unsupported
+    
+      system_call
+    
+      deadline_missed
+    
+      out_of_memory
+    """
+    __members__: typing.ClassVar[dict[str, ErrorKind]]
+    deadline_missed: typing.ClassVar[ErrorKind]
+    invalid_value: typing.ClassVar[ErrorKind]
+    limit_exceeded: typing.ClassVar[ErrorKind]
+    none: typing.ClassVar[ErrorKind]
+    out_of_memory: typing.ClassVar[ErrorKind]
+    parse_error: typing.ClassVar[ErrorKind]
+    size_mismatch: typing.ClassVar[ErrorKind]
+    system_call: typing.ClassVar[ErrorKind]
+    unsupported: typing.ClassVar[ErrorKind]
+    @typing.overload
+    def __eq__(self, other: ErrorKind) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: ErrorKind) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class JointType:
     """
     Members:

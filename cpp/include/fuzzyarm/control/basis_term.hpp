@@ -49,31 +49,35 @@ class BasisTerm {
     // The joint count: N, or (run-time count) the expansion's outputs.
     const int n = expansion.num_outputs();
     if (N != kAnyJoints && n != N)
-      return Error::make("basis term: the expansion has ", n, " outputs; the arm has ", N, " joints");
-    if (Status s = check_joint_count<N>(n); !s) return Error::make("basis term: ", s.error().message());
+      return Error::make(ErrorKind::size_mismatch, "basis term: the expansion has ", n,
+                         " outputs; the arm has ", N, " joints");
+    if (Status s = check_joint_count<N>(n); !s)
+      return Error::make(s.error().kind(), "basis term: ", s.error().message());
     if (count != expansion.num_inputs())
-      return Error::make("basis term: ", count, " input sources for an expansion of ", expansion.num_inputs(),
-                         " inputs");
+      return Error::make(ErrorKind::size_mismatch, "basis term: ", count,
+                         " input sources for an expansion of ", expansion.num_inputs(), " inputs");
     BasisTerm t;
     for (int k = 0; k < count; ++k) {
       if (source[k] < 0 || source[k] >= 2 * n)
-        return Error::make("basis term: input source ", k, " is ", source[k], "; must be in [0, ", 2 * n,
-                           ") (q_j: j, qd_j: N + j)");
+        return Error::make(ErrorKind::invalid_value, "basis term: input source ", k, " is ", source[k],
+                           "; must be in [0, ", 2 * n, ") (q_j: j, qd_j: N + j)");
       t.source_[static_cast<std::size_t>(k)] = source[k];
     }
     if (!(std::isfinite(static_cast<double>(adaptation.gamma)) && adaptation.gamma >= S(0)))
-      return Error::make("basis term: gamma is ", static_cast<double>(adaptation.gamma), "; must be >= 0");
+      return Error::make(ErrorKind::invalid_value, "basis term: gamma is ",
+                         static_cast<double>(adaptation.gamma), "; must be >= 0");
     if (!(std::isfinite(static_cast<double>(adaptation.bound)) && adaptation.bound > S(0)))
-      return Error::make("basis term: bound is ", static_cast<double>(adaptation.bound), "; must be > 0");
+      return Error::make(ErrorKind::invalid_value, "basis term: bound is ",
+                         static_cast<double>(adaptation.bound), "; must be > 0");
     if (!(std::isfinite(static_cast<double>(adaptation.dead_zone)) && adaptation.dead_zone >= S(0)))
-      return Error::make("basis term: dead_zone is ", static_cast<double>(adaptation.dead_zone),
-                         "; must be >= 0");
+      return Error::make(ErrorKind::invalid_value, "basis term: dead_zone is ",
+                         static_cast<double>(adaptation.dead_zone), "; must be >= 0");
     // The bound is the adaptation's projection set: a fixed Theta (gamma = 0) is not held to it.
     for (const S v : expansion.theta())
       if (adaptation.gamma > S(0) &&
           std::fabs(static_cast<double>(v)) > static_cast<double>(adaptation.bound))
-        return Error::make("basis term: a consequent is ", static_cast<double>(v), ", beyond the bound ",
-                           static_cast<double>(adaptation.bound));
+        return Error::make(ErrorKind::invalid_value, "basis term: a consequent is ", static_cast<double>(v),
+                           ", beyond the bound ", static_cast<double>(adaptation.bound));
     t.expansion_ = expansion;
     t.initial_theta_ = expansion.theta();
     t.count_ = count;

@@ -85,18 +85,21 @@ class BoundaryDerivative {
 
   static Result<BoundaryDerivative> create(const Params& p, double Ts) noexcept {
     if (!(Ts > 0) || !std::isfinite(Ts))
-      return Error::make("sample time Ts must be positive and finite, got ", Ts);
+      return Error::make(ErrorKind::invalid_value, "sample time Ts must be positive and finite, got ", Ts);
     // The joint count: N, or (run-time count) A's size; Params::fit_joint_count sizes both.
     const int n = static_cast<int>(p.A.size());
     if (Status s = check_joint_count<N>(n); !s) return s.error();
     if (p.Kf.size() != n)
-      return Error::make("boundary derivative Kf has ", static_cast<int>(p.Kf.size()), " values, A has ", n);
+      return Error::make(ErrorKind::size_mismatch, "boundary derivative Kf has ",
+                         static_cast<int>(p.Kf.size()), " values, A has ", n);
     for (int i = 0; i < n; ++i) {
       const double A = static_cast<double>(p.A[i]), Kf = static_cast<double>(p.Kf[i]);
       if (!(A > 0) || !std::isfinite(A))
-        return Error::make("boundary derivative A[", i, "] must be positive and finite, got ", A);
+        return Error::make(ErrorKind::invalid_value, "boundary derivative A[", i,
+                           "] must be positive and finite, got ", A);
       if (!std::isfinite(Kf) || Kf < 0)
-        return Error::make("boundary derivative Kf[", i, "] must be finite and >= 0, got ", Kf);
+        return Error::make(ErrorKind::invalid_value, "boundary derivative Kf[", i,
+                           "] must be finite and >= 0, got ", Kf);
     }
     BoundaryDerivative f;
     f.params_ = p;

@@ -155,7 +155,8 @@ class ControllerBase {
       if (Status s = check_joint_count<N>(n); !s) return s.error();
       if constexpr (!std::is_same<Model, NoModel>::value) {
         if (model.joint_count() != n)
-          return Error::make("the model has ", model.joint_count(), " joints but ", n, " torque limits");
+          return Error::make(ErrorKind::size_mismatch, "the model has ", model.joint_count(), " joints but ",
+                             n, " torque limits");
       }
       if (Status s = p.fit_joint_count(n); !s) return s.error();
     }
@@ -184,7 +185,8 @@ class ControllerBase {
 
   Status configure_base(const Vector& torque_limits, const ControllerSettings<N, S>& settings) noexcept {
     if (!(settings.Ts > 0) || !std::isfinite(settings.Ts))
-      return Error::make("sample time Ts must be positive and finite, got ", settings.Ts);
+      return Error::make(ErrorKind::invalid_value, "sample time Ts must be positive and finite, got ",
+                         settings.Ts);
     auto safety = SafetyStage<N, S>::create(torque_limits, settings.max_hold_cycles, settings.plausibility,
                                             settings.Ts);
     if (!safety) return safety.error();

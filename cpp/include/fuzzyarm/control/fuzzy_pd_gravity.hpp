@@ -117,8 +117,8 @@ class FuzzyPDGravity : public ControllerBase<FuzzyPDGravity<N, S, FuzzySystem, M
     static_assert(kHostSystem, "the basis term needs the owning fuzzy::System<S>");
     if constexpr (N == kAnyJoints) {  // a fixed N: BasisTerm<N>::make checked the outputs
       if (basis.joint_count() != model.joint_count())
-        return Error::make("the basis term has ", basis.joint_count(), " outputs; the arm has ",
-                           model.joint_count(), " joints");
+        return Error::make(ErrorKind::size_mismatch, "the basis term has ", basis.joint_count(),
+                           " outputs; the arm has ", model.joint_count(), " joints");
     }
     auto made = create(model, p);
     if (!made) return made.error();
@@ -160,9 +160,11 @@ class FuzzyPDGravity : public ControllerBase<FuzzyPDGravity<N, S, FuzzySystem, M
   }
   Status configure_internal(const Params& p) noexcept {
     if (system_.num_outputs() != 1)
-      return Error::make("fuzzy system must have 1 output, got ", system_.num_outputs());
+      return Error::make(ErrorKind::size_mismatch, "fuzzy system must have 1 output, got ",
+                         system_.num_outputs());
     if (system_.num_inputs() != 1 && system_.num_inputs() != 2)
-      return Error::make("fuzzy system must have 1 input (s) or 2 inputs (e, de), got ",
+      return Error::make(ErrorKind::size_mismatch,
+                         "fuzzy system must have 1 input (s) or 2 inputs (e, de), got ",
                          system_.num_inputs());
     auto d = BoundaryDerivative<N, S>::create(p.derivative, p.settings.Ts);
     if (!d) return d.error();

@@ -60,24 +60,27 @@ class OnlineGainTuner {
 
   static Result<OnlineGainTuner> create(const Params& p, double Ts) noexcept {
     if (!(Ts > 0) || !std::isfinite(Ts))
-      return Error::make("sample time Ts must be positive and finite, got ", Ts);
+      return Error::make(ErrorKind::invalid_value, "sample time Ts must be positive and finite, got ", Ts);
     // The joint count: N, or (run-time count) K's size; Params::fit_joint_count sizes them all.
     const int n = static_cast<int>(p.K.size());
     if (Status s = check_joint_count<N>(n); !s) return s.error();
     if (p.gamma.size() != n || p.integral_limit.size() != n)
-      return Error::make("tuning gamma and integral_limit must have K's ", n, " values");
+      return Error::make(ErrorKind::size_mismatch, "tuning gamma and integral_limit must have K's ", n,
+                         " values");
     for (int i = 0; i < n; ++i) {
       if (!std::isfinite(static_cast<double>(p.K[i])) || p.K[i] < 0)
-        return Error::make("tuning K[", i, "] must be finite and >= 0, got ", static_cast<double>(p.K[i]));
+        return Error::make(ErrorKind::invalid_value, "tuning K[", i, "] must be finite and >= 0, got ",
+                           static_cast<double>(p.K[i]));
       if (!std::isfinite(static_cast<double>(p.gamma[i])) || p.gamma[i] < 0)
-        return Error::make("tuning gamma[", i, "] must be finite and >= 0, got ",
+        return Error::make(ErrorKind::invalid_value, "tuning gamma[", i, "] must be finite and >= 0, got ",
                            static_cast<double>(p.gamma[i]));
       if (!(p.integral_limit[i] > 0) || !std::isfinite(static_cast<double>(p.integral_limit[i])))
-        return Error::make("tuning integral_limit[", i, "] must be positive and finite, got ",
-                           static_cast<double>(p.integral_limit[i]));
+        return Error::make(ErrorKind::invalid_value, "tuning integral_limit[", i,
+                           "] must be positive and finite, got ", static_cast<double>(p.integral_limit[i]));
     }
     if (!(p.alpha_max >= 1) || !std::isfinite(static_cast<double>(p.alpha_max)))
-      return Error::make("tuning alpha_max must be finite and >= 1, got ", static_cast<double>(p.alpha_max));
+      return Error::make(ErrorKind::invalid_value, "tuning alpha_max must be finite and >= 1, got ",
+                         static_cast<double>(p.alpha_max));
     OnlineGainTuner t;
     t.params_ = p;
     t.Ts_ = static_cast<S>(Ts);

@@ -33,7 +33,8 @@ Status check_gain(const JointVector<S, N>& v, const char* name, bool allow_zero 
   for (int i = 0; i < v.size(); ++i) {
     const double x = static_cast<double>(v[i]);
     if (!std::isfinite(x) || x < 0 || (!allow_zero && x == 0))
-      return Error::make(name, "[", i, "] must be finite and ", allow_zero ? ">= 0" : "> 0", ", got ", x);
+      return Error::make(ErrorKind::invalid_value, name, "[", i, "] must be finite and ",
+                         allow_zero ? ">= 0" : "> 0", ", got ", x);
   }
   return Status::success();
 }
@@ -72,9 +73,10 @@ class SafetyStage {
     if (Status s = check_joint_count<N>(n); !s) return s.error();
     for (int i = 0; i < n; ++i)
       if (!(torque_limits[i] > 0) || !std::isfinite(static_cast<double>(torque_limits[i])))
-        return Error::make("torque limit [", i, "] must be positive and finite, got ",
-                           static_cast<double>(torque_limits[i]));
-    if (max_hold_cycles < 1) return Error::make("max_hold_cycles must be >= 1, got ", max_hold_cycles);
+        return Error::make(ErrorKind::invalid_value, "torque limit [", i,
+                           "] must be positive and finite, got ", static_cast<double>(torque_limits[i]));
+    if (max_hold_cycles < 1)
+      return Error::make(ErrorKind::invalid_value, "max_hold_cycles must be >= 1, got ", max_hold_cycles);
     SafetyStage s;
     s.limits_ = torque_limits;
     s.max_hold_cycles_ = max_hold_cycles;
@@ -91,8 +93,8 @@ class SafetyStage {
       const char* names[4] = {"max_position", "max_velocity", "max_position_step", "max_velocity_step"};
       for (int f = 0; f < 4; ++f)
         if (!(*fields[f] > S(0)))  // NaN fails too; +inf is allowed (check off)
-          return Error::make(names[f], "[", i, "] must be > 0 (inf: no check), got ",
-                             static_cast<double>(*fields[f]));
+          return Error::make(ErrorKind::invalid_value, names[f], "[", i,
+                             "] must be > 0 (inf: no check), got ", static_cast<double>(*fields[f]));
     }
     return s;
   }

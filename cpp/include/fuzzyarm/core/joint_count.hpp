@@ -92,8 +92,8 @@ Status fit_joint_count(V& v, int n, const char* name) noexcept {
       v.setConstant(n, c);
       return Status::success();
     }
-    return Error::make(name, " has ", static_cast<int>(v.size()), " values; the arm has ", n,
-                       " joints (give one per joint, or one for every joint)");
+    return Error::make(ErrorKind::size_mismatch, name, " has ", static_cast<int>(v.size()),
+                       " values; the arm has ", n, " joints (give one per joint, or one for every joint)");
   } else {
     (void)v;
     (void)n;
@@ -115,9 +115,10 @@ Status first_error(const Statuses&... statuses) noexcept {
 template <int N>
 Status check_joint_count(long n) noexcept {
   if constexpr (N != kAnyJoints) {
-    if (n != N) return Error::make("expected ", N, " joints, got ", n);
+    if (n != N) return Error::make(ErrorKind::size_mismatch, "expected ", N, " joints, got ", n);
   } else {
-    if (n < 1 || n > kMaxJoints) return Error::make("a joint count must be 1 to ", kMaxJoints, ", got ", n);
+    if (n < 1 || n > kMaxJoints)
+      return Error::make(ErrorKind::limit_exceeded, "a joint count must be 1 to ", kMaxJoints, ", got ", n);
   }
   return Status::success();
 }

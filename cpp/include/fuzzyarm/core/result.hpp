@@ -11,8 +11,50 @@
 
 namespace fuzzyarm {
 
-// A fixed-capacity error message, built without printf or heap (printf's float
-// formatting drags newlib's malloc-using dtoa into firmware).
+// What went wrong, for code that branches on it: firmware has no use for the text. Every place
+// that makes an Error names one (Error::make takes it first); docs/DESIGN.md, "Error kinds",
+// tabulates them, and from Python the kind is the exception's `kind` attribute.
+enum class ErrorKind : std::uint8_t {
+  none = 0,         // no error: a default-constructed Error
+  invalid_value,    // a value outside its domain: not finite, negative, out of its range, not a rotation
+  size_mismatch,    // sizes or joint counts that must agree do not
+  parse_error,      // text that cannot be read: a line of a .fis file, a rule in words
+  limit_exceeded,   // more than a fixed capacity holds (joints, inputs, terms, rules, samples,
+                    // breakpoints), or beyond the range of fixed point or of the scalar type
+  unsupported,      // valid, but not in this build or scalar type (fixed point, a norm left out)
+  system_call,      // an operating-system call failed (scheduling, memory locking, sockets, threads)
+  deadline_missed,  // the realtime loop overran more periods in a row than allowed
+  out_of_memory,    // a host-side buffer could not be allocated (recording a simulation)
+};
+inline constexpr int kErrorKindCount = 9;
+
+// The kind's name as the docs and Python spell it ("invalid_value").
+constexpr const char* error_kind_name(ErrorKind kind) noexcept {
+  switch (kind) {
+    case ErrorKind::none:
+      return "none";
+    case ErrorKind::invalid_value:
+      return "invalid_value";
+    case ErrorKind::size_mismatch:
+      return "size_mismatch";
+    case ErrorKind::parse_error:
+      return "parse_error";
+    case ErrorKind::limit_exceeded:
+      return "limit_exceeded";
+    case ErrorKind::unsupported:
+      return "unsupported";
+    case ErrorKind::system_call:
+      return "system_call";
+    case ErrorKind::deadline_missed:
+      return "deadline_missed";
+    case ErrorKind::out_of_memory:
+      return "out_of_memory";
+  }
+  return "unknown";
+}
+
+// A kind and a fixed-capacity message, built without printf or heap (printf's float formatting
+// drags newlib's malloc-using dtoa into firmware).
 class Error {
  public:
   static constexpr std::size_t kCapacity = 192;
@@ -20,12 +62,14 @@ class Error {
   Error() noexcept { text_[0] = '\0'; }
 
   template <class... Parts>
-  static Error make(const Parts&... parts) noexcept {
+  static Error make(ErrorKind kind, const Parts&... parts) noexcept {
     Error e;
+    e.kind_ = kind;
     (e.append(parts), ...);
     return e;
   }
 
+  ErrorKind kind() const noexcept { return kind_; }
   const char* message() const noexcept { return text_; }
   bool empty() const noexcept { return size_ == 0; }
 
@@ -114,6 +158,7 @@ class Error {
  private:
   char text_[kCapacity];
   std::size_t size_ = 0;
+  ErrorKind kind_ = ErrorKind::none;
 };
 
 // Either a value or an Error (like C++23 std::expected). Factories return it;

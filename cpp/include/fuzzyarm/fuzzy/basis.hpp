@@ -137,9 +137,11 @@ class BasisExpansion {
   // Grids (one per input) and the output count; theta starts at zero.
   static Result<BasisExpansion> make(const BasisAxis* axes, int num_inputs, int num_outputs) {
     if (num_inputs < 1 || num_inputs > kMaxBasisInputs)
-      return Error::make("basis: num_inputs is ", num_inputs, "; must be in [1, ", kMaxBasisInputs, "]");
+      return Error::make(ErrorKind::limit_exceeded, "basis: num_inputs is ", num_inputs, "; must be in [1, ",
+                         kMaxBasisInputs, "]");
     if (num_outputs < 1 || num_outputs > kMaxBasisOutputs)
-      return Error::make("basis: num_outputs is ", num_outputs, "; must be in [1, ", kMaxBasisOutputs, "]");
+      return Error::make(ErrorKind::limit_exceeded, "basis: num_outputs is ", num_outputs,
+                         "; must be in [1, ", kMaxBasisOutputs, "]");
     BasisExpansion b;
     b.n_in_ = num_inputs;
     b.n_out_ = num_outputs;
@@ -147,10 +149,10 @@ class BasisExpansion {
     for (int k = num_inputs - 1; k >= 0; --k) {
       const BasisAxis& a = axes[k];
       if (a.terms < 2 || a.terms > kMaxBasisTerms)
-        return Error::make("basis: input ", k, " has terms = ", a.terms, "; must be in [2, ", kMaxBasisTerms,
-                           "]");
+        return Error::make(ErrorKind::limit_exceeded, "basis: input ", k, " has terms = ", a.terms,
+                           "; must be in [2, ", kMaxBasisTerms, "]");
       if (!(std::isfinite(a.low) && std::isfinite(a.high) && a.low < a.high))
-        return Error::make("basis: input ", k, " range is [", a.low, ", ", a.high,
+        return Error::make(ErrorKind::invalid_value, "basis: input ", k, " range is [", a.low, ", ", a.high,
                            "]; must be finite with low < high");
       const double inv = (a.terms - 1) / (a.high - a.low);
       if constexpr (!Arith<S>::kFloating) {
@@ -158,8 +160,8 @@ class BasisExpansion {
         if (std::fabs(a.low) > 30000.0 || std::fabs(a.high) > 30000.0 || (a.high - a.low) > 30000.0 ||
             inv > 30000.0 || inv < 1.0 / 4096.0)
           return Error::make(
-              "basis: input ", k, " range [", a.low, ", ", a.high, "] with ", a.terms,
-              " terms does not fit Q16.16 (|bounds|, width and 1/step must be in [2^-12, 30000])");
+              ErrorKind::invalid_value, "basis: input ", k, " range [", a.low, ", ", a.high, "] with ",
+              a.terms, " terms does not fit Q16.16 (|bounds|, width and 1/step must be in [2^-12, 30000])");
       }
       b.low_[k] = Arith<S>::from_double(a.low);
       b.high_[k] = Arith<S>::from_double(a.high);
@@ -169,7 +171,8 @@ class BasisExpansion {
       b.axes_[k] = a;
       rules *= a.terms;
       if (rules > kMaxBasisRules)
-        return Error::make("basis: the grid has more than ", kMaxBasisRules, " rules (input ", k, " onward)");
+        return Error::make(ErrorKind::limit_exceeded, "basis: the grid has more than ", kMaxBasisRules,
+                           " rules (input ", k, " onward)");
     }
     b.n_rules_ = static_cast<std::int32_t>(rules);
     b.theta_.assign(static_cast<std::size_t>(rules) * num_outputs, Arith<S>::zero());
@@ -192,14 +195,16 @@ class BasisExpansion {
   S* theta_data() noexcept { return theta_.data(); }
   Status set_theta(const double* values, long count) {
     if (count != static_cast<long>(theta_.size()))
-      return Error::make("basis: theta has ", count, " values; the grid needs ",
+      return Error::make(ErrorKind::size_mismatch, "basis: theta has ", count, " values; the grid needs ",
                          static_cast<long>(theta_.size()), " (outputs x rules)");
     for (long i = 0; i < count; ++i) {
       if (!std::isfinite(values[i]))
-        return Error::make("basis: theta[", i, "] is ", values[i], "; must be finite");
+        return Error::make(ErrorKind::invalid_value, "basis: theta[", i, "] is ", values[i],
+                           "; must be finite");
       if constexpr (!Arith<S>::kFloating)
         if (std::fabs(values[i]) > 32767.0)
-          return Error::make("basis: theta[", i, "] is ", values[i], "; beyond the Q16.16 range");
+          return Error::make(ErrorKind::limit_exceeded, "basis: theta[", i, "] is ", values[i],
+                             "; beyond the Q16.16 range");
     }
     for (long i = 0; i < count; ++i) theta_[static_cast<std::size_t>(i)] = Arith<S>::from_double(values[i]);
     return Status::success();

@@ -62,7 +62,8 @@ inline double rule_strength(const SystemSpec& s, const RuleSpec& r, const std::v
 // Explanation of sys at x[0..num_inputs) with `points` grid points per Mamdani output
 // (2 <= points <= 1e6). Errors: a bad point count.
 inline Result<Explanation> explain(const System<double>& sys, const double* x, int points) {
-  if (points < 2 || points > 1000000) return Error::make("points must be in [2, 1000000], got ", points);
+  if (points < 2 || points > 1000000)
+    return Error::make(ErrorKind::invalid_value, "points must be in [2, 1000000], got ", points);
   const SystemSpec& s = sys.spec();
   Explanation ex;
   ex.num_inputs = sys.num_inputs();

@@ -27,6 +27,7 @@
 
 #include "fuzzyarm/core/result.hpp"
 #include "fuzzyarm/fuzzy/spec.hpp"
+#include "fuzzyarm/fuzzy/text.hpp"
 
 namespace fuzzyarm::fuzzy {
 
@@ -44,58 +45,6 @@ inline std::string fmt_num(double v) {
   }
   std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
-}
-inline std::string trim(const std::string& s) {
-  std::size_t a = 0, b = s.size();
-  while (a < b && (s[a] == ' ' || s[a] == '\t' || s[a] == '\r')) ++a;
-  while (b > a && (s[b - 1] == ' ' || s[b - 1] == '\t' || s[b - 1] == '\r')) --b;
-  return s.substr(a, b - a);
-}
-inline bool is_quote(char c) {
-  return c == '\'' || c == '"';
-}
-// A quoted value; quotes of either kind inside are refused (the writer uses single quotes, and
-// MATLAB has no escape for them).
-inline bool unquote(const std::string& v, std::string* out) {
-  if (v.size() >= 2 && is_quote(v.front()) && v.back() == v.front() &&
-      v.find_first_of("'\"", 1) == v.size() - 1) {
-    *out = v.substr(1, v.size() - 2);
-    return true;
-  }
-  return false;
-}
-// Cuts a '%' or '#' comment that starts outside quotes.
-inline std::string strip_comment(const std::string& line) {
-  char q = 0;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (q) {
-      if (c == q) q = 0;
-    } else if (is_quote(c))
-      q = c;
-    else if (c == '%' || c == '#')
-      return trim(line.substr(0, i));
-  }
-  return line;
-}
-inline void skip_space(const std::string& v, std::size_t* i) {
-  while (*i < v.size() && (v[*i] == ' ' || v[*i] == '\t')) ++*i;
-}
-// Reads a quoted string at *i (after spaces), either quote style.
-inline bool read_quoted(const std::string& v, std::size_t* i, std::string* out) {
-  skip_space(v, i);
-  if (*i >= v.size() || !is_quote(v[*i])) return false;
-  const std::size_t end = v.find_first_of("'\"", *i + 1);
-  if (end == std::string::npos || v[end] != v[*i]) return false;
-  *out = v.substr(*i + 1, end - *i - 1);
-  *i = end + 1;
-  return true;
-}
-inline bool read_char(const std::string& v, std::size_t* i, char c) {
-  skip_space(v, i);
-  if (*i >= v.size() || v[*i] != c) return false;
-  ++*i;
-  return true;
 }
 // An MF value: 'name' : 'type' , [params] (spaces anywhere between the parts, comma optional).
 inline bool parse_mf_value(const std::string& v, std::string* name, std::string* kind, std::string* params) {
@@ -375,8 +324,8 @@ inline Status unpad(const PendingMf& mf, const VariableSpec& var, int n_in, Term
   if (static_cast<int>(t->params.size()) <= np) return Status::success();
   for (std::size_t k = static_cast<std::size_t>(np); k < t->params.size(); ++k)
     if (t->params[k] != 0.0) {
-      Error e = Error::make(mf.io ? "output '" : "input '", var.name.c_str(), "' MF", mf.index, " '",
-                            t->name.c_str(), "' (", mf_name(t->kind), ") has ",
+      Error e = Error::make(ErrorKind::size_mismatch, mf.io ? "output '" : "input '", var.name.c_str(),
+                            "' MF", mf.index, " '", t->name.c_str(), "' (", mf_name(t->kind), ") has ",
                             static_cast<int>(t->params.size()), " parameters [");
       for (std::size_t j = 0; j < t->params.size(); ++j) {
         if (j) e.append(' ');
@@ -403,7 +352,11 @@ inline Result<SystemSpec> parse_fis(const std::string& text) {
   std::vector<int> rule_lines, empty_range_lines;
   int line_no = 0;
   std::size_t pos = 0;
-  auto err = [&](auto... parts) { return Error::make("line ", line_no, ": ", parts...); };
+  // A line that cannot be read is a parse error; a value the engine cannot hold keeps its kind.
+  auto err_as = [&](ErrorKind kind, auto... parts) {
+    return Error::make(kind, "line ", line_no, ": ", parts...);
+  };
+  auto err = [&](auto... parts) { return err_as(ErrorKind::parse_error, parts...); };
   while (pos <= text.size()) {
     std::size_t nl = text.find('\n', pos);
     if (nl == std::string::npos) nl = text.size();
@@ -434,8 +387,8 @@ inline Result<SystemSpec> parse_fis(const std::string& text) {
           return err("section [", name.c_str(), "] out of order (expected ",
                      static_cast<int>(vars.size()) + 1, ")");
         if (k > (in ? kMaxInputs : kMaxOutputs))
-          return err("section [", name.c_str(), "]: at most ", in ? kMaxInputs : kMaxOutputs,
-                     in ? " inputs" : " outputs");
+          return err_as(ErrorKind::limit_exceeded, "section [", name.c_str(), "]: at most ",
+                        in ? kMaxInputs : kMaxOutputs, in ? " inputs" : " outputs");
         vars.emplace_back();
         vars.back().name.clear();
         (in ? num_mfs_in : num_mfs_out).push_back(-1);
@@ -508,7 +461,8 @@ inline Result<SystemSpec> parse_fis(const std::string& text) {
       s.rules.push_back(r);
       rule_lines.push_back(line_no);
       if (static_cast<int>(s.rules.size()) > kMaxRules)
-        return err("more than ", kMaxRules, " rules (FUZZYARM_FUZZY_MAX_RULES)");
+        return err_as(ErrorKind::limit_exceeded, "more than ", kMaxRules,
+                      " rules (FUZZYARM_FUZZY_MAX_RULES)");
       continue;
     }
     const std::size_t eq = line.find('=');
@@ -529,14 +483,14 @@ inline Result<SystemSpec> parse_fis(const std::string& text) {
           return err("NumInputs '", val.c_str(), "' is not a positive integer");
         // Checked here, before anything is sized by it (a libFuzzer input asked for 35 million inputs).
         if (num_in > kMaxInputs)
-          return err("NumInputs is ", num_in, "; the engine supports at most ", kMaxInputs,
-                     " (FUZZYARM_FUZZY_MAX_INPUTS)");
+          return err_as(ErrorKind::limit_exceeded, "NumInputs is ", num_in, "; the engine supports at most ",
+                        kMaxInputs, " (FUZZYARM_FUZZY_MAX_INPUTS)");
       } else if (key == "NumOutputs") {
         if (!detail::parse_int(val, &num_out) || num_out < 1)
           return err("NumOutputs '", val.c_str(), "' is not a positive integer");
         if (num_out > kMaxOutputs)
-          return err("NumOutputs is ", num_out, "; the engine supports at most ", kMaxOutputs,
-                     " (FUZZYARM_FUZZY_MAX_OUTPUTS)");
+          return err_as(ErrorKind::limit_exceeded, "NumOutputs is ", num_out,
+                        "; the engine supports at most ", kMaxOutputs, " (FUZZYARM_FUZZY_MAX_OUTPUTS)");
       } else if (key == "NumRules") {
         if (!detail::parse_int(val, &num_rules) || num_rules < 0)
           return err("NumRules '", val.c_str(), "' is not an integer >= 0");
@@ -590,7 +544,8 @@ inline Result<SystemSpec> parse_fis(const std::string& text) {
         if (!detail::parse_int(val, &nmf) || nmf < 0)
           return err("NumMFs '", val.c_str(), "' is not an integer");
         if (nmf > kMaxTerms)
-          return err("NumMFs is ", nmf, "; at most ", kMaxTerms, " (FUZZYARM_FUZZY_MAX_TERMS)");
+          return err_as(ErrorKind::limit_exceeded, "NumMFs is ", nmf, "; at most ", kMaxTerms,
+                        " (FUZZYARM_FUZZY_MAX_TERMS)");
       } else if (key == "Default" && ext) {
         if (!detail::parse_number(val, &var.default_value))
           return err("Default '", val.c_str(), "' is not a number");
@@ -622,13 +577,13 @@ inline Result<SystemSpec> parse_fis(const std::string& text) {
   }
   line_no = 0;
   if (num_in < 0 || num_out < 0)
-    return Error::make("file has no [System] section with NumInputs and NumOutputs");
+    return Error::make(ErrorKind::parse_error, "file has no [System] section with NumInputs and NumOutputs");
   if (static_cast<int>(s.inputs.size()) != num_in)
-    return Error::make("NumInputs is ", num_in, " but the file has ", static_cast<int>(s.inputs.size()),
-                       " [Input] sections");
+    return Error::make(ErrorKind::parse_error, "NumInputs is ", num_in, " but the file has ",
+                       static_cast<int>(s.inputs.size()), " [Input] sections");
   if (static_cast<int>(s.outputs.size()) != num_out)
-    return Error::make("NumOutputs is ", num_out, " but the file has ", static_cast<int>(s.outputs.size()),
-                       " [Output] sections");
+    return Error::make(ErrorKind::parse_error, "NumOutputs is ", num_out, " but the file has ",
+                       static_cast<int>(s.outputs.size()), " [Output] sections");
   // Place the MF lines by their number, then check them with the final type and NumInputs.
   for (int io = 0; io < 2; ++io)
     for (std::size_t v = 0; v < (io ? s.outputs : s.inputs).size(); ++v) {
@@ -643,18 +598,20 @@ inline Result<SystemSpec> parse_fis(const std::string& text) {
           return err(io ? "output '" : "input '", var.name.c_str(), "' has ", count,
                      " MF lines but one is MF", m.index);
         TermSpec t = m.term;
-        if (Status st = detail::unpad(m, var, num_in, &t); !st) return err(st.error().message());
+        if (Status st = detail::unpad(m, var, num_in, &t); !st)
+          return err_as(st.error().kind(), st.error().message());
         SystemSpec probe;
         probe.type = s.type;
         probe.inputs.resize(static_cast<std::size_t>(num_in));
-        if (Status st = validate_term(probe, io == 1, var, t); !st) return err(st.error().message());
+        if (Status st = validate_term(probe, io == 1, var, t); !st)
+          return err_as(st.error().kind(), st.error().message());
         var.terms[static_cast<std::size_t>(m.index - 1)] = std::move(t);
       }
       line_no = 0;
       const int n = (io ? num_mfs_out : num_mfs_in)[v];
       if (n >= 0 && n != count)
-        return Error::make(io ? "output '" : "input '", var.name.c_str(), "' NumMFs is ", n, " but ", count,
-                           " MF lines follow");
+        return Error::make(ErrorKind::parse_error, io ? "output '" : "input '", var.name.c_str(),
+                           "' NumMFs is ", n, " but ", count, " MF lines follow");
     }
   for (std::size_t r = 0; r < s.rules.size(); ++r)
     for (int io = 0; io < 2; ++io) {
@@ -673,8 +630,8 @@ inline Result<SystemSpec> parse_fis(const std::string& text) {
     }
   line_no = 0;
   if (num_rules >= 0 && num_rules != static_cast<int>(s.rules.size()))
-    return Error::make("NumRules is ", num_rules, " but [Rules] has ", static_cast<int>(s.rules.size()),
-                       " rules");
+    return Error::make(ErrorKind::parse_error, "NumRules is ", num_rules, " but [Rules] has ",
+                       static_cast<int>(s.rules.size()), " rules");
   if (Status st = validate(s); !st) return st.error();
   return s;
 }

@@ -113,9 +113,9 @@ inline Status check_named_hedges(const SystemSpec& s, const char* where) {
       const std::vector<int>& h = io ? s.rules[r].consequent_hedge : s.rules[r].antecedent_hedge;
       for (std::size_t i = 0; i < h.size(); ++i)
         if (h[i] != 0 && !hedge_named(h[i]))
-          return Error::make("rule ", static_cast<int>(r + 1), " ", io ? "output '" : "input '",
-                             (io ? s.outputs : s.inputs)[i].name.c_str(), "' has a hedge of power ",
-                             h[i] / 10.0, ": ", where,
+          return Error::make(ErrorKind::unsupported, "rule ", static_cast<int>(r + 1), " ",
+                             io ? "output '" : "input '", (io ? s.outputs : s.inputs)[i].name.c_str(),
+                             "' has a hedge of power ", h[i] / 10.0, ": ", where,
                              " takes only somewhat, very, extremely and very very (powers 0.5, 2, 3, 4)");
     }
   return Status::success();
@@ -129,7 +129,8 @@ inline Status check_fixed(const SystemSpec& s) {
                           ? static_cast<double>(s.rules.size())
                           : 1.0;
   if (s.integration == Integration::exact)
-    return Error::make("integration 'exact' is not available for fixed point: use 'matlab' or 'midpoint'");
+    return Error::make(ErrorKind::unsupported,
+                       "integration 'exact' is not available for fixed point: use 'matlab' or 'midpoint'");
   // Einstein and Hamacher norms divide per sample: not exact in Q16.16, so not offered there.
   auto divides = [](int k) { return k == 4 || k == 5; };
   const bool mamdani = s.type == FisType::mamdani;
@@ -144,36 +145,37 @@ inline Status check_fixed(const SystemSpec& s) {
           ? name_of(s.aggregation)
           : nullptr;
   if (bad)
-    return Error::make("norm '", bad,
+    return Error::make(ErrorKind::unsupported, "norm '", bad,
                        "' divides per sample and is not available for fixed point: use double or float");
   for (int io = 0; io < 2; ++io) {
     const auto& vars = io == 0 ? s.inputs : s.outputs;
     for (const VariableSpec& v : vars) {
       if (std::fabs(v.min) > kLim || std::fabs(v.max) > kLim)
-        return Error::make("variable '", v.name.c_str(), "' range [", v.min, ", ", v.max,
-                           "] exceeds fixed-point limit ", kLim);
+        return Error::make(ErrorKind::limit_exceeded, "variable '", v.name.c_str(), "' range [", v.min, ", ",
+                           v.max, "] exceeds fixed-point limit ", kLim);
       const double xmax = std::fmax(std::fabs(v.min), std::fabs(v.max));
       if (io == 1 && s.type == FisType::mamdani && xmax * fmax * s.resolution >= 2147483648.0)
-        return Error::make("output '", v.name.c_str(),
+        return Error::make(ErrorKind::limit_exceeded, "output '", v.name.c_str(),
                            "': |range| * resolution * max set height = ", xmax * fmax * s.resolution,
                            " overflows the fixed-point centroid sums (limit 2^31)");
       for (const TermSpec& t : v.terms) {
         if (io == 0 && !mf_piecewise_linear(t.kind))
-          return Error::make("input '", v.name.c_str(), "' term '", t.name.c_str(), "' is ", mf_name(t.kind),
+          return Error::make(ErrorKind::unsupported, "input '", v.name.c_str(), "' term '", t.name.c_str(),
+                             "' is ", mf_name(t.kind),
                              ": fixed point supports only piecewise-linear inputs (trimf, trapmf, linsmf, "
                              "linzmf)");
         for (double p : t.params)
           if (std::fabs(p) > kLim)
-            return Error::make("term '", t.name.c_str(), "' parameter ", p, " exceeds fixed-point limit ",
-                               kLim);
+            return Error::make(ErrorKind::limit_exceeded, "term '", t.name.c_str(), "' parameter ", p,
+                               " exceeds fixed-point limit ", kLim);
         if (io == 0) {
           const double* p = t.params.data();
           const bool two = t.kind == Mf::linsmf || t.kind == Mf::linzmf;  // [a b]: one edge
           const double e0 = p[1] - p[0];
           const double e1 = two ? 0.0 : t.kind == Mf::trimf ? p[2] - p[1] : p[3] - p[2];
           if ((e0 > 0 && e0 < 1.0 / 16384) || (e1 > 0 && e1 < 1.0 / 16384))
-            return Error::make("input '", v.name.c_str(), "' term '", t.name.c_str(),
-                               "' has an edge narrower than 1/16384 (fixed point)");
+            return Error::make(ErrorKind::limit_exceeded, "input '", v.name.c_str(), "' term '",
+                               t.name.c_str(), "' has an edge narrower than 1/16384 (fixed point)");
         }
       }
     }
@@ -187,12 +189,12 @@ inline Status check_magnitude(const SystemSpec& s, double limit) {
   for (int io = 0; io < 2; ++io)
     for (const VariableSpec& v : io == 0 ? s.inputs : s.outputs) {
       if (std::fabs(v.min) > limit || std::fabs(v.max) > limit)
-        return Error::make("variable '", v.name.c_str(), "' range [", v.min, ", ", v.max,
-                           "] overflows this scalar type (limit ", limit, ")");
+        return Error::make(ErrorKind::limit_exceeded, "variable '", v.name.c_str(), "' range [", v.min, ", ",
+                           v.max, "] overflows this scalar type (limit ", limit, ")");
       for (const TermSpec& t : v.terms)
         for (double p : t.params)
           if (std::fabs(p) > limit)
-            return Error::make("term '", t.name.c_str(), "' parameter ", p,
+            return Error::make(ErrorKind::limit_exceeded, "term '", t.name.c_str(), "' parameter ", p,
                                " overflows this scalar type (limit ", limit, ")");
     }
   return Status::success();
@@ -227,8 +229,9 @@ Result<System<S>> compile(const SystemSpec& spec) {
         for (const RuleSpec& r : spec.rules) pieces += r.consequent[o] != 0;
       const int need = 2 + 10 * pieces;
       if (need > kMaxBreakpoints)
-        return Error::make("exact integration of output '", spec.outputs[o].name.c_str(), "' may need ", need,
-                           " breakpoints, limit is ", kMaxBreakpoints,
+        return Error::make(ErrorKind::limit_exceeded, "exact integration of output '",
+                           spec.outputs[o].name.c_str(), "' may need ", need, " breakpoints, limit is ",
+                           kMaxBreakpoints,
                            " (FUZZYARM_FUZZY_MAX_BREAKPOINTS): use matlab/midpoint or max aggregation");
     }
   }

@@ -131,7 +131,8 @@ class Arm {
   // closed form stays closed: m2, lc2, I2 are recomputed exactly (parallel-axis theorem).
   Result<Arm> with_tip_payload(S mass) const noexcept {
     if (!detail::finite(mass) || mass < S(0))
-      return Error::make("tip payload mass is ", mass, " kg; must be finite and >= 0");
+      return Error::make(ErrorKind::invalid_value, "tip payload mass is ", mass,
+                         " kg; must be finite and >= 0");
     if (closed_) {
       if constexpr (N == 2) return two_link(closed_form_.with_tip_payload_parameters(mass));
     }
@@ -151,7 +152,7 @@ class Arm {
   // All masses and inertia tensors multiplied by mass_scale > 0 (centres of mass unchanged).
   Result<Arm> with_scaled_inertia(S mass_scale) const noexcept {
     if (!detail::finite(mass_scale) || !(mass_scale > S(0)))
-      return Error::make("mass_scale is ", mass_scale, "; must be finite and > 0");
+      return Error::make(ErrorKind::invalid_value, "mass_scale is ", mass_scale, "; must be finite and > 0");
     if (closed_) {
       if constexpr (N == 2) return two_link(closed_form_.with_scaled_inertia_parameters(mass_scale));
     }
@@ -211,9 +212,10 @@ class Arm {
   Result<Arm<M, S>> with_joint_count() const noexcept {
     const int n = joint_count();
     if (M != kAnyJoints && M != n)
-      return Error::make("an arm of ", n, " joints cannot be held as one of ", M);
+      return Error::make(ErrorKind::size_mismatch, "an arm of ", n, " joints cannot be held as one of ", M);
     if (n > joint_capacity<M>)
-      return Error::make("an arm of ", n, " joints exceeds the capacity ", joint_capacity<M>);
+      return Error::make(ErrorKind::limit_exceeded, "an arm of ", n, " joints exceeds the capacity ",
+                         joint_capacity<M>);
     typename Arm<M, S>::Links links{};
     typename Arm<M, S>::Frictions friction{};
     typename Arm<M, S>::Vector limits(n);
@@ -423,8 +425,8 @@ class Arm {
     if constexpr (N == kAnyJoints) {
       const int n = arm.joint_count();
       if (n < 1 || n > kMaxJoints)
-        return Error::make("an arm has 1 to ", kMaxJoints, " joints (the torque limits give the count); got ",
-                           n);
+        return Error::make(ErrorKind::limit_exceeded, "an arm has 1 to ", kMaxJoints,
+                           " joints (the torque limits give the count); got ", n);
     }
     if (Status s = arm.check_description(); !s) return s.error();
     arm.derive();
@@ -529,34 +531,39 @@ class Arm {
         const JointPlacement<S>& j = joints_[i];
         const int k = i + 1;
         if (!is_rotation(j.rotation))
-          return Error::make("joint ", k, " rotation is not a rotation matrix (orthonormal, det +1)");
+          return Error::make(ErrorKind::invalid_value, "joint ", k,
+                             " rotation is not a rotation matrix (orthonormal, det +1)");
         for (int c = 0; c < 3; ++c)
           if (!detail::finite(j.translation[c]))
-            return Error::make("joint ", k, " translation[", c, "] is ", j.translation[c]);
+            return Error::make(ErrorKind::invalid_value, "joint ", k, " translation[", c, "] is ",
+                               j.translation[c]);
         if (!detail::all_finite(j.axis) || !(j.axis.stableNorm() > S(0)))
-          return Error::make("joint ", k, " axis is (", j.axis[0], ", ", j.axis[1], ", ", j.axis[2],
-                             "); must be finite and non-zero");
+          return Error::make(ErrorKind::invalid_value, "joint ", k, " axis is (", j.axis[0], ", ", j.axis[1],
+                             ", ", j.axis[2], "); must be finite and non-zero");
         if (j.type != JointType::Revolute && j.type != JointType::Prismatic)
-          return Error::make("joint ", k, " type is ", static_cast<int>(j.type),
+          return Error::make(ErrorKind::invalid_value, "joint ", k, " type is ", static_cast<int>(j.type),
                              "; must be Revolute or Prismatic");
       }
       if (!is_rotation(tool_given_.rotation))
-        return Error::make("tool rotation is not a rotation matrix (orthonormal, det +1)");
+        return Error::make(ErrorKind::invalid_value,
+                           "tool rotation is not a rotation matrix (orthonormal, det +1)");
       for (int c = 0; c < 3; ++c)
         if (!detail::finite(tool_given_.translation[c]))
-          return Error::make("tool translation[", c, "] is ", tool_given_.translation[c]);
+          return Error::make(ErrorKind::invalid_value, "tool translation[", c, "] is ",
+                             tool_given_.translation[c]);
       return Status::success();
     }
     for (int i = 0; i < n; ++i) {
       const DHParameters<S>& r = dh_[i];
       const int k = i + 1;
       if (!detail::finite(r.theta_offset))
-        return Error::make("dh row ", k, " theta_offset is ", r.theta_offset);
-      if (!detail::finite(r.d)) return Error::make("dh row ", k, " d is ", r.d);
-      if (!detail::finite(r.a)) return Error::make("dh row ", k, " a is ", r.a);
-      if (!detail::finite(r.alpha)) return Error::make("dh row ", k, " alpha is ", r.alpha);
+        return Error::make(ErrorKind::invalid_value, "dh row ", k, " theta_offset is ", r.theta_offset);
+      if (!detail::finite(r.d)) return Error::make(ErrorKind::invalid_value, "dh row ", k, " d is ", r.d);
+      if (!detail::finite(r.a)) return Error::make(ErrorKind::invalid_value, "dh row ", k, " a is ", r.a);
+      if (!detail::finite(r.alpha))
+        return Error::make(ErrorKind::invalid_value, "dh row ", k, " alpha is ", r.alpha);
       if (r.type != JointType::Revolute && r.type != JointType::Prismatic)
-        return Error::make("dh row ", k, " type is ", static_cast<int>(r.type),
+        return Error::make(ErrorKind::invalid_value, "dh row ", k, " type is ", static_cast<int>(r.type),
                            "; must be Revolute or Prismatic");
     }
     return Status::success();
@@ -569,31 +576,35 @@ class Arm {
       const LinkInertia<S>& l = links_[i];
       const int k = i + 1;
       if (!detail::finite(l.mass) || l.mass < S(0))
-        return Error::make("link ", k, " mass is ", l.mass, " kg; must be finite and >= 0");
+        return Error::make(ErrorKind::invalid_value, "link ", k, " mass is ", l.mass,
+                           " kg; must be finite and >= 0");
       for (int c = 0; c < 3; ++c)
-        if (!detail::finite(l.com[c])) return Error::make("link ", k, " com[", c, "] is ", l.com[c]);
+        if (!detail::finite(l.com[c]))
+          return Error::make(ErrorKind::invalid_value, "link ", k, " com[", c, "] is ", l.com[c]);
       for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c)
           if (!detail::finite(l.inertia(r, c)))
-            return Error::make("link ", k, " inertia[", r, "][", c, "] is ", l.inertia(r, c));
+            return Error::make(ErrorKind::invalid_value, "link ", k, " inertia[", r, "][", c, "] is ",
+                               l.inertia(r, c));
       using std::abs;
       const S scale = l.inertia.cwiseAbs().maxCoeff();
       const S tol = S(64) * Eigen::NumTraits<S>::epsilon() * scale;
       for (int r = 0; r < 3; ++r)
         for (int c = r + 1; c < 3; ++c)
           if (abs(l.inertia(r, c) - l.inertia(c, r)) > tol)
-            return Error::make("link ", k, " inertia is not symmetric: [", r, "][", c,
-                               "] = ", l.inertia(r, c), " but [", c, "][", r, "] = ", l.inertia(c, r));
+            return Error::make(ErrorKind::invalid_value, "link ", k, " inertia is not symmetric: [", r, "][",
+                               c, "] = ", l.inertia(r, c), " but [", c, "][", r, "] = ", l.inertia(c, r));
       // Positive semidefinite (not strictly definite): point masses and Corke's PUMA link 1
       // (mass 0, only the joint-axis inertia) are legitimate.
       const Eigen::SelfAdjointEigenSolver<Matrix3> eig(l.inertia, Eigen::EigenvaluesOnly);
       const S lowest = eig.eigenvalues()[0];
       if (lowest < -tol)
-        return Error::make("link ", k, " inertia is not positive semidefinite: smallest eigenvalue ", lowest,
-                           " kg m^2");
+        return Error::make(ErrorKind::invalid_value, "link ", k,
+                           " inertia is not positive semidefinite: smallest eigenvalue ", lowest, " kg m^2");
     }
     for (int c = 0; c < 3; ++c)
-      if (!detail::finite(chain_.gravity[c])) return Error::make("gravity[", c, "] is ", chain_.gravity[c]);
+      if (!detail::finite(chain_.gravity[c]))
+        return Error::make(ErrorKind::invalid_value, "gravity[", c, "] is ", chain_.gravity[c]);
     if (Status s = detail::check_limits_and_friction<N, S>(torque_limits_, chain_.friction); !s) return s;
     if (Status m = check_magnitudes(); !m) return m;
     // Every joint must move some inertia: M(0) positive definite.
@@ -603,11 +614,11 @@ class Arm {
     const Eigen::LDLT<Matrix> ldlt(m0);
     const S mscale = m0.diagonal().cwiseAbs().maxCoeff();
     if (ldlt.info() != Eigen::Success || !(mscale > S(0)))
-      return Error::make("mass matrix at q = 0 is not positive definite");
+      return Error::make(ErrorKind::invalid_value, "mass matrix at q = 0 is not positive definite");
     for (int i = 0; i < n; ++i)
       if (!(ldlt.vectorD()[i] > S(64) * Eigen::NumTraits<S>::epsilon() * mscale))
-        return Error::make("mass matrix at q = 0 is not positive definite (pivot ", i + 1, " is ",
-                           ldlt.vectorD()[i], "): a joint moves no inertia");
+        return Error::make(ErrorKind::invalid_value, "mass matrix at q = 0 is not positive definite (pivot ",
+                           i + 1, " is ", ldlt.vectorD()[i], "): a joint moves no inertia");
     return Status::success();
   }
 
@@ -619,8 +630,8 @@ class Arm {
     using std::abs;
     auto big = [](S v) { return !(abs(static_cast<double>(v)) <= kMaxMagnitude); };
     auto say = [](const char* what, int k, S v) {
-      return Error::make(what, k, " is ", v, "; its magnitude must be at most ", kMaxMagnitude,
-                         " (larger values overflow the dynamics)");
+      return Error::make(ErrorKind::invalid_value, what, k, " is ", v, "; its magnitude must be at most ",
+                         kMaxMagnitude, " (larger values overflow the dynamics)");
     };
     for (int i = 0; i < joint_count(); ++i) {
       if (has_dh_) {
@@ -640,7 +651,7 @@ class Arm {
     for (int c = 0; c < 3; ++c)
       if (big(chain_.gravity[c])) return say("gravity[", c, chain_.gravity[c]);
     if (!has_dh_ && big(tool_given_.translation.cwiseAbs().maxCoeff()))
-      return Error::make("a translation coordinate of the tool is ",
+      return Error::make(ErrorKind::invalid_value, "a translation coordinate of the tool is ",
                          tool_given_.translation.cwiseAbs().maxCoeff(), "; its magnitude must be at most ",
                          kMaxMagnitude);
     return Status::success();

@@ -51,7 +51,7 @@ inline bool is_identifier(const std::string& s) {
 template <int N>
 Result<std::string> model_header_source(const Arm<N, double>& arm, const std::string& ident) {
   if (!detail::is_identifier(ident))
-    return Error::make("header name '", ident.c_str(), "' is not a C++ identifier");
+    return Error::make(ErrorKind::invalid_value, "header name '", ident.c_str(), "' is not a C++ identifier");
   using detail::model_literal;
   using detail::model_literals;
   const std::string n = std::to_string(arm.joint_count());

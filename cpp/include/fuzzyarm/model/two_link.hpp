@@ -58,23 +58,31 @@ class TwoLinkClosedForm {
     for (int i = 0; i < 9; ++i) {
       using std::isfinite;
       if (!isfinite(values[i]))
-        return Error::make("two_link: ", names[i], " is ", values[i], "; must be finite");
+        return Error::make(ErrorKind::invalid_value, "two_link: ", names[i], " is ", values[i],
+                           "; must be finite");
       if (!(std::abs(static_cast<double>(values[i])) <= kMax))
-        return Error::make("two_link: ", names[i], " is ", values[i], "; its magnitude must be at most ",
-                           kMax, " (larger values overflow the dynamics)");
+        return Error::make(ErrorKind::invalid_value, "two_link: ", names[i], " is ", values[i],
+                           "; its magnitude must be at most ", kMax,
+                           " (larger values overflow the dynamics)");
     }
-    if (p.m1 < S(0)) return Error::make("two_link: m1 is ", p.m1, " kg; must be >= 0");
-    if (p.m2 < S(0)) return Error::make("two_link: m2 is ", p.m2, " kg; must be >= 0");
-    if (p.I1 < S(0)) return Error::make("two_link: I1 is ", p.I1, " kg m^2; must be >= 0");
-    if (p.I2 < S(0)) return Error::make("two_link: I2 is ", p.I2, " kg m^2; must be >= 0");
-    if (!(p.l1 > S(0))) return Error::make("two_link: l1 is ", p.l1, " m; must be > 0");
-    if (!(p.l2 > S(0))) return Error::make("two_link: l2 is ", p.l2, " m; must be > 0");
+    if (p.m1 < S(0))
+      return Error::make(ErrorKind::invalid_value, "two_link: m1 is ", p.m1, " kg; must be >= 0");
+    if (p.m2 < S(0))
+      return Error::make(ErrorKind::invalid_value, "two_link: m2 is ", p.m2, " kg; must be >= 0");
+    if (p.I1 < S(0))
+      return Error::make(ErrorKind::invalid_value, "two_link: I1 is ", p.I1, " kg m^2; must be >= 0");
+    if (p.I2 < S(0))
+      return Error::make(ErrorKind::invalid_value, "two_link: I2 is ", p.I2, " kg m^2; must be >= 0");
+    if (!(p.l1 > S(0)))
+      return Error::make(ErrorKind::invalid_value, "two_link: l1 is ", p.l1, " m; must be > 0");
+    if (!(p.l2 > S(0)))
+      return Error::make(ErrorKind::invalid_value, "two_link: l2 is ", p.l2, " m; must be > 0");
     // det M >= (m1 lc1^2 + I1) M22 > 0 for every q iff both factors are positive.
     if (!(p.m1 * p.lc1 * p.lc1 + p.I1 > S(0)))
-      return Error::make("two_link: m1*lc1^2 + I1 is ", p.m1 * p.lc1 * p.lc1 + p.I1,
+      return Error::make(ErrorKind::invalid_value, "two_link: m1*lc1^2 + I1 is ", p.m1 * p.lc1 * p.lc1 + p.I1,
                          "; must be > 0 (M(q) singular)");
     if (!(p.m2 * p.lc2 * p.lc2 + p.I2 > S(0)))
-      return Error::make("two_link: m2*lc2^2 + I2 is ", p.m2 * p.lc2 * p.lc2 + p.I2,
+      return Error::make(ErrorKind::invalid_value, "two_link: m2*lc2^2 + I2 is ", p.m2 * p.lc2 * p.lc2 + p.I2,
                          "; must be > 0 (M(q) singular)");
     return detail::check_limits_and_friction<2, S>(p.torque_limits, p.friction);
   }
@@ -85,14 +93,15 @@ class TwoLinkClosedForm {
   Result<TwoLinkClosedForm> with_tip_payload(S mass) const noexcept {
     using std::isfinite;
     if (!isfinite(mass) || mass < S(0))
-      return Error::make("tip payload mass is ", mass, " kg; must be finite and >= 0");
+      return Error::make(ErrorKind::invalid_value, "tip payload mass is ", mass,
+                         " kg; must be finite and >= 0");
     return create(with_tip_payload_parameters(mass));
   }
   // Masses and inertias times mass_scale > 0.
   Result<TwoLinkClosedForm> with_scaled_inertia(S mass_scale) const noexcept {
     using std::isfinite;
     if (!isfinite(mass_scale) || !(mass_scale > S(0)))
-      return Error::make("mass_scale is ", mass_scale, "; must be finite and > 0");
+      return Error::make(ErrorKind::invalid_value, "mass_scale is ", mass_scale, "; must be finite and > 0");
     return create(with_scaled_inertia_parameters(mass_scale));
   }
 

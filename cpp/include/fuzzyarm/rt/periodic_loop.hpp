@@ -109,19 +109,24 @@ struct LoopConfig {
 
 inline Status validate(const LoopConfig& c) noexcept {
   if (c.period < 10000 || c.period > 10 * kNanosecondsPerSecond)
-    return Error::make("period must be in [10 us, 10 s], got ", static_cast<long long>(c.period), " ns");
+    return Error::make(ErrorKind::invalid_value, "period must be in [10 us, 10 s], got ",
+                       static_cast<long long>(c.period), " ns");
   if (c.priority < 0 || c.priority > 99)
-    return Error::make("priority must be in [0, 99] (0: SCHED_OTHER), got ", c.priority);
+    return Error::make(ErrorKind::invalid_value, "priority must be in [0, 99] (0: SCHED_OTHER), got ",
+                       c.priority);
   if (c.cpu < -1 || c.cpu >= CPU_SETSIZE)
-    return Error::make("cpu must be -1 (any) or in [0, ", CPU_SETSIZE, "), got ", c.cpu);
+    return Error::make(ErrorKind::invalid_value, "cpu must be -1 (any) or in [0, ", CPU_SETSIZE, "), got ",
+                       c.cpu);
   if (c.stack_size < 64 * 1024)
-    return Error::make("stack_size must be at least 65536 bytes, got ", static_cast<long long>(c.stack_size));
+    return Error::make(ErrorKind::invalid_value, "stack_size must be at least 65536 bytes, got ",
+                       static_cast<long long>(c.stack_size));
   if (c.stack_prefault + 32 * 1024 > c.stack_size)
-    return Error::make("stack_prefault (", static_cast<long long>(c.stack_prefault),
+    return Error::make(ErrorKind::invalid_value, "stack_prefault (", static_cast<long long>(c.stack_prefault),
                        " bytes) must leave 32 kB of stack_size (", static_cast<long long>(c.stack_size),
                        " bytes) free");
   if (c.max_overruns_in_row < 1)
-    return Error::make("max_overruns_in_row must be >= 1, got ", c.max_overruns_in_row);
+    return Error::make(ErrorKind::invalid_value, "max_overruns_in_row must be >= 1, got ",
+                       c.max_overruns_in_row);
   return Status::success();
 }
 
@@ -226,9 +231,10 @@ inline RealtimeSetup configure_this_thread(const LoopConfig& c) noexcept {
     } else {
       rlimit limit{};
       getrlimit(RLIMIT_RTPRIO, &limit);
-      Error call = Error::make("pthread_setschedparam(SCHED_FIFO, ", c.priority, ")");
-      Error grant = Error::make("needs CAP_SYS_NICE or RLIMIT_RTPRIO >= ", c.priority, " (it is ",
-                                static_cast<long long>(limit.rlim_cur), "); running as SCHED_OTHER");
+      Error call = Error::make(ErrorKind::system_call, "pthread_setschedparam(SCHED_FIFO, ", c.priority, ")");
+      Error grant =
+          Error::make(ErrorKind::system_call, "needs CAP_SYS_NICE or RLIMIT_RTPRIO >= ", c.priority,
+                      " (it is ", static_cast<long long>(limit.rlim_cur), "); running as SCHED_OTHER");
       set_call_error(s.scheduling_error, call.message(), rc, grant.message());
     }
   }
@@ -240,7 +246,8 @@ inline RealtimeSetup configure_this_thread(const LoopConfig& c) noexcept {
       const int error = errno;
       rlimit limit{};
       getrlimit(RLIMIT_MEMLOCK, &limit);
-      Error grant = Error::make("needs CAP_IPC_LOCK or an RLIMIT_MEMLOCK above the process size (it is ",
+      Error grant = Error::make(ErrorKind::system_call,
+                                "needs CAP_IPC_LOCK or an RLIMIT_MEMLOCK above the process size (it is ",
                                 static_cast<long long>(limit.rlim_cur), " bytes); memory not locked");
       set_call_error(s.memory_error, "mlockall(MCL_CURRENT | MCL_FUTURE)", error, grant.message());
     }
@@ -266,7 +273,8 @@ void run_schedule(LoopContext<Body>& ctx) noexcept {
   int in_row = 0, skipped = 0;
   for (std::int64_t k = 0;; ++k) {
     if (const int rc = sleep_until(deadline); rc != 0) {
-      r.fault = Error::make("clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME): ", std::strerror(rc));
+      r.fault = Error::make(ErrorKind::system_call,
+                            "clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME): ", std::strerror(rc));
       break;
     }
     Tick tick;
@@ -289,7 +297,7 @@ void run_schedule(LoopContext<Body>& ctx) noexcept {
       if (++in_row > r.max_overruns_in_row) r.max_overruns_in_row = in_row;
       if (in_row >= c.max_overruns_in_row) {
         r.overrun_fault = true;
-        r.fault = Error::make(in_row,
+        r.fault = Error::make(ErrorKind::deadline_missed, in_row,
                               " overruns in a row (a period's work ended after the next deadline); stopped");
         break;
       }
@@ -330,7 +338,7 @@ LoopReport run_periodic(const LoopConfig& config, Body& body) noexcept {
   const int rc = pthread_create(&thread, &attr, &detail::loop_thread<Body>, &ctx);
   pthread_attr_destroy(&attr);
   if (rc != 0) {
-    ctx.report.fault = Error::make("pthread_create: ", std::strerror(rc));
+    ctx.report.fault = Error::make(ErrorKind::system_call, "pthread_create: ", std::strerror(rc));
     return ctx.report;
   }
   pthread_join(thread, nullptr);

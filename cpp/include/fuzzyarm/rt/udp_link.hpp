@@ -31,13 +31,15 @@ class UdpLink {
 
   // Bound to 127.0.0.1:port (0: a free port, see port()).
   static Result<UdpLink> bind_loopback(int port) noexcept {
-    if (port < 0 || port > 65535) return Error::make("port must be in [0, 65535], got ", port);
+    if (port < 0 || port > 65535)
+      return Error::make(ErrorKind::invalid_value, "port must be in [0, 65535], got ", port);
     UdpLink link;
     link.fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
-    if (link.fd_ < 0) return Error::make("socket(AF_INET, SOCK_DGRAM): ", std::strerror(errno));
+    if (link.fd_ < 0)
+      return Error::make(ErrorKind::system_call, "socket(AF_INET, SOCK_DGRAM): ", std::strerror(errno));
     sockaddr_in a = loopback(port);
     if (::bind(link.fd_, reinterpret_cast<const sockaddr*>(&a), sizeof(a)) != 0)
-      return Error::make("bind(127.0.0.1:", port, "): ", std::strerror(errno));
+      return Error::make(ErrorKind::system_call, "bind(127.0.0.1:", port, "): ", std::strerror(errno));
     socklen_t len = sizeof(a);
     ::getsockname(link.fd_, reinterpret_cast<sockaddr*>(&a), &len);
     link.port_ = ntohs(a.sin_port);
@@ -50,7 +52,7 @@ class UdpLink {
   Status connect_to(int port) noexcept {
     const sockaddr_in a = loopback(port);
     if (::connect(fd_, reinterpret_cast<const sockaddr*>(&a), sizeof(a)) != 0)
-      return Error::make("connect(127.0.0.1:", port, "): ", std::strerror(errno));
+      return Error::make(ErrorKind::system_call, "connect(127.0.0.1:", port, "): ", std::strerror(errno));
     return Status::success();
   }
 

@@ -66,11 +66,12 @@ struct StepMetricsOptions {
 
 inline Status validate(const StepMetricsOptions& o) noexcept {
   if (!(o.settle_band > 0.0 && o.settle_band < 1.0))
-    return Error::make("settle_band is ", o.settle_band, "; it must be in (0, 1)");
+    return Error::make(ErrorKind::invalid_value, "settle_band is ", o.settle_band, "; it must be in (0, 1)");
   if (!(o.final_window > 0.0 && o.final_window <= 1.0))
-    return Error::make("final_window is ", o.final_window, "; it must be in (0, 1]");
+    return Error::make(ErrorKind::invalid_value, "final_window is ", o.final_window,
+                       "; it must be in (0, 1]");
   if (!(o.rise_low > 0.0 && o.rise_low < o.rise_high && o.rise_high < 1.0))
-    return Error::make("rise_low = ", o.rise_low, " and rise_high = ", o.rise_high,
+    return Error::make(ErrorKind::invalid_value, "rise_low = ", o.rise_low, " and rise_high = ", o.rise_high,
                        " must satisfy 0 < rise_low < rise_high < 1");
   return Status::success();
 }
@@ -145,21 +146,23 @@ S max_ignoring(S acc, S x, bool use) noexcept {
 // Validates the view (shapes, strictly increasing finite t, finite samples).
 template <class S>
 Status validate(const TrajectoryView<S>& v) noexcept {
-  if (v.n < 2) return Error::make("need at least 2 samples, got n = ", v.n);
-  if (v.dof < 1) return Error::make("need at least 1 joint, got dof = ", v.dof);
-  if (!v.t || !v.q.data || !v.q_ref.data) return Error::make("t, q and q_ref must be given");
+  if (v.n < 2) return Error::make(ErrorKind::invalid_value, "need at least 2 samples, got n = ", v.n);
+  if (v.dof < 1) return Error::make(ErrorKind::invalid_value, "need at least 1 joint, got dof = ", v.dof);
+  if (!v.t || !v.q.data || !v.q_ref.data)
+    return Error::make(ErrorKind::invalid_value, "t, q and q_ref must be given");
   for (std::size_t k = 0; k < v.n; ++k) {
     if (!std::isfinite(double(v.t[k])))
-      return Error::make("t[", k, "] is ", double(v.t[k]), "; it must be finite");
+      return Error::make(ErrorKind::invalid_value, "t[", k, "] is ", double(v.t[k]), "; it must be finite");
     if (k > 0 && !(v.t[k] > v.t[k - 1]))
-      return Error::make("t[", k, "] = ", double(v.t[k]), " is not greater than t[", k - 1,
-                         "] = ", double(v.t[k - 1]), "; times must be strictly increasing");
+      return Error::make(ErrorKind::invalid_value, "t[", k, "] = ", double(v.t[k]), " is not greater than t[",
+                         k - 1, "] = ", double(v.t[k - 1]), "; times must be strictly increasing");
     for (int j = 0; j < v.dof; ++j) {
-      if (!std::isfinite(double(v.q(k, j)))) return Error::make("q[", k, "][", j, "] is ", double(v.q(k, j)));
+      if (!std::isfinite(double(v.q(k, j))))
+        return Error::make(ErrorKind::invalid_value, "q[", k, "][", j, "] is ", double(v.q(k, j)));
       if (!std::isfinite(double(v.q_ref(k, j))))
-        return Error::make("q_ref[", k, "][", j, "] is ", double(v.q_ref(k, j)));
+        return Error::make(ErrorKind::invalid_value, "q_ref[", k, "][", j, "] is ", double(v.q_ref(k, j)));
       if (v.tau.data && !std::isfinite(double(v.tau(k, j))))
-        return Error::make("tau[", k, "][", j, "] is ", double(v.tau(k, j)));
+        return Error::make(ErrorKind::invalid_value, "tau[", k, "][", j, "] is ", double(v.tau(k, j)));
     }
   }
   return Status::success();
@@ -343,12 +346,14 @@ Result<StepMetrics<N, S>> step_metrics(const Eigen::Matrix<S, Eigen::Dynamic, 1>
   const long joints = N == kAnyJoints ? static_cast<long>(q.cols()) : N;
   if (Status s = check_joint_count<N>(joints); !s) return s.error();
   if (q.rows() != t.size() || q.cols() != joints)
-    return Error::make("q is ", q.rows(), " x ", q.cols(), "; expected ", t.size(), " x ", joints);
+    return Error::make(ErrorKind::size_mismatch, "q is ", q.rows(), " x ", q.cols(), "; expected ", t.size(),
+                       " x ", joints);
   if (!(q_ref.rows() == t.size() || q_ref.rows() == 1) || q_ref.cols() != joints)
-    return Error::make("q_ref is ", q_ref.rows(), " x ", q_ref.cols(), "; expected ", t.size(), " x ", joints,
-                       " or 1 x ", joints);
+    return Error::make(ErrorKind::size_mismatch, "q_ref is ", q_ref.rows(), " x ", q_ref.cols(),
+                       "; expected ", t.size(), " x ", joints, " or 1 x ", joints);
   if (tau.size() != 0 && (tau.rows() != t.size() || tau.cols() != joints))
-    return Error::make("tau is ", tau.rows(), " x ", tau.cols(), "; expected ", t.size(), " x ", joints);
+    return Error::make(ErrorKind::size_mismatch, "tau is ", tau.rows(), " x ", tau.cols(), "; expected ",
+                       t.size(), " x ", joints);
   TrajectoryView<S> v;
   v.t = t.data();
   v.n = n;

@@ -54,9 +54,11 @@ class NoiseChannel {
   static Result<NoiseChannel> make(double tn, double sigma, std::uint64_t seed, std::uint64_t stream,
                                    std::uint64_t channel) noexcept {
     if (!(std::isfinite(tn) && tn > 0.0))
-      return Error::make("noise sample time Tn is ", tn, "; it must be finite and > 0");
+      return Error::make(ErrorKind::invalid_value, "noise sample time Tn is ", tn,
+                         "; it must be finite and > 0");
     if (!(std::isfinite(sigma) && sigma >= 0.0))
-      return Error::make("noise sigma of channel ", channel, " is ", sigma, "; it must be finite and >= 0");
+      return Error::make(ErrorKind::invalid_value, "noise sigma of channel ", channel, " is ", sigma,
+                         "; it must be finite and >= 0");
     NoiseChannel c;
     c.tn_ = tn;
     c.sigma_ = sigma;
@@ -132,12 +134,14 @@ class BandLimitedWhiteNoise {
   static Result<BandLimitedWhiteNoise> from_power(double tn, const Params& power, std::uint64_t seed,
                                                   std::uint64_t stream = 0) noexcept {
     if (!(std::isfinite(tn) && tn > 0.0))
-      return Error::make("noise sample time Tn is ", tn, "; it must be finite and > 0");
+      return Error::make(ErrorKind::invalid_value, "noise sample time Tn is ", tn,
+                         "; it must be finite and > 0");
     if (Status s = check_joint_count<N>(power.size()); !s) return s.error();
     Params sigma(power.size());
     for (int i = 0; i < power.size(); ++i) {
       if (!(std::isfinite(power[i]) && power[i] >= 0.0))
-        return Error::make("noise power of channel ", i, " is ", power[i], "; it must be finite and >= 0");
+        return Error::make(ErrorKind::invalid_value, "noise power of channel ", i, " is ", power[i],
+                           "; it must be finite and >= 0");
       sigma[i] = std::sqrt(power[i] / tn);
     }
     return from_sigma(tn, sigma, seed, stream);

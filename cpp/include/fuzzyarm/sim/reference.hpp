@@ -72,7 +72,8 @@ ScalarRef<S> sinusoid_scalar(S offset, S amplitude, S frequency, S phase, S t) n
 
 namespace detail {
 inline Status check_finite(const char* what, int i, double v) noexcept {
-  if (!std::isfinite(v)) return Error::make(what, " of joint ", i, " is ", v, "; it must be finite");
+  if (!std::isfinite(v))
+    return Error::make(ErrorKind::invalid_value, what, " of joint ", i, " is ", v, "; it must be finite");
   return Status::success();
 }
 }  // namespace detail
@@ -81,16 +82,19 @@ inline Status check_finite(const char* what, int i, double v) noexcept {
 inline Status validate_step(int joint, double q0, double qf, double t0) noexcept {
   if (auto s = detail::check_finite("step start q0", joint, q0); !s) return s;
   if (auto s = detail::check_finite("step target q_f", joint, qf); !s) return s;
-  if (!std::isfinite(t0)) return Error::make("step time t0 is ", t0, "; it must be finite");
+  if (!std::isfinite(t0))
+    return Error::make(ErrorKind::invalid_value, "step time t0 is ", t0, "; it must be finite");
   return Status::success();
 }
 
 inline Status validate_quintic(int joint, double q0, double qf, double t0, double duration) noexcept {
   if (auto s = detail::check_finite("quintic start q0", joint, q0); !s) return s;
   if (auto s = detail::check_finite("quintic target q_f", joint, qf); !s) return s;
-  if (!std::isfinite(t0)) return Error::make("quintic start time t0 is ", t0, "; it must be finite");
+  if (!std::isfinite(t0))
+    return Error::make(ErrorKind::invalid_value, "quintic start time t0 is ", t0, "; it must be finite");
   if (!(std::isfinite(duration) && duration > 0.0))
-    return Error::make("quintic duration T is ", duration, "; it must be finite and > 0");
+    return Error::make(ErrorKind::invalid_value, "quintic duration T is ", duration,
+                       "; it must be finite and > 0");
   return Status::success();
 }
 
@@ -99,7 +103,7 @@ inline Status validate_sinusoid(int joint, double offset, double amplitude, doub
   if (auto s = detail::check_finite("sinusoid offset", joint, offset); !s) return s;
   if (auto s = detail::check_finite("sinusoid amplitude", joint, amplitude); !s) return s;
   if (!(std::isfinite(frequency) && frequency >= 0.0))
-    return Error::make("sinusoid frequency of joint ", joint, " is ", frequency,
+    return Error::make(ErrorKind::invalid_value, "sinusoid frequency of joint ", joint, " is ", frequency,
                        " Hz; it must be finite and >= 0");
   if (auto s = detail::check_finite("sinusoid phase", joint, phase); !s) return s;
   return Status::success();
@@ -111,8 +115,8 @@ Status same_joint_count(const V& first, std::initializer_list<const V*> others) 
   if (Status s = check_joint_count<N>(first.size()); !s) return s;
   for (const V* v : others)
     if (v->size() != first.size())
-      return Error::make("a reference vector has ", static_cast<long>(v->size()), " entries, another ",
-                         static_cast<long>(first.size()));
+      return Error::make(ErrorKind::size_mismatch, "a reference vector has ", static_cast<long>(v->size()),
+                         " entries, another ", static_cast<long>(first.size()));
   return Status::success();
 }
 

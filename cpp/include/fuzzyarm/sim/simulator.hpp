@@ -98,36 +98,41 @@ double recorded_bytes(const SimulationOptions<N>& o, int joints = joint_capacity
 template <int N>
 Status validate(const SimulationOptions<N>& o) noexcept {
   if (!(o.duration > 0) || !std::isfinite(o.duration))
-    return Error::make("duration must be positive and finite, got ", o.duration);
-  if (!(o.Ts > 0) || !std::isfinite(o.Ts)) return Error::make("Ts must be positive and finite, got ", o.Ts);
+    return Error::make(ErrorKind::invalid_value, "duration must be positive and finite, got ", o.duration);
+  if (!(o.Ts > 0) || !std::isfinite(o.Ts))
+    return Error::make(ErrorKind::invalid_value, "Ts must be positive and finite, got ", o.Ts);
   if (o.substeps < 1 || o.substeps > kMaxSubsteps)
-    return Error::make("substeps must be in [1, ", kMaxSubsteps,
+    return Error::make(ErrorKind::limit_exceeded, "substeps must be in [1, ", kMaxSubsteps,
                        "] (more gives no accuracy at any sane Ts), got ", o.substeps);
   if (o.duration / o.Ts > kMaxSamples)
-    return Error::make("duration / Ts = ", o.duration / o.Ts, " samples is more than the limit of ",
-                       kMaxSamples);
+    return Error::make(ErrorKind::limit_exceeded, "duration / Ts = ", o.duration / o.Ts,
+                       " samples is more than the limit of ", kMaxSamples);
   if (sample_count(o) < 1)
-    return Error::make("duration ", o.duration, " s is shorter than one control sample (Ts = ", o.Ts, " s)");
+    return Error::make(ErrorKind::invalid_value, "duration ", o.duration,
+                       " s is shorter than one control sample (Ts = ", o.Ts, " s)");
   if (!(o.disturbance_Tn > 0) || !std::isfinite(o.disturbance_Tn))
-    return Error::make("disturbance_Tn must be positive and finite, got ", o.disturbance_Tn);
+    return Error::make(ErrorKind::invalid_value, "disturbance_Tn must be positive and finite, got ",
+                       o.disturbance_Tn);
   if (o.measurement_sigma_q.size() != o.disturbance_sigma.size() ||
       o.measurement_sigma_qd.size() != o.disturbance_sigma.size())
-    return Error::make("disturbance_sigma, measurement_sigma_q and measurement_sigma_qd have ",
-                       static_cast<long>(o.disturbance_sigma.size()), ", ",
-                       static_cast<long>(o.measurement_sigma_q.size()), " and ",
-                       static_cast<long>(o.measurement_sigma_qd.size()), " entries; they must match");
+    return Error::make(
+        ErrorKind::size_mismatch, "disturbance_sigma, measurement_sigma_q and measurement_sigma_qd have ",
+        static_cast<long>(o.disturbance_sigma.size()), ", ", static_cast<long>(o.measurement_sigma_q.size()),
+        " and ", static_cast<long>(o.measurement_sigma_qd.size()), " entries; they must match");
   for (int i = 0; i < o.disturbance_sigma.size(); ++i) {
     if (!(o.disturbance_sigma[i] >= 0) || !std::isfinite(o.disturbance_sigma[i]))
-      return Error::make("disturbance_sigma[", i, "] must be finite and >= 0, got ", o.disturbance_sigma[i]);
+      return Error::make(ErrorKind::invalid_value, "disturbance_sigma[", i, "] must be finite and >= 0, got ",
+                         o.disturbance_sigma[i]);
     if (!(o.measurement_sigma_q[i] >= 0) || !std::isfinite(o.measurement_sigma_q[i]))
-      return Error::make("measurement_sigma_q[", i, "] must be finite and >= 0, got ",
-                         o.measurement_sigma_q[i]);
+      return Error::make(ErrorKind::invalid_value, "measurement_sigma_q[", i,
+                         "] must be finite and >= 0, got ", o.measurement_sigma_q[i]);
     if (!(o.measurement_sigma_qd[i] >= 0) || !std::isfinite(o.measurement_sigma_qd[i]))
-      return Error::make("measurement_sigma_qd[", i, "] must be finite and >= 0, got ",
-                         o.measurement_sigma_qd[i]);
+      return Error::make(ErrorKind::invalid_value, "measurement_sigma_qd[", i,
+                         "] must be finite and >= 0, got ", o.measurement_sigma_qd[i]);
   }
   if (!(o.divergence_limit > 0))
-    return Error::make("divergence_limit must be positive, got ", o.divergence_limit);
+    return Error::make(ErrorKind::invalid_value, "divergence_limit must be positive, got ",
+                       o.divergence_limit);
   return Status::success();
 }
 
@@ -331,20 +336,23 @@ Result<SimulationResult<N>> simulate(
     if (q0.size() == 0) q0 = Vector::Zero(n);
     if (qd0.size() == 0) qd0 = Vector::Zero(n);
     if (q0.size() != n || qd0.size() != n)
-      return Error::make("the initial state has ", static_cast<long>(q0.size()), " and ",
-                         static_cast<long>(qd0.size()), " entries; the plant has ", n, " joints");
+      return Error::make(ErrorKind::size_mismatch, "the initial state has ", static_cast<long>(q0.size()),
+                         " and ", static_cast<long>(qd0.size()), " entries; the plant has ", n, " joints");
     if (controller.joint_count() != n)
-      return Error::make("the controller has ", controller.joint_count(), " joints; the plant has ", n);
+      return Error::make(ErrorKind::size_mismatch, "the controller has ", controller.joint_count(),
+                         " joints; the plant has ", n);
     const long ref_joints =
         std::visit([](const auto& r) { return static_cast<long>(r.at(0.0).q.size()); }, reference);
-    if (ref_joints != n) return Error::make("the reference has ", ref_joints, " joints; the plant has ", n);
+    if (ref_joints != n)
+      return Error::make(ErrorKind::size_mismatch, "the reference has ", ref_joints,
+                         " joints; the plant has ", n);
   }
   if (Status s = validate(options); !s) return s.error();
   for (int i = 0; i < n; ++i)
     if (!std::isfinite(q0[i]) || !std::isfinite(qd0[i]))
-      return Error::make("initial state of joint ", i, " is not finite");
+      return Error::make(ErrorKind::invalid_value, "initial state of joint ", i, " is not finite");
   if (std::abs(controller.sample_time() - options.Ts) > 1e-9 * options.Ts)
-    return Error::make("the controller's Ts = ", controller.sample_time(),
+    return Error::make(ErrorKind::invalid_value, "the controller's Ts = ", controller.sample_time(),
                        " s differs from the simulation's Ts = ", options.Ts,
                        " s; build the controller with the simulation's control period");
   SimulationResult<N> out;
@@ -386,7 +394,8 @@ std::vector<Result<SimulationResult<N>>> simulate_batch(
             job.controller));
 #if defined(__cpp_exceptions)
       } catch (const std::bad_alloc&) {
-        slots[i].emplace(Error::make("out of memory recording ", recorded_bytes(job.options), " bytes"));
+        slots[i].emplace(Error::make(ErrorKind::out_of_memory, "out of memory recording ",
+                                     recorded_bytes(job.options), " bytes"));
       }
 #endif
     }
