@@ -1,4 +1,4 @@
-// A 1 kHz control loop as firmware runs it: FuzzyPDGravity in float against the Pelican
+// 06. The 1 kHz step as firmware runs it: FuzzyPDGravity in float against the Pelican
 // model (also float), 2 s of a step, through the installed fuzzyarm CMake package.
 // No exceptions, no RTTI; nothing allocates inside the loop.
 #include <cmath>
