@@ -202,3 +202,34 @@ def test_no_heap_and_no_soft_float_on_m0(cpu, firmware):
         assert soft == [], f"soft-float helpers linked on the Cortex-M0: {soft}"
     size = run(["arm-none-eabi-size", str(elf)]).stdout.splitlines()[-1].split()
     print(f"{cpu}: text={size[0]} data={size[1]} bss={size[2]}; soft-float helpers: {len(soft)}")
+
+
+def _readme_row(label: str) -> list[int]:
+    """The numbers of the README's size table row that starts with `label` ("1,080 B" -> 1080)."""
+    readme = (ROOT / "README.md").read_text()
+    row = next(line for line in readme.splitlines() if line.startswith(f"| {label} "))
+    cells = row.split("|")[2:-1]  # text, data, bss, stack
+    return [int(n.replace(",", "")) for cell in cells for n in re.findall(r"\d[\d,]*(?= B|$)", cell.strip())]
+
+
+def test_the_readme_quotes_the_sizes_and_stack_of_this_build(firmware):
+    """The README's table is what arm-none-eabi-size and the painted stack give for this tree."""
+    measured = {}
+    for cpu, (machine, _) in BUILDS.items():
+        text, data, bss = (
+            int(v) for v in run(["arm-none-eabi-size", str(firmware[cpu])]).stdout.split("\n")[1].split()[:3]
+        )
+        stack = {
+            l.rsplit(" ", 1)[0]: int(l.rsplit(" ", 1)[1])
+            for l in qemu(firmware[cpu], machine)
+            if l.startswith("stack ")
+        }
+        measured[cpu] = (text, data, bss, stack)
+    m0, m4 = measured["cortex-m0"], measured["cortex-m4f"]
+    print(measured)
+    assert _readme_row("Cortex-M0 (fixed-point fuzzy)") == [*m0[:3], m0[3]["stack fuzzy49_evaluate"]]
+    assert _readme_row("Cortex-M4F (fuzzy + `FuzzyPDGravity` on the Pelican and on the UR5)") == [
+        *m4[:3],
+        m4[3]["stack control_step"],
+        m4[3]["stack control_step ur5"],
+    ]
