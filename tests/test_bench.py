@@ -6,7 +6,8 @@ the smoke build is -O1 (CMAKE_CXX_FLAGS_RELEASE): it compiles in about half the 
 -ffast-math, no FMA contraction on baseline x86-64). The figures it prints mean nothing; the
 shipped ones (bench/results.md) come from `python bench/compare.py`, which builds at -O3.
 
-The build folder is build/pytest-bench (kept, so reruns are incremental). The Pinocchio peer
+The build folder is build/pytest-bench (kept, so reruns are incremental); conftest.build_bench
+makes it, in the background while earlier tests run. The Pinocchio peer
 compiles Pinocchio's templates (minutes, ~3 GB of RAM); it is built whenever the `pin` package is
 installed (CI installs it), unless FUZZYARM_TEST_BENCH_PINOCCHIO=0. Skipped only when Google
 Benchmark, Pinocchio or cmake is really absent.
@@ -16,72 +17,21 @@ from __future__ import annotations
 
 import os
 import re
-import shutil
 import subprocess
-import sys
 from pathlib import Path
 
 import pytest
-from conftest import build_jobs
+from conftest import has_pinocchio, prebuilt
 
 pytestmark = pytest.mark.slow  # docs/DESIGN.md: what the quick loop leaves out
 
 ROOT = Path(__file__).resolve().parent.parent
-BUILD = ROOT / "build" / "pytest-bench"
-
-
-def _cmake() -> str | None:
-    exe = shutil.which("cmake")
-    if exe:
-        return exe
-    try:
-        import cmake  # the PyPI wheel
-
-        return str(Path(cmake.CMAKE_BIN_DIR) / "cmake")
-    except ImportError:
-        return None
-
-
-def _has_pinocchio() -> bool:
-    try:
-        import pinocchio  # noqa: F401
-    except ImportError:
-        return False
-    return True
 
 
 @pytest.fixture(scope="module")
 def bench_dir() -> Path:
-    cmake = _cmake()
-    if cmake is None:
-        pytest.skip("no cmake to build bench/")
-    pinocchio = (
-        "AUTO" if _has_pinocchio() and os.environ.get("FUZZYARM_TEST_BENCH_PINOCCHIO") != "0" else "OFF"
-    )
-    args = [
-        cmake,
-        "-S",
-        str(ROOT),
-        "-B",
-        str(BUILD),
-        "-DCMAKE_BUILD_TYPE=Release",
-        "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG",  # a smoke build: see the module's docstring
-        "-DFUZZYARM_BUILD_BENCH=ON",
-        "-DFUZZYARM_BUILD_TESTS=OFF",
-        f"-DFUZZYARM_BENCH_PINOCCHIO={pinocchio}",
-        f"-DPython_EXECUTABLE={sys.executable}",
-    ]
-    if shutil.which("ninja") and not (BUILD / "CMakeCache.txt").exists():
-        args += ["-G", "Ninja"]
-    conf = subprocess.run(args, capture_output=True, text=True)
-    assert conf.returncode == 0, conf.stdout + conf.stderr
-    if "Google Benchmark was not found" in conf.stdout + conf.stderr:
-        pytest.skip("Google Benchmark is not installed (Debian: libbenchmark-dev)")
-    b = subprocess.run(
-        [cmake, "--build", str(BUILD), "--parallel", str(build_jobs())], capture_output=True, text=True
-    )
-    assert b.returncode == 0, b.stdout[-5000:] + b.stderr[-5000:]
-    return BUILD / "bench"
+    """The smoke build's bench/ folder (conftest.build_bench, made in the background)."""
+    return prebuilt("bench")
 
 
 def test_bench_smoke(bench_dir: Path):
@@ -130,7 +80,7 @@ def test_fuzzylite_peer_agrees(bench_dir: Path):
 def test_pinocchio_peer_agrees(bench_dir: Path):
     exe = bench_dir / "fuzzyarm-bench-pinocchio"
     if not exe.exists():
-        if _has_pinocchio() and os.environ.get("FUZZYARM_TEST_BENCH_PINOCCHIO") != "0":
+        if has_pinocchio() and os.environ.get("FUZZYARM_TEST_BENCH_PINOCCHIO") != "0":
             pytest.fail("pin is installed but the Pinocchio peer was not built (see bench/CMakeLists.txt)")
         pytest.skip("Pinocchio peer not built (pip install pin, or FUZZYARM_TEST_BENCH_PINOCCHIO=0 was set)")
     r = subprocess.run([str(exe), "--smoke"], capture_output=True, text=True, timeout=600)
