@@ -31,14 +31,9 @@ def capture(cmd: list[str], cwd: Path | None = None, timeout: float = 1800) -> s
     through the real Popen, so that it takes only the CPU the foreground tests leave."""
     if threading.current_thread() is threading.main_thread():
         return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout)
-    with _REAL_POPEN(
-        cmd,
-        cwd=cwd,
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        text=True,
-        preexec_fn=lambda: os.nice(10),
-    ) as proc:
+    # `nice` rather than preexec_fn, which is not safe to use in a process with threads
+    niced = ["nice", "-n", "10", *map(str, cmd)] if shutil.which("nice") else cmd
+    with _REAL_POPEN(niced, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) as proc:
         _background.add(proc)
         try:
             out, err = proc.communicate(timeout=timeout)

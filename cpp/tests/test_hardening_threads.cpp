@@ -142,6 +142,10 @@ TEST_CASE("hardening: evaluating a shared fuzzy system while its holder swaps in
   for (int k = 0; k < 200; ++k) {
     auto next = std::make_shared<const System>(*fuzzy::compile<double>(k % 2 ? spec_a : spec_b));
     std::atomic_store(&holder, std::shared_ptr<const System>(std::move(next)));
+    // Each swap is read across: on a loaded machine the readers may start only after the writer
+    // is done (this test once saw 0 evaluations during the 200 swaps), so wait for one.
+    const long seen = evaluations.load();
+    while (evaluations.load() == seen) std::this_thread::yield();
   }
   stop = true;
   for (auto& t : readers) t.join();
