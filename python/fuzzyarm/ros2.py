@@ -270,12 +270,16 @@ def run_controller(
             counts["commands_sent"] += 1
 
     node.create_subscription(JointState, STATE_TOPIC, on_state, qos)
-    say(
-        f"controller {gains['controller']} at Ts = {controller.sample_time:g} s on "
-        f"{', '.join(setup.joint_names)}: reads {STATE_TOPIC}, writes {COMMAND_TOPIC}"
-    )
+    # rclpy makes its global executor at the first spin: here, before the announcement, since a
+    # Ctrl-C inside that constructor leaves it half-built (its __del__ then prints a traceback).
+    rclpy.spin_once(node, timeout_sec=0)
     stopped = "steps"
     try:
+        # Announced inside the try: a Ctrl-C right after the announcement is an interrupt too.
+        say(
+            f"controller {gains['controller']} at Ts = {controller.sample_time:g} s on "
+            f"{', '.join(setup.joint_names)}: reads {STATE_TOPIC}, writes {COMMAND_TOPIC}"
+        )
         quiet_since = time.monotonic()
         while steps == 0 or counts["commands_sent"] < steps:
             before = counts["states_received"]
