@@ -42,7 +42,7 @@ def test_the_kinds_are_the_documented_ones_in_order():
 
 # Every Error::make names its kind: ErrorKind::<a kind other than none>, or a kind passed on
 # from the error it adds context to. The compiler refuses a call without one; this refuses none.
-FORWARDED = {"kind", "s.error().kind()", "st.error().kind()"}
+FORWARDED = {"kind", "s.error().kind()"}  # err_as's parameter; basis_term's pass-on
 
 
 def _make_calls():
