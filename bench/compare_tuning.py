@@ -24,6 +24,7 @@ import time
 
 import numpy as np
 from fuzzyarm import tuning
+from fuzzyarm.experiments import steps
 
 
 def _pyswarms_best(f, lo, hi, swarm, generations, seed):
@@ -76,7 +77,7 @@ def run(
     seeds x repeats) for both optimizers, on the Pelican tuning cost (both steps, certain +
     uncertain + disturbed with one seed) and on 10-D Rastrigin (optimizer overhead only)."""
     logging.getLogger("pyswarms").setLevel(logging.WARNING)
-    problem = tuning.pelican_problem(seeds=(1,), duration=duration, free=OPTIMIZER_BENCH_FREE)
+    problem = steps.tuning_problem(seeds=(1,), duration=duration, free=OPTIMIZER_BENCH_FREE)
     lo, hi = problem.bounds
     ours_cost, ps_cost, ours_t, ps_t = [], [], [], []
     for seed in range(seeds):

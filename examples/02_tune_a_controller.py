@@ -19,8 +19,12 @@ step = (np.pi / 10, np.pi / 30)
 budget = {"swarm": 8, "iterations": 5, "seed": 0}  # small, for a quick example
 tuned = {}
 for name in ("pd-gravity", "fuzzy-pd-gravity"):
-    problem = tuning.pelican_problem(
-        targets=[step], scenarios=("certain", "uncertain"), seeds=(1,), controller=name, duration=1.5
+    limits = sim.scenario("certain")[0].torque_limits  # the bounds scale with the arm's limits
+    problem = tuning.TuningProblem(
+        name,
+        free=tuning.default_free_params(name, torque_limits=limits),
+        cases=[tuning.Case("certain", step, seeds=(1,)), tuning.Case("uncertain", step, seeds=(1,))],
+        duration=1.5,
     )
     result = tuning.tune(problem, **budget)
     print(f"{name}: cost {tuning.evaluate_spec(problem, {}):.4g} (defaults) -> {result.cost:.4g} (tuned)")

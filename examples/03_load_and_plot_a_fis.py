@@ -18,7 +18,8 @@ import matplotlib
 
 matplotlib.use("Agg")  # files, no window
 import numpy as np
-from fuzzyarm import fuzzy, fuzzyplot
+from fuzzyarm import fuzzy
+from fuzzyarm.fuzzy import plots as fuzzyplot
 
 out = Path(sys.argv[1] if len(sys.argv) > 1 else "example_output")
 out.mkdir(parents=True, exist_ok=True)

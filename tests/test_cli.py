@@ -13,10 +13,13 @@ import sys
 from pathlib import Path
 
 import pytest
-from fuzzyarm import cli, control, experiment, fuzzyplot, gains, outputs, reproduce, sim, tuning
+from fuzzyarm import cli, control, outputs, sim, tuning
 from fuzzyarm.commands import fis as fis_command
 from fuzzyarm.commands import tune as tune_command
 from fuzzyarm.commands import tune_all as tune_all_command
+from fuzzyarm.experiments import gains, reproduce
+from fuzzyarm.experiments import steps as experiment
+from fuzzyarm.fuzzy import plots as fuzzyplot
 
 TIPPER = Path(__file__).resolve().parent / "data" / "tipper.fis"
 
@@ -100,7 +103,7 @@ def test_choices_are_the_enumerations_of_the_library():
     assert option(("tune",), "--controller").choices == tuple(control.CONTROLLERS)
     assert option(("tune",), "--rule-base").choices == control.RULE_BASES
     assert option(("reproduce",), "--plant").choices == reproduce.PLANTS
-    from fuzzyarm import tracking
+    from fuzzyarm.experiments import tracking
 
     assert set(option(("tune-all",), "--only").choices) == {
         *gains.TUNED,
@@ -413,10 +416,12 @@ def test_tune_all_counts_its_files(monkeypatch, capsys, tmp_path):
 def test_tune_all_reads_only_once_and_refuses_unknown_labels(monkeypatch, tmp_path):
     # a generator as `only` was used up by its first `in` check: only the first label was tuned
     calls = []
-    monkeypatch.setattr(cli, "main", lambda argv: calls.append(argv) or 0)  # no tuning runs
+    # tune-all calls the tuner as a function (never through argv): no tuning runs here
+    monkeypatch.setattr(tuning, "tune", lambda problem, **kw: calls.append(problem.controller))
+    monkeypatch.setattr(tuning, "save_gains", lambda path, *a: Path(path).write_text("{}"))
     files = gains.tune_all(tmp_path, only=(label for label in ("CTC", "PID")), weights=(0.0,))
     assert files == [tmp_path / gains.file_name("PID"), tmp_path / gains.file_name("CTC")]
-    assert [argv[argv.index("--controller") + 1] for argv in calls] == ["pid", "computed-torque"]
+    assert calls == ["pid", "computed-torque"]
     calls.clear()
     with pytest.raises(ValueError, match="unknown controller label 'PD'"):
         gains.tune_all(tmp_path, only=["PID", "PD"])

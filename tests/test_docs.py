@@ -25,7 +25,7 @@ DOCS = ROOT / "docs" / "api"
 # The modules the reference documents, page by page (docs/api/*.rst).
 MODULES = (
     "fuzzy",
-    "fuzzyplot",
+    "fuzzy.plots",
     "estimate",
     "control",
     "spec",
@@ -33,17 +33,19 @@ MODULES = (
     "sim",
     "metrics",
     "tuning",
-    "gains",
-    "reproduce",
-    "experiment",
-    "tracking",
-    "industrial",
-    "claims",
+    "tuning.upgrade_gains",
     "stats",
-    "report",
     "outputs",
     "realtime",
     "ros2",
+    "experiments.registry",
+    "experiments.gains",
+    "experiments.reproduce",
+    "experiments.steps",
+    "experiments.tracking",
+    "experiments.industrial",
+    "experiments.claims",
+    "experiments.report",
 )
 
 

@@ -1,7 +1,7 @@
 """Every public function, class and method of the Python layer has a numpy-style docstring that
 matches its signature.
 
-What is checked, for the modules of the API reference (tests/test_docs.py) and fuzzyarm.mujoco:
+What is checked, for the modules of the API reference (tests/test_docs.py) and fuzzyarm.sim.mujoco:
 - a docstring, whose first line is a summary;
 - a ``Parameters`` section naming exactly the signature's parameters, in order (``self`` and
   ``cls`` aside; ``*args``/``**kwargs`` by their names; ``a, b : float`` names two);
@@ -23,7 +23,7 @@ import textwrap
 import pytest
 from test_docs import MODULES
 
-CHECKED = (*MODULES, "mujoco")
+CHECKED = (*MODULES, "sim.mujoco")
 SECTION = re.compile(r"^(\w[\w ]*)\n-{3,}$", re.MULTILINE)
 
 
@@ -120,13 +120,17 @@ def public_members(module) -> list[tuple[str, object, str]]:
         if not n.startswith("_") and (inspect.isfunction(v) or inspect.isclass(v))
     ]
     out = []
+
+    def own(v) -> bool:  # defined in the module, or for a package in one of its submodules
+        return v.__module__ == module.__name__ or v.__module__.startswith(module.__name__ + ".")
+
     for n in names:
         v = getattr(module, n)
         if getattr(v, "__module__", "").startswith("fuzzyarm._core"):
             continue  # documented in C++; test_docs checks that it renders
-        if inspect.isfunction(v) and v.__module__ == module.__name__:
+        if inspect.isfunction(v) and own(v):
             out.append((f"{module.__name__}.{n}", v, "function"))
-        elif inspect.isclass(v) and v.__module__ == module.__name__:
+        elif inspect.isclass(v) and own(v):
             out.append((f"{module.__name__}.{n}", v, "class"))
             for m, attr in vars(v).items():
                 if m.startswith("_"):
@@ -142,7 +146,7 @@ def public_members(module) -> list[tuple[str, object, str]]:
 
 @pytest.mark.parametrize("module_name", CHECKED)
 def test_public_docstrings_are_numpy_style_and_match_the_signatures(module_name):
-    if module_name == "mujoco":
+    if module_name == "sim.mujoco":
         pytest.importorskip("mujoco")
     module = importlib.import_module(f"fuzzyarm.{module_name}")
     members = public_members(module)

@@ -1,5 +1,5 @@
 """Fuzzy design tools (issue 14): System.membership / System.explain, the plots of
-fuzzyarm.fuzzyplot, the `fuzzyarm fis` command, and the FuzzyPDGravity fuzzy-system seam.
+fuzzyarm.fuzzy.plots, the `fuzzyarm fis` command, and the FuzzyPDGravity fuzzy-system seam.
 
 Oracles: scikit-fuzzy's membership functions and rule arithmetic written out in numpy (explain),
 evaluate / evaluate_batch (what the plots must show), the controller's recorded fuzzy torque
@@ -17,7 +17,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from fuzzyarm import cli, control, fuzzy, fuzzyplot, models, sim
+from fuzzyarm import cli, control, fuzzy, models, sim
+from fuzzyarm.fuzzy import plots as fuzzyplot
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = ROOT / "tests" / "data"

@@ -1,4 +1,4 @@
-"""The paper's experiment on industrial arms (issue 13 point 6): fuzzyarm.industrial and
+"""The paper's experiment on industrial arms (issue 13 point 6): fuzzyarm.experiments.industrial and
 ``fuzzyarm reproduce --arm``."""
 
 from __future__ import annotations
@@ -12,8 +12,9 @@ import sys
 import numpy as np
 import pytest
 from conftest import ROOT
-from fuzzyarm import industrial, models, tuning
+from fuzzyarm import models
 from fuzzyarm.cli import main
+from fuzzyarm.experiments import gains, industrial, registry
 from test_model_from_urdf import EDGE_URDF
 
 
@@ -37,16 +38,13 @@ def test_each_arm_steps_every_joint_inside_its_limits(name):
 
 
 def test_on_the_pelican_the_bounds_are_the_pelican_tunings():
-    """The per-joint spans scale by the torque limits: on the Pelican (150 and 15 N m) that is
-    exactly tuning.default_free_params, so the arms' boxes have the Pelican's widths."""
+    """The per-joint spans scale by the torque limits: on the Pelican (150 and 15 N m) the arms'
+    boxes are the step tuning's (gains.tuning_problem), in another order of the search vector."""
     pel = models.pelican()
     fake = industrial.ArmSetup("pelican", "pelican", pel, -np.ones(2), np.ones(2), np.zeros(2), np.ones(2))
-    for label, (name, fixed) in industrial.CONTROLLERS.items():
+    for label in industrial.CONTROLLERS:
         ours = sorted((p.label, p.lower, p.upper, p.log) for p in industrial.free_params(label, fake))
-        theirs = sorted(
-            (p.label, p.lower, p.upper, p.log)
-            for p in tuning.default_free_params(name, fixed.get("rule_base", "7"), fixed)
-        )
+        theirs = sorted((p.label, p.lower, p.upper, p.log) for p in gains.tuning_problem(label).free)
         assert [(a, g) for a, _, _, g in ours] == [(a, g) for a, _, _, g in theirs], label
         np.testing.assert_allclose(
             [(lo, hi) for _, lo, hi, _ in ours], [(lo, hi) for _, lo, hi, _ in theirs], rtol=1e-12
@@ -118,7 +116,7 @@ def test_reproduce_arm_with_a_urdf_file_tunes_first(tmp_path, monkeypatch, capsy
     out = tmp_path / "out"
     assert main(["reproduce", "--arm", str(path), "--tip", "tool0", "--seeds", "2", "--out", str(out)]) == 0
     assert sorted(p.name for p in (out / "gains").iterdir()) == sorted(
-        f"{k}.json" for k in industrial._KEYS.values()
+        f"{registry.entry(label).key}.json" for label in industrial.CONTROLLERS
     )
     report = (out / "arm_edge.md").read_text()
     assert report.startswith("# The paper's experiment on the edge")

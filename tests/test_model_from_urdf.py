@@ -16,7 +16,8 @@ import math
 import numpy as np
 import pinocchio as pin
 import pytest
-from fuzzyarm import control, industrial, models, sim
+from fuzzyarm import control, models, sim
+from fuzzyarm.experiments import industrial
 from urdf_strip import ROBOTS, SHIPPED, example_robot_data, strip
 
 N_STATES = 200

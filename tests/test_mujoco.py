@@ -1,4 +1,4 @@
-"""MuJoCo as an oracle: its own model (CRBA, RNE, RK4) of the MJCF that fuzzyarm.mujoco writes
+"""MuJoCo as an oracle: its own model (CRBA, RNE, RK4) of the MJCF that fuzzyarm.sim.mujoco writes
 against our closed form and DH chain, and the closed loop against fuzzyarm.sim.simulate."""
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ import fuzzyarm.control as fc  # noqa: E402
 import fuzzyarm.metrics as fmet  # noqa: E402
 import fuzzyarm.models as fm  # noqa: E402
 import fuzzyarm.sim as fs  # noqa: E402
-from fuzzyarm import mujoco as fmj  # noqa: E402
+from fuzzyarm.sim import mujoco as fmj  # noqa: E402
 
 pytestmark = pytest.mark.slow  # docs/DESIGN.md: what the quick loop leaves out
 

@@ -8,7 +8,8 @@ from importlib import resources
 
 import numpy as np
 import pytest
-from fuzzyarm import _core, control, experiment, models, sim
+from fuzzyarm import _core, control, models, sim
+from fuzzyarm.experiments import steps as experiment
 from fuzzyarm.spec import ControllerSpec
 
 BASES = ("PID", "PDGravity", "ComputedTorque", "ModifiedPDGravity", "FuzzyPDGravity")

@@ -1,4 +1,4 @@
-"""fuzzyarm.report.diagnostics_table on synthetic rows: every joint of a diagnostic, and the
+"""fuzzyarm.experiments.report.diagnostics_table on synthetic rows: every joint of a diagnostic, and the
 two-joint table of docs/results/results.md unchanged, byte for byte."""
 
 from __future__ import annotations
@@ -7,7 +7,7 @@ import math
 from pathlib import Path
 
 import pytest
-from fuzzyarm import report
+from fuzzyarm.experiments import report
 
 ROOT = Path(__file__).resolve().parents[1]
 VALUES = ("rms_fuzzy", "rms_bc", "rms_diff", "relative_error", "correlation", "bc_share")

@@ -12,7 +12,9 @@ import sys
 from pathlib import Path
 
 import pytest
-from fuzzyarm import claims, control, experiment, gains, report, reproduce, sim, tuning
+from fuzzyarm import control, sim, tuning
+from fuzzyarm.experiments import claims, gains, report, reproduce
+from fuzzyarm.experiments import steps as experiment
 
 pytestmark = pytest.mark.slow  # docs/DESIGN.md: what the quick loop leaves out
 
@@ -185,7 +187,7 @@ def test_every_shipped_gains_file_reproduces_its_cost():
         )
         assert spec["command"].startswith("fuzzyarm tune"), label
         assert spec["bounds_hit"] == tuning.bounds_hit(
-            problem.free, [p.to_search(spec["tuned"][p.label]) for p in problem.free]
+            problem.free, [p.to_search(tuning.tuned_values(spec)[p.label]) for p in problem.free]
         ), label
         # the same tuner, cost, cases and budget for everyone
         assert {k: spec["budget"][k] for k in gains.BUDGET} == gains.BUDGET, label
@@ -317,7 +319,8 @@ def test_manifest_is_written_last_and_matches(fresh_run):
 def test_an_interrupted_run_leaves_no_half_file_and_no_manifest(tmp_path, monkeypatch):
     """Ctrl-C while the figures are written: the files already written are complete, the one
     being written never appears under its final name, and the folder has no manifest."""
-    from fuzzyarm import outputs, plotting
+    from fuzzyarm import outputs
+    from fuzzyarm.experiments import figures as plotting
 
     out = tmp_path / "r"
     reproduce.run(out, seeds=2, plots=False)  # a complete earlier run: its manifest must go
@@ -351,7 +354,7 @@ def test_an_unwritable_out_fails_before_any_work(tmp_path):
 
 
 def test_readme_quotes_the_tracking_tables_of_a_fresh_run(second_run):
-    from fuzzyarm import tracking
+    from fuzzyarm.experiments import tracking
 
     again, result = second_run
     excerpt = tracking.readme_excerpt(result["tracking_rows"])

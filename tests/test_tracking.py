@@ -11,7 +11,9 @@ import sys
 
 import numpy as np
 import pytest
-from fuzzyarm import experiment, gains, tracking, tuning
+from fuzzyarm import sim, tuning
+from fuzzyarm.experiments import gains, tracking
+from fuzzyarm.experiments import steps as experiment
 
 ALL_MOTIONS = {**tracking.TRAIN_MOTIONS, **tracking.EXCITATION_MOTIONS, **tracking.HELD_OUT_MOTIONS}
 
@@ -72,7 +74,9 @@ def test_every_tracking_controller_is_tuned_alike_and_its_cost_reproduces():
     for label, doc in table.items():
         free = tracking.free_params(label)
         # the step tuning's bounds for every parameter both have
-        step_free = {p.label: p for p in tuning.default_free_params(*_name_rule(label))}
+        step_free = {
+            p.label: p for p in tuning.default_free_params(*_name_rule(label), torque_limits=PELICAN_LIMITS)
+        }
         for p in free:
             if p.label in step_free:
                 assert (p.lower, p.upper, p.log) == (
@@ -80,10 +84,9 @@ def test_every_tracking_controller_is_tuned_alike_and_its_cost_reproduces():
                     step_free[p.label].upper,
                     step_free[p.label].log,
                 ), (label, p.label)
-        assert set(doc["tuned"]) == {p.label for p in free}, label
-        assert doc["bounds_hit"] == tuning.bounds_hit(
-            free, [p.to_search(doc["tuned"][p.label]) for p in free]
-        )
+        tuned = tuning.tuned_values(doc)  # read from params (and basis): each value is stored once
+        assert list(tuned) == [p.label for p in free], label
+        assert doc["bounds_hit"] == tuning.bounds_hit(free, [p.to_search(tuned[p.label]) for p in free])
         budgets.add(json.dumps({k: doc["budget"][k] for k in ("seed", "swarm", "iterations", "evaluations")}))
         assert {k: doc["budget"][k] for k in ("seed", "swarm", "iterations")} == {
             k: gains.BUDGET[k] for k in ("seed", "swarm", "iterations")
@@ -92,6 +95,9 @@ def test_every_tracking_controller_is_tuned_alike_and_its_cost_reproduces():
         # the same build: bit for bit; another compiler may change the last bits
         assert tracking.tuning_cost(label, [doc])[0] == pytest.approx(doc["cost"], rel=1e-9), label
     assert len(budgets) == 1  # the same number of evaluations for everyone
+
+
+PELICAN_LIMITS = sim.scenario("certain")[0].torque_limits
 
 
 def _name_rule(label):
@@ -126,7 +132,7 @@ def test_load_table_names_a_bad_file(tmp_path):
     with pytest.raises(ValueError, match=r"computed-torque.json is not the tracking gains of 'CTC'"):
         tracking.load_table([tmp_path])
     (folder / tracking.file_name("CTC")).write_text("{")
-    with pytest.raises(ValueError, match="cannot read"):
+    with pytest.raises(ValueError, match="computed-torque.json is not JSON"):
         tracking.load_table([tmp_path])
     good = dict(tracking.load_table()["CTC"], cost=1.0)
     (folder / tracking.file_name("CTC")).write_text(json.dumps(good))

@@ -12,6 +12,7 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 import pytest
 from fuzzyarm import control, sim, tuning
+from fuzzyarm.experiments import steps
 
 # ----------------------------------------------------------------------------- test functions
 
@@ -182,7 +183,9 @@ def test_bounds_are_respected(mode):
 
 def test_reflect_rule():
     lo, hi = np.zeros(4), np.ones(4)
-    x, v = tuning._reflect(np.array([1.2, -0.3, 2.5, 0.4]), np.array([1.0, -1.0, 2.0, 0.1]), lo, hi)
+    x, v = tuning.optimizers._reflect(
+        np.array([1.2, -0.3, 2.5, 0.4]), np.array([1.0, -1.0, 2.0, 0.1]), lo, hi
+    )
     assert np.allclose(x, [0.8, 0.3, 0.5, 0.4])
     assert np.array_equal(v, [-1.0, 1.0, 2.0, 0.1])  # flipped after one crossing, not after two
 
@@ -214,18 +217,18 @@ TARGETS = ((math.pi / 10, math.pi / 30), (math.pi / 2, math.pi / 4))
 
 
 def small_problem(scenarios=("certain", "uncertain", "disturbed"), seeds=(1,), targets=TARGETS, duration=1.5):
-    return tuning.pelican_problem(targets, scenarios, seeds, duration=duration)
+    return steps.tuning_problem(targets, scenarios, seeds, duration=duration)
 
 
 def test_problem_validation_messages():
     with pytest.raises(ValueError, match="'Kq' is not a parameter of fuzzy-pd-gravity"):
-        tuning.pelican_problem(free=[tuning.Param("Kq", 1.0, 2.0)])
+        steps.tuning_problem(free=[tuning.Param("Kq", 1.0, 2.0)])
     with pytest.raises(ValueError, match=r"Kp .*log scale.*got 0.0"):
         tuning.Param("Kp", 0.0, 10.0, log=True)
     with pytest.raises(ValueError, match=r"theta\[1\].*\[3.0, 1.0\]"):
         tuning.Param("theta", 3.0, 1.0, joint=1)
     with pytest.raises(ValueError, match="has no joint 5"):
-        tuning.pelican_problem(free=[tuning.Param("theta", 0.0, 1.0, joint=5)])
+        steps.tuning_problem(free=[tuning.Param("theta", 0.0, 1.0, joint=5)])
     with pytest.raises(ValueError, match="'windy'"):
         tuning.Case.parse("windy", (0.1, 0.1))
 
@@ -270,7 +273,7 @@ def test_cost_matches_its_definition():
 
 def test_divergence_is_penalised():
     # Kv at its floor with huge Kp and no filter damping: an unstable loop must cost >= the penalty
-    p = tuning.pelican_problem(
+    p = steps.tuning_problem(
         TARGETS[1:],
         ("certain",),
         duration=1.0,
@@ -302,7 +305,7 @@ def test_gradient_tuning_takes_its_step_options():
 
 def tiny_problem(controller="pd-gravity"):
     # one undisturbed step, 0.5 s: one simulation per candidate
-    return tuning.pelican_problem(TARGETS[:1], ("certain",), (1,), controller=controller, duration=0.5)
+    return steps.tuning_problem(TARGETS[:1], ("certain",), (1,), controller=controller, duration=0.5)
 
 
 def test_evaluate_spec_refuses_a_spec_of_another_controller():
@@ -344,10 +347,10 @@ def test_tuning_improves_itae_on_held_out_seeds():
     assert res.cost <= p.evaluate_params([default])[0]
     assert res.simulations == 8 * 5 * p.simulations_per_candidate
     # held out: seeds never used in tuning, on the disturbed and uncertain-disturbed plants
-    held = tuning.pelican_problem(TARGETS, ("disturbed", "uncertain+torque"), (101, 102, 103), duration=1.5)
+    held = steps.tuning_problem(TARGETS, ("disturbed", "uncertain+torque"), (101, 102, 103), duration=1.5)
 
     def itae(params):
-        jobs = tuning._jobs_for(held, params)
+        jobs = tuning.problem._jobs_for(held, params)
         return sum(float(np.sum(r.itae)) for r in sim.simulate_batch(jobs))
 
     assert itae(res.params) < itae(default)

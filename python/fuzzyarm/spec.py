@@ -1,8 +1,8 @@
 """The controller spec: which controller, with which parameters, under which label.
 
 One type for every layer that names a controller: :mod:`fuzzyarm.control` (``to_spec`` /
-``from_spec``), :mod:`fuzzyarm.tuning` (the gains files it writes), :mod:`fuzzyarm.gains` and
-:mod:`fuzzyarm.experiment` / ``fuzzyarm reproduce`` (the rows of the comparison).
+``from_spec``), :mod:`fuzzyarm.tuning` (the gains files it writes), :mod:`fuzzyarm.experiments.gains` and
+:mod:`fuzzyarm.experiments.steps` / ``fuzzyarm reproduce`` (the rows of the comparison).
 
 * ``controller``: the controller's name (``pid``, ``pd-gravity``, ``computed-torque``,
   ``modified-pd-gravity``, ``fuzzy-pd-gravity``), the bound class's ``name`` attribute;

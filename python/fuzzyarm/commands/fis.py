@@ -150,7 +150,8 @@ def run_eval(args) -> int:
 
 
 def run_plot(args) -> int:
-    from .. import fuzzyplot, outputs
+    from .. import outputs
+    from ..fuzzy import plots as fuzzyplot
 
     system = load(args.file)
     at = None if args.at is None else _vector(system, args.at, "--at")

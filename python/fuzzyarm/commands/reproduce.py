@@ -1,4 +1,4 @@
-"""``fuzzyarm reproduce``: the command line of :func:`fuzzyarm.reproduce.run`."""
+"""``fuzzyarm reproduce``: the command line of :func:`fuzzyarm.experiments.reproduce.run`."""
 
 from __future__ import annotations
 
@@ -7,8 +7,8 @@ import importlib.util
 import re
 from pathlib import Path
 
-from .. import reproduce
 from ..cli import Progress, UsageError, choices_text, int_at_least
+from ..experiments import reproduce
 
 # What reproduce.run (experiment.simulate_cases) reports after each chunk of runs.
 RUNS_DONE = re.compile(r"(\d+)/(\d+) runs")
@@ -16,7 +16,8 @@ RUNS_DONE = re.compile(r"(\d+)/(\d+) runs")
 
 def _check_arguments(args: argparse.Namespace) -> None:
     """The user errors found in a second, before any simulation."""
-    from .. import experiment, outputs
+    from .. import outputs
+    from ..experiments import steps as experiment
 
     if args.default_gains and args.gains:
         raise UsageError("--default-gains runs the untuned defaults; it takes no --gains")
@@ -43,11 +44,12 @@ def progress_of_runs(bar: Progress):
 
 
 def _run_arm(args: argparse.Namespace) -> int:
-    """``reproduce --arm``: the industrial-arm experiment (fuzzyarm.industrial) alone."""
+    """``reproduce --arm``: the industrial-arm experiment (fuzzyarm.experiments.industrial) alone."""
     import json
     import time
 
-    from .. import industrial, outputs
+    from .. import outputs
+    from ..experiments import industrial
 
     if args.default_gains:
         raise UsageError("--arm runs tuned gains; it takes no --default-gains")

@@ -275,6 +275,7 @@ def _dask_client(address: str):
 
 def run(args: argparse.Namespace) -> int:
     from .. import outputs, tuning
+    from ..experiments import steps as step_experiment
 
     for t in args.target or []:
         if len(t) != PELICAN_JOINTS:
@@ -300,7 +301,7 @@ def run(args: argparse.Namespace) -> int:
     targets = args.target or [(math.pi / 10, math.pi / 30), (math.pi / 2, math.pi / 4)]
     scenarios = args.scenario or ["certain", "uncertain", "disturbed"]
     try:
-        problem = tuning.pelican_problem(
+        problem = step_experiment.tuning_problem(
             targets,
             scenarios,
             args.seeds,

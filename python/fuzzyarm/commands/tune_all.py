@@ -1,11 +1,11 @@
-"""``fuzzyarm tune-all``: the command line of :func:`fuzzyarm.gains.tune_all`."""
+"""``fuzzyarm tune-all``: the command line of :func:`fuzzyarm.experiments.gains.tune_all`."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
-from .. import gains, tracking
 from ..cli import Progress, UsageError, choices_text
+from ..experiments import gains, tracking
 
 LABELS = (*gains.TUNED, *gains.ABLATION_RETUNED)
 TRACKING_LABELS = tuple(tracking.CONTROLLERS)
@@ -14,7 +14,8 @@ TRACKING_LABELS = tuple(tracking.CONTROLLERS)
 def _run_arm(args) -> int:
     import shlex
 
-    from .. import industrial, outputs
+    from .. import outputs
+    from ..experiments import industrial
 
     if args.only or args.tracking:
         raise UsageError(
@@ -129,13 +130,13 @@ def register(commands) -> None:
     p.add_argument(
         "--tracking",
         action="store_true",
-        help="tune the controllers of the fast-tracking group instead (fuzzyarm.tracking), into OUT/tracking/",
+        help="tune the controllers of the fast-tracking group instead (fuzzyarm.experiments.tracking), into OUT/tracking/",
     )
     p.add_argument(
         "--arm",
         default=None,
         metavar="ARM",
-        help="tune the controllers of the industrial-arm experiment (fuzzyarm.industrial) on ur5, panda, "
+        help="tune the controllers of the industrial-arm experiment (fuzzyarm.experiments.industrial) on ur5, panda, "
         "puma560 or a URDF file, into OUT/arms/<name>/",
     )
     p.add_argument("--tip", default=None, metavar="LINK", help="with --arm PATH.urdf: the chain's tip link")

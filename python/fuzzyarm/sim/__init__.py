@@ -29,7 +29,7 @@ from typing import Any
 
 import numpy as np
 
-from . import _checks, _core
+from .. import _checks, _core
 
 _cs = _core.simulator
 
@@ -341,7 +341,7 @@ def scenario(name: str, model=None):
     ValueError
         ``name`` is not a scenario.
     """
-    from . import models
+    from .. import models
 
     if model is None:
         model = models.pelican().with_friction(

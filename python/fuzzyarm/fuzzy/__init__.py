@@ -16,8 +16,8 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from . import _checks
-from ._core import fuzzy as _fz
+from .. import _checks
+from .._core import fuzzy as _fz
 
 System = _fz.System
 # Fuzzy basis functions (eqs. 27-28, fuzzy/basis.hpp); fitted by fuzzyarm.estimate.

@@ -1,556 +1,19 @@
-"""Offline gain tuning: particle swarm with constriction (the paper's eqs. 19-23, corrected),
-projected gradient descent with Armijo backtracking, and a batched simulation cost.
-
-Optimizers (generic, minimization, box bounds)
-----------------------------------------------
-Both take a *batched* cost ``f(X) -> costs`` with ``X`` of shape ``(n, d)`` and return a
-:class:`OptimizeResult` (best point, best cost, history, evaluations, simulations).
-
-* :func:`pso`: global-best particle swarm with Clerc and Kennedy's constriction
-  (the update the paper prints as eqs. 19-22)::
-
-      v <- chi (v + c1 r1 (p - x) + c2 r2 (g - x)),   x <- x + v
-      chi = 2 / |2 - phi - sqrt(phi^2 - 4 phi)|,       phi = c1 + c2 > 4
-
-  with r1, r2 ~ U(0, 1) drawn per particle and per dimension. c1 = c2 = 2.05 gives
-  chi = 0.72984. The paper's eq. 21 omits the absolute value: for phi > 4 its
-  denominator 2 - phi - sqrt(phi^2 - 4 phi) is negative, so the printed chi is -0.7298,
-  which would reverse every velocity; we use the absolute value (:func:`constriction`,
-  :func:`paper_constriction` keeps the printed formula for the record). Eq. 23 compares a
-  cost with a position; we read it as the usual rule for a minimization: a particle's
-  personal best p is replaced only when its new position is *strictly* better,
-  f(x) < f(p). The global best g is the best personal best (ties: lowest particle index).
-  Velocities are clamped to ``+-v_max = velocity_fraction * (upper - lower)`` per dimension.
-  Bounds: ``bounds_mode="reflect"`` (default) mirrors a coordinate that leaves the box back
-  into it and flips that velocity component; ``"clamp"`` puts it on the bound and zeroes that
-  velocity component (particles can then stall on a bound in the other coordinates too:
-  reflect is the default for that reason). Non-finite costs count as +inf (never a best).
-  One call of ``f`` per generation on the whole swarm; ``iterations`` generations after the
-  initial one, so the budget is ``swarm * (iterations + 1)`` evaluations. Seeded by ``seed``
-  (numpy PCG64).
-  The paper calls this algorithm "gradient descent optimization" (GDO/GDOA); it is a
-  particle swarm and uses no gradient. The CLI accepts ``--method gdo`` as an alias of
-  ``pso``.
-* :func:`gradient_descent`: a real gradient method. Works in coordinates normalized to the
-  unit box; the gradient by central finite differences (one-sided at a bound) and the step
-  x(t) = P(x - t g), P the projection on the box. Projected Armijo rule (Bertsekas):
-  accept t if f(x(t)) <= f(x) + c g.(x(t) - x). The trial steps t0, t0 b, ..., t0 b^(m-1)
-  are evaluated in ONE batch together and the largest accepted one is taken: the point
-  sequential backtracking would pick, at the price of m evaluations. t0 is the
-  Barzilai-Borwein step s.s / s.y when it is positive, else twice the last accepted step
-  (the first one: ``initial_step``; after an iteration that accepted no step, the next
-  trials continue below its smallest one), kept in [``min_step``, 1e6].
-  Stops at ``max_iterations``, when the projected-gradient norm is below ``gtol``, or when no
-  trial step down to ``min_step`` decreases the cost. Usable to polish a PSO result (``x0``).
-
-Controller tuning (:class:`TuningProblem`)
--------------------------------------------
-A problem names the controller, its fixed parameters, the free parameters (:class:`Param`:
-name, bounds, ``log`` search scale, ``joint``), the cases (:class:`Case`: scenario
-``certain``/``uncertain``, a step target, disturbance injection, seeds) and the cost
-weights. Per-joint parameters: ``joint=None`` ties one value to all joints (Kp, Kv, K,
-gamma, lambda, S_scale, E, dE, A: the first three are in acceleration units or per unit of
-error, so one value is meaningful for both joints); ``joint=i`` frees element i only (theta is
-in N m and the Pelican's torque limits differ 10:1, so theta is free per joint).
-
-Cost of one candidate = the mean over the cases of the mean over the case's seeds of::
-
-    sum_j ITAE_j / |q_target_j|                    (ITAE per unit step; joints with a zero
-                                                    step use the raw ITAE)
-    + effort_weight * sum_j rms_torque_j / tau_max_j
-    + saturation_weight * saturated_samples / samples
-    or, if the run diverged (non-finite or |state| > divergence_limit, which ends it early)
-    or produced a non-finite metric: divergence_penalty * (2 - samples / expected_samples).
-
-Evaluation: a generation is ONE :func:`fuzzyarm.sim.simulate_batch` call over all
-particles x cases x seeds (the C++ thread pool). With ``executor=`` (any
-:class:`concurrent.futures.Executor`, e.g. a Dask ``client.get_executor()``) the
-particles are split into chunks of plain data (problem dict + parameter rows); each worker
-rebuilds the arms and controllers and runs its chunk with one simulate_batch. Each
-simulation depends only on its own job and each candidate's cost is reduced in a fixed
-order (``math.fsum``), so the costs, and hence the optimization, are bit for bit the same
-whatever the chunking or the executor.
-"""
+"""A controller tuning problem as plain data: free parameters, cases, the batched simulation cost,
+and :func:`tune`, which minimizes it (the package documentation of :mod:`fuzzyarm.tuning`)."""
 
 from __future__ import annotations
 
 import dataclasses
-import json
 import math
 import os
 import time
 from collections.abc import Iterable, Sequence
 from concurrent.futures import Executor
-from importlib import resources
-from pathlib import Path
-from typing import Any, Callable
 
 import numpy as np
 
-from .spec import ControllerSpec
-
-__all__ = [
-    "constriction",
-    "paper_constriction",
-    "OptimizeResult",
-    "pso",
-    "gradient_descent",
-    "Param",
-    "Case",
-    "TuningProblem",
-    "BatchCost",
-    "default_free_params",
-    "bounds_hit",
-    "pelican_problem",
-    "tune",
-    "load_gains",
-    "parse_gains",
-    "save_gains",
-    "GAINS_FILE",
-    "evaluate_spec",
-    "run_cost",
-]
-
-GAINS_FILE = "gains/fuzzy-pd-gravity-7_w0.json"  # see fuzzyarm.gains
-
-
-# --------------------------------------------------------------------------- optimizers
-
-
-def constriction(c1: float = 2.05, c2: float = 2.05) -> float:
-    """Clerc and Kennedy's constriction coefficient (eq. 21 with the absolute value it omits).
-
-    ``chi = 2 / |2 - phi - sqrt(phi^2 - 4 phi)|`` with ``phi = c1 + c2 > 4`` (eq. 22).
-
-    Parameters
-    ----------
-    c1, c2 : float, optional
-        Acceleration coefficients of the personal-best (``c1``) and global-best (``c2``) terms
-        of the velocity update (eq. 19). Default: ``2.05`` each (chi = 0.72984).
-
-    Returns
-    -------
-    float
-        The constriction coefficient chi, in (0, 1).
-
-    Raises
-    ------
-    ValueError
-        If ``phi = c1 + c2`` is not finite or not > 4.
-    """
-    phi = float(c1) + float(c2)
-    if not (math.isfinite(phi) and phi > 4):
-        raise ValueError(f"constriction needs phi = c1 + c2 > 4, got c1 = {c1}, c2 = {c2} (phi = {phi})")
-    return 2.0 / abs(2.0 - phi - math.sqrt(phi * phi - 4.0 * phi))
-
-
-def paper_constriction(c1: float = 2.05, c2: float = 2.05) -> float:
-    """Eq. 21 exactly as printed, W = 2 / (2 - phi - sqrt(phi^2 - 4 phi)): negative for phi > 4.
-
-    Kept for the record; :func:`constriction` is the coefficient the swarm uses.
-
-    Parameters
-    ----------
-    c1, c2 : float, optional
-        Acceleration coefficients, ``phi = c1 + c2 > 4`` (eq. 22). Default: ``2.05`` each.
-
-    Returns
-    -------
-    float
-        The printed coefficient, in (-1, 0): ``-constriction(c1, c2)`` (-0.7298 by default).
-
-    Raises
-    ------
-    ValueError
-        If ``phi = c1 + c2`` is not finite or not > 4.
-    """
-    phi = float(c1) + float(c2)
-    if not (math.isfinite(phi) and phi > 4):
-        raise ValueError(f"eq. 21 needs phi = c1 + c2 > 4, got c1 = {c1}, c2 = {c2} (phi = {phi})")
-    return 2.0 / (2.0 - phi - math.sqrt(phi * phi - 4.0 * phi))
-
-
-@dataclasses.dataclass
-class OptimizeResult:
-    """Result of :func:`pso` / :func:`gradient_descent` (and :func:`tune`).
-
-    Parameters
-    ----------
-    x : numpy.ndarray
-        Best point, shape ``(d,)``, in search coordinates (log10 for the ``log`` parameters of a
-        :class:`TuningProblem`).
-    cost : float
-        Its cost.
-    history : list of float
-        Best cost after each generation / iteration (``history[0]`` is the initial one).
-    evaluations : int
-        Cost evaluations (candidate points).
-    simulations : int
-        Simulations run: ``evaluations * simulations_per_candidate`` of the cost (=
-        ``evaluations`` for a plain function).
-    method : str
-        ``"pso"``, ``"gradient"``, or ``"pso+gradient"`` for a :func:`tune` with ``polish``.
-    wall_time : float, optional
-        Wall-clock time of the run [s]. Default: ``0.0``.
-    params : dict or None, optional
-        The decoded full parameter dict when the cost is a :class:`BatchCost`, else ``None``.
-        Default: ``None``.
-    """
-
-    x: np.ndarray
-    cost: float
-    history: list
-    evaluations: int
-    simulations: int
-    method: str
-    wall_time: float = 0.0
-    params: dict | None = None
-
-    def to_dict(self) -> dict:
-        """The result as plain JSON-able data.
-
-        Returns
-        -------
-        dict
-            ``x`` and ``history`` (lists of float), ``cost``, ``evaluations``, ``simulations``,
-            ``method``, ``wall_time_s`` (the field ``wall_time``, [s]) and ``params``.
-        """
-        return {
-            "x": [float(v) for v in self.x],
-            "cost": float(self.cost),
-            "history": [float(h) for h in self.history],
-            "evaluations": int(self.evaluations),
-            "simulations": int(self.simulations),
-            "method": self.method,
-            "wall_time_s": float(self.wall_time),
-            "params": self.params,
-        }
-
-
-def _check_bounds(bounds) -> tuple[np.ndarray, np.ndarray]:
-    lo, hi = (np.asarray(b, dtype=float) for b in bounds)
-    if lo.ndim != 1 or lo.shape != hi.shape or lo.size == 0:
-        raise ValueError(
-            f"bounds must be (lower, upper) of equal shape (d,), got shapes {lo.shape} and {hi.shape}"
-        )
-    for i, (a, b) in enumerate(zip(lo, hi)):
-        if not (math.isfinite(a) and math.isfinite(b) and a < b):
-            raise ValueError(f"bounds of dimension {i} must be finite with lower < upper, got [{a}, {b}]")
-    return lo, hi
-
-
-def _evaluate(f, X: np.ndarray) -> np.ndarray:
-    c = np.asarray(f(X), dtype=float).reshape(-1)
-    if c.shape[0] != X.shape[0]:
-        raise ValueError(f"the cost returned {c.shape[0]} values for {X.shape[0]} points")
-    return np.where(np.isfinite(c), c, np.inf)
-
-
-def _reflect(x: np.ndarray, v: np.ndarray, lo: np.ndarray, hi: np.ndarray):
-    """Mirror coordinates outside [lo, hi] back in (any distance), flipping the velocity of
-    the coordinates reflected an odd number of times."""
-    span = hi - lo
-    u = (x - lo) / span
-    k = np.floor(u)
-    frac = u - k
-    odd = np.mod(k, 2.0) != 0  # crossed a bound an odd number of times: now moving the other way
-    u_new = np.where(odd, 1.0 - frac, frac)
-    v = np.where(odd, -v, v)
-    return lo + np.clip(u_new, 0.0, 1.0) * span, v
-
-
-def pso(
-    f: Callable[[np.ndarray], Any],
-    bounds,
-    swarm: int = 20,
-    iterations: int = 50,
-    seed: int = 0,
-    c1: float = 2.05,
-    c2: float = 2.05,
-    velocity_fraction: float = 0.5,
-    bounds_mode: str = "reflect",
-    init: np.ndarray | None = None,
-    callback: Callable[[int, float, int], None] | None = None,
-) -> OptimizeResult:
-    """Constricted global-best particle swarm (module doc), minimizing the batched ``f``.
-
-    Eqs. 19-23 with the absolute value of eq. 21 (:func:`constriction`); the update, the
-    bounds handling and the budget are described in the module documentation.
-
-    Parameters
-    ----------
-    f : callable
-        The batched cost: ``f(X)``, ``X`` a ``numpy.ndarray`` of shape ``(n, d)``, returns ``n``
-        costs (array_like); non-finite costs count as +inf. Called once per generation on the
-        whole swarm.
-    bounds : tuple of array_like
-        ``(lower, upper)``, each of shape ``(d,)``, finite, with ``lower < upper``.
-    swarm : int, optional
-        Number of particles, >= 1. Default: ``20``.
-    iterations : int, optional
-        Generations after the initial one, >= 0: ``swarm * (iterations + 1)`` evaluations.
-        Default: ``50``.
-    seed : int, optional
-        Seed of the random generator (``numpy.random.default_rng``, PCG64). Default: ``0``.
-    c1, c2 : float, optional
-        Acceleration coefficients of the personal-best and global-best terms, ``c1 + c2 > 4``.
-        Default: ``2.05`` each.
-    velocity_fraction : float, optional
-        Velocities are clamped to ``+-velocity_fraction * (upper - lower)`` per dimension;
-        finite and > 0. Default: ``0.5``.
-    bounds_mode : str, optional
-        ``"reflect"`` (mirror back into the box, flip the velocity component) or ``"clamp"``
-        (put on the bound, zero the velocity component). Default: ``"reflect"``.
-    init : array_like or None, optional
-        Positions of the first ``k <= swarm`` particles, shape ``(k, d)`` (or ``(d,)`` for one),
-        inside the bounds (e.g. the current gains); the rest are uniform in the box.
-        Default: ``None`` (all uniform).
-    callback : callable or None, optional
-        ``callback(generation, best_cost, evaluations)``, called after each generation (0: the
-        initial one). Default: ``None``.
-
-    Returns
-    -------
-    fuzzyarm.tuning.OptimizeResult
-        The global best (``x``, ``cost``), the best cost after each generation (``history``,
-        ``iterations + 1`` values), ``method="pso"``; ``params`` when ``f`` is a
-        :class:`BatchCost`.
-
-    Raises
-    ------
-    ValueError
-        If the bounds, ``swarm``, ``iterations``, ``velocity_fraction``, ``bounds_mode``,
-        ``c1 + c2`` or ``init`` are invalid, or ``f`` returns a number of costs other than ``n``.
-    """
-    lo, hi = _check_bounds(bounds)
-    d = lo.size
-    if int(swarm) < 1 or int(swarm) != swarm:
-        raise ValueError(f"swarm must be a positive integer, got {swarm}")
-    if int(iterations) < 0 or int(iterations) != iterations:
-        raise ValueError(f"iterations must be an integer >= 0, got {iterations}")
-    if not (math.isfinite(velocity_fraction) and velocity_fraction > 0):
-        raise ValueError(f"velocity_fraction must be finite and > 0, got {velocity_fraction}")
-    if bounds_mode not in ("reflect", "clamp"):
-        raise ValueError(f"bounds_mode is {bounds_mode!r}; choose 'reflect' or 'clamp'")
-    chi = constriction(c1, c2)
-    swarm, iterations = int(swarm), int(iterations)
-    t_start = time.perf_counter()
-    rng = np.random.default_rng(seed)
-    span = hi - lo
-    vmax = velocity_fraction * span
-    x = lo + rng.random((swarm, d)) * span
-    v = (2.0 * rng.random((swarm, d)) - 1.0) * vmax
-    if init is not None:
-        x0 = np.atleast_2d(np.asarray(init, dtype=float))
-        if x0.shape[1] != d or x0.shape[0] > swarm:
-            raise ValueError(f"init has shape {x0.shape}; expected (k <= {swarm}, {d})")
-        if np.any(x0 < lo) or np.any(x0 > hi) or not np.all(np.isfinite(x0)):
-            raise ValueError(f"init positions must lie inside the bounds, got {x0.tolist()}")
-        x[: x0.shape[0]] = x0
-    cost = _evaluate(f, x)
-    evaluations = swarm
-    p, p_cost = x.copy(), cost.copy()
-    g_idx = int(np.argmin(p_cost))
-    history = [float(p_cost[g_idx])]
-    if callback is not None:
-        callback(0, history[-1], evaluations)
-    for it in range(1, iterations + 1):
-        g = p[g_idx]
-        r1 = rng.random((swarm, d))
-        r2 = rng.random((swarm, d))
-        v = chi * (v + c1 * r1 * (p - x) + c2 * r2 * (g - x))  # eq. 19 with |chi| (eq. 21)
-        v = np.clip(v, -vmax, vmax)
-        x = x + v  # eq. 20
-        if bounds_mode == "reflect":
-            x, v = _reflect(x, v, lo, hi)
-        else:
-            out = (x < lo) | (x > hi)
-            x = np.clip(x, lo, hi)
-            v = np.where(out, 0.0, v)
-        cost = _evaluate(f, x)
-        evaluations += swarm
-        better = cost < p_cost  # eq. 23: keep the memory unless strictly better
-        p[better] = x[better]
-        p_cost[better] = cost[better]
-        g_idx = int(np.argmin(p_cost))
-        history.append(float(p_cost[g_idx]))
-        if callback is not None:
-            callback(it, history[-1], evaluations)
-    return _result(f, p[g_idx].copy(), float(p_cost[g_idx]), history, evaluations, "pso", t_start)
-
-
-def _result(f, x, cost, history, evaluations, method, t_start) -> OptimizeResult:
-    per = int(getattr(f, "simulations_per_candidate", 1))
-    params = f.decode(x) if isinstance(f, BatchCost) else None
-    return OptimizeResult(
-        x=np.asarray(x, dtype=float),
-        cost=cost,
-        history=history,
-        evaluations=evaluations,
-        simulations=evaluations * per,
-        method=method,
-        wall_time=time.perf_counter() - t_start,
-        params=params,
-    )
-
-
-def gradient_descent(
-    f: Callable[[np.ndarray], Any],
-    bounds,
-    x0=None,
-    max_iterations: int = 100,
-    fd_step: float = 1e-6,
-    initial_step: float = 0.1,
-    backtrack: float = 0.5,
-    trial_steps: int = 8,
-    armijo: float = 1e-4,
-    gtol: float = 1e-10,
-    min_step: float = 1e-12,
-    max_evaluations: int | None = None,
-    callback: Callable[[int, float, int], None] | None = None,
-) -> OptimizeResult:
-    """Projected gradient descent with central differences and batched Armijo backtracking.
-
-    The method is described in the module documentation. Coordinates are normalized to the
-    unit box, so ``fd_step``, ``initial_step``, ``min_step`` and ``gtol`` are in fractions of
-    each dimension's range. One iteration costs ``2 d + trial_steps`` evaluations (the start
-    point one more).
-
-    Parameters
-    ----------
-    f : callable
-        The batched cost: ``f(X)``, ``X`` a ``numpy.ndarray`` of shape ``(n, d)``, returns ``n``
-        costs (array_like); non-finite costs count as +inf.
-    bounds : tuple of array_like
-        ``(lower, upper)``, each of shape ``(d,)``, finite, with ``lower < upper``.
-    x0 : array_like or None, optional
-        Start point, shape ``(d,)``, in the coordinates of ``bounds`` (clipped to the box); its
-        cost must be finite. Default: ``None`` (the box centre).
-    max_iterations : int, optional
-        Maximum number of iterations. Default: ``100``.
-    fd_step : float, optional
-        Finite-difference step, > 0 (one-sided where a bound is nearer). Default: ``1e-6``.
-    initial_step : float, optional
-        First trial step t0, > 0. Default: ``0.1``.
-    backtrack : float, optional
-        Ratio b of successive trial steps, in (0, 1). Default: ``0.5``.
-    trial_steps : int, optional
-        Number m of trial steps evaluated per iteration, >= 1. Default: ``8``.
-    armijo : float, optional
-        Sufficient-decrease constant c of the Armijo rule, in (0, 1). Default: ``1e-4``.
-    gtol : float, optional
-        Stop when the projected-gradient norm is below it. Default: ``1e-10``.
-    min_step : float, optional
-        Stop when the trial steps would go below it without an accepted one; also the smallest
-        t0. Default: ``1e-12``.
-    max_evaluations : int or None, optional
-        Budget cap: the run stops before an iteration that would exceed it. Default: ``None``
-        (no cap).
-    callback : callable or None, optional
-        ``callback(iteration, cost, evaluations)``, called at the start point (iteration 0)
-        and after each iteration that does not stop the run. Default: ``None``.
-
-    Returns
-    -------
-    fuzzyarm.tuning.OptimizeResult
-        The last (and best) point and its cost, the cost after each iteration (``history``),
-        ``method="gradient"``; ``params`` when ``f`` is a :class:`BatchCost`.
-
-    Raises
-    ------
-    ValueError
-        If the bounds, a step, ``backtrack``, ``armijo``, ``trial_steps`` or ``x0`` are invalid,
-        the cost at the start point is not finite, or ``f`` returns a number of costs other
-        than ``n``.
-    """
-    lo, hi = _check_bounds(bounds)
-    d = lo.size
-    for name, val in (("fd_step", fd_step), ("initial_step", initial_step), ("min_step", min_step)):
-        if not (math.isfinite(val) and val > 0):
-            raise ValueError(f"{name} must be finite and > 0, got {val}")
-    if not (0 < backtrack < 1):
-        raise ValueError(f"backtrack must be in (0, 1), got {backtrack}")
-    if not (0 < armijo < 1):
-        raise ValueError(f"armijo must be in (0, 1), got {armijo}")
-    if int(trial_steps) < 1:
-        raise ValueError(f"trial_steps must be >= 1, got {trial_steps}")
-    t_start = time.perf_counter()
-    span = hi - lo
-
-    def fu(U):
-        return _evaluate(f, lo + np.asarray(U) * span)
-
-    u = np.full(d, 0.5) if x0 is None else (np.asarray(x0, dtype=float) - lo) / span
-    if u.shape != (d,) or not np.all(np.isfinite(u)):
-        raise ValueError(f"x0 must be {d} finite values, got {x0}")
-    u = np.clip(u, 0.0, 1.0)
-    fx = float(fu(u[None, :])[0])
-    evaluations = 1
-    if not math.isfinite(fx):
-        raise ValueError(f"the cost at the start point {(lo + u * span).tolist()} is not finite")
-    history = [fx]
-    if callback is not None:
-        callback(0, fx, evaluations)
-    h = float(fd_step)
-    step = float(initial_step)
-    u_prev = g_prev = None
-    per_iter = 2 * d + int(trial_steps)
-    for it in range(1, int(max_iterations) + 1):
-        if max_evaluations is not None and evaluations + per_iter > max_evaluations:
-            break
-        # central differences, one-sided where a bound is within h
-        plus = np.minimum(u + h, 1.0)
-        minus = np.maximum(u - h, 0.0)
-        P = np.repeat(u[None, :], 2 * d, axis=0)
-        idx = np.arange(d)
-        P[idx, idx] = plus
-        P[d + idx, idx] = minus
-        fp = fu(P)
-        evaluations += 2 * d
-        denom = plus - minus
-        g = (fp[:d] - fp[d:]) / denom
-        if not np.all(np.isfinite(g)):
-            # a side diverged: fall back to the finite one-sided difference
-            fwd = (fp[:d] - fx) / np.where(plus > u, plus - u, np.inf)
-            bwd = (fx - fp[d:]) / np.where(minus < u, u - minus, np.inf)
-            g = np.where(
-                np.isfinite(fp[:d]) & np.isfinite(fp[d:]), g, np.where(np.isfinite(fp[:d]), fwd, bwd)
-            )
-            g = np.where(np.isfinite(g), g, 0.0)
-        pg = u - np.clip(u - g, 0.0, 1.0)  # projected gradient (unit step)
-        if float(np.linalg.norm(pg)) < gtol:
-            history.append(fx)
-            break
-        if u_prev is not None:
-            s, y = u - u_prev, g - g_prev
-            sy = float(s @ y)
-            if sy > 0:
-                step = float(s @ s) / sy
-        step = min(max(step, min_step), 1e6)
-        ts = step * backtrack ** np.arange(int(trial_steps))
-        U = np.clip(u[None, :] - ts[:, None] * g[None, :], 0.0, 1.0)
-        fU = fu(U)
-        evaluations += U.shape[0]
-        ok = fU <= fx + armijo * ((U - u[None, :]) @ g)
-        ok &= np.any(U != u[None, :], axis=1)
-        if np.any(ok):
-            k = int(np.argmax(ok))  # largest accepted step
-            u_prev, g_prev = u, g
-            u, fx = U[k], float(fU[k])
-            step = 2.0 * ts[k]
-        else:
-            step = ts[-1] * backtrack
-            u_prev = g_prev = None
-            if step < min_step:
-                history.append(fx)
-                break
-        history.append(fx)
-        if callback is not None:
-            callback(it, fx, evaluations)
-    return _result(f, lo + u * span, fx, history, evaluations, "gradient", t_start)
-
-
-# --------------------------------------------------------------------------- tuning problem
+from ..spec import ControllerSpec
+from .optimizers import OptimizeResult, gradient_descent, pso
 
 
 @dataclasses.dataclass(frozen=True)
@@ -669,7 +132,7 @@ class Case:
     seeds: tuple = (0,)
 
     def __post_init__(self):
-        from . import sim
+        from .. import sim
 
         if self.plant not in sim.SCENARIOS:
             raise ValueError(f"unknown scenario {self.plant!r}; choose one of {', '.join(sim.SCENARIOS)}")
@@ -713,7 +176,7 @@ class Case:
         ValueError
             If ``name`` is not such a scenario name, or the case is invalid.
         """
-        from . import sim
+        from .. import sim
 
         aliases = {"disturbed": "certain+torque"}
         plant, _, inj = aliases.get(name, name).partition("+")
@@ -725,22 +188,30 @@ class Case:
         return Case(plant, tuple(q_target), inj or "none", fraction, tuple(seeds))
 
 
-def default_free_params(controller: str, rule_base: str = "7", fixed: dict | None = None) -> list:
-    """The default free set and bounds of each controller, wide enough not to bind.
+def default_free_params(
+    controller: str,
+    rule_base: str = "7",
+    fixed: dict | None = None,
+    *,
+    torque_limits: Sequence[float],
+    order: str = "joint",
+) -> list:
+    """The default free set and bounds of each controller on an arm, wide enough not to bind.
 
     Every gain is searched on a log scale over four to five decades around its textbook
     value, the same spans for every controller (so no controller is held back by its box):
     Kp in [1, 1e5] and Kv in [0.1, 1e4] for gains in acceleration units (computed torque and
-    the proposed controller, which act through M^), per joint in N m units otherwise (Kp in
-    [1, 1e4] and Kv in [0.1, 1e3] for joint 1, joint 2 a tenth of joint 1, as the Pelican's
-    torque limits); PID's Ki in [1e-2, 1e4] (joint 2 a tenth); the filter pole A of eq. 24 in
-    [200, 2e5]. The proposed controller also frees K in [0, 100] and gamma in [0, 5] (eq. 30;
-    0 turns the term off), theta per joint up to the joint's torque limit, [0, 150] and
-    [0, 15] N m (F is in [-1, 1], so a larger theta only saturates), and the fuzzy input
-    scales on a log scale: lambda in [0.1, 1000] and S_scale in [0.01, 100] (7 rules), E in
-    [0.005, 5] and dE in [0.05, 500] (49 rules). Parameters named in ``fixed`` are not free;
-    with theta fixed to zero the fuzzy input scales have no effect and are not free either.
-    :func:`bounds_hit` says which bound an optimum reached.
+    the proposed controller, which act through M^), tied over the joints; per joint in N m
+    units otherwise: Kp in [1, 1e4] and Kv in [0.1, 1e3] for joint 1, every other joint's spans
+    scaled by its torque limit over joint 1's; PID's Ki in [1e-2, 1e4] scaled alike; the filter
+    pole A of eq. 24 in [200, 2e5]. The proposed controller also frees K in [0, 100] and gamma
+    in [0, 5] (eq. 30; 0 turns the term off), theta per joint up to the joint's torque limit
+    (F is in [-1, 1], so a larger theta only saturates), and the fuzzy input scales on a log
+    scale: lambda in [0.1, 1000] and S_scale in [0.01, 100] (7 rules), E in [0.005, 5] and dE
+    in [0.05, 500] (49 rules). Parameters named in ``fixed`` are not free; with theta fixed to
+    zero the fuzzy input scales have no effect and are not free either. :func:`bounds_hit`
+    says which bound an optimum reached. The arm enters only through ``torque_limits``: the
+    tuner holds no robot's constants.
 
     Parameters
     ----------
@@ -753,6 +224,14 @@ def default_free_params(controller: str, rule_base: str = "7", fixed: dict | Non
         Default: ``"7"``.
     fixed : dict or None, optional
         Fixed parameters, by name: those are left out of the free set. Default: ``None``.
+    torque_limits : collections.abc.Sequence of float
+        The arm's torque limit per joint [N m], each finite and > 0 (keyword only).
+    order : str, optional
+        The order of the per-joint gains in the search vector: ``"joint"`` (Kp[0], Kv[0],
+        Kp[1], Kv[1]...) or ``"parameter"`` (Kp[0], Kp[1]..., Kv[0], Kv[1]...). The bounds are
+        the same; a swarm draws its numbers per coordinate, so the order is part of what makes
+        a tuning run reproducible (the Pelican's files were tuned joint by joint, the
+        industrial arms' parameter by parameter). Default: ``"joint"``.
 
     Returns
     -------
@@ -762,11 +241,18 @@ def default_free_params(controller: str, rule_base: str = "7", fixed: dict | Non
     Raises
     ------
     ValueError
-        If ``controller`` has no default free set.
+        If ``controller`` has no default free set, a torque limit is not finite and > 0, or
+        ``order`` is unknown.
     """
     fixed = dict(fixed or {})
+    limits = [float(v) for v in torque_limits]
+    if not limits or not all(math.isfinite(v) and v > 0 for v in limits):
+        raise ValueError(f"torque_limits must be finite and > 0, one per joint, got {list(torque_limits)}")
+    if order not in ("joint", "parameter"):
+        raise ValueError(f"order is {order!r}; choose 'joint' or 'parameter'")
+    scales = [v / limits[0] for v in limits]  # joint j's N m spans: joint 1's times this
     if controller == "fuzzy-pd-gravity":
-        scales = (
+        input_scales = (
             [Param("lambda", 0.1, 1000.0, log=True), Param("S_scale", 0.01, 100.0, log=True)]
             if str(rule_base) == "7"
             else [Param("E", 0.005, 5.0, log=True), Param("dE", 0.05, 500.0, log=True)]
@@ -778,22 +264,25 @@ def default_free_params(controller: str, rule_base: str = "7", fixed: dict | Non
             Param("Kv", 0.1, 1e4, log=True),
             Param("K", 0.0, 100.0),
             Param("gamma", 0.0, 5.0),
-            Param("theta", 0.0, 150.0, joint=0),
-            Param("theta", 0.0, 15.0, joint=1),
-            *([] if no_fuzzy else scales),
+            *(Param("theta", 0.0, limit, joint=j) for j, limit in enumerate(limits)),
+            *([] if no_fuzzy else input_scales),
             Param("A", 200.0, 2e5, log=True),
         ]
     elif controller == "computed-torque":
         out = [Param("Kp", 1.0, 1e5, log=True), Param("Kv", 0.1, 1e4, log=True)]
     elif controller in ("pd-gravity", "modified-pd-gravity", "pid"):
-        out = []
-        for j, scale in enumerate((1.0, 0.1)):
-            out += [
-                Param("Kp", 1.0 * scale, 1e4 * scale, log=True, joint=j),
-                Param("Kv", 0.1 * scale, 1e3 * scale, log=True, joint=j),
-            ]
+        spans = {"Kp": (1.0, 1e4), "Kv": (0.1, 1e3)}
+
+        def gain(name: str, j: int) -> Param:
+            lower, upper = spans[name]
+            return Param(name, lower * scales[j], upper * scales[j], log=True, joint=j)
+
+        if order == "joint":
+            out = [gain(name, j) for j in range(len(limits)) for name in spans]
+        else:
+            out = [gain(name, j) for name in spans for j in range(len(limits))]
         if controller == "pid":
-            out += [Param("Ki", 1e-2, 1e4, log=True, joint=0), Param("Ki", 1e-3, 1e3, log=True, joint=1)]
+            out += [Param("Ki", 1e-2 * s, 1e4 * s, log=True, joint=j) for j, s in enumerate(scales)]
         if controller == "modified-pd-gravity":
             out.append(Param("A", 200.0, 2e5, log=True))
     else:
@@ -829,6 +318,67 @@ def bounds_hit(free: Sequence[Param], x: Iterable[float], tolerance: float = 0.0
         elif u >= 1.0 - tolerance:
             out.append(f"{p.label} upper ({p.upper:g})")
     return out
+
+
+def apply_free(params: dict, free: Sequence[Param], x) -> dict:
+    """A parameter dict with the free parameters set from a search-coordinate vector.
+
+    Parameters
+    ----------
+    params : dict
+        The full parameter dict to start from (not changed).
+    free : collections.abc.Sequence of fuzzyarm.tuning.Param
+        The free parameters.
+    x : array_like
+        Their search coordinates, shape ``(len(free),)``.
+
+    Returns
+    -------
+    dict
+        A copy of ``params``: a tied parameter's value on every joint (or the scalar), a
+        per-joint one in its element.
+
+    Raises
+    ------
+    ValueError
+        If ``x`` does not have shape ``(len(free),)``.
+    """
+    x = np.asarray(x, dtype=float)
+    if x.shape != (len(free),):
+        raise ValueError(f"x has shape {x.shape}; expected ({len(free)},) for {[p.label for p in free]}")
+    params = dict(params)
+    for p, xi in zip(free, x):
+        val = p.from_search(float(xi))
+        if p.joint is None:
+            params[p.name] = [val] * len(params[p.name]) if isinstance(params[p.name], list) else val
+        else:
+            params[p.name] = list(params[p.name])
+            params[p.name][p.joint] = val
+    return params
+
+
+def encode_params(free: Sequence[Param], params: dict) -> np.ndarray:
+    """Search coordinates of a parameter dict, clipped to the free parameters' bounds.
+
+    Parameters
+    ----------
+    free : collections.abc.Sequence of fuzzyarm.tuning.Param
+        The free parameters.
+    params : dict
+        Parameters by name, at least the free ones' (a tied parameter: the first joint's value).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(len(free),)``; a ``log`` parameter's value <= 0 maps to its lower bound.
+    """
+    x = []
+    for p in free:
+        v = params[p.name]
+        v = v[0 if p.joint is None else p.joint] if isinstance(v, list) else float(v)
+        x.append(p.to_search(v) if not (p.log and v <= 0) else p.search_bounds[0])
+    bounds = np.array([p.search_bounds for p in free], dtype=float).reshape(len(free), 2)
+    return np.clip(np.array(x, dtype=float), bounds[:, 0], bounds[:, 1])
 
 
 @dataclasses.dataclass
@@ -884,7 +434,7 @@ class TuningProblem:
     divergence_penalty: float = 1e3
 
     def __post_init__(self):
-        from . import control
+        from .. import control
 
         if self.controller not in control.CONTROLLERS:
             raise ValueError(
@@ -1004,18 +554,7 @@ class TuningProblem:
         ValueError
             If ``x`` does not have shape ``(d,)``.
         """
-        x = np.asarray(x, dtype=float)
-        if x.shape != (len(self.free),):
-            raise ValueError(f"x has shape {x.shape}; expected ({len(self.free)},) for {self.labels}")
-        params = self.base_params()
-        for p, xi in zip(self.free, x):
-            val = p.from_search(float(xi))
-            if p.joint is None:
-                params[p.name] = [val] * len(params[p.name]) if isinstance(params[p.name], list) else val
-            else:
-                params[p.name] = list(params[p.name])
-                params[p.name][p.joint] = val
-        return params
+        return apply_free(self.base_params(), self.free, x)
 
     def encode(self, params: dict) -> np.ndarray:
         """Search coordinates of a parameter dict, clipped to the bounds.
@@ -1032,13 +571,7 @@ class TuningProblem:
             The search coordinates, shape ``(d,)``, clipped to :attr:`bounds`; a ``log``
             parameter's value <= 0 maps to its lower bound.
         """
-        lo, hi = self.bounds
-        x = []
-        for p in self.free:
-            v = params[p.name]
-            v = v[0 if p.joint is None else p.joint] if isinstance(v, list) else v
-            x.append(p.to_search(v) if not (p.log and v <= 0) else p.search_bounds[0])
-        return np.clip(np.array(x, dtype=float), lo, hi)
+        return encode_params(self.free, params)
 
     @property
     def simulations_per_candidate(self) -> int:
@@ -1090,7 +623,7 @@ _ARMS: dict = {}
 
 def _arms(plant: str):
     if plant not in _ARMS:
-        from . import sim
+        from .. import sim
 
         _ARMS[plant] = sim.scenario(plant)
     return _ARMS[plant]
@@ -1099,13 +632,13 @@ def _arms(plant: str):
 def _defaults(controller: str, arm, fixed: dict, validate: bool = False) -> dict:
     """The full parameter dict: the controller's Params defaults for ``arm`` with ``fixed`` over
     them (names and types checked; values too with ``validate``, once per problem)."""
-    from . import control
+    from .. import control
 
     return control.default_params(controller, arm, validate=validate, **fixed)
 
 
 def _jobs_for(problem: TuningProblem, params: dict) -> list:
-    from . import sim
+    from .. import sim
 
     jobs = []
     spec = ControllerSpec(problem.controller, params)
@@ -1202,7 +735,7 @@ def _job_cost(problem: TuningProblem, case: Case, r, tau_max: np.ndarray) -> flo
 
 
 def _costs_of(problem: TuningProblem, params_list: list, threads: int) -> list:
-    from . import sim
+    from .. import sim
 
     jobs, owners = [], []
     for params in params_list:
@@ -1327,54 +860,6 @@ class BatchCost:
         for fut in futures:
             out += list(fut.result())
         return np.array(out, dtype=float)
-
-
-def pelican_problem(
-    targets: Sequence[Sequence[float]] = ((math.pi / 10, math.pi / 30), (math.pi / 2, math.pi / 4)),
-    scenarios: Sequence[str] = ("certain", "uncertain", "disturbed"),
-    seeds: Sequence[int] = (1, 2),
-    controller: str = "fuzzy-pd-gravity",
-    fixed: dict | None = None,
-    free: list | None = None,
-    **options,
-) -> TuningProblem:
-    """The shipped tuning problem: steps to each target on each scenario (``disturbed`` =
-    certain plant with the paper's 40 % torque disturbance), ``seeds`` for the noisy ones.
-
-    Parameters
-    ----------
-    targets : collections.abc.Sequence of collections.abc.Sequence of float, optional
-        Step targets from home [rad]. Default: ``((pi/10, pi/30), (pi/2, pi/4))``.
-    scenarios : collections.abc.Sequence of str, optional
-        Scenario names (:meth:`Case.parse`). Default: ``("certain", "uncertain", "disturbed")``.
-    seeds : collections.abc.Sequence of int, optional
-        Noise seeds of every case (only the first runs on a case without noise).
-        Default: ``(1, 2)``.
-    controller : str, optional
-        The controller's name. Default: ``"fuzzy-pd-gravity"``.
-    fixed : dict or None, optional
-        Fixed controller parameters (its ``rule_base`` also picks the default free set).
-        Default: ``None``.
-    free : list of fuzzyarm.tuning.Param or None, optional
-        The free parameters. Default: ``None`` (:func:`default_free_params`).
-    **options
-        Further :class:`TuningProblem` fields (``duration``, ``Ts``, ``effort_weight``...).
-
-    Returns
-    -------
-    fuzzyarm.tuning.TuningProblem
-        The problem, one case per target and scenario (target by target).
-
-    Raises
-    ------
-    ValueError
-        If a scenario, the controller or a parameter is invalid.
-    """
-    fixed = dict(fixed or {})
-    if free is None:
-        free = default_free_params(controller, fixed.get("rule_base", "7"), fixed)
-    cases = [Case.parse(s, t, seeds) for t in targets for s in scenarios]
-    return TuningProblem(controller, free, cases, fixed, **options)
 
 
 def tune(
@@ -1547,126 +1032,3 @@ def evaluate_spec(problem: TuningProblem, spec_or_params: dict, threads: int = 0
 
 
 # --------------------------------------------------------------------------- gains files
-
-
-def save_gains(path, problem: TuningProblem, result: OptimizeResult, command: str, budget: dict) -> Path:
-    """Writes the tuned gains JSON: a ``fuzzyarm.control.from_spec`` spec plus the cost,
-    the budget, the problem and the exact command line.
-
-    Parameters
-    ----------
-    path : path-like
-        The file to write (overwritten).
-    problem : fuzzyarm.tuning.TuningProblem
-        The problem that was tuned.
-    result : fuzzyarm.tuning.OptimizeResult
-        Its result, from a :class:`BatchCost` search (``result.params`` set, as :func:`tune`
-        returns it).
-    command : str
-        The command line that made it.
-    budget : dict
-        The search budget (``method``, ``seed``, ``swarm``, ``iterations``...); written with
-        ``evaluations``, ``simulations`` and ``wall_time_s`` added.
-
-    Returns
-    -------
-    pathlib.Path
-        ``path``. The file holds ``controller``, ``params``, then ``tuned`` (the free values, by
-        label), ``bounds_hit``, ``cost``, ``budget``, ``history``, ``problem``, ``command`` and
-        ``fuzzyarm_version``.
-
-    Raises
-    ------
-    ValueError
-        If ``result.params`` is ``None``.
-    """
-    from . import __version__
-
-    extra = {
-        "tuned": {lab: float(p.from_search(x)) for lab, p, x in zip(problem.labels, problem.free, result.x)},
-        "bounds_hit": bounds_hit(problem.free, result.x),
-        "cost": float(result.cost),
-        "budget": dict(
-            budget,
-            evaluations=int(result.evaluations),
-            simulations=int(result.simulations),
-            wall_time_s=round(float(result.wall_time), 3),
-        ),
-        "history": [float(h) for h in result.history],
-        "problem": problem.to_dict(),
-        "command": command,
-        "fuzzyarm_version": __version__,
-    }
-    if result.params is None:
-        raise ValueError("save_gains needs the result of a BatchCost search: result.params is None")
-    doc = ControllerSpec(problem.controller, result.params, extra=extra).to_dict()
-    path = Path(path)
-    path.write_text(json.dumps(doc, indent=2) + "\n")
-    return path
-
-
-def load_gains(path=None) -> dict:
-    """The tuned gains as a spec dict (``controller``, ``params``, plus ``cost``, ``budget``,
-    ``command``, ...); ``path=None`` loads the proposed controller's gains shipped in the
-    package (:mod:`fuzzyarm.gains` has every controller's).
-
-    Parameters
-    ----------
-    path : path-like or None, optional
-        A gains file (:func:`save_gains`); ``None``: the shipped :data:`GAINS_FILE`.
-        Default: ``None``.
-
-    Returns
-    -------
-    dict
-        The gains document, checked by :func:`parse_gains`.
-
-    Raises
-    ------
-    OSError
-        If the file cannot be read (FileNotFoundError if it does not exist).
-    ValueError
-        If it is not a gains file.
-    """
-    if path is None:
-        text = resources.files("fuzzyarm").joinpath("data", GAINS_FILE).read_text()
-        where = f"fuzzyarm/data/{GAINS_FILE}"
-    else:
-        text = Path(path).read_text()
-        where = str(path)
-    return parse_gains(text, where)
-
-
-def parse_gains(text: str, where: str) -> dict:
-    """A gains document from its JSON text; ``where`` names it in errors.
-
-    Parameters
-    ----------
-    text : str
-        The JSON text.
-    where : str
-        Where it comes from (a path), for the error messages.
-
-    Returns
-    -------
-    dict
-        The document: a JSON object with a ``controller`` entry and a nonempty ``params``
-        object.
-
-    Raises
-    ------
-    ValueError
-        If ``text`` is not JSON, or not such an object.
-    """
-    try:
-        doc = json.loads(text)
-    except json.JSONDecodeError as exc:
-        raise ValueError(f"{where} is not JSON: {exc}") from None
-    if not isinstance(doc, dict):
-        raise ValueError(f"{where} holds a {type(doc).__name__}, not a gains object; not a gains file")
-    for key in ("controller", "params"):
-        if key not in doc:
-            raise ValueError(f"{where} has no {key!r} entry; not a gains file")
-    if not isinstance(doc["params"], dict) or not doc["params"]:
-        raise ValueError(f"{where} has no gains in 'params'; not a gains file")
-    return doc
