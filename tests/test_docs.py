@@ -39,6 +39,7 @@ MODULES = (
     "tracking",
     "industrial",
     "claims",
+    "verdicts",
     "stats",
     "report",
     "outputs",

@@ -95,8 +95,8 @@ def test_the_readme_quotes_a_fresh_ur5_run():
     # controller's PD part alone (theta = 0) is far worse, it beats computed torque on both
     # plants, and it uses the least torque of the tuned controllers.
     clean = {(r["controller"], r["plant"]): r for r in rows if r["seed"] is None}
-    verdicts = {c["against"]: c for c in industrial.claims(rows)}
-    assert verdicts["CTC"]["verdict"] == "holds"
+    verdicts = {c.claim: c for c in industrial.claims(rows)}
+    assert verdicts[f"{industrial.PROPOSED} is better than computed torque"].verdict == "holds"
     for plant in industrial.PLANTS:
         mine = clean[(industrial.PROPOSED, plant)]
         assert clean[(industrial.ABLATION, plant)]["itae_per_unit"] > 10 * mine["itae_per_unit"]

@@ -12,7 +12,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from fuzzyarm import claims, control, experiment, gains, report, reproduce, sim, tuning
+from fuzzyarm import claims, control, experiment, gains, report, reproduce, sim, tuning, verdicts
 
 pytestmark = pytest.mark.slow  # docs/DESIGN.md: what the quick loop leaves out
 
@@ -115,11 +115,11 @@ def test_claims_without_the_pareto_sweep_or_eq29_records(second_run):
     """What a MuJoCo run gives (no Pareto group, no tau_fuzzy records): those claims say so."""
     _, result = second_run
     rows = [r for r in result["rows"] if r["group"] in ("paper", "held-out")]
-    items = {c["claim"]: c for c in claims.claims(rows, [], experiment.load_gains())}
+    items = {c.claim: c for c in claims.claims(rows, [], experiment.load_gains())}
     eq29 = items["The fuzzy term estimates the Coriolis/centrifugal torques B + C (eq. 29)."]
-    assert eq29["verdict"] == "-" and "Not measured" in eq29["evidence"]
+    assert eq29.verdict == "-" and eq29.evidence == () and "Not measured" in eq29.notes[0]
     equal = [c for k, c in items.items() if "same effort weight" in k][0]
-    assert equal["verdict"] == "-" and "not run on this plant" in equal["evidence"]
+    assert equal.verdict == "-" and equal.evidence == () and "not run on this plant" in equal.notes[0]
 
 
 def test_mujoco_plant_gives_the_same_rows(second_run):
@@ -162,12 +162,17 @@ def test_readme_quotes_the_claims_of_a_fresh_run(fresh_run):
 
 
 def test_claims_have_verdicts_computed_from_intervals(fresh_run):
-    out, _ = fresh_run
+    out, result = fresh_run
     text = (out / "claims.md").read_text()
-    verdicts = re.findall(r"Verdict: \*\*(\w+|-)\*\*", text)
-    assert len(verdicts) >= 9
-    assert set(verdicts) <= {"holds", "fails", "mixed", "inconclusive", "-"}
-    assert re.search(r"\d\.\d+ \[\d\.\d+, \d\.\d+\] over \d+ paired runs", text)
+    found = re.findall(r"^\*\*Verdict: (\w+|-)\*\*", text, re.M)
+    assert len(found) == len(result["claims"]) >= 9
+    assert set(found) <= set(verdicts.VERDICTS)
+    # an evidence row: measure | condition | ratio | [low, high] | n | verdict
+    assert re.search(r"\| \d\.\d+ \| \[\d\.\d+, \d\.\d+\] \| \d+ \| (holds|fails|inconclusive) \|", text)
+    for item in result["claims"]:  # each claim's section, under the id the tables link to
+        assert f"\n## {item.title}\n" in text
+        if item.evidence:  # judged by its rows (eq. 29 alone, with no rows, by a measured threshold)
+            assert item.verdict == verdicts.verdict_of(item.evidence), item.claim
 
 
 def test_every_shipped_gains_file_reproduces_its_cost():

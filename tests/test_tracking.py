@@ -226,15 +226,18 @@ def test_the_tuned_online_law_stays_in_its_bound():
 
 
 def test_claims_have_verdicts_from_motion_level_intervals(small_run):
-    from fuzzyarm import stats
+    from fuzzyarm import stats, verdicts
 
     _, rows = small_run
     items = tracking.claims(rows)
     assert len(items) == 4
     for it in items:
-        assert it["verdict"] in {"holds", "fails", "inconclusive", "mixed", "-"}, it
-        assert re.search(r"\d \[[-\d.e+]+, [-\d.e+]+\]", it["evidence"]), it  # intervals printed
-        assert not re.search(r"\b(never|nan|inf)\b|[:,(] -[ ,;.)]", it["evidence"]), it  # no undefined value
+        assert it.verdict in {"holds", "fails", "inconclusive", "mixed", "-"}, it
+        assert it.evidence and all(e.ratio.n > 1 for e in it.evidence)  # intervals over motions
+        for e in it.evidence:  # every row has a finite ratio and interval over the motions
+            assert 0 < e.ratio.low <= e.ratio.value <= e.ratio.high < math.inf, (it.claim, e)
+        text = "\n".join(verdicts.claim_markdown(it))
+        assert not re.search(r"\b(never|nan|inf)\b|[:,(] -[ ,;.)]", text), text  # no undefined value
     ratio = lambda a, b, plants: tracking.motion_ratio(rows, a, b, plants=plants)  # noqa: E731
     # 1: within 10 % of computed torque on the certain plant, undisturbed and under noise
     gap = [
@@ -243,13 +246,13 @@ def test_claims_have_verdicts_from_motion_level_intervals(small_run):
         )
         for d in ("none", "torque")
     ]
-    assert items[0]["verdict"] == stats.combined_verdict(gap)
+    assert items[0].verdict == stats.combined_verdict(gap)
     # 2: better than the Mamdani term on every plant
     better = [stats.verdict(ratio(tracking.OFFLINE, tracking.PROPOSED, (p,))) for p in tracking.PLANTS]
-    assert items[1]["verdict"] == stats.combined_verdict(better)
+    assert items[1].verdict == stats.combined_verdict(better)
     # 3: online within 10 % of offline on every plant
     online = [stats.verdict_within(ratio(tracking.ONLINE, tracking.OFFLINE, (p,))) for p in tracking.PLANTS]
-    assert items[2]["verdict"] == stats.combined_verdict(online)
+    assert items[2].verdict == stats.combined_verdict(online)
     text = tracking.markdown(rows, tracking.load_table(), "ours", 3)
     for label in tracking.LABELS:
         assert f"| {label} |" in text

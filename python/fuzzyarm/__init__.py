@@ -26,6 +26,7 @@ _SUBMODULES = (
     "stats",
     "experiment",
     "claims",
+    "verdicts",
     "report",
     "reproduce",
     "plotting",

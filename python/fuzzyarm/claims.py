@@ -25,12 +25,8 @@ from .experiment import (
     paired_ratio,
     select_rows,
 )
-from .report import fmt, fmt_interval
-
-
-def _ratio_text(ci: stats.Interval) -> str:
-    return f"{fmt_interval(ci)}" + (f" over {ci.n} paired runs" if ci.n > 1 else "")
-
+from .report import fmt
+from .verdicts import AS_WELL, BETTER, Claim, Evidence, make_claim
 
 TUNED_BASELINES = ("PID", "PD+G", "CTC", "MPD+G")
 PAPER_CONDITIONS = tuple((step, plant) for step in STEPS for plant in PAPER_PLANTS)
@@ -45,16 +41,18 @@ def _best_baseline(rows: Sequence[dict], **match) -> str:
     )
 
 
-def _per_condition(rows: Sequence[dict], a: str, b: str, metric: str, disturbance: str) -> tuple:
-    """The ratio a/b over the seeds of each paper condition (step, plant): (overall verdict, text).
-    The claim holds only where it holds in every condition; "mixed" names where it does not."""
-    parts, verdicts = [], []
-    for step, plant in PAPER_CONDITIONS:
-        ci = paired_ratio(rows, a, b, metric, group="paper", disturbance=disturbance, step=step, plant=plant)
-        v = stats.verdict(ci)
-        verdicts.append(v)
-        parts.append(f"{step} step, {plant}: {fmt_interval(ci)} ({v})")
-    return stats.combined_verdict(verdicts), "; ".join(parts)
+def _per_condition(rows: Sequence[dict], a: str, b: str, metric: str, disturbance: str, measure: str) -> list:
+    """The ratio a/b over the seeds of each paper condition (step, plant), one deciding row each:
+    the claim holds only where it holds in every condition; "mixed" names where it does not."""
+    return [
+        Evidence(
+            measure,
+            f"{step} step, {plant}",
+            paired_ratio(rows, a, b, metric, group="paper", disturbance=disturbance, step=step, plant=plant),
+            BETTER,
+        )
+        for step, plant in PAPER_CONDITIONS
+    ]
 
 
 def _pooled(
@@ -75,7 +73,7 @@ def _pooled(
     return stats.ratio_interval([ra[k] for k in common], [rb[k] for k in common])
 
 
-def claims(rows: Sequence[dict], diags: Sequence[dict], table: dict) -> list:
+def claims(rows: Sequence[dict], diags: Sequence[dict], table: dict) -> list[Claim]:
     """Each claim of the paper, its verdict and the numbers behind it, from this run.
 
     A ratio is the geometric mean of proposed / other over paired runs (same case, same noise
@@ -96,140 +94,210 @@ def claims(rows: Sequence[dict], diags: Sequence[dict], table: dict) -> list:
 
     Returns
     -------
-    list of dict
-        One dict per claim with the keys ``"claim"`` (the statement), ``"verdict"`` (``"holds"``,
-        ``"fails"``, ``"inconclusive"``, ``"mixed"`` or ``"-"``: not judged) and ``"evidence"``
-        (the numbers behind it, in words).
+    list of fuzzyarm.verdicts.Claim
+        One per claim: the statement, its verdict (``"holds"``, ``"fails"``, ``"inconclusive"``,
+        ``"mixed"`` or ``"-"``: not judged), its evidence rows and notes
+        (:mod:`fuzzyarm.verdicts` has the rule).
     """
-    out = []
-
-    def add(claim: str, verdict: str, evidence: str) -> None:
-        out.append({"claim": claim, "verdict": verdict, "evidence": evidence})
+    out: list[Claim] = []
+    itae_pd = "ITAE, proposed / PD + gravity"
 
     # tracking, no disturbance: deterministic per case, so the interval is over held-out cases
     held = paired_ratio(rows, PROPOSED, BASELINE, "itae", group="held-out", disturbance="none")
     best = _best_baseline(rows, group="held-out", disturbance="none")
     held_best = paired_ratio(rows, PROPOSED, best, "itae", group="held-out", disturbance="none")
-    in_sample = ", ".join(
-        f"{step}/{plant} {fmt(paired_ratio(rows, PROPOSED, BASELINE, 'itae', group='paper', disturbance='none', step=step, plant=plant).value)}"
+    in_sample = [
+        Evidence(
+            itae_pd,
+            f"tuner's own {step} step, {plant} (in-sample)",
+            paired_ratio(
+                rows, PROPOSED, BASELINE, "itae", group="paper", disturbance="none", step=step, plant=plant
+            ),
+        )
         for step, plant in PAPER_CONDITIONS
-    )
-    add(
-        "Tracks the step better than PD + gravity (Figure 2).",
-        stats.verdict(held),
-        f"ITAE ratio proposed / PD + gravity, both tuned alike, on the 9 held-out steps and payloads: "
-        f"{_ratio_text(held)}; on the tuner's own steps (step/plant, one run each): {in_sample}. Against the best "
-        f"tuned baseline on the held-out cases ({best}): {_ratio_text(held_best)} ({stats.verdict(held_best)}).",
+    ]
+    out.append(
+        make_claim(
+            "Tracks the step better than PD + gravity (Figure 2).",
+            [
+                Evidence(itae_pd, "held-out steps and payloads", held, BETTER),
+                *in_sample,
+                Evidence(
+                    f"ITAE, proposed / {best} (best tuned baseline)",
+                    "held-out steps and payloads",
+                    held_best,
+                    BETTER,
+                    decides=False,
+                ),
+            ],
+            ["Undisturbed; both tuned alike. The tuner's own steps are one run each."],
+        )
     )
     # disturbance rejection, both injection points
     for inj, words in (
         ("torque", "at the torque (our construction, the default)"),
         ("reference", "at the step reference (the paper's words)"),
     ):
-        verdict, text = _per_condition(rows, PROPOSED, BASELINE, "itae", inj)
+        evidence = _per_condition(rows, PROPOSED, BASELINE, "itae", inj, itae_pd)
         best = _best_baseline(rows, group="paper", disturbance=inj)
         ci_best = paired_ratio(rows, PROPOSED, best, "itae", group="paper", disturbance=inj)
+        evidence.append(
+            Evidence(
+                f"ITAE, proposed / {best} (best tuned baseline)",
+                "the four conditions pooled",
+                ci_best,
+                BETTER,
+                decides=False,
+            )
+        )
+        if inj == "torque":
+            ho = paired_ratio(rows, PROPOSED, BASELINE, "itae", group="held-out", disturbance="torque")
+            evidence.append(Evidence(itae_pd, "held-out steps and payloads", ho, BETTER, decides=False))
         sat = mean_of_runs(
             [
                 r["saturated_pct"]
                 for r in select_rows(rows, group="paper", disturbance=inj, controller=PROPOSED)
             ]
         )
-        evidence = (
-            f"ITAE ratio proposed / PD + gravity over {SEEDS} paired draws per condition: {text}. Against "
-            f"the best tuned baseline ({best}), pooled: {_ratio_text(ci_best)} ({stats.verdict(ci_best)}). "
-            f"The proposed controller saturates {fmt(sat)} % of the samples."
+        out.append(
+            make_claim(
+                f"Highly rejects the 40 % band-limited white noise {words}.",
+                evidence,
+                [
+                    f"{SEEDS} paired noise draws per condition.",
+                    f"The proposed controller saturates {fmt(sat)} % of the samples.",
+                ],
+            )
         )
-        if inj == "torque":
-            ho = paired_ratio(rows, PROPOSED, BASELINE, "itae", group="held-out", disturbance="torque")
-            evidence += f" Held-out steps and payloads: {_ratio_text(ho)} ({stats.verdict(ho)})."
-        add(f"Highly rejects the 40 % band-limited white noise {words}.", verdict, evidence)
     # fluctuation
-    verdict, text = _per_condition(rows, PROPOSED, BASELINE, "fluctuation", "torque")
-    add(
-        "PD + gravity fluctuates under the disturbance; the proposed controller fluctuates less.",
-        verdict,
-        f"Standard deviation of the error over the last {TAIL_WINDOW:g} s under the torque disturbance, ratio "
-        f"proposed / PD + gravity: {text}.",
+    out.append(
+        make_claim(
+            "PD + gravity fluctuates under the disturbance; the proposed controller fluctuates less.",
+            _per_condition(
+                rows,
+                PROPOSED,
+                BASELINE,
+                "fluctuation",
+                "torque",
+                f"error std over the last {TAIL_WINDOW:g} s, proposed / PD + gravity",
+            ),
+            ["Under the torque disturbance; the standard deviation leaves out a steady offset."],
+        )
     )
     # certain and uncertain systems
     for plants_, words in ((CERTAIN, "certain"), (UNCERTAIN, "partly uncertain")):
         ci = _pooled(rows, PROPOSED, BASELINE, "itae", plants_)
         ci_ctc = _pooled(rows, PROPOSED, "CTC", "itae", plants_)
         worse = _worse_undisturbed(rows, PROPOSED, BASELINE, plants_)
-        add(
-            f"Works well in the {words} system.",
-            stats.verdict(ci),
-            f"ITAE ratio proposed / PD + gravity pooled over the paper's and the held-out runs on the "
-            f"{' and '.join(plants_)} plant{'s' if len(plants_) > 1 else ''} (no disturbance and torque "
-            f"disturbance): {_ratio_text(ci)}; proposed / computed torque: {_ratio_text(ci_ctc)} "
-            f"({stats.verdict(ci_ctc)}). Undisturbed runs where PD + gravity has the lower ITAE: {worse}.",
+        where = f"{' and '.join(plants_)} plant{'s' if len(plants_) > 1 else ''}"
+        out.append(
+            make_claim(
+                f"Works well in the {words} system.",
+                [
+                    Evidence(itae_pd, where, ci, BETTER),
+                    Evidence("ITAE, proposed / computed torque", where, ci_ctc, BETTER, decides=False),
+                ],
+                [
+                    "Pooled over the paper's and the held-out runs, undisturbed and under the torque noise.",
+                    f"Undisturbed runs where PD + gravity has the lower ITAE: {worse}.",
+                ],
+            )
         )
     # model-free
     ci_ctc = _pooled(rows, PROPOSED, "CTC", "itae", CERTAIN + UNCERTAIN)
     mf = _pooled(rows, "Fuzzy MPD+G (7), M^ = I", PROPOSED, "itae", CERTAIN + UNCERTAIN, ("none",))
-    verdict = stats.verdict_within(ci_ctc, 1.1)
-    add(
-        "Partly model-free: without a Coriolis model it does as well as computed torque, which has the whole model.",
-        verdict,
-        "The law (eq. 26) uses M^(q) and G^(q) but no Coriolis model; computed torque uses all three. ITAE ratio "
-        f"proposed / computed torque pooled over every plant: {_ratio_text(ci_ctc)} (holds if the interval stays "
-        "below 1.1, within 10 % or better). Going further and replacing M^ by the identity multiplies the "
-        f"undisturbed ITAE by {_ratio_text(mf)}.",
+    out.append(
+        make_claim(
+            "Partly model-free: without a Coriolis model it does as well as computed torque, which has the whole model.",
+            [
+                Evidence("ITAE, proposed / computed torque", "every plant", ci_ctc, AS_WELL),
+                Evidence("undisturbed ITAE, M^ = I / proposed", "every plant", mf),
+            ],
+            [
+                "The law (eq. 26) uses M^(q) and G^(q) but no Coriolis model; computed torque uses all three.",
+                "Holds if the interval stays at or below 1.1 (within 10 % or better).",
+                "The second row goes further: replacing M^ by the identity multiplies the undisturbed ITAE by its ratio.",
+            ],
+        )
     )
     # eq. 29
     mine = [d for d in diags if d["controller"] == PROPOSED]
     claim = "The fuzzy term estimates the Coriolis/centrifugal torques B + C (eq. 29)."
     if not mine:
-        add(claim, "-", "Not measured: this plant does not record tau_fuzzy and B + C.")
+        out.append(make_claim(claim, (), ["Not measured: this plant does not record tau_fuzzy and B + C."]))
     else:
         rel, corr, share = (
             [d[f"{k}_{j}"] for d in mine for j in (1, 2)]
             for k in ("relative_error", "correlation", "bc_share")
         )
         good = max(rel) < 0.5
-        add(
-            claim,
-            "holds" if good else "fails",
-            f"Along the paper's undisturbed steps, RMS(tau_fuzzy - (B + C)) / RMS(B + C) is {fmt(min(rel))} to "
-            f"{fmt(max(rel))} per joint (the claim needs below 0.5 on every joint), correlation {fmt(min(corr))} to "
-            f"{fmt(max(corr))}; B + C is {fmt(min(share))} to {fmt(max(share))} of the RMS torque."
-            + ("" if good else " The term acts as extra error feedback, not as an estimate of B + C."),
+        error = f"RMS(tau_fuzzy - (B + C)) / RMS(B + C): {fmt(min(rel))} to {fmt(max(rel))} per joint"
+        out.append(
+            make_claim(
+                claim,
+                (),
+                [
+                    f"Along the paper's undisturbed steps, {error} (the claim needs below 0.5 on every joint).",
+                    f"Correlation of tau_fuzzy with B + C: {fmt(min(corr))} to {fmt(max(corr))}.",
+                    f"B + C is {fmt(min(share))} to {fmt(max(share))} of the RMS torque.",
+                ]
+                + ([] if good else ["The term acts as extra error feedback, not as an estimate of B + C."]),
+                verdict="holds" if good else "fails",
+                headline=f"{error} (needs below 0.5)",
+            )
         )
     # effort: the price at w = 0, and accuracy at equal effort weights
     effort = paired_ratio(rows, PROPOSED, BASELINE, "effort", group="held-out", disturbance="none")
-    add(
-        "(Not claimed by the paper: the price.) Tuned for accuracy alone, as in the paper, the proposed controller "
-        "uses no more torque than PD + gravity.",
-        stats.verdict(effort),
-        f"Effort (sum over joints of RMS torque / torque limit) ratio proposed / PD + gravity, both tuned with "
-        f"w = 0, on the undisturbed held-out cases: {_ratio_text(effort)}.",
+    out.append(
+        make_claim(
+            "(Not claimed by the paper: the price.) Tuned for accuracy alone, as in the paper, the proposed controller "
+            "uses no more torque than PD + gravity.",
+            [
+                Evidence(
+                    "effort, proposed / PD + gravity",
+                    "held-out steps and payloads, undisturbed",
+                    effort,
+                    BETTER,
+                )
+            ],
+            ["Effort: the sum over joints of RMS torque / torque limit. Both tuned with w = 0."],
+        )
     )
-    parts, verdicts = [], []
+    pareto: list[Evidence] = []
     for w in gains.EFFORT_WEIGHTS[1:] if select_rows(rows, group="pareto") else ():
         ci = paired_ratio(rows, PROPOSED, BASELINE, "itae", group="pareto", effort_weight=w)
         ce = paired_ratio(rows, PROPOSED, BASELINE, "effort", group="pareto", effort_weight=w)
-        verdicts.append(stats.verdict(ci))
-        parts.append(f"w = {w:g}: ITAE {fmt_interval(ci)} ({verdicts[-1]}), effort {fmt_interval(ce)}")
-    add(
-        "(Not claimed by the paper.) Tuned under the same effort weight, the proposed controller is still more "
-        "accurate than PD + gravity.",
-        "-" if not verdicts else stats.combined_verdict(verdicts),
-        "Ratios proposed / PD + gravity over the paired held-out runs of the Pareto sweep (no disturbance and "
-        f"{min(SEEDS, PARETO_SEEDS)} torque-disturbance draws per step): "
-        + ("; ".join(parts) or "not run on this plant")
-        + ".",
+        pareto += [
+            Evidence(itae_pd, f"w = {w:g}", ci, BETTER),
+            Evidence("effort, proposed / PD + gravity", f"w = {w:g}", ce),
+        ]
+    out.append(
+        make_claim(
+            "(Not claimed by the paper.) Tuned under the same effort weight, the proposed controller is still more "
+            "accurate than PD + gravity.",
+            pareto,
+            [
+                "The paired held-out runs of the Pareto sweep: no disturbance and "
+                f"{min(SEEDS, PARETO_SEEDS)} torque-disturbance draws per step."
+                if pareto
+                else "The Pareto sweep is not run on this plant."
+            ],
+        )
     )
     # which part earns what
-    parts = []
-    for label in (*ABLATIONS, RETUNED, UNTUNED, "Fuzzy MPD+G (49)"):
-        ci = paired_ratio(rows, label, PROPOSED, "itae", group="held-out", disturbance="none")
-        parts.append(f"{label}: {fmt_interval(ci)}")
-    add(
-        "(Ablations) What each part of the proposed controller earns.",
-        "-",
-        "ITAE ratio to the tuned proposed controller on the undisturbed held-out cases (above 1: removing or "
-        "changing the part hurts): " + "; ".join(parts) + ".",
+    out.append(
+        make_claim(
+            "(Ablations) What each part of the proposed controller earns.",
+            [
+                Evidence(
+                    "ITAE, variant / tuned proposed",
+                    label,
+                    paired_ratio(rows, label, PROPOSED, "itae", group="held-out", disturbance="none"),
+                )
+                for label in (*ABLATIONS, RETUNED, UNTUNED, "Fuzzy MPD+G (49)")
+            ],
+            ["Undisturbed held-out cases. Above 1: removing or changing the part hurts."],
+        )
     )
     return out
 

@@ -49,6 +49,7 @@ import numpy as np
 
 from . import control, models, sim, stats, tuning
 from .spec import ControllerSpec
+from .verdicts import BETTER, Claim, Evidence, make_claim
 
 __all__ = [
     "ARMS",
@@ -617,7 +618,7 @@ def _paired(rows: Sequence[dict], a: str, b: str, plant: str, key: str = "itae_p
     return stats.ratio_interval([pick[(a, s)] for s in seeds], [pick[(b, s)] for s in seeds])
 
 
-def claims(rows: Sequence[dict]) -> list:
+def claims(rows: Sequence[dict]) -> list[Claim]:
     """The paper's claims on this arm: the proposed controller against each other one, and what
     its fuzzy term earns, under the noise, per plant.
 
@@ -628,10 +629,11 @@ def claims(rows: Sequence[dict]) -> list:
 
     Returns
     -------
-    list of dict
-        ``{"claim", "verdict", "plants": {plant: {"ratio": Interval dict, "verdict"}}}``; a ratio
-        below 1 favours the proposed controller. The verdict over the plants is
-        :func:`fuzzyarm.stats.combined_verdict`.
+    list of fuzzyarm.verdicts.Claim
+        One per comparison, with one deciding row per plant of :data:`PLANTS` (in that order): the
+        ratio of ITAE per unit step under the noise, proposed / other, over the paired draws; below
+        1 favours the proposed controller. The verdict over the plants is
+        :func:`fuzzyarm.verdicts.verdict_of` ("mixed" where the plants differ).
     """
     out = []
     for other, claim in (
@@ -641,18 +643,16 @@ def claims(rows: Sequence[dict]) -> list:
         ("CTC", "better than computed torque"),
         (ABLATION, "better than its own tuned gains with theta = 0 (what its fuzzy term earns)"),
     ):
-        per: dict[str, dict[str, Any]] = {}
-        for plant in PLANTS:
-            ratio = _paired(rows, PROPOSED, other, plant)
-            per[plant] = {"ratio": ratio.to_dict(), "verdict": stats.verdict(ratio)}
-        out.append(
-            {
-                "claim": f"{PROPOSED} is {claim}",
-                "against": other,
-                "verdict": stats.combined_verdict([p["verdict"] for p in per.values()]),
-                "plants": per,
-            }
-        )
+        evidence = [
+            Evidence(
+                f"ITAE per unit step, proposed / {other}",
+                f"{plant} plant",
+                _paired(rows, PROPOSED, other, plant),
+                BETTER,
+            )
+            for plant in PLANTS
+        ]
+        out.append(make_claim(f"{PROPOSED} is {claim}", evidence, ["Under the 40 % torque noise."]))
     return out
 
 
@@ -705,13 +705,11 @@ def readme_excerpt(arm_setup: ArmSetup, rows: Sequence[dict]) -> str:
         "|---|---|---|---|",
     ]
     for c in claims(rows):
-        cells = []
-        for plant in PLANTS:
-            r = c["plants"][plant]["ratio"]
-            cells.append(
-                f"{_fmt(r['value'])} [{_fmt(r['low'])}, {_fmt(r['high'])}] {c['plants'][plant]['verdict']}"
-            )
-        lines.append(f"| {c['claim']} | {cells[0]} | {cells[1]} | **{c['verdict']}** |")
+        cells = [
+            f"{_fmt(e.ratio.value)} [{_fmt(e.ratio.low)}, {_fmt(e.ratio.high)}] {e.verdict}"
+            for e in c.evidence
+        ]
+        lines.append(f"| {c.claim} | {cells[0]} | {cells[1]} | **{c.verdict}** |")
     lines += ["", *_summary(rows, [*CONTROLLERS, ABLATION])]
     diverged = sum(r["diverged"] for r in rows)
     lines += ["", f"Runs: {len(rows)}; diverged: {diverged}."]

@@ -96,8 +96,9 @@ def run(
         ``"rows"`` (list of dict, one per run), ``"summary"`` (list of dict, one per condition),
         ``"tracking_rows"`` (list of dict, one per run of the ``tracking`` group,
         :func:`fuzzyarm.tracking.run_row`), ``"diagnostics"`` (list of dict, the fuzzy-term
-        diagnostics), ``"claims"`` (list of dict,
-        as :func:`fuzzyarm.claims.claims` returns), ``"files"`` (list of pathlib.Path, the files
+        diagnostics), ``"claims"`` (list of
+        :class:`fuzzyarm.verdicts.Claim`, as :func:`fuzzyarm.claims.claims` and
+        :func:`fuzzyarm.tracking.claims` return), ``"files"`` (list of pathlib.Path, the files
         written, the manifest last), ``"seconds"`` (float, the run's wall time [s]) and
         ``"cases"`` (list of :class:`fuzzyarm.experiment.Case`, the runs).
 

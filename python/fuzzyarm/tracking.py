@@ -65,6 +65,7 @@ from . import control, estimate, gains, sim, stats, tuning
 from .experiment import Case, mean_of_runs, paired_ratio, select_rows
 from .report import fmt, fmt_interval
 from .spec import ControllerSpec
+from .verdicts import AS_WELL, BETTER, Claim, Evidence, make_claim
 
 __all__ = [
     "Motion",
@@ -1066,7 +1067,7 @@ def _gap_text(start: stats.Interval, learned: stats.Interval, name: str) -> str:
     return f"{name} / computed torque {fmt_interval(start)}: the learned term {words}"
 
 
-def claims(rows: Sequence[dict]) -> list:
+def claims(rows: Sequence[dict]) -> list[Claim]:
     """The verdicts of the tracking group (the same form as :func:`fuzzyarm.claims.claims`).
 
     Every ratio is :func:`motion_ratio` of the ITAE per unit amplitude: the motion is the unit,
@@ -1083,8 +1084,8 @@ def claims(rows: Sequence[dict]) -> list:
 
     Returns
     -------
-    list of dict
-        ``{"claim", "verdict", "evidence"}`` each.
+    list of fuzzyarm.verdicts.Claim
+        The claims, their verdicts and evidence rows.
 
     Raises
     ------
@@ -1095,20 +1096,20 @@ def claims(rows: Sequence[dict]) -> list:
     missing += [p for p in PLANTS if not select_rows(rows, plant=p)]
     if missing:
         raise ValueError(f"the tracking claims need runs of every label and plant; missing: {missing}")
-    out = []
-
-    def add(claim: str, verdict: str, evidence: str) -> None:
-        out.append({"claim": claim, "verdict": verdict, "evidence": evidence})
-
+    out: list[Claim] = []
     n = len(HELD_OUT_MOTIONS)
     calm = select_rows(rows, controller="CTC", plant="certain", disturbance="none")
     share = {j: [r[f"bc_share_{j}"] for r in calm] for j in (1, 2)}
     share_text = (
         "Under computed torque on the certain plant, B + C is "
         + " and ".join(f"{fmt(min(v))} to {fmt(max(v))} of joint {j}'s RMS torque" for j, v in share.items())
-        + f" on the {n} held-out motions (tracking.md has every plant)"
+        + f" on the {n} held-out motions (tracking.md has every plant)."
     )
-    conditions = (("none", "undisturbed"), ("torque", "under the 40 % torque noise"))
+    conditions = (("none", "undisturbed"), ("torque", "torque noise"))
+    per_motion = (
+        f"ITAE per unit amplitude; n is the {n} held-out motions (under noise each motion is first averaged "
+        "over its 20 paired draws)."
+    )
 
     def chatter(c: str, **match) -> str:
         rs = select_rows(rows, controller=c, **match)
@@ -1118,67 +1119,86 @@ def claims(rows: Sequence[dict]) -> list:
         )
 
     # 1. the gap to computed torque on the plant where computed torque's B + C is exact
-    parts, verdicts = [], []
+    evidence: list[Evidence] = []
+    notes = [share_text, per_motion]
     for dist, words in conditions:
         off_ct = motion_ratio(rows, OFFLINE, "CTC", plants=("certain",), disturbance=dist)
-        verdicts.append(stats.verdict_within(off_ct))
         no_term = motion_ratio(rows, NO_TERM, "CTC", plants=("certain",), disturbance=dist)
         pd = motion_ratio(rows, "PD+G", "CTC", plants=("certain",), disturbance=dist)
-        parts.append(
-            f"{words}: learned / computed torque {fmt_interval(off_ct)} ({verdicts[-1]}); "
-            f"{_gap_text(no_term, off_ct, 'the same law without a term')} (that gap is B + C); "
-            f"{_gap_text(pd, off_ct, 'PD + gravity')} (that gap is also the inertial feedforward M^ qdd_d); "
-            f"learned: {chatter(OFFLINE, plant='certain', disturbance=dist)}, computed torque: "
-            f"{chatter('CTC', plant='certain', disturbance=dist)}"
+        where = f"certain, {words}"
+        evidence += [
+            Evidence("learned / computed torque", where, off_ct, AS_WELL),
+            Evidence("the law without a term / computed torque", where, no_term),
+            Evidence("PD + gravity / computed torque", where, pd),
+        ]
+        notes += [
+            f"{words.capitalize()}: {_gap_text(no_term, off_ct, 'the law without a term')} (that gap is B + C); "
+            f"{_gap_text(pd, off_ct, 'PD + gravity')} (that gap is also the inertial feedforward M^ qdd_d).",
+            f"{words.capitalize()}: learned {chatter(OFFLINE, plant='certain', disturbance=dist)}; computed "
+            f"torque {chatter('CTC', plant='certain', disturbance=dist)}.",
+        ]
+    evidence += [
+        Evidence(
+            "learned / computed torque", f"{p}, torque noise", motion_ratio(rows, OFFLINE, "CTC", plants=(p,))
         )
-    mism = "; ".join(
-        f"{p}: learned / computed torque {fmt_interval(motion_ratio(rows, OFFLINE, 'CTC', plants=(p,)))}"
         for p in MISMATCHED
-    )
-    add(
-        "(Fast tracking) On fast motions, the learned fuzzy term (offline) closes the gap to computed torque, which "
-        "knows B + C exactly.",
-        stats.combined_verdict(verdicts),
-        f"{share_text}. Ratios of the ITAE per unit amplitude on the certain plant, intervals over the {n} "
-        "held-out motions (under noise each motion is first averaged over its 20 paired draws): "
-        + "; ".join(parts)
-        + ". Holds where the learned term's interval stays at or below 1.1. Where computed torque's model is wrong "
-        f"too, under the torque noise: {mism}. The learned term is the only part given data from the plant it "
-        "is tested on (its own log, the held-out 3 kg plant's too).",
+    ]
+    notes += [
+        "Holds where the learned term's interval stays at or below 1.1 on the certain plant. The last rows are "
+        "where computed torque's model is wrong too.",
+        "The learned term is the only part given data from the plant it is tested on (its own log, the held-out "
+        "3 kg plant's too).",
+    ]
+    out.append(
+        make_claim(
+            "(Fast tracking) On fast motions, the learned fuzzy term (offline) closes the gap to computed torque, "
+            "which knows B + C exactly.",
+            evidence,
+            notes,
+        )
     )
 
-    def per_plant(a: str, b: str, judge: Callable[[stats.Interval], str]) -> tuple[str, str]:
-        """a / b under the noise on each plant: (the combined verdict, the text)."""
-        parts, verdicts = [], []
-        for p in PLANTS:
-            ci = motion_ratio(rows, a, b, plants=(p,))
-            verdicts.append(judge(ci))
-            parts.append(f"{p}: {fmt_interval(ci)} ({verdicts[-1]})")
-        return stats.combined_verdict(verdicts), "; ".join(parts)
+    def per_plant(a: str, b: str, measure: str, rule: str) -> list[Evidence]:
+        """a / b under the noise on each plant, one deciding row each."""
+        return [Evidence(measure, p, motion_ratio(rows, a, b, plants=(p,)), rule) for p in PLANTS]
 
     # 2. the learned term against the Mamdani term, plant by plant; and what it earns at its gains
-    verdict, text = per_plant(OFFLINE, PROPOSED, stats.verdict)
-    earns = "; ".join(
-        f"{p}: learned {fmt_interval(motion_ratio(rows, OFFLINE, NO_TERM, plants=(p,)))}, Mamdani "
-        f"{fmt_interval(motion_ratio(rows, PROPOSED, NO_TERM, plants=(p,)))}"
+    evidence = per_plant(OFFLINE, PROPOSED, "learned / Mamdani", BETTER)
+    for p in PLANTS:
+        evidence += [
+            Evidence(
+                "learned / the law without a term", p, motion_ratio(rows, OFFLINE, NO_TERM, plants=(p,))
+            ),
+            Evidence(
+                "Mamdani / the law without a term", p, motion_ratio(rows, PROPOSED, NO_TERM, plants=(p,))
+            ),
+        ]
+    evidence += [
+        Evidence(
+            "learned / its own gains, term removed",
+            p,
+            motion_ratio(rows, OFFLINE, NO_TERM_AT_OFFLINE_GAINS, plants=(p,)),
+        )
         for p in PLANTS
-    )
-    at_gains = "; ".join(
-        f"{p}: {fmt_interval(motion_ratio(rows, OFFLINE, NO_TERM_AT_OFFLINE_GAINS, plants=(p,)))}"
-        for p in PLANTS
-    )
-    add(
-        "(Fast tracking) The learned term tracks better than the Mamdani term of the proposed controller.",
-        verdict,
-        f"Learned / Mamdani under the torque noise: {text}. Each against the same law without a term (theta = 0, tuned on its own): "
-        + earns
-        + ". The learned controller against its own tuned gains with the term removed (what the term itself "
-        f"earns): {at_gains}. On the payload plants the fit's target tau - M^ qdd - G^ also holds the model's "
-        "inertia and gravity errors, which depend on q1 and qdd, neither among the term's inputs (q2, qd1, qd2).",
+    ]
+    out.append(
+        make_claim(
+            "(Fast tracking) The learned term tracks better than the Mamdani term of the proposed controller.",
+            evidence,
+            [
+                "Under the torque noise. " + per_motion,
+                "The law without a term is theta = 0, tuned on its own; the last rows are what the learned term "
+                "itself earns at its tuned gains.",
+                "On the payload plants the fit's target tau - M^ qdd - G^ also holds the model's inertia and "
+                "gravity errors, which depend on q1 and qdd, neither among the term's inputs (q2, qd1, qd2).",
+            ],
+        )
     )
     # 3. online against offline
-    verdict, text = per_plant(ONLINE, OFFLINE, stats.verdict_within)
-    on_none = motion_ratio(rows, ONLINE, NO_TERM)
+    evidence = per_plant(ONLINE, OFFLINE, "online / offline", AS_WELL)
+    evidence.append(
+        Evidence("online / the law without a term", "every plant", motion_ratio(rows, ONLINE, NO_TERM))
+    )
     errors = {c: [_pooled_estimate_error(rows, c, j) for j in (1, 2)] for c in (OFFLINE, ONLINE, PROPOSED)}
     if all(not math.isnan(v) for vs in errors.values() for v in vs):
         est_text = (
@@ -1188,30 +1208,41 @@ def claims(rows: Sequence[dict]) -> list:
                 f"{k} {fmt(errors[c][0])}, {fmt(errors[c][1])}"
                 for k, c in (("offline", OFFLINE), ("online", ONLINE), ("Mamdani", PROPOSED))
             )
+            + "."
         )
     else:
-        est_text = "This plant does not record tau_fuzzy, so the estimate itself is not measured here"
-    add(
-        "(Fast tracking) Adapted online from Theta = 0 within one 3 s run, the term does as well as the offline fit.",
-        verdict,
-        f"Online / offline under the torque noise: {text} (holds where the interval stays at or below 1.1); "
-        f"online / the law without a term, every plant: {fmt_interval(on_none)}. {est_text}.",
+        est_text = "This plant does not record tau_fuzzy, so the estimate itself is not measured here."
+    out.append(
+        make_claim(
+            "(Fast tracking) Adapted online from Theta = 0 within one 3 s run, the term does as well as the offline fit.",
+            evidence,
+            [
+                "Under the torque noise; holds where the interval stays at or below 1.1. " + per_motion,
+                est_text,
+            ],
+        )
     )
     # 4. effort and chatter beside accuracy
-    eff = []
-    for c in ("PD+G", PROPOSED, OFFLINE, ONLINE):
-        e = {
-            p: fmt_interval(motion_ratio(rows, c, "CTC", "effort", plants=(p,)))
-            for p in ("certain", "uncertain")
-        }
-        eff.append(f"{c}: effort {e['certain']} (certain), {e['uncertain']} (uncertain), {chatter(c)}")
+    evidence = [
+        Evidence(f"effort, {c} / computed torque", p, motion_ratio(rows, c, "CTC", "effort", plants=(p,)))
+        for c in ("PD+G", PROPOSED, OFFLINE, ONLINE)
+        for p in ("certain", "uncertain")
+    ]
     diverged = sum(bool(r["diverged"]) for r in rows)
-    add(
-        "(Fast tracking) The price: torque beside accuracy.",
-        "-",
-        "Under the torque noise, ratio to computed torque of the effort (sum over joints of RMS torque / torque "
-        f"limit), and each controller's saturation and torque variation over all its runs (computed torque: "
-        f"{chatter('CTC')}): " + "; ".join(eff) + f". Runs that diverged: {diverged} of {len(rows)}.",
+    out.append(
+        make_claim(
+            "(Fast tracking) The price: torque beside accuracy.",
+            evidence,
+            [
+                "Under the torque noise. Effort: the sum over joints of RMS torque / torque limit.",
+                "Over all its runs, computed torque: "
+                + chatter("CTC")
+                + "; "
+                + "; ".join(f"{c}: {chatter(c)}" for c in ("PD+G", PROPOSED, OFFLINE, ONLINE))
+                + ".",
+                f"Runs that diverged: {diverged} of {len(rows)}.",
+            ],
+        )
     )
     return out
 

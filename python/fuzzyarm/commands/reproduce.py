@@ -95,7 +95,7 @@ def _run_arm(args: argparse.Namespace) -> int:
         outputs.write_atomic(Path(args.out) / f"arm_{arm.name}.md", industrial.markdown(arm, rows, table))
     )
     for c in industrial.claims(rows):
-        print(f"- {c['claim']}. Verdict: {c['verdict']}.")
+        print(f"- {c.title}. Verdict: {c.verdict}.")
     print(f"wrote {', '.join(str(f) for f in files)}")
     print(f"{len(rows)} runs in {time.perf_counter() - t0:.1f} s")
     return 0
@@ -121,7 +121,7 @@ def run(args: argparse.Namespace) -> int:
         except (ValueError, FileNotFoundError) as exc:  # as _check_arguments, if a file changed since
             raise UsageError(str(exc)) from None
     for it in result["claims"]:
-        print(f"- {it['claim']} Verdict: {it['verdict']}.")
+        print(f"- {it.claim} Verdict: {it.verdict}.")
     print(f"wrote {', '.join(str(f) for f in result['files'])}")
     print(f"{len(result['rows']) + len(result['tracking_rows'])} runs in {result['seconds']:.1f} s")
     return 0
