@@ -31,6 +31,7 @@ JUDGED_BY: dict[str, list[str]] = {
     "pybind11-stubgen": ["tests/test_typing.py"],
     "sphinx": ["tests/test_docs.py"],
     "docutils": ["tests/test_docs.py"],
+    "myst-parser": ["tests/test_docs.py"],
     "ruff": ["tests/test_format.py"],
     "clang-format": ["tests/test_format.py"],
     "atheris": ["tests/test_hardening.py", "-k", "atheris"],

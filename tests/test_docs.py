@@ -1,7 +1,8 @@
-"""The API reference (docs/api) builds from the docstrings with no warning and every reference resolved.
+"""The documentation (docs/: the Markdown pages through MyST, the generated results, the API reference
+of docs/api from the docstrings) builds with no warning and every reference resolved.
 
-The build is the one a user runs: ``python -m sphinx -b html -W --keep-going -n docs/api OUT``,
-into a temporary folder, against the installed fuzzyarm (autodoc imports it, ``_core`` too).
+The build is the one a user runs: ``python -m sphinx -b html -W --keep-going -n docs OUT``, into a
+temporary folder, against the installed fuzzyarm (autodoc imports it, ``_core`` too).
 """
 
 from __future__ import annotations
@@ -20,8 +21,9 @@ from conftest import ROOT
 pytestmark = pytest.mark.slow  # docs/DESIGN.md: what the quick loop leaves out
 
 pytest.importorskip("sphinx")
+pytest.importorskip("myst_parser")
 
-DOCS = ROOT / "docs" / "api"
+DOCS = ROOT / "docs"
 # The modules the reference documents, page by page (docs/api/*.rst).
 MODULES = (
     "fuzzy",
@@ -56,7 +58,7 @@ def _build(src: Path, out: Path) -> subprocess.CompletedProcess:
 
 @pytest.fixture(scope="module")
 def built(tmp_path_factory) -> tuple[subprocess.CompletedProcess, Path]:
-    out = tmp_path_factory.mktemp("api-html")
+    out = tmp_path_factory.mktemp("docs-html")
     return _build(DOCS, out), out
 
 
@@ -64,7 +66,7 @@ def built(tmp_path_factory) -> tuple[subprocess.CompletedProcess, Path]:
 def html(built) -> dict[str, str]:
     proc, out = built
     assert proc.returncode == 0, f"sphinx failed:\n{proc.stderr[-10000:]}"
-    return {p.name: p.read_text(encoding="utf-8") for p in out.glob("*.html")}
+    return {p.relative_to(out).as_posix(): p.read_text(encoding="utf-8") for p in out.rglob("*.html")}
 
 
 def test_the_reference_builds_without_a_warning(built):
@@ -76,8 +78,22 @@ def test_the_reference_builds_without_a_warning(built):
     assert not (DOCS / "_build").exists()
 
 
+def test_every_markdown_page_is_built(html):
+    """Each page of docs/ (and the generated results) is a page of the build: under -W one left out
+    of every toctree would already fail it; this names the page."""
+    pages = [p for p in DOCS.rglob("*.md") if "_build" not in p.parts]
+    assert len(pages) >= 12
+    missing = [
+        str(p.relative_to(DOCS))
+        for p in pages
+        if p.relative_to(DOCS).with_suffix(".html").as_posix() not in html
+    ]
+    assert not missing, f"pages not built: {missing}"
+    assert "DESIGN.html" in html and "api/index.html" in html
+
+
 def test_it_documents_the_fuzzy_system_and_evaluate_batch(html):
-    page = html["fuzzy.html"]
+    page = html["api/fuzzy.html"]
     assert 'id="fuzzyarm.fuzzy.System"' in page
     assert 'id="fuzzyarm.fuzzy.System.evaluate_batch"' in page
     assert "looped in C++" in page  # evaluate_batch's docstring, from the compiled module
@@ -111,7 +127,7 @@ def test_compiled_docstrings_render_as_their_text(html):
     # pybind11 docstrings are plain text: |q| is an absolute value, not an RST substitution;
     # Params(**fields) is a call, not bold; a "name: meaning" property docstring is not napoleon's
     # "type: description"; each "Fields:" line is its own list item.
-    page = html["compiled.html"]
+    page = html["api/compiled.html"]
     assert "plausible |q| [rad]" in page
     assert "Params(**fields)" in page
     assert "boundary derivative gain K of eq. 24 (Kf = A: unit derivative)" in page

@@ -1,7 +1,8 @@
-"""Sphinx configuration of the fuzzyarm API reference, built from the docstrings.
+"""Sphinx configuration of the fuzzyarm documentation: the Markdown pages of docs/ (through MyST),
+the generated results of docs/results/ and the API reference of docs/api/, from the docstrings.
 
 Build it with fuzzyarm installed (autodoc imports the package, the compiled ``_core`` too):
-``python -m sphinx -b html -W --keep-going docs/api OUT``; tests/test_docs.py runs that (-n too).
+``python -m sphinx -b html -W --keep-going docs OUT``; tests/test_docs.py runs that (-n too).
 """
 
 from __future__ import annotations
@@ -17,7 +18,12 @@ copyright = "2026, the fuzzyarm developers"
 release = fuzzyarm.__version__
 version = release
 
-extensions = ["sphinx.ext.autodoc", "sphinx.ext.napoleon"]
+extensions = ["sphinx.ext.autodoc", "sphinx.ext.napoleon", "myst_parser"]
+source_suffix = {".rst": "restructuredtext", ".md": "markdown"}
+root_doc = "index"
+# Headings get the ids GitHub gives them, so one link (docs/results/claims.md#a-claim) works on
+# GitHub and in the built pages; claims.md's sections are level 2, the pages' subsections level 3.
+myst_heading_anchors = 3
 # No intersphinx: the build must not touch the network.
 
 napoleon_google_docstring = False
