@@ -115,39 +115,78 @@ def _value_and_half_unit(text: str) -> tuple[float, float]:
     return float(digits), unit / 2
 
 
-def _readme_figures() -> list[str]:
-    """The measured cells of the README's performance table, the pyswarms table's figures and the
-    Python-peers paragraph: what bench/compare.py wrote into bench/results.md."""
-    lines = (ROOT / "README.md").read_text(encoding="utf-8").splitlines()
-    start = lines.index("## Performance")
-    texts = []
+def _quoted_figures() -> list[str]:
+    """The measured cells of the performance page's table, its Python-peers paragraph and the
+    tuning page's pyswarms table: what bench/compare.py wrote into bench/results.md."""
+    lines = (ROOT / "docs" / "performance.md").read_text(encoding="utf-8").splitlines()
+    start = next(i for i, l in enumerate(lines) if l.startswith("| target | measured |"))
     perf = []
-    for l in lines[start + 1 :]:
-        if l.startswith("|"):
-            perf.append(l)
-        elif perf:
+    for l in lines[start:]:
+        if not l.startswith("|"):
             break
-    texts += [row.split("|")[2] for row in perf[2:]]  # the "measured" column, not targets or verdicts
+        perf.append(l)
+    assert len(perf) > 4, "the performance page's table was not found"
+    texts = [row.split("|")[2] for row in perf[2:]]  # the "measured" column, not targets or verdicts
     peers = next(i for i, l in enumerate(lines) if l.startswith("- **Python peers.**"))
     texts.append(" ".join(lines[peers : peers + 3]))
-    tuning = lines.index("| | ours | pyswarms |")
-    texts += ["|".join(row.split("|")[2:]) for row in lines[tuning + 2 : tuning + 5]]
-    assert len(perf) > 4, "the README's performance table was not found"
+    tuning = (ROOT / "docs" / "tuning.md").read_text(encoding="utf-8").splitlines()
+    start = tuning.index("| | ours | pyswarms |")
+    texts += ["|".join(row.split("|")[2:]) for row in tuning[start + 2 : start + 5]]
     return texts
 
 
-def test_the_readme_performance_figures_are_those_of_bench_results():
-    """Every figure the README quotes from the benchmarks is in bench/results.md (to the digits
-    the README shows), so a rerun of bench/compare.py without a README update fails here."""
-    results = (ROOT / "bench" / "results.md").read_text(encoding="utf-8")
+def _found_in(results: str, text: str) -> list[str]:
+    """The figures of ``text`` that are not among the numbers of ``results`` (to their digits)."""
     measured = [float(m.replace(",", "")) for m in _RESULTS_NUMBER.findall(results)]
     missing = []
-    for text in _readme_figures():
-        for figure in _README_NUMBER.findall(text):
-            value, half = _value_and_half_unit(figure)
-            if not any(abs(x - value) <= half * (1 + 1e-9) for x in measured):
-                missing.append(f"{figure} (in: {text.strip()[:80]})")
-    assert not missing, "README figures not in bench/results.md: " + "; ".join(missing)
+    for figure in _README_NUMBER.findall(text):
+        value, half = _value_and_half_unit(figure)
+        if not any(abs(x - value) <= half * (1 + 1e-9) for x in measured):
+            missing.append(figure)
+    return missing
+
+
+def test_the_docs_performance_figures_are_those_of_bench_results():
+    """Every figure the docs quote from the benchmarks is in bench/results.md (to the digits
+    they show), so a rerun of bench/compare.py without a docs update fails here."""
+    results = (ROOT / "bench" / "results.md").read_text(encoding="utf-8")
+    missing = [
+        f"{f} (in: {text.strip()[:80]})" for text in _quoted_figures() for f in _found_in(results, text)
+    ]
+    assert not missing, "docs figures not in bench/results.md: " + "; ".join(missing)
+
+
+# Each row of the README's performance summary, by its first cell, and the line of bench/results.md
+# that holds its figures: fuzzyarm's time, the peer's and their ratio come from that one line, so
+# the three are of the same run and the same case.
+README_SUMMARY_SOURCES = {
+    "49-rule Mamdani evaluation, C++": "peer fuzzylite 49 rules centroid midpoint N=100: fuzzyarm",
+    "UR5 forward dynamics, C++": "peer pinocchio ur5 (recursive) fd (forward dynamics, fuzzyarm by LDLT): fuzzyarm",
+    "49-rule evaluation from Python": "| 49 rules, centroid midpoint N=100: pyfuzzylite 8.0.6 process() per evaluation |",
+    "closed-loop simulation, per 1 ms control step": "| Pelican PD+gravity step to (0.5, 0.3) rad, 1 s",
+    "particle swarm on the 10-D Rastrigin function, median wall time": "| 10-D Rastrigin: median wall time |",
+}
+
+
+def test_the_readme_performance_summary_is_one_line_of_bench_results_each():
+    lines = (ROOT / "README.md").read_text(encoding="utf-8").splitlines()
+    start = lines.index("| task | fuzzyarm | peer | ratio |")
+    rows = []
+    for l in lines[start + 2 :]:
+        if not l.startswith("|"):
+            break
+        rows.append([c.strip() for c in l.strip("|").split("|")])
+    assert [r[0] for r in rows] == list(README_SUMMARY_SOURCES), "the README's summary rows changed"
+    results = (ROOT / "bench" / "results.md").read_text(encoding="utf-8").splitlines()
+    wrong = []
+    for task, fuzzyarm_time, peer, ratio in rows:
+        source = [l for l in results if l.startswith(README_SUMMARY_SOURCES[task]) and "max |diff|" not in l]
+        assert len(source) == 1, (task, source)
+        # the label's digits (49-rule, 10-D) are names; the cells' figures must all be that line's
+        for cell in (fuzzyarm_time, peer, ratio):
+            wrong += [f"{task}: {f}" for f in _found_in(source[0], cell)]
+        assert _README_NUMBER.findall(fuzzyarm_time) and _README_NUMBER.findall(ratio), task
+    assert not wrong, "README summary figures not on their line of bench/results.md: " + "; ".join(wrong)
 
 
 def test_a_readme_figure_matches_only_to_its_written_digits():

@@ -92,6 +92,16 @@ def test_every_markdown_page_is_built(html):
     assert "DESIGN.html" in html and "api/index.html" in html
 
 
+def test_the_readme_links_land_on_the_built_sections(html):
+    """The README's links into the docs (its verdict table's to each claim's section) name ids the
+    build gives those headings: GitHub's ids and MyST's agree."""
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    links = re.findall(r"\]\(docs/([^)#\s]+)\.(?:md|rst)#([^)\s]+)\)", readme)
+    assert len(links) >= 10, links
+    missing = [f"{page}#{frag}" for page, frag in links if f'id="{frag}"' not in html[f"{page}.html"]]
+    assert not missing, f"README links to no such section: {missing}"
+
+
 def test_it_documents_the_fuzzy_system_and_evaluate_batch(html):
     page = html["api/fuzzy.html"]
     assert 'id="fuzzyarm.fuzzy.System"' in page

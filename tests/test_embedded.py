@@ -205,15 +205,15 @@ def test_no_heap_and_no_soft_float_on_m0(cpu, firmware):
 
 
 def _readme_row(label: str) -> list[int]:
-    """The numbers of the README's size table row that starts with `label` ("1,080 B" -> 1080)."""
-    readme = (ROOT / "README.md").read_text()
-    row = next(line for line in readme.splitlines() if line.startswith(f"| {label} "))
+    """The numbers of docs/embedded.md's size table row that starts with `label` ("1,080 B" -> 1080)."""
+    page = (ROOT / "docs" / "embedded.md").read_text()
+    row = next(line for line in page.splitlines() if line.startswith(f"| {label} "))
     cells = row.split("|")[2:-1]  # text, data, bss, stack
     return [int(n.replace(",", "")) for cell in cells for n in re.findall(r"\d[\d,]*(?= B|$)", cell.strip())]
 
 
 def test_the_readme_quotes_the_sizes_and_stack_of_this_build(firmware):
-    """The README's table is what arm-none-eabi-size and the painted stack give for this tree."""
+    """docs/embedded.md's table is what arm-none-eabi-size and the painted stack give for this tree."""
     measured = {}
     for cpu, (machine, _) in BUILDS.items():
         text, data, bss = (

@@ -81,15 +81,15 @@ def test_reproduce_arm_ur5_writes_its_report(tmp_path, capsys):
 
 
 @pytest.mark.slow
-def test_the_readme_quotes_a_fresh_ur5_run():
+def test_the_results_page_quotes_a_fresh_ur5_run():
     arm = industrial.setup("ur5")
     rows = industrial.run(arm, industrial.load_table(industrial.gains_dir("ur5")), seeds=20)
     excerpt = industrial.readme_excerpt(arm, rows)
-    readme = (ROOT / "README.md").read_text()
-    block = re.search(r"<!-- arm:begin -->\n(.*?)<!-- arm:end -->", readme, re.S)
+    page = (ROOT / "docs" / "results.md").read_text()
+    block = re.search(r"<!-- arm:begin -->\n(.*?)<!-- arm:end -->", page, re.S)
     assert block is not None
     assert block.group(1) == excerpt, (
-        "README's industrial-arm block is stale: run fuzzyarm reproduce --arm ur5"
+        "docs/results.md's industrial-arm block is stale: run fuzzyarm reproduce --arm ur5"
     )
     # The prose under the block ("How to read it") says, without numbers: the proposed
     # controller's PD part alone (theta = 0) is far worse, it beats computed torque on both

@@ -150,15 +150,20 @@ def test_mujoco_plant_gives_the_same_rows(second_run):
         assert b["rms_torque"] == pytest.approx(a["rms_torque"], rel=rel), a
 
 
-def test_readme_quotes_the_claims_of_a_fresh_run(fresh_run):
-    out, _ = fresh_run
+def test_readme_shows_the_verdicts_of_a_fresh_run(fresh_run):
+    """The README's table of verdicts is made from a fresh run's claims, as claims.md's own table is,
+    with its links into docs/results/claims.md; the shipped claims.md is the fresh one."""
+    out, result = fresh_run
     readme = (ROOT / "README.md").read_text()
-    m = re.search(r"<!-- claims:begin -->\n(.*?)<!-- claims:end -->", readme, re.S)
-    assert m, "README has no claims block"
-    assert m.group(1) == (out / "claims.md").read_text(), (
-        "README's claims differ from a fresh run: copy claims.md"
+    m = re.search(r"<!-- verdicts:begin -->\n(.*?)<!-- verdicts:end -->", readme, re.S)
+    assert m, "README has no table of verdicts"
+    assert m.group(1) == verdicts.readme_table(result["claims"], "docs/results/claims.md"), (
+        "README's table of verdicts differs from a fresh run: copy the table at the top of "
+        "docs/results/claims.md, each link prefixed with docs/results/claims.md"
     )
-    assert (ROOT / "docs" / "results" / "claims.md").read_text() == (out / "claims.md").read_text()
+    fresh = (out / "claims.md").read_text()
+    assert verdicts.readme_table(result["claims"], "") in fresh
+    assert (ROOT / "docs" / "results" / "claims.md").read_text() == fresh
 
 
 def test_claims_have_verdicts_computed_from_intervals(fresh_run):
@@ -355,16 +360,16 @@ def test_an_unwritable_out_fails_before_any_work(tmp_path):
     assert "simulating" not in proc.stderr and proc.stderr.count("\n") == 1, proc.stderr
 
 
-def test_readme_quotes_the_tracking_tables_of_a_fresh_run(second_run):
+def test_the_results_page_quotes_the_tracking_tables_of_a_fresh_run(second_run):
     from fuzzyarm import tracking
 
     again, result = second_run
     excerpt = tracking.readme_excerpt(result["tracking_rows"])
-    readme = (ROOT / "README.md").read_text()
-    m = re.search(r"<!-- tracking:begin -->\n(.*?)<!-- tracking:end -->", readme, re.S)
-    assert m, "README has no tracking block"
+    page = (ROOT / "docs" / "results.md").read_text()
+    m = re.search(r"<!-- tracking:begin -->\n(.*?)<!-- tracking:end -->", page, re.S)
+    assert m, "docs/results.md has no tracking block"
     assert m.group(1) == excerpt, (
-        "README's tracking tables differ from a fresh run: copy them from tracking.md"
+        "docs/results.md's tracking tables differ from a fresh run: copy them from tracking.md"
     )
     assert excerpt in (again / "tracking.md").read_text()
     assert (ROOT / "docs" / "results" / "tracking.md").read_text() == (again / "tracking.md").read_text()

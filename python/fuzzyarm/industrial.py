@@ -680,7 +680,7 @@ def _summary(rows: Sequence[dict], labels: Sequence[str]) -> list:
 
 
 def readme_excerpt(arm_setup: ArmSetup, rows: Sequence[dict]) -> str:
-    """The verdicts and the summary table, as the README quotes them.
+    """The verdicts and the summary table, as docs/results.md quotes them.
 
     Parameters
     ----------

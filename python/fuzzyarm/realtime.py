@@ -280,7 +280,7 @@ def _triple(s: dict | None, keys: tuple[str, ...] = ("p99", "p999", "max")) -> s
 
 
 def summary(result: dict) -> str:
-    """The report in one table (README.md quotes it): per configuration, the wake-up latency of
+    """The report in one table (docs/realtime.md quotes it): per configuration, the wake-up latency of
     cyclictest and of the loop (p99 / p99.9 / max), the update's compute time, the round trip,
     the periods held and the machine's load average.
 

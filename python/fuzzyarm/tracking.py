@@ -1259,7 +1259,7 @@ def _motion_text(motion: Motion) -> str:
 
 
 def readme_excerpt(rows: Sequence[dict]) -> str:
-    """The two tables the README quotes: the share of B + C on each held-out motion and the
+    """The two tables docs/results.md quotes: the share of B + C on each held-out motion and the
     results (:func:`summary_table`), each under a ``###`` heading.
 
     Parameters
