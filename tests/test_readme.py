@@ -13,7 +13,7 @@ import subprocess
 
 import numpy as np
 import pytest
-from conftest import ROOT, run
+from conftest import ROOT, cmake_configure_args, run
 
 DOCS = ROOT / "docs"
 README_MAX_LINES = 250  # a product page (Pinocchio's is 305 lines, python-control's 183)
@@ -54,8 +54,10 @@ def test_readme_cpp_example_runs_as_written(installed_examples, tmp_path):
     assert len(blocks) == 1, "README has one C++ example"
     assert 20 <= blocks[0].count("\n") <= 40, "the C++ example is about 30 lines"
     prefix = installed_examples.parent / "prefix"
-    eigen = re.search(r"Eigen3_DIR:PATH=(.*)", (installed_examples / "CMakeCache.txt").read_text())
-    assert eigen, "no Eigen3_DIR in the examples' CMake cache"
+    # The consumer finds Eigen where the library did, as conftest's examples do.
+    library_cache = (installed_examples.parent / "build" / "CMakeCache.txt").read_text()
+    eigen = re.search(r"Eigen3_DIR:PATH=(.*)", library_cache)
+    assert eigen, "no Eigen3_DIR in the library's CMake cache"
     (tmp_path / "main.cpp").write_text(blocks[0])
     (tmp_path / "CMakeLists.txt").write_text(
         "cmake_minimum_required(VERSION 3.18)\nproject(readme_example LANGUAGES CXX)\n"
@@ -74,6 +76,7 @@ def test_readme_cpp_example_runs_as_written(installed_examples, tmp_path):
             f"-DCMAKE_PREFIX_PATH={prefix}",
             f"-DEigen3_DIR={eigen.group(1)}",
             "-DCMAKE_BUILD_TYPE=Release",
+            *cmake_configure_args(),
         ]
     )
     run(["cmake", "--build", str(build)])
