@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 from fuzzyarm import control, sim, tuning
-from fuzzyarm.experiments import claims, gains, report, reproduce
+from fuzzyarm.experiments import claims, gains, report, reproduce, verdicts
 from fuzzyarm.experiments import steps as experiment
 
 pytestmark = pytest.mark.slow  # docs/DESIGN.md: what the quick loop leaves out
@@ -117,11 +117,11 @@ def test_claims_without_the_pareto_sweep_or_eq29_records(second_run):
     """What a MuJoCo run gives (no Pareto group, no tau_fuzzy records): those claims say so."""
     _, result = second_run
     rows = [r for r in result["rows"] if r["group"] in ("paper", "held-out")]
-    items = {c["claim"]: c for c in claims.claims(rows, [], experiment.load_gains())}
+    items = {c.claim: c for c in claims.claims(rows, [], experiment.load_gains())}
     eq29 = items["The fuzzy term estimates the Coriolis/centrifugal torques B + C (eq. 29)."]
-    assert eq29["verdict"] == "-" and "Not measured" in eq29["evidence"]
+    assert eq29.verdict == "-" and eq29.evidence == () and "Not measured" in eq29.notes[0]
     equal = [c for k, c in items.items() if "same effort weight" in k][0]
-    assert equal["verdict"] == "-" and "not run on this plant" in equal["evidence"]
+    assert equal.verdict == "-" and equal.evidence == () and "not run on this plant" in equal.notes[0]
 
 
 def test_mujoco_plant_gives_the_same_rows(second_run):
@@ -152,24 +152,34 @@ def test_mujoco_plant_gives_the_same_rows(second_run):
         assert b["rms_torque"] == pytest.approx(a["rms_torque"], rel=rel), a
 
 
-def test_readme_quotes_the_claims_of_a_fresh_run(fresh_run):
-    out, _ = fresh_run
+def test_readme_shows_the_verdicts_of_a_fresh_run(fresh_run):
+    """The README's table of verdicts is made from a fresh run's claims, as claims.md's own table is,
+    with its links into docs/results/claims.md; the shipped claims.md is the fresh one."""
+    out, result = fresh_run
     readme = (ROOT / "README.md").read_text()
-    m = re.search(r"<!-- claims:begin -->\n(.*?)<!-- claims:end -->", readme, re.S)
-    assert m, "README has no claims block"
-    assert m.group(1) == (out / "claims.md").read_text(), (
-        "README's claims differ from a fresh run: copy claims.md"
+    m = re.search(r"<!-- verdicts:begin -->\n(.*?)<!-- verdicts:end -->", readme, re.S)
+    assert m, "README has no table of verdicts"
+    assert m.group(1) == verdicts.readme_table(result["claims"], "docs/results/claims.md"), (
+        "README's table of verdicts differs from a fresh run: copy the table at the top of "
+        "docs/results/claims.md, each link prefixed with docs/results/claims.md"
     )
-    assert (ROOT / "docs" / "results" / "claims.md").read_text() == (out / "claims.md").read_text()
+    fresh = (out / "claims.md").read_text()
+    assert verdicts.readme_table(result["claims"], "") in fresh
+    assert (ROOT / "docs" / "results" / "claims.md").read_text() == fresh
 
 
 def test_claims_have_verdicts_computed_from_intervals(fresh_run):
-    out, _ = fresh_run
+    out, result = fresh_run
     text = (out / "claims.md").read_text()
-    verdicts = re.findall(r"Verdict: \*\*(\w+|-)\*\*", text)
-    assert len(verdicts) >= 9
-    assert set(verdicts) <= {"holds", "fails", "mixed", "inconclusive", "-"}
-    assert re.search(r"\d\.\d+ \[\d\.\d+, \d\.\d+\] over \d+ paired runs", text)
+    found = re.findall(r"^\*\*Verdict: (\w+|-)\*\*", text, re.M)
+    assert len(found) == len(result["claims"]) >= 9
+    assert set(found) <= set(verdicts.VERDICTS)
+    # an evidence row: measure | condition | ratio | [low, high] | n | verdict
+    assert re.search(r"\| \d\.\d+ \| \[\d\.\d+, \d\.\d+\] \| \d+ \| (holds|fails|inconclusive) \|", text)
+    for item in result["claims"]:  # each claim's section, under the id the tables link to
+        assert f"\n## {item.title}\n" in text
+        if item.evidence:  # judged by its rows (eq. 29 alone, with no rows, by a measured threshold)
+            assert item.verdict == verdicts.verdict_of(item.evidence), item.claim
 
 
 def test_every_shipped_gains_file_reproduces_its_cost():
@@ -353,16 +363,16 @@ def test_an_unwritable_out_fails_before_any_work(tmp_path):
     assert "simulating" not in proc.stderr and proc.stderr.count("\n") == 1, proc.stderr
 
 
-def test_readme_quotes_the_tracking_tables_of_a_fresh_run(second_run):
+def test_the_results_page_quotes_the_tracking_tables_of_a_fresh_run(second_run):
     from fuzzyarm.experiments import tracking
 
     again, result = second_run
     excerpt = tracking.readme_excerpt(result["tracking_rows"])
-    readme = (ROOT / "README.md").read_text()
-    m = re.search(r"<!-- tracking:begin -->\n(.*?)<!-- tracking:end -->", readme, re.S)
-    assert m, "README has no tracking block"
+    page = (ROOT / "docs" / "results.md").read_text()
+    m = re.search(r"<!-- tracking:begin -->\n(.*?)<!-- tracking:end -->", page, re.S)
+    assert m, "docs/results.md has no tracking block"
     assert m.group(1) == excerpt, (
-        "README's tracking tables differ from a fresh run: copy them from tracking.md"
+        "docs/results.md's tracking tables differ from a fresh run: copy them from tracking.md"
     )
     assert excerpt in (again / "tracking.md").read_text()
     assert (ROOT / "docs" / "results" / "tracking.md").read_text() == (again / "tracking.md").read_text()

@@ -39,6 +39,7 @@ _MOVED = (
     "tracking",
     "industrial",
     "claims",
+    "verdicts",
     "report",
     "reproduce",
     "gains",

@@ -98,8 +98,9 @@ def run(
         ``"rows"`` (list of dict, one per run), ``"summary"`` (list of dict, one per condition),
         ``"tracking_rows"`` (list of dict, one per run of the ``tracking`` group,
         :func:`fuzzyarm.experiments.tracking.run_row`), ``"diagnostics"`` (list of dict, the fuzzy-term
-        diagnostics), ``"claims"`` (list of dict,
-        as :func:`fuzzyarm.experiments.claims.claims` returns), ``"files"`` (list of pathlib.Path, the files
+        diagnostics), ``"claims"`` (list of
+        :class:`fuzzyarm.experiments.verdicts.Claim`, as :func:`fuzzyarm.experiments.claims.claims` and
+        :func:`fuzzyarm.experiments.tracking.claims` return), ``"files"`` (list of pathlib.Path, the files
         written, the manifest last), ``"seconds"`` (float, the run's wall time [s]) and
         ``"cases"`` (list of :class:`fuzzyarm.experiments.steps.Case`, the runs).
 
