@@ -59,12 +59,13 @@ def test_every_shipped_gains_file_reproduces_its_cost(name):
     )
     table = industrial.load_table(folder)
     arm = industrial.setup(name)
-    for label, doc in table.items():
-        assert doc["arm"] == name and doc["command"].startswith(f"fuzzyarm tune-all --arm {name} ")
-        assert doc["budget"]["swarm"] == industrial.BUDGET["swarm"], label  # tuned alike
-        assert doc["budget"]["iterations"] == industrial.BUDGET["iterations"], label
-        (cost,) = industrial.tuning_cost(label, arm, [doc])
-        assert cost == pytest.approx(doc["cost"], rel=1e-9, abs=1e-12), (name, label)
+    for label, spec in table.items():
+        info = spec.extra  # what the tuner recorded beside the gains
+        assert info["arm"] == name and info["command"].startswith(f"fuzzyarm tune-all --arm {name} ")
+        assert info["budget"]["swarm"] == industrial.BUDGET["swarm"], label  # tuned alike
+        assert info["budget"]["iterations"] == industrial.BUDGET["iterations"], label
+        (cost,) = industrial.tuning_cost(label, arm, [spec])
+        assert cost == pytest.approx(info["cost"], rel=1e-9, abs=1e-12), (name, label)
 
 
 def test_reproduce_arm_ur5_writes_its_report(tmp_path, capsys):
@@ -104,7 +105,7 @@ def test_the_results_page_quotes_a_fresh_ur5_run():
             if label != industrial.PROPOSED
         ]
         assert mine["rms_torque_share"] < min(others), plant
-    tuned = industrial.load_table(industrial.gains_dir("ur5"))[industrial.PROPOSED]["params"]
+    tuned = industrial.load_table(industrial.gains_dir("ur5"))[industrial.PROPOSED].params
     assert tuned["S_scale"][0] < 1.0  # the small S_scale the prose names
 
 

@@ -46,17 +46,19 @@ def test_the_shipped_files_were_made_with_the_registry_s_bounds_and_budget():
         )
     table = tracking.load_table()
     for label in tracking.CONTROLLERS:
-        assert table[label]["free"] == [p.label for p in tracking.free_params(label)], label
+        assert table[label].extra["free"] == [p.label for p in tracking.free_params(label)], label
     for arm in industrial.ARMS:
         arm_setup = industrial.setup(arm)
         table = industrial.load_table(industrial.gains_dir(arm))
         for label in industrial.CONTROLLERS:
-            assert table[label]["free"] == [p.label for p in industrial.free_params(label, arm_setup)], (
+            assert table[label].extra["free"] == [
+                p.label for p in industrial.free_params(label, arm_setup)
+            ], (
                 arm,
                 label,
             )
             assert {
-                k: table[label]["budget"][k] for k in ("method", "seed", "swarm", "iterations")
+                k: table[label].extra["budget"][k] for k in ("method", "seed", "swarm", "iterations")
             } == industrial.BUDGET
 
 
@@ -136,7 +138,7 @@ result["tracking"] = {"doc": doc, "table": tracking.summary_table(trows)}
 arm = industrial.setup("ur5")
 industrial.tune_all(arm, pathlib.Path(out) / "ur5", tiny)  # every controller of the arm, alike
 atable = industrial.load_table(pathlib.Path(out) / "ur5")
-adoc = atable["PD+G twin"]
+adoc = atable["PD+G twin"].to_dict()
 arows = industrial.run(arm, atable, seeds=2)
 result["industrial"] = {"doc": adoc, "table": industrial.markdown(arm, arows, atable).splitlines()}
 print(json.dumps(result, default=str))

@@ -223,17 +223,17 @@ def test_gains_for_any_controller(tmp_path):
     path = tmp_path / "pd.json"
     path.write_text(json.dumps(spec))
     table = experiment.load_gains([path])
-    assert table[("PD+G", 0.0)]["params"]["Kp"] == [11.0, 3.0]
-    assert table[(experiment.PROPOSED, 0.0)] == gains.load(experiment.PROPOSED, 0.0)
+    assert table[("PD+G", 0.0)].params["Kp"] == [11.0, 3.0]
+    assert table[(experiment.PROPOSED, 0.0)] == gains.load_spec(experiment.PROPOSED, 0.0)
     both = tmp_path / "all.json"
     both.write_text(
         json.dumps({"controllers": {"CTC": dict(gains.load("CTC", 0.0), params={"Kp": 50.0, "Kv": 9.0})}})
     )
-    assert experiment.load_gains([both])[("CTC", 0.0)]["params"] == {"Kp": 50.0, "Kv": 9.0}
+    assert experiment.load_gains([both])[("CTC", 0.0)].params == {"Kp": 50.0, "Kv": 9.0}
     folder = tmp_path / "folder"
     folder.mkdir()
     shutil.copy(path, folder / gains.file_name("PD+G", 0.0))
-    assert experiment.load_gains([folder])[("PD+G", 0.0)]["params"]["Kp"] == [11.0, 3.0]
+    assert experiment.load_gains([folder])[("PD+G", 0.0)].params["Kp"] == [11.0, 3.0]
     name, params = experiment.controller_params("PD+G", table)
     assert control.make(name, sim.scenario("certain")[0], **params).params["Kp"] == [11.0, 3.0]
 

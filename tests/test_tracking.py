@@ -14,6 +14,7 @@ import pytest
 from fuzzyarm import sim, tuning
 from fuzzyarm.experiments import gains, tracking
 from fuzzyarm.experiments import steps as experiment
+from fuzzyarm.spec import ControllerSpec
 
 ALL_MOTIONS = {**tracking.TRAIN_MOTIONS, **tracking.EXCITATION_MOTIONS, **tracking.HELD_OUT_MOTIONS}
 
@@ -84,16 +85,19 @@ def test_every_tracking_controller_is_tuned_alike_and_its_cost_reproduces():
                     step_free[p.label].upper,
                     step_free[p.label].log,
                 ), (label, p.label)
-        tuned = tuning.tuned_values(doc)  # read from params (and basis): each value is stored once
+        info = doc.extra  # what the tuner recorded beside the gains
+        tuned = tuning.tuned_values(doc.to_dict())  # read from params (and basis): each value is stored once
         assert list(tuned) == [p.label for p in free], label
-        assert doc["bounds_hit"] == tuning.bounds_hit(free, [p.to_search(tuned[p.label]) for p in free])
-        budgets.add(json.dumps({k: doc["budget"][k] for k in ("seed", "swarm", "iterations", "evaluations")}))
-        assert {k: doc["budget"][k] for k in ("seed", "swarm", "iterations")} == {
+        assert info["bounds_hit"] == tuning.bounds_hit(free, [p.to_search(tuned[p.label]) for p in free])
+        budgets.add(
+            json.dumps({k: info["budget"][k] for k in ("seed", "swarm", "iterations", "evaluations")})
+        )
+        assert {k: info["budget"][k] for k in ("seed", "swarm", "iterations")} == {
             k: gains.BUDGET[k] for k in ("seed", "swarm", "iterations")
         }
-        assert doc["command"].startswith("fuzzyarm tune-all --tracking --only "), label
+        assert info["command"].startswith("fuzzyarm tune-all --tracking --only "), label
         # the same build: bit for bit; another compiler may change the last bits
-        assert tracking.tuning_cost(label, [doc])[0] == pytest.approx(doc["cost"], rel=1e-9), label
+        assert tracking.tuning_cost(label, [doc])[0] == pytest.approx(info["cost"], rel=1e-9), label
     assert len(budgets) == 1  # the same number of evaluations for everyone
 
 
@@ -118,7 +122,7 @@ def test_tune_starts_from_the_defaults_and_keeps_the_best():
     doc = tracking.tune(tracking.ONLINE, budget={"swarm": 3, "iterations": 1})
     defaults = tracking.default_table()[tracking.ONLINE]  # the first particle
     assert doc["cost"] <= tracking.tuning_cost(tracking.ONLINE, [defaults])[0]
-    assert tracking.tuning_cost(tracking.ONLINE, [doc])[0] == doc["cost"]
+    assert tracking.tuning_cost(tracking.ONLINE, [ControllerSpec.from_dict(doc)])[0] == doc["cost"]
     assert doc["budget"]["evaluations"] == 6 and doc["basis"]["mode"] == "online"
     assert tracking.ADAPTATION_GAIN.lower <= doc["basis"]["adaptation_gain"] <= tracking.ADAPTATION_GAIN.upper
     with pytest.raises(ValueError, match="unknown tracking controller 'PID'"):
@@ -128,16 +132,18 @@ def test_tune_starts_from_the_defaults_and_keeps_the_best():
 def test_load_table_names_a_bad_file(tmp_path):
     folder = tmp_path / "tracking"
     folder.mkdir()
-    (folder / tracking.file_name("CTC")).write_text(json.dumps(tracking.load_table()["PD+G"]))
+    (folder / tracking.file_name("CTC")).write_text(json.dumps(tracking.load_table()["PD+G"].to_dict()))
     with pytest.raises(ValueError, match=r"computed-torque.json is not the tracking gains of 'CTC'"):
         tracking.load_table([tmp_path])
     (folder / tracking.file_name("CTC")).write_text("{")
     with pytest.raises(ValueError, match="computed-torque.json is not JSON"):
         tracking.load_table([tmp_path])
-    good = dict(tracking.load_table()["CTC"], cost=1.0)
+    good = dict(tracking.load_table()["CTC"].to_dict(), cost=1.0)
     (folder / tracking.file_name("CTC")).write_text(json.dumps(good))
-    assert tracking.load_table([tmp_path])["CTC"]["cost"] == 1.0  # a folder's file replaces the shipped one
-    bad = dict(tracking.load_table()[tracking.OFFLINE], basis={"mode": "online"})
+    assert (
+        tracking.load_table([tmp_path])["CTC"].extra["cost"] == 1.0
+    )  # a folder's file replaces the shipped one
+    bad = dict(tracking.load_table()[tracking.OFFLINE].to_dict(), basis={"mode": "online"})
     (folder / tracking.file_name(tracking.OFFLINE)).write_text(json.dumps(bad))
     with pytest.raises(ValueError, match="basis mode must be 'offline'"):
         tracking.load_table([tmp_path])

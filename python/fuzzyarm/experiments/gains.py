@@ -21,6 +21,7 @@ same build (``command``); :func:`tune_all` runs the same tuner as a function
 from __future__ import annotations
 
 import math
+import os
 import shlex
 from collections.abc import Iterable
 from concurrent.futures import Executor
@@ -52,6 +53,7 @@ __all__ = [
     "load",
     "load_all",
     "load_spec",
+    "read",
     "tune_all",
     "tune_alike",
     "DATA_DIR",
@@ -190,6 +192,40 @@ def _path(label: str, effort_weight: float, folder: Path | None):
     return path, str(path)
 
 
+def read(source, where: str | None = None, label: str | None = None) -> ControllerSpec:
+    """A gains file as a typed spec: the one conversion from a file (the other, to the bound C++
+    ``Params``, is :meth:`fuzzyarm.spec.ControllerSpec.build`). Every experiment reads through it.
+
+    Parameters
+    ----------
+    source : str or os.PathLike or importlib.resources.abc.Traversable
+        The file.
+    where : str or None, optional
+        Its name in error messages. Default: ``None`` (``str(source)``).
+    label : str or None, optional
+        The spec's label when the file has none. Default: ``None``.
+
+    Returns
+    -------
+    fuzzyarm.spec.ControllerSpec
+        The controller and its parameters; the rest of the file (``cost``, ``budget``, ``free``,
+        ``basis``, ``command``...) in its ``extra``.
+
+    Raises
+    ------
+    FileNotFoundError
+        If there is no such file.
+    ValueError
+        If it is not a gains file of this format (:func:`fuzzyarm.tuning.parse_gains`).
+    """
+    where = str(source) if where is None else where
+    try:
+        text = Path(source).read_text() if isinstance(source, (str, os.PathLike)) else source.read_text()
+    except UnicodeDecodeError as exc:
+        raise ValueError(f"cannot read {where}: {exc}") from None
+    return ControllerSpec.from_dict(tuning.parse_gains(text, where), label)
+
+
 def load(label: str, effort_weight: float = 0.0, folder: str | Path | None = None) -> dict:
     """The gains spec of one controller: shipped in the package, or from ``folder``.
 
@@ -250,7 +286,10 @@ def load_spec(label: str, effort_weight: float = 0.0, folder: str | Path | None 
     ValueError
         If ``label`` is unknown, or the file is not a gains file.
     """
-    return ControllerSpec.from_dict(load(label, effort_weight, folder), label)
+    path, where = _path(label, effort_weight, None if folder is None else Path(folder))
+    if not path.is_file():
+        raise FileNotFoundError(f"no gains file {where}; make it with `fuzzyarm tune-all`")
+    return read(path, where, label)
 
 
 def entries(weights: Iterable[float] = EFFORT_WEIGHTS) -> list:

@@ -286,9 +286,11 @@ def _decode(label: str, arm_setup: ArmSetup, free: Sequence[tuning.Param], x) ->
     return {"controller": name, "params": tuning.apply_free(params, free, x)}
 
 
-def _jobs(arm_setup: ArmSetup, doc: dict, plant: str, duration: float, seeds: Sequence[int]) -> list:
+def _jobs(
+    arm_setup: ArmSetup, spec: ControllerSpec, plant: str, duration: float, seeds: Sequence[int]
+) -> list:
     model, simulated = arm_setup.plants()["certain" if plant == "disturbed" else plant]
-    ctl = ControllerSpec(doc["controller"], doc["params"]).build(model)
+    ctl = spec.build(model)
     ref = sim.step(arm_setup.target.tolist(), q0=arm_setup.home.tolist())
     noisy = plant == "disturbed" or bool(seeds)
     sigma = sim.paper_disturbance(simulated, arm_setup.target, "torque", FRACTION, q_home=arm_setup.home)
@@ -308,7 +310,7 @@ def _jobs(arm_setup: ArmSetup, doc: dict, plant: str, duration: float, seeds: Se
     ]
 
 
-def tuning_cost(label: str, arm_setup: ArmSetup, docs: Sequence[dict], threads: int = 0) -> list:
+def tuning_cost(label: str, arm_setup: ArmSetup, specs: Sequence[ControllerSpec], threads: int = 0) -> list:
     """The tuning cost of each gains document on the arm's tuning cases (module doc).
 
     Parameters
@@ -317,26 +319,26 @@ def tuning_cost(label: str, arm_setup: ArmSetup, docs: Sequence[dict], threads: 
         A key of :data:`CONTROLLERS`.
     arm_setup : ArmSetup
         The arm.
-    docs : collections.abc.Sequence of dict
-        Gains documents (``{"controller", "params"}``).
+    specs : collections.abc.Sequence of fuzzyarm.spec.ControllerSpec
+        The candidates' gains.
     threads : int, optional
         Simulator threads (0: all cores). Default: ``0``.
 
     Returns
     -------
     list of float
-        One cost per document: the run costs averaged over each case's seeds, then the cases.
+        One cost per spec: the run costs averaged over each case's seeds, then the cases.
     """
     cases = [(plant, TUNE_SEEDS if plant == "disturbed" else ()) for plant in TUNE_PLANTS]
     jobs = []
-    for doc in docs:
+    for spec in specs:
         for plant, seeds in cases:
-            jobs += _jobs(arm_setup, doc, plant, TUNE_DURATION, seeds)
+            jobs += _jobs(arm_setup, spec, plant, TUNE_DURATION, seeds)
     results = sim.simulate_batch(jobs, threads=threads)
     tau_max = np.asarray(arm_setup.model.torque_limits, dtype=float)
     expected = int(round(TUNE_DURATION / 1e-3))
     costs, i = [], 0
-    for _ in docs:
+    for _ in specs:
         means = []
         for _, seeds in cases:
             k = max(1, len(seeds))
@@ -389,7 +391,7 @@ def tune(
         free,
         _decode(label, arm_setup, [], [])["params"],
         lambda x: _decode(label, arm_setup, free, x),
-        lambda docs: tuning_cost(label, arm_setup, docs, threads),
+        lambda docs: tuning_cost(label, arm_setup, [ControllerSpec.from_dict(d) for d in docs], threads),
         len(TUNE_PLANTS) - 1 + len(TUNE_SEEDS),
         budget,
         progress,
@@ -440,7 +442,7 @@ def tune_all(
     Returns
     -------
     dict
-        ``{label: gains document}``.
+        ``{label: fuzzyarm.spec.ControllerSpec}``, as :func:`load_table` reads the files back.
     """
     from .. import outputs
 
@@ -453,7 +455,7 @@ def tune_all(
         if command:
             doc["command"] = command
         outputs.write_atomic(folder / f"{registry.entry(label).key}.json", json.dumps(doc, indent=2) + "\n")
-        table[label] = doc
+        table[label] = ControllerSpec.from_dict(doc, label)
     return table
 
 
@@ -468,7 +470,7 @@ def load_table(folder: str | os.PathLike) -> dict:
     Returns
     -------
     dict
-        One document per label of :data:`CONTROLLERS`.
+        One :class:`~fuzzyarm.spec.ControllerSpec` per label of :data:`CONTROLLERS`.
 
     Raises
     ------
@@ -479,8 +481,8 @@ def load_table(folder: str | os.PathLike) -> dict:
     for label in CONTROLLERS:
         path = Path(folder) / f"{registry.entry(label).key}.json"
         try:
-            table[label] = tuning.parse_gains(path.read_text(), str(path))
-        except (OSError, UnicodeDecodeError) as err:
+            table[label] = gains.read(path, str(path), label)
+        except OSError as err:
             raise ValueError(f"gains of {label!r} on this arm: cannot read {path}: {err}") from None
     return table
 
@@ -523,9 +525,7 @@ def run(arm_setup: ArmSetup, table: dict, seeds: int = 20, threads: int = 0) -> 
     if missing:
         raise ValueError(f"no gains for {missing}")
     docs = {label: table[label] for label in CONTROLLERS}
-    off = json.loads(json.dumps(docs[PROPOSED]))
-    off["params"]["theta"] = [0.0] * arm_setup.model.dof
-    docs[ABLATION] = off
+    docs[ABLATION] = docs[PROPOSED].with_params(theta=[0.0] * arm_setup.model.dof).with_label(ABLATION)
     draws = [EXPERIMENT_SEED0 + k for k in range(int(seeds))]
     jobs, keys = [], []
     for label, doc in docs.items():
@@ -697,11 +697,11 @@ def markdown(arm_setup: ArmSetup, rows: Sequence[dict], table: dict) -> str:
         f"{UNCERTAIN_FRICTION_FACTOR - 1:.0%} more friction.",
         "- Tuning (every controller alike): "
         + "; ".join(
-            f"{label} cost {table[label].get('cost', float('nan')):.4g} "
-            f"({table[label].get('budget', {}).get('evaluations', '?')} evaluations"
+            f"{label} cost {table[label].extra.get('cost', float('nan')):.4g} "
+            f"({table[label].extra.get('budget', {}).get('evaluations', '?')} evaluations"
             + (
-                f", bounds hit: {', '.join(table[label]['bounds_hit'])}"
-                if table[label].get("bounds_hit")
+                f", bounds hit: {', '.join(table[label].extra['bounds_hit'])}"
+                if table[label].extra.get("bounds_hit")
                 else ""
             )
             + ")"

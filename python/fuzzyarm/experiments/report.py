@@ -348,8 +348,8 @@ def tuning_table(table: dict) -> list:
     ----------
     table : dict
         The gains, as :func:`fuzzyarm.experiments.steps.load_gains` returns: ``(label, effort weight)``
-        to the spec dict (its ``cost``, ``tuned``, ``budget`` and ``bounds_hit`` are read; a
-        missing one prints as ``-``, ``0`` or ``none``).
+        to the spec (its ``extra``'s ``cost``, ``free``, ``budget`` and ``bounds_hit`` are read;
+        a missing one prints as ``-``, ``0`` or ``none``).
 
     Returns
     -------
@@ -359,15 +359,16 @@ def tuning_table(table: dict) -> list:
     header = ("controller", "effort weight", "tuned cost", "free parameters", "simulations", "bounds reached")
     body = []
     for (label, w), spec in table.items():
-        b = spec.get("budget", {})
+        info = spec.extra  # what the tuner recorded beside the gains
+        b = info.get("budget", {})
         body.append(
             [
                 label,
                 fmt(w),
-                fmt(spec.get("cost"), 4),
-                str(len(spec.get("free", []))),
+                fmt(info.get("cost"), 4),
+                str(len(info.get("free", []))),
                 str(b.get("simulations", "-")),
-                ", ".join(spec.get("bounds_hit", [])) or "none",
+                ", ".join(info.get("bounds_hit", [])) or "none",
             ]
         )
     return _md_table(header, body)

@@ -346,8 +346,8 @@ def load_gains(sources: Sequence[str | os.PathLike] = ()) -> dict:
     Returns
     -------
     dict
-        ``(label, effort weight)`` to the gains spec dict (``{"controller", "params", "cost",
-        ...}``, as :func:`fuzzyarm.experiments.gains.load` returns), for every shipped entry
+        ``(label, effort weight)`` to its :class:`~fuzzyarm.spec.ControllerSpec` (the rest of
+        the file in its ``extra``, as :func:`fuzzyarm.experiments.gains.read` gives it), for every shipped entry
         (``fuzzyarm.experiments.gains.entries()``) and any other a source adds.
 
     Raises
@@ -361,7 +361,7 @@ def load_gains(sources: Sequence[str | os.PathLike] = ()) -> dict:
     table = {}
     for label, w in gains.entries():
         try:
-            table[(label, w)] = gains.load(label, w)
+            table[(label, w)] = gains.load_spec(label, w)
         except FileNotFoundError:
             pass  # may come from a source; checked below
     for src in sources:
@@ -370,7 +370,7 @@ def load_gains(sources: Sequence[str | os.PathLike] = ()) -> dict:
             found = 0
             for label, w in gains.entries():
                 if (path / gains.file_name(label, w)).exists():
-                    table[(label, w)] = gains.load(label, w, path)
+                    table[(label, w)] = gains.load_spec(label, w, path)
                     found += 1
             if not found:
                 raise ValueError(f"--gains {path}: no gains files of `fuzzyarm tune-all` in this folder")
@@ -387,10 +387,11 @@ def load_gains(sources: Sequence[str | os.PathLike] = ()) -> dict:
                         f"known: {', '.join([*TUNED, RETUNED])}"
                     )
                 checked = gains.tuning.parse_gains(json.dumps(spec), f"{path}: {label}")
-                table[(label, float(spec.get("problem", {}).get("effort_weight", 0.0)))] = checked
+                table[(label, _effort_weight_of(checked))] = ControllerSpec.from_dict(checked, label)
             continue
-        spec = gains.tuning.parse_gains(json.dumps(doc), str(path))
-        table[(_label_of(spec, path), float(spec.get("problem", {}).get("effort_weight", 0.0)))] = spec
+        spec = ControllerSpec.from_dict(gains.tuning.parse_gains(json.dumps(doc), str(path)))
+        label = _label_of(spec, path)
+        table[(label, _effort_weight_of(doc))] = spec.with_label(label)
     missing = [gains.file_name(label, w) for label, w in gains.entries() if (label, w) not in table]
     if missing:
         raise FileNotFoundError(
@@ -400,13 +401,18 @@ def load_gains(sources: Sequence[str | os.PathLike] = ()) -> dict:
     return table
 
 
-def _label_of(spec: dict, path) -> str:
+def _effort_weight_of(doc: dict) -> float:
+    """The effort weight a gains document was tuned at (0 where it names none)."""
+    return float(doc.get("problem", {}).get("effort_weight", 0.0))
+
+
+def _label_of(spec: ControllerSpec, path) -> str:
     """The label a gains file's controller stands for; the proposed controller's rule base and
     theta are read from its full parameters (the file's over the documented defaults)."""
-    name = spec["controller"]
+    name = spec.controller
     if name == "fuzzy-pd-gravity":
         try:
-            full = ControllerSpec.from_dict(spec).parameters(plants()["certain"][0])
+            full = spec.parameters(plants()["certain"][0])
         except (TypeError, ValueError) as exc:
             raise ValueError(f"--gains {path}: {exc}") from None
         if full.rule_base == "7" and not np.any(full.theta):
@@ -460,7 +466,7 @@ def controller_spec(
     name, fixed = gains.TUNED.get(label) or gains.ABLATION_RETUNED[label]
     if defaults:
         return ControllerSpec(name, fixed, label)
-    return ControllerSpec.from_dict(table[(label, effort_weight)], label)
+    return table[(label, effort_weight)].with_label(label)
 
 
 def controller_params(label: str, table: dict, effort_weight: float = 0.0, defaults: bool = False) -> tuple:

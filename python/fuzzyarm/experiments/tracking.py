@@ -361,16 +361,16 @@ def _term(mode: str, plant: str, integrator: str, adaptation_gain: float) -> est
     return estimate.BasisTerm(expansion, list(INPUTS), gamma=adaptation_gain, bound=ONLINE_BOUND)
 
 
-def build_controller(label: str, doc: dict, plant: str, integrator: str = "ours"):
-    """The controller of a tracking label for one plant, from its gains document.
+def build_controller(label: str, spec: ControllerSpec, plant: str, integrator: str = "ours"):
+    """The controller of a tracking label for one plant, from its gains.
 
     Parameters
     ----------
     label : str
         A key of :data:`CONTROLLERS` or :data:`ABLATIONS`.
-    doc : dict
-        Its gains (``{"controller", "params", "basis"...}``, as :func:`load_table` returns); an
-        ablation takes the document of the label it ablates.
+    spec : fuzzyarm.spec.ControllerSpec
+        Its gains, as :func:`load_table` gives them (a basis term's ``basis`` in the ``extra``);
+        an ablation takes the spec of the label it ablates.
     plant : str
         The plant label (the basis term is that plant's, :func:`fit_for`).
     integrator : str, optional
@@ -382,16 +382,14 @@ def build_controller(label: str, doc: dict, plant: str, integrator: str = "ours"
         The controller on the plant's controller model.
     """
     if label in ABLATIONS:
-        source, changes = ABLATIONS[label]
-        name, _, mode = CONTROLLERS[source][0], None, None
-        spec = ControllerSpec(name, {**doc["params"], **changes})
+        _, changes = ABLATIONS[label]
+        spec, mode = spec.with_params(**changes), None
     else:
-        name, _, mode = CONTROLLERS[label]
-        spec = ControllerSpec(name, doc["params"])
+        mode = CONTROLLERS[label][2]
     model, _ = _plant_pair(plant)
     if mode is None:
         return spec.build(model)
-    gain = float(doc.get("basis", {}).get("adaptation_gain", 0.0))
+    gain = float(spec.extra.get("basis", {}).get("adaptation_gain", 0.0))
     return spec.build(model, fuzzy_system=_term(mode, plant, integrator, gain))
 
 
@@ -443,9 +441,9 @@ def default_table() -> dict:
     Returns
     -------
     dict
-        Every label of :data:`CONTROLLERS` to its untuned document.
+        Every label of :data:`CONTROLLERS` to its untuned spec.
     """
-    return {label: _decode(label, [], np.zeros(0)) for label in CONTROLLERS}
+    return {label: ControllerSpec.from_dict(_decode(label, [], np.zeros(0)), label) for label in CONTROLLERS}
 
 
 def _tuning_cases() -> list:
@@ -469,7 +467,7 @@ class _CaseSetup:
     seeds: tuple[int, ...]
 
 
-def tuning_cost(label: str, docs: Sequence[dict], threads: int = 0) -> list:
+def tuning_cost(label: str, specs: Sequence[ControllerSpec], threads: int = 0) -> list:
     """The tuning cost of each gains document of a label on the tracking tuning cases.
 
     The step tuning's cost (:func:`fuzzyarm.tuning.run_cost`: ITAE per unit amplitude
@@ -481,15 +479,15 @@ def tuning_cost(label: str, docs: Sequence[dict], threads: int = 0) -> list:
     ----------
     label : str
         A key of :data:`CONTROLLERS`.
-    docs : collections.abc.Sequence of dict
-        Gains documents (``{"controller", "params", "basis"...}``).
+    specs : collections.abc.Sequence of fuzzyarm.spec.ControllerSpec
+        The candidates' gains (a basis term's ``basis`` in the ``extra``).
     threads : int, optional
         Simulator threads (0: all cores). Default: ``0``.
 
     Returns
     -------
     list of float
-        One cost per document.
+        One cost per spec.
     """
     cases = _tuning_cases()
     # what a case runs does not depend on the candidate: the reference, start and noise once
@@ -512,11 +510,11 @@ def tuning_cost(label: str, docs: Sequence[dict], threads: int = 0) -> list:
             )
         )
     jobs = []
-    for doc in docs:
+    for spec in specs:
         built: dict = {}  # one controller per plant model of this candidate (the jobs copy it)
         for setup in setups:
             if setup.model_plant not in built:
-                built[setup.model_plant] = build_controller(label, doc, setup.model_plant)
+                built[setup.model_plant] = build_controller(label, spec, setup.model_plant)
             for seed in setup.seeds:
                 jobs.append(
                     sim.Job(
@@ -536,7 +534,7 @@ def tuning_cost(label: str, docs: Sequence[dict], threads: int = 0) -> list:
     tau_max = np.asarray(_plant_pair("certain")[0].torque_limits, dtype=float)
     expected = int(round(TUNE_DURATION / 1e-3))
     costs, i = [], 0
-    for _ in docs:
+    for _ in specs:
         means = []
         for motion_name, _, seeds in cases:
             scale = TRAIN_MOTIONS[motion_name].scale()
@@ -589,7 +587,7 @@ def tune(
         free,
         _defaults(label),
         lambda x: _decode(label, free, x),
-        lambda docs: tuning_cost(label, docs, threads),
+        lambda docs: tuning_cost(label, [ControllerSpec.from_dict(d) for d in docs], threads),
         sum(len(s) for _, _, s in _tuning_cases()),
         budget,
         progress,
@@ -665,7 +663,7 @@ def load_table(sources: Sequence[str | os.PathLike] = ()) -> dict:
     Returns
     -------
     dict
-        Every label of :data:`CONTROLLERS` to its document.
+        Every label of :data:`CONTROLLERS` to its :class:`~fuzzyarm.spec.ControllerSpec`.
 
     Raises
     ------
@@ -682,18 +680,15 @@ def load_table(sources: Sequence[str | os.PathLike] = ()) -> dict:
             path = folder.joinpath(file_name(label))
             if not path.is_file():
                 continue
-            try:
-                doc = tuning.parse_gains(path.read_text(), f"{where}/{file_name(label)}")
-            except (OSError, UnicodeDecodeError) as exc:
-                raise ValueError(f"cannot read {where}/{file_name(label)}: {exc}") from None
+            spec = gains.read(path, f"{where}/{file_name(label)}", label)
             name, _, mode = CONTROLLERS[label]
-            if doc["controller"] != name:
+            if spec.controller != name:
                 raise ValueError(
                     f"{where}/{file_name(label)} is not the tracking gains of {label!r} ({name})"
                 )
-            if (doc.get("basis") or {}).get("mode") != mode:
+            if (spec.extra.get("basis") or {}).get("mode") != mode:
                 raise ValueError(f"{where}/{file_name(label)}: basis mode must be {mode!r} for {label!r}")
-            table[label] = doc
+            table[label] = spec
     missing = [label for label in CONTROLLERS if label not in table]
     if missing:
         raise FileNotFoundError(
@@ -1299,12 +1294,11 @@ def markdown(rows: Sequence[dict], table: dict, plant: str, seeds: int) -> str:
         "|---|---|---|---|",
     ]
     for label in CONTROLLERS:
-        doc = table[label]
-        tuned = (
-            ", ".join(f"{k} = {fmt(v)}" for k, v in tuning.tuned_values(doc).items()) or "documented defaults"
-        )
+        spec = table[label]
+        info = spec.extra  # what the tuner recorded beside the gains
+        tuned = ", ".join(f"{k} = {fmt(v)}" for k, v in tuning.tuned_values(spec.to_dict()).items())
         lines.append(
-            f"| {label} | {fmt(doc['cost']) if 'cost' in doc else '-'} | {tuned} | "
-            f"{', '.join(doc.get('bounds_hit', [])) or 'none'} |"
+            f"| {label} | {fmt(info['cost']) if 'cost' in info else '-'} | {tuned or 'documented defaults'} | "
+            f"{', '.join(info.get('bounds_hit', [])) or 'none'} |"
         )
     return "\n".join(lines) + "\n"
