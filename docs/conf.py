@@ -41,7 +41,7 @@ autodoc_default_options = {"members": True, "undoc-members": True}
 # annotations' types from numpy and the standard library cannot; references into fuzzyarm can.
 nitpicky = True
 nitpick_ignore_regex = [
-    (r"py:.*", r"(numpy|collections\.abc|concurrent\.futures|os|pathlib|typing)(\..+)?"),
+    (r"py:.*", r"(numpy|collections\.abc|concurrent\.futures|importlib|os|pathlib|typing)(\..+)?"),
     # Third-party types in numpy-style "name : type" lines, and numpydoc's informal ones.
     (r"py:.*", r"(matplotlib|mujoco|dask|distributed)(\..+)?"),
     (r"py:.*", r"array_like|array-like|path-like|callable"),

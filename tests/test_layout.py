@@ -131,3 +131,12 @@ def test_the_changelog_lists_every_moved_path():
     for old, new in _deprecated.MOVED_MODULES.items():
         assert f"`{old}` -> `{new}`" in text, old
     assert "`fuzzyarm.tuning.pelican_problem` -> `fuzzyarm.experiments.steps.tuning_problem`" in text
+
+
+def test_the_experiment_s_run_is_no_longer_a_second_case():
+    from fuzzyarm import tuning
+    from fuzzyarm.experiments import steps
+
+    assert steps.Run is not tuning.Case
+    with pytest.warns(DeprecationWarning, match=r"steps\.Case is deprecated.*steps\.Run"):
+        assert steps.Case is steps.Run

@@ -285,7 +285,7 @@ def test_an_unknown_plant_is_refused_not_run_on_mujoco():
     # any plant but "ours" used to run MuJoCo
     with pytest.raises(ValueError, match="unknown plant 'bullet'; choose one of ours, mujoco"):
         experiment._simulate([], "bullet")
-    case = experiment.Case("paper", "small", "certain", "none", "-", experiment.DEFAULT_TN, None, "PD+G")
+    case = experiment.Run("paper", "small", "certain", "none", "-", experiment.DEFAULT_TN, None, "PD+G")
     with pytest.raises(ValueError, match="unknown plant 'bullet'"):
         experiment.simulate_cases([case], experiment.load_gains(), plant="bullet")
     with pytest.raises(ValueError, match="unknown plant 'Ours'"):

@@ -102,7 +102,7 @@ def run(
         :class:`fuzzyarm.experiments.verdicts.Claim`, as :func:`fuzzyarm.experiments.claims.claims` and
         :func:`fuzzyarm.experiments.tracking.claims` return), ``"files"`` (list of pathlib.Path, the files
         written, the manifest last), ``"seconds"`` (float, the run's wall time [s]) and
-        ``"cases"`` (list of :class:`fuzzyarm.experiments.steps.Case`, the runs).
+        ``"cases"`` (list of :class:`fuzzyarm.experiments.steps.Run`, the runs).
 
     Raises
     ------

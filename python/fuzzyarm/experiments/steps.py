@@ -113,7 +113,7 @@ def tuning_problem(
 
 
 @dataclasses.dataclass(frozen=True)
-class Case:
+class Run:
     """One closed-loop run: which group, step, plant, disturbance (injection, reading, Tn),
     noise seed (None without disturbance), controller and effort weight of its gains.
 
@@ -193,7 +193,7 @@ def _seeds(n: int) -> list:
 
 
 def _disturbed(group, step, plant, controller, seeds, injection, reading="amplitude", Tn=DEFAULT_TN, w=0.0):
-    return [Case(group, step, plant, injection, reading, Tn, s, controller, w) for s in seeds]
+    return [Run(group, step, plant, injection, reading, Tn, s, controller, w) for s in seeds]
 
 
 def build_cases(
@@ -229,7 +229,7 @@ def build_cases(
 
     Returns
     -------
-    list of fuzzyarm.experiments.steps.Case
+    list of fuzzyarm.experiments.steps.Run
         The cases, in the order above.
     """
     cases = []
@@ -238,13 +238,13 @@ def build_cases(
         if "paper" in groups:
             for step in STEPS:
                 for plant in PAPER_PLANTS:
-                    cases.append(Case("paper", step, plant, "none", "-", DEFAULT_TN, None, c))
+                    cases.append(Run("paper", step, plant, "none", "-", DEFAULT_TN, None, c))
                     for inj in ("torque", "reference"):
                         cases += _disturbed("paper", step, plant, c, ss, inj)
         if "held-out" in groups:
             for step in HELD_OUT_STEPS:
                 for plant in HELD_OUT_PLANTS:
-                    cases.append(Case("held-out", step, plant, "none", "-", DEFAULT_TN, None, c))
+                    cases.append(Run("held-out", step, plant, "none", "-", DEFAULT_TN, None, c))
                     if c not in ABLATIONS and c != UNTUNED:  # ablations: undisturbed held-out cases only
                         cases += _disturbed("held-out", step, plant, c, ss, "torque")
         if "readings" in groups and c in TUNED:
@@ -256,7 +256,7 @@ def build_cases(
             for w in gains.EFFORT_WEIGHTS:
                 for step in HELD_OUT_STEPS:
                     for plant in HELD_OUT_PLANTS:
-                        cases.append(Case("pareto", step, plant, "none", "-", DEFAULT_TN, None, c, w))
+                        cases.append(Run("pareto", step, plant, "none", "-", DEFAULT_TN, None, c, w))
                     cases += _disturbed(
                         "pareto", step, "certain", c, _seeds(min(seeds, PARETO_SEEDS)), "torque", w=w
                     )
@@ -495,7 +495,7 @@ def controller_params(label: str, table: dict, effort_weight: float = 0.0, defau
 # --------------------------------------------------------------------------- running
 
 
-def _jobs(cases: Sequence[Case], table: dict, defaults: bool) -> list:
+def _jobs(cases: Sequence[Run], table: dict, defaults: bool) -> list:
     arms = plants()
     built: dict = {}
     jobs = []
@@ -529,7 +529,7 @@ def _effort(result, tau_max: np.ndarray) -> float:
     return float(np.sum(np.asarray(result.rms_torque, dtype=float) / tau_max))
 
 
-def run_row(case: Case, result, tau_max: np.ndarray) -> dict:
+def run_row(case: Run, result, tau_max: np.ndarray) -> dict:
     """The overall metrics of one run (see :mod:`fuzzyarm.metrics`), plus the fluctuation index.
 
     The fluctuation index is the standard deviation of the error over the last
@@ -539,7 +539,7 @@ def run_row(case: Case, result, tau_max: np.ndarray) -> dict:
 
     Parameters
     ----------
-    case : fuzzyarm.experiments.steps.Case
+    case : fuzzyarm.experiments.steps.Run
         The case that was run.
     result : fuzzyarm._core.simulator.SimulationResult2 or ``fuzzyarm.sim.mujoco.MujocoResult``
         Its recorded result.
@@ -584,7 +584,7 @@ def run_row(case: Case, result, tau_max: np.ndarray) -> dict:
     return row
 
 
-def fuzzy_diagnostics(case: Case, result) -> dict | None:
+def fuzzy_diagnostics(case: Run, result) -> dict | None:
     """eq. 29 along one run: how the fuzzy torque compares with the plant's true B + C.
 
     Per joint, RMS of tau_fuzzy and of the plant's true B + C, the RMS of their difference, the
@@ -593,7 +593,7 @@ def fuzzy_diagnostics(case: Case, result) -> dict | None:
 
     Parameters
     ----------
-    case : fuzzyarm.experiments.steps.Case
+    case : fuzzyarm.experiments.steps.Run
         The case that was run.
     result : fuzzyarm._core.simulator.SimulationResult2
         Its recorded result.
@@ -665,7 +665,7 @@ def _simulate(jobs: Sequence, plant: str) -> list:
 FIGURE_CONTROLLERS = TUNED + (UNTUNED,)
 
 
-def _keep_for_figures(case: Case) -> bool:
+def _keep_for_figures(case: Run) -> bool:
     return (
         case.group == "paper"
         and case.controller in FIGURE_CONTROLLERS
@@ -675,7 +675,7 @@ def _keep_for_figures(case: Case) -> bool:
 
 
 def simulate_cases(
-    cases: Sequence[Case],
+    cases: Sequence[Run],
     table: dict,
     defaults: bool = False,
     plant: str = "ours",
@@ -686,7 +686,7 @@ def simulate_cases(
 
     Parameters
     ----------
-    cases : collections.abc.Sequence of fuzzyarm.experiments.steps.Case
+    cases : collections.abc.Sequence of fuzzyarm.experiments.steps.Run
         The runs, e.g. from :func:`build_cases`.
     table : dict
         The gains, as :func:`load_gains` returns.
@@ -706,7 +706,7 @@ def simulate_cases(
     tuple
         ``(rows, diagnostics, kept)``: a list with the :func:`run_row` of each case; a list with
         the :func:`fuzzy_diagnostics` of the undisturbed ``paper`` cases of the fuzzy controllers;
-        a dict from :class:`Case` to the result of the runs the figures use (``paper`` group,
+        a dict from :class:`Run` to the result of the runs the figures use (``paper`` group,
         the tuned and untuned controllers, seed None or :data:`SEED_BASE`, amplitude reading).
 
     Raises
@@ -903,3 +903,13 @@ def pareto_points(rows: Sequence[dict]) -> dict:
                     )
                 )
     return out
+
+
+def __getattr__(name: str):
+    # Run was called Case, as the tuner's tuning.Case: two classes of one name.
+    if name == "Case":
+        from .._deprecated import warn_moved
+
+        warn_moved("fuzzyarm.experiments.steps.Case", "fuzzyarm.experiments.steps.Run")
+        return Run
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -64,7 +64,7 @@ from .. import control, estimate, sim, stats, tuning
 from ..spec import ControllerSpec
 from . import gains, registry
 from .report import fmt, fmt_interval
-from .steps import Case, mean_of_runs, paired_ratio, select_rows
+from .steps import Run, mean_of_runs, paired_ratio, select_rows
 from .verdicts import AS_WELL, BETTER, Claim, Evidence, make_claim
 
 __all__ = [
@@ -713,7 +713,7 @@ def build_cases(seeds: int, controllers: Sequence[str] = LABELS) -> list:
 
     Returns
     -------
-    list of fuzzyarm.experiments.steps.Case
+    list of fuzzyarm.experiments.steps.Run
         Cases of group ``"tracking"`` whose ``step`` names a motion of :data:`HELD_OUT_MOTIONS`.
     """
     from .steps import DEFAULT_TN, SEED_BASE
@@ -727,9 +727,9 @@ def build_cases(seeds: int, controllers: Sequence[str] = LABELS) -> list:
     for c in controllers:
         for motion in HELD_OUT_MOTIONS:
             for plant in PLANTS:
-                cases.append(Case("tracking", motion, plant, "none", "-", DEFAULT_TN, None, c))
+                cases.append(Run("tracking", motion, plant, "none", "-", DEFAULT_TN, None, c))
                 cases += [
-                    Case("tracking", motion, plant, "torque", "amplitude", DEFAULT_TN, SEED_BASE + k, c)
+                    Run("tracking", motion, plant, "torque", "amplitude", DEFAULT_TN, SEED_BASE + k, c)
                     for k in range(int(seeds))
                 ]
     return cases
@@ -739,12 +739,12 @@ def _controller_name(label: str) -> str:
     return CONTROLLERS[ABLATIONS[label][0] if label in ABLATIONS else label][0]
 
 
-def run_row(case: Case, result, plant) -> dict:
+def run_row(case: Run, result, plant) -> dict:
     """The metrics of one tracking run.
 
     Parameters
     ----------
-    case : fuzzyarm.experiments.steps.Case
+    case : fuzzyarm.experiments.steps.Run
         The case.
     result : fuzzyarm._core.simulator.SimulationResult2 or ``fuzzyarm.sim.mujoco.MujocoResult``
         Its recorded result.
@@ -796,7 +796,7 @@ def run_row(case: Case, result, plant) -> dict:
 
 
 def simulate_cases(
-    cases: Sequence[Case],
+    cases: Sequence[Run],
     table: dict,
     integrator: str = "ours",
     progress: Callable[[str], None] = lambda m: None,
@@ -805,7 +805,7 @@ def simulate_cases(
 
     Parameters
     ----------
-    cases : collections.abc.Sequence of fuzzyarm.experiments.steps.Case
+    cases : collections.abc.Sequence of fuzzyarm.experiments.steps.Run
         From :func:`build_cases`.
     table : dict
         The gains, as :func:`load_table` returns.
