@@ -17,6 +17,7 @@
 // realtime loop", explains every counter.
 #include <spawn.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -98,6 +99,8 @@ struct Options {
   // Fault injection at the plant (every Nth state, 0: off): not sent, sent after the
   // controller's window, sent damaged, sent again after the next one.
   int drop_every = 0, delay_every = 0, corrupt_every = 0, replay_every = 0;
+  // And a stall of the plant's loop in its last period, as a VM stall there would (0: off) [ms].
+  int end_stall_ms = 0;
   Vec target = Vec(3.14159265358979 / 10, 3.14159265358979 / 30);  // the step [rad]
   const char* log = nullptr;                                       // this side's CSV, a line per period
   const char* plant_log = nullptr;                                 // run: the plant's
@@ -182,6 +185,8 @@ Options parse(int argc, char** argv) {
       o.corrupt_every = integer(key, value, 0, 1000000);
     else if (is("--replay-every"))
       o.replay_every = integer(key, value, 0, 1000000);
+    else if (is("--end-stall-ms"))
+      o.end_stall_ms = integer(key, value, 0, 1000);
     else if (is("--target")) {
       double a = 0, b = 0;
       if (!value || std::sscanf(value, "%lf,%lf", &a, &b) != 2 || !std::isfinite(a) || !std::isfinite(b) ||
@@ -366,6 +371,9 @@ struct ControlSide {
       log(t, expected, c1 - c0, arrived - t.deadline);
     } else if (end) {
       if (end_sequence > expected) note_missing(static_cast<int>(end_sequence - expected));
+      // An end that came late: the periods after the plant's last state were counted missing as
+      // they passed, but they had no state to miss (every state is received or missing, once).
+      if (end_sequence < expected) missing -= expected - end_sequence;
       ended_by_plant = true;
     } else {
       note_missing(1);
@@ -564,11 +572,17 @@ struct PlantSide {
     if (k >= samples) {
       Nanoseconds unused = 0;
       receive_command(k, t.deadline, 0, unused);  // commands still waiting: counted, never applied
-      const std::size_t size =
-          rt::encode_control(packet, PacketKind::End, kJoints, static_cast<std::uint64_t>(k), t.deadline);
+      // The end's sequence is the run's length: states 0 .. samples - 1 were sent (or counted
+      // unsent). k can be past it when this side overran at the end, and those periods had no state.
+      const std::size_t size = rt::encode_control(packet, PacketKind::End, kJoints,
+                                                  static_cast<std::uint64_t>(samples), t.deadline);
       link.send(packet, size);
       allocations_after = g_allocations.load();
       return rt::Next::Stop;
+    }
+    if (k == samples - 1 && o.end_stall_ms > 0) {  // injected: state k goes out late, the end later
+      const timespec stall{o.end_stall_ms / 1000, (o.end_stall_ms % 1000) * 1000000L};
+      nanosleep(&stall, nullptr);
     }
     const std::size_t size = rt::encode_state(packet, static_cast<std::uint64_t>(k), t.deadline, x);
     unsigned char& flag = flags[static_cast<std::size_t>(k)];
@@ -792,7 +806,7 @@ int run_plant(const Options& o) {
 // The plant as a child process: this program again, in plant mode, with the plant's options.
 pid_t spawn_plant(const Options& o, int port, char** argv) {
   char port_text[16], seconds[32], priority[8], cpu[8], deadline[32], watchdog[16], target[64];
-  char drop[16], delay[16], corrupt[16], replay[16], overruns[16];
+  char drop[16], delay[16], corrupt[16], replay[16], overruns[16], stall[16];
   std::snprintf(port_text, sizeof port_text, "%d", port);
   std::snprintf(seconds, sizeof seconds, "%.17g", o.seconds);
   std::snprintf(priority, sizeof priority, "%d", o.plant_priority);
@@ -805,6 +819,7 @@ pid_t spawn_plant(const Options& o, int port, char** argv) {
   std::snprintf(corrupt, sizeof corrupt, "%d", o.corrupt_every);
   std::snprintf(replay, sizeof replay, "%d", o.replay_every);
   std::snprintf(overruns, sizeof overruns, "%d", o.max_overruns);
+  std::snprintf(stall, sizeof stall, "%d", o.end_stall_ms);
   std::vector<char*> args = {argv[0],
                              const_cast<char*>("plant"),
                              const_cast<char*>("--port"),
@@ -831,6 +846,8 @@ pid_t spawn_plant(const Options& o, int port, char** argv) {
                              replay};
   args.push_back(const_cast<char*>("--max-overruns"));
   args.push_back(overruns);
+  args.push_back(const_cast<char*>("--end-stall-ms"));
+  args.push_back(stall);
   if (!o.lock_memory) args.push_back(const_cast<char*>("--no-lock"));
   if (o.plant_log) {
     args.push_back(const_cast<char*>("--log"));

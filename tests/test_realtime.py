@@ -123,6 +123,19 @@ def _start_and_wait_for_plant(loop, *args):
     pytest.fail("the controller never started the plant:\n" + "".join(lines))
 
 
+def test_a_stall_at_the_end_leaves_the_accounting_whole(loop):
+    # A 33 ms stall of the VM at a run's end once gave 3000 states against 2941 received + 74
+    # missing: the controller had counted periods past the plant's last state as missing, and the
+    # plant's end carried the period it went out in. Injected here: 12 ms (under --max-lost).
+    rc, s, err = _run(loop, "run", "--seconds", "1", "--end-stall-ms", "12")
+    assert rc == 0, err
+    c, p = s["control"], s["plant"]
+    assert c["ended_by_plant"] and not c["stopped_commanding"], c
+    assert p["samples"] == p["states"] == 1000
+    assert c["missing"] >= 1  # the last state came after its window
+    _check_accounting(c, p)
+
+
 def test_killing_the_plant_stops_the_controller(loop):
     proc, plant, lines = _start_and_wait_for_plant(loop, "--seconds", "30")
     time.sleep(1.0)
