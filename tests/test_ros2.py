@@ -46,14 +46,31 @@ def ros_env(tmp_path, monkeypatch):
     return os.environ.copy()
 
 
+_STARTED: list = []  # the nodes a test started: killed at its end, whatever it asserted
+
+
+@pytest.fixture(autouse=True)
+def _no_node_outlives_its_test():
+    # A test that fails before _finish (an assertion, a timeout of the other node) used to leave
+    # its controller running: one waited 40 minutes for a first state, a core busy meanwhile.
+    yield
+    while _STARTED:
+        proc = _STARTED.pop()
+        if proc.poll() is None:
+            proc.kill()
+            proc.communicate()
+
+
 def _start(env, *args) -> subprocess.Popen:
-    return subprocess.Popen(
+    proc = subprocess.Popen(
         [sys.executable, "-m", "fuzzyarm", "ros2", *args],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
         env=env,
     )
+    _STARTED.append(proc)
+    return proc
 
 
 def _finish(proc: subprocess.Popen, timeout: float = 120) -> tuple[int, dict, str]:
