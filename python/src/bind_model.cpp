@@ -164,7 +164,7 @@ JointArray<JointFriction<double>, N> friction_rows(const py::object& obj, int n)
   return out;
 }
 
-// --- stacks of states (issue 13 point 4): q of shape (k, N) runs k calls in C++ without the GIL.
+// --- stacks of states: q of shape (k, N) runs k calls in C++ without the GIL.
 
 using Rows = py::array_t<double, py::array::c_style | py::array::forcecast>;
 

@@ -23,6 +23,7 @@ from __future__ import annotations
 import math
 import os
 import shlex
+import time
 from collections.abc import Iterable
 from concurrent.futures import Executor
 from importlib import resources
@@ -545,13 +546,11 @@ def tune_alike(
     Returns
     -------
     dict
-        ``format`` (:data:`fuzzyarm.tuning.GAINS_FORMAT`), then ``decode`` of the best point,
-        with ``free`` (the labels of the tuned values),
-        ``bounds_hit``, ``cost`` and ``budget`` (``method``, ``seed``, ``swarm``,
-        ``iterations``, ``evaluations``, ``simulations``, ``wall_time_s``).
+        ``decode`` of the best point (``controller``, ``params``, then ``format``,
+        :data:`fuzzyarm.tuning.GAINS_FORMAT`, and the rest of ``decode``'s entries), with ``free``
+        (the labels of the tuned values), ``bounds_hit``, ``cost`` and ``budget`` (``method``,
+        ``seed``, ``swarm``, ``iterations``, ``evaluations``, ``simulations``, ``wall_time_s``).
     """
-    import time
-
     plan = registry.EXPERIMENTS[experiment].budget.as_dict()
     budget = {k: v for k, v in {**plan, **(budget or {})}.items() if k in ("seed", "swarm", "iterations")}
     lo = np.array([p.search_bounds[0] for p in free])
