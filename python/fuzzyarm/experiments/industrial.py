@@ -374,8 +374,9 @@ def tune(
     Returns
     -------
     dict
-        The gains document: ``controller``, ``params``, ``tuned``, ``bounds_hit``, ``cost``,
-        ``budget`` (with ``evaluations``, ``simulations``, ``wall_time_s``) and ``arm``.
+        The gains document (format 2): ``controller``, ``params``, ``format``, ``free`` (the
+        labels of the tuned values), ``bounds_hit``, ``cost``, ``budget`` (with ``evaluations``,
+        ``simulations``, ``wall_time_s``) and ``arm``.
 
     Raises
     ------

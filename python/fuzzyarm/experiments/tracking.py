@@ -568,8 +568,8 @@ def tune(
     Returns
     -------
     dict
-        The gains document: ``controller``, ``params`` (full), ``basis`` (for a basis term:
-        ``mode`` and the online ``adaptation_gain``), ``tuned`` (the free values by label),
+        The gains document (format 2): ``controller``, ``params`` (full), ``format``, ``basis`` (for a basis term:
+        ``mode`` and the online ``adaptation_gain``), ``free`` (the labels of the tuned values),
         ``bounds_hit``, ``cost`` and ``budget`` (with ``evaluations``, ``simulations``,
         ``wall_time_s``); :func:`tune_all` adds the ``command`` that wrote it.
 
