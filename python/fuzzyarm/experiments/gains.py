@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import math
 import os
-import shlex
 import time
 from collections.abc import Iterable
 from concurrent.futures import Executor
@@ -359,24 +358,13 @@ def command_text(label: str, effort_weight: float, out: str | Path, budget: dict
     ValueError
         If ``label`` is not a known controller label.
     """
-    controller, fixed = _entry(label)
-    parts = ["fuzzyarm", "tune", "--controller", controller]
-    for s in SCENARIOS:
-        parts += ["--scenario", s]
-    for target in TARGETS:
-        parts += ["--target", ",".join(repr(float(v)) for v in target)]
-    parts += ["--seeds", ",".join(str(s) for s in TUNE_SEEDS), "--fraction", repr(FRACTION)]
-    parts += ["--duration", repr(TUNE_DURATION)]
-    if "rule_base" in fixed:
-        parts += ["--rule-base", str(fixed["rule_base"])]
-    for name, value in fixed.items():
-        if name != "rule_base":
-            parts += ["--fix", f"{name}={value:g}" if isinstance(value, float) else f"{name}={value}"]
-    parts += ["--effort-weight", repr(float(effort_weight)), "--saturation-weight", repr(SATURATION_WEIGHT)]
-    b = _budget(budget)
-    parts += ["--method", b["method"], "--seed", str(b["seed"]), "--swarm", str(b["swarm"])]
-    parts += ["--iterations", str(b["iterations"]), "--polish", "0", "--out", str(out)]
-    return " ".join(shlex.quote(p) for p in parts)
+    from .. import cli
+    from ..commands import tune as tune_command_line
+
+    # The command line's own canonical form of tune_command's arguments: one list of options,
+    # written out as `fuzzyarm tune` writes it (parsed only to be spelled out, never run).
+    args = cli.build_parser().parse_args(tune_command(label, effort_weight, out, budget))
+    return tune_command_line.canonical_command(args)
 
 
 def tuning_problem(label: str, effort_weight: float = 0.0) -> tuning.TuningProblem:
